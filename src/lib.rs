@@ -1,0 +1,5 @@
+//! GearTrain: a lumped torsional model of a two-stage spur + 4-planet gear train with a cracked tooth and
+//! flash-temperature stiffness (Zhang, Li, Li, J. Comput. Nonlinear Dynam. 19(12) 121004, 2024).
+//!
+//! Data flows one way: [`params`] → geometry / stiffness / tribology → tables (built once, cached) →
+//! dynamics (right-hand side) → solver → analysis. Only `fmi2` touches the C ABI.
