@@ -1,0 +1,1065 @@
+//! Parameters of the gear train: Table 1 of the paper, the operating data and every modelling switch
+//! (MODEL.md §2 and §8). All quantities are SI (m, kg, s, N, rad, Pa); temperatures are in °C.
+//!
+//! `GearTrainParams::default()` is the paper's case. A parameter set can be loaded from / saved to a TOML or
+//! JSON file (chosen by the file extension); missing fields take their defaults, unknown fields are rejected.
+
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+use thiserror::Error;
+
+/// Errors of a parameter set: every variant names the parameter, the value and the allowed range.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum ParamError {
+    /// A number is NaN or infinite.
+    #[error("parameter `{name}` = {value} is not a finite number")]
+    NotFinite { name: String, value: f64 },
+    /// A number lies outside its allowed range.
+    #[error("parameter `{name}` = {value} is outside the allowed range {range}")]
+    OutOfRange {
+        name: String,
+        value: f64,
+        range: String,
+    },
+    /// The ring tooth number does not close the planetary geometry.
+    #[error(
+        "parameter `gears.ring.teeth` = {ring} is inconsistent: it must equal sun + 2 × planet = {sun} + 2 × {planet} = {expected}"
+    )]
+    RingTeeth {
+        ring: u32,
+        sun: u32,
+        planet: u32,
+        expected: u32,
+    },
+    /// Two gears of one mesh have different modules.
+    #[error(
+        "parameter `{name}` = {value} m must equal the module of its mate `{mate}` = {mate_value} m"
+    )]
+    ModuleMismatch {
+        name: String,
+        value: f64,
+        mate: String,
+        mate_value: f64,
+    },
+    /// A bore reaches the root circle.
+    #[error(
+        "parameter `gears.{gear}.bore_radius` = {bore} m must be smaller than the root radius {root} m of that gear (allowed range [0, {root}))"
+    )]
+    BoreTooLarge { gear: String, bore: f64, root: f64 },
+    /// The crack reaches past the tooth centre line (h_c < 0, MODEL.md §4.3).
+    #[error(
+        "parameter `crack.length` = {length} m reaches past the tooth centre line (h_c = {h_c} m < 0); for crack angle ν = {angle} rad ({angle_deg:.3}°) the largest admissible length is q_max = r_b sin α_2 / sin ν = {q_max} m"
+    )]
+    CrackPastCentreLine {
+        length: f64,
+        angle: f64,
+        angle_deg: f64,
+        h_c: f64,
+        q_max: f64,
+    },
+    /// A mesh has a geometry this model cannot represent (e.g. contact ratio below 1).
+    #[error("mesh {mesh}: {quantity} = {value} is outside the allowed range {range}")]
+    MeshGeometry {
+        mesh: String,
+        quantity: String,
+        value: f64,
+        range: String,
+    },
+    /// The planets cannot be equally spaced.
+    #[error(
+        "parameter `gears.planets` = {planets}: equal spacing needs (sun + ring teeth) = {sum} divisible by the planet count, and the planets must not overlap"
+    )]
+    PlanetSpacing { planets: u32, sum: u32 },
+    /// A file could not be read or written.
+    #[error("parameter file `{path}`: {message}")]
+    Io { path: PathBuf, message: String },
+    /// A file could not be parsed.
+    #[error("parameter file `{path}` could not be parsed: {message}")]
+    Parse { path: PathBuf, message: String },
+    /// A file extension that is neither `.toml` nor `.json`.
+    #[error("parameter file `{path}` has an unknown extension; use .toml or .json")]
+    UnknownFormat { path: PathBuf },
+}
+
+/// One gear of the train (Table 1 column).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GearParams {
+    /// Tooth number `z` [-].
+    /// ```text
+    /// range: ≥ 1 (practically ≥ 12; the mesh checks reject undercut and contact ratio < 1)
+    /// ```
+    pub teeth: u32,
+    /// Module `m` [m].
+    /// ```text
+    /// range: (0, 1) m
+    /// ```
+    pub module: f64,
+    /// Tooth (face) width `b_k` [m].
+    /// ```text
+    /// range: (0, 1) m
+    /// ```
+    pub face_width: f64,
+    /// Shaft (bore) radius `r_int` = `r_z` [m], used by the Sainsot foundation (h_f = r_f / r_int) and the
+    /// thermal base-circle term. Unused for the ring (MODEL.md A25).
+    /// ```text
+    /// range: (0, r_f) m for external gears; ≥ 0 for the ring
+    /// ```
+    pub bore_radius: f64,
+    /// Gear mass [kg]; used by the damping law eq. (36) with `damping_mass = gear`. 0 for the ring (not given).
+    /// ```text
+    /// range: (0, ∞) kg; [0, ∞) for the ring
+    /// ```
+    pub mass: f64,
+    /// Polar moment of inertia [kg m²]. `None` = ½ m r_b² (MODEL.md §2.1, A7).
+    /// ```text
+    /// range: (0, ∞) kg m²
+    /// ```
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inertia: Option<f64>,
+}
+
+impl GearParams {
+    fn new(
+        teeth: u32,
+        module_mm: f64,
+        face_width_mm: f64,
+        bore_mm: f64,
+        mass_g: f64,
+        inertia: Option<f64>,
+    ) -> Self {
+        Self {
+            teeth,
+            module: module_mm * 1e-3,
+            face_width: face_width_mm * 1e-3,
+            bore_radius: bore_mm * 1e-3,
+            mass: mass_g * 1e-3,
+            inertia,
+        }
+    }
+
+    /// Pitch radius `r = m z / 2` [m].
+    pub fn pitch_radius(&self) -> f64 {
+        0.5 * self.module * f64::from(self.teeth)
+    }
+
+    /// Base radius `r_b = m z cos α₀ / 2` [m] (computed; MODEL.md §2.1 uses the computed values).
+    pub fn base_radius(&self, pressure_angle: f64) -> f64 {
+        self.pitch_radius() * pressure_angle.cos()
+    }
+
+    /// Polar moment of inertia [kg m²]: the given value, or ½ m r_b² (A7).
+    pub fn inertia_or_disc(&self, pressure_angle: f64) -> f64 {
+        self.inertia
+            .unwrap_or_else(|| 0.5 * self.mass * self.base_radius(pressure_angle).powi(2))
+    }
+}
+
+/// The seven gears, the common tooth-form data and the planetary layout.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Gears {
+    /// High-speed stage driver (input) I1.
+    pub i1: GearParams,
+    /// High-speed stage driven gear I2.
+    pub i2: GearParams,
+    /// Low-speed stage driver II1 (on the shaft of I2).
+    pub ii1: GearParams,
+    /// Low-speed stage driven gear II2 (on the shaft of the sun).
+    pub ii2: GearParams,
+    /// Sun gear s.
+    pub sun: GearParams,
+    /// Planet p (all planets are equal).
+    pub planet: GearParams,
+    /// Ring r (internal, fixed).
+    pub ring: GearParams,
+    /// Pressure angle α₀ [rad] (standard 20°).
+    /// ```text
+    /// range: (0, π/4) rad
+    /// ```
+    pub pressure_angle: f64,
+    /// Addendum coefficient h_a* [-] (tip radius r + h_a* m).
+    /// ```text
+    /// range: (0, 2]
+    /// ```
+    pub addendum_coefficient: f64,
+    /// Dedendum coefficient h_a* + c* [-] (root radius r − 1.25 m for the standard 1.25).
+    /// ```text
+    /// range: (addendum_coefficient, 3]
+    /// ```
+    pub dedendum_coefficient: f64,
+    /// Number of planets N [-].
+    /// ```text
+    /// range: 1 ..= 12, equally spaced: (z_s + z_r) divisible by N
+    /// ```
+    pub planets: u32,
+    /// Carrier body inertia J_c,body [kg m²] (a steel disc R 40 mm, t 10 mm; A7).
+    /// ```text
+    /// range: (0, ∞) kg m²
+    /// ```
+    pub carrier_body_inertia: f64,
+    /// Carrier inertia J_c [kg m²]. `None` = J_c,body + N m_p r_c², r_c = r_bc / cos α₀ (A7).
+    /// ```text
+    /// range: (0, ∞) kg m²
+    /// ```
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub carrier_inertia: Option<f64>,
+}
+
+impl Default for Gears {
+    fn default() -> Self {
+        // Table 1 (MODEL.md §2.1): z, m [mm], b [mm], shaft radius [mm], mass [g], inertia [kg m²].
+        Self {
+            i1: GearParams::new(29, 1.5, 30.0, 5.0, 125.0, Some(0.056)),
+            i2: GearParams::new(100, 1.5, 30.0, 10.0, 1224.5, Some(0.144)),
+            ii1: GearParams::new(36, 1.5, 30.0, 5.0, 224.0, Some(0.007)),
+            ii2: GearParams::new(90, 1.5, 30.0, 15.0, 1111.0, Some(0.01)),
+            sun: GearParams::new(28, 1.0, 20.0, 5.0, 41.0, None),
+            planet: GearParams::new(36, 1.0, 20.0, 5.0, 34.6, None),
+            ring: GearParams::new(100, 1.0, 20.0, 5.0, 0.0, None),
+            pressure_angle: 20f64.to_radians(),
+            addendum_coefficient: 1.0,
+            dedendum_coefficient: 1.25,
+            planets: 4,
+            carrier_body_inertia: 3.16e-4,
+            carrier_inertia: None,
+        }
+    }
+}
+
+impl Gears {
+    /// The six external gears and the ring with their parameter names, in Table 1 order.
+    pub fn named(&self) -> [(&'static str, &GearParams); 7] {
+        [
+            ("i1", &self.i1),
+            ("i2", &self.i2),
+            ("ii1", &self.ii1),
+            ("ii2", &self.ii2),
+            ("sun", &self.sun),
+            ("planet", &self.planet),
+            ("ring", &self.ring),
+        ]
+    }
+
+    /// Carrier arm r_bc = r_bs + r_bp [m] (MODEL.md §4.7).
+    pub fn carrier_base_radius(&self) -> f64 {
+        self.sun.base_radius(self.pressure_angle) + self.planet.base_radius(self.pressure_angle)
+    }
+
+    /// Sun inertia J_s [kg m²] (given or ½ m_s r_bs²).
+    pub fn sun_inertia(&self) -> f64 {
+        self.sun.inertia_or_disc(self.pressure_angle)
+    }
+
+    /// Planet inertia J_p [kg m²] (given or ½ m_p r_bp²).
+    pub fn planet_inertia(&self) -> f64 {
+        self.planet.inertia_or_disc(self.pressure_angle)
+    }
+
+    /// Carrier inertia J_c [kg m²]: given, or J_c,body + N m_p r_c² with r_c = r_bc / cos α₀ (A7).
+    pub fn carrier_inertia(&self) -> f64 {
+        self.carrier_inertia.unwrap_or_else(|| {
+            let r_c = self.carrier_base_radius() / self.pressure_angle.cos();
+            self.carrier_body_inertia + f64::from(self.planets) * self.planet.mass * r_c * r_c
+        })
+    }
+}
+
+/// Material data (Table 1; the same steel for every gear).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Material {
+    /// Young's modulus E [Pa].
+    /// ```text
+    /// range: (0, 1e13) Pa
+    /// ```
+    pub elastic_modulus: f64,
+    /// Poisson's ratio χ [-].
+    /// ```text
+    /// range: [0, 0.5)
+    /// ```
+    pub poisson_ratio: f64,
+    /// Density ρ_g [kg/m³].
+    /// ```text
+    /// range: (0, ∞)
+    /// ```
+    pub density: f64,
+    /// Thermal conductivity y_g [W/(m K)].
+    /// ```text
+    /// range: (0, ∞)
+    /// ```
+    pub thermal_conductivity: f64,
+    /// Specific heat σ_g [J/(kg K)].
+    /// ```text
+    /// range: (0, ∞)
+    /// ```
+    pub specific_heat: f64,
+    /// Linear expansion coefficient λ_g [1/K].
+    /// ```text
+    /// range: [0, 1e-3)
+    /// ```
+    pub expansion_coefficient: f64,
+}
+
+impl Default for Material {
+    fn default() -> Self {
+        Self {
+            elastic_modulus: 206e9,
+            poisson_ratio: 0.3,
+            density: 7850.0,
+            thermal_conductivity: 46.47,
+            specific_heat: 481.5,
+            expansion_coefficient: 1.16e-5,
+        }
+    }
+}
+
+/// Unit in which S_a enters the Benedict–Kelley factor 50 / (50 − S_a) (MODEL.md A4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RoughnessUnit {
+    /// Micro-inches, B&K's own unit (default; 0.4 µm = 15.7 µin).
+    MicroInch,
+    /// Micrometres, as many papers do (makes the factor ≈ 1).
+    Micrometre,
+}
+
+/// Lubricant, surface and contact-model coefficients (MODEL.md §2.2, §2.3, §4.4).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Lubricant {
+    /// Dynamic viscosity η_M [Pa s] (converted to cP inside eq. (16)).
+    /// ```text
+    /// range: (0, 10) Pa s
+    /// ```
+    pub viscosity: f64,
+    /// Average surface roughness S_a [m].
+    /// ```text
+    /// range: [0, 1e-5) m (and S_a < 50 in the chosen roughness unit)
+    /// ```
+    pub roughness: f64,
+    /// Unit of S_a inside 50/(50 − S_a) (A4).
+    pub roughness_unit: RoughnessUnit,
+    /// Upper clamp μ_max of the friction coefficient [-].
+    /// ```text
+    /// range: [0, 1]
+    /// ```
+    pub mu_max: f64,
+    /// Lower bound v_s,min of the sliding speed inside the B&K logarithm [m/s].
+    /// ```text
+    /// range: (0, 1] m/s
+    /// ```
+    pub sliding_speed_min: f64,
+    /// Temperature-rise coefficient ϖ of the Blok flash temperature eq. (15) [-].
+    /// ```text
+    /// range: (0, 10]
+    /// ```
+    pub flash_coefficient: f64,
+    /// Hertz half-width coefficient ψ of eq. (20) [-].
+    /// ```text
+    /// range: (0, 10]
+    /// ```
+    pub half_width_coefficient: f64,
+}
+
+impl Default for Lubricant {
+    fn default() -> Self {
+        Self {
+            viscosity: 0.01,
+            roughness: 0.4e-6,
+            roughness_unit: RoughnessUnit::MicroInch,
+            mu_max: 0.15,
+            sliding_speed_min: 1e-3,
+            flash_coefficient: 0.83,
+            half_width_coefficient: 1.128,
+        }
+    }
+}
+
+/// Operating point, excitation and temperatures (MODEL.md §2.2). Per-mesh arrays are ordered I, II, s–p, r–p.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Operating {
+    /// Input torque T_in on I1 [N m].
+    /// ```text
+    /// range: (0, 1e5) N m
+    /// ```
+    pub input_torque: f64,
+    /// Output torque T_out on the carrier [N m] (ignored when `options.tout_consistent`).
+    /// ```text
+    /// range: (0, 1e7) N m
+    /// ```
+    pub output_torque: f64,
+    /// Motor (input shaft) rotation frequency at the nominal operating point [Hz].
+    /// ```text
+    /// range: (0, 1e4) Hz
+    /// ```
+    pub motor_frequency: f64,
+    /// Damping ratio ξ of eq. (36) [-].
+    /// ```text
+    /// range: [0, 1]
+    /// ```
+    pub damping_ratio: f64,
+    /// Transmission-error amplitude e_amp,j per mesh [m].
+    /// ```text
+    /// range: [0, 1e-3) m each
+    /// ```
+    pub te_amplitude: [f64; 4],
+    /// Half backlash b_j per mesh [m]; the nominal length p = b_I.
+    /// ```text
+    /// range: (0, 1e-3) m each
+    /// ```
+    pub half_backlash: [f64; 4],
+    /// Shaft temperature t(r_z) [°C].
+    /// ```text
+    /// range: (-273.15, 1000) °C (all temperatures)
+    /// ```
+    pub shaft_temperature: f64,
+    /// Base-circle surface temperature t(r_b) [°C].
+    pub base_circle_temperature: f64,
+    /// Initial tooth-surface temperature T_0 [°C].
+    pub initial_surface_temperature: f64,
+    /// Steady bulk temperature of the tooth surface T_B [°C].
+    pub bulk_temperature: f64,
+}
+
+impl Default for Operating {
+    fn default() -> Self {
+        Self {
+            input_torque: 6.5,
+            output_torque: 265.0,
+            motor_frequency: 40.0,
+            damping_ratio: 0.07,
+            te_amplitude: [2e-6; 4],
+            half_backlash: [5e-6, 5e-6, 2e-6, 2e-6],
+            shaft_temperature: 20.0,
+            base_circle_temperature: 100.0,
+            initial_surface_temperature: 20.0,
+            bulk_temperature: 100.0,
+        }
+    }
+}
+
+/// Reference circle of the Sainsot fillet-foundation lever arm (MODEL.md §4.2, §10, A16).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FoundationConvention {
+    /// The paper: u_F, S_F at the base circle when r_f < r_b, at the root circle otherwise (default).
+    Paper,
+    /// Sainsot's own definition: u_F from the root circle minus h_K tan α₁, S_F the root chord.
+    Sainsot,
+}
+
+/// Thermal profile-deformation mode of eq. (21) (MODEL.md §4.5, A2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ThermalMode {
+    /// No flash-temperature stiffness.
+    Off,
+    /// ΔT = T_F (default).
+    M1,
+    /// ΔT = T_C − T_0.
+    M2,
+    /// ΔT = T_C − T_0 plus the base-circle term.
+    M3,
+}
+
+/// Combination law of k_t and k_flash in eq. (1) (A1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CombinationLaw {
+    /// Compliances in series per tooth pair (default).
+    Series,
+    /// k_t + k_flash (raises the stiffness; kept for comparison only).
+    Additive,
+}
+
+/// Friction-coefficient model (MODEL.md §4.4, A4).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FrictionModel {
+    /// Benedict–Kelley with the clamps of `Lubricant` (default).
+    BenedictKelley,
+    /// A constant coefficient μ [-], range [0, 1].
+    Constant(f64),
+    /// No friction.
+    Off,
+}
+
+/// How the mesh stiffness enters the dynamics (A13).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StiffnessRepresentation {
+    /// k_avg + k_amp cos(...) of eq. (38), plus the crack deviation for a cracked gear (default).
+    FirstHarmonic,
+    /// The full tabulated periodic stiffness.
+    FullTable,
+}
+
+/// Mass used in the damping law eq. (36) (A11).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DampingMass {
+    /// Torsional equivalent mass of the mesh (default).
+    Equivalent,
+    /// The gear masses of Table 1 (paper literal).
+    Gear,
+}
+
+/// Carrier friction torque (MODEL.md §12).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CarrierFriction {
+    /// As the paper's groups: no friction term on the carrier (default).
+    Paper,
+    /// The complete derivation with the r_bc tan α λ μ F term.
+    Consistent,
+}
+
+/// Friction arms with two pairs in contact (A19).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FrictionArm {
+    /// The paper's single tracked pair, eqs (40)–(43) (default).
+    PaperSinglePair,
+    /// Load-shared sum over the pairs in contact.
+    LoadShared,
+}
+
+/// Ring (internal) tooth model (A17).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RingToothModel {
+    /// Rack-like straight flank beam, no ring foundation.
+    RackStraightFlank,
+}
+
+/// All modelling switches (MODEL.md §8).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Options {
+    /// Foundation lever-arm convention (§10).
+    pub foundation: FoundationConvention,
+    /// Thermal deformation mode (§4.5).
+    pub thermal_mode: ThermalMode,
+    /// Calibration factor κ_th of eq. (21) [-].
+    /// ```text
+    /// range: [0, 100]
+    /// ```
+    pub kappa_th: f64,
+    /// k_t / k_flash combination (A1).
+    pub combination: CombinationLaw,
+    /// Friction model (A4).
+    pub friction: FrictionModel,
+    /// Stiffness representation in the dynamics (A13).
+    pub stiffness_repr: StiffnessRepresentation,
+    /// Mass in the damping law (A11).
+    pub damping_mass: DampingMass,
+    /// Carrier friction torque (§12).
+    pub carrier_friction: CarrierFriction,
+    /// Friction arms (A19).
+    pub friction_arm: FrictionArm,
+    /// Use T_out = T_in i_tot instead of the paper's 265 N m (A10).
+    pub tout_consistent: bool,
+    /// Table points per mesh period [-].
+    /// ```text
+    /// range: 400 ..= 100000
+    /// ```
+    pub points_per_cycle: usize,
+    /// Ring tooth model (A17).
+    pub ring_tooth: RingToothModel,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Self {
+            foundation: FoundationConvention::Paper,
+            thermal_mode: ThermalMode::M1,
+            kappa_th: 1.0,
+            combination: CombinationLaw::Series,
+            friction: FrictionModel::BenedictKelley,
+            stiffness_repr: StiffnessRepresentation::FirstHarmonic,
+            damping_mass: DampingMass::Equivalent,
+            carrier_friction: CarrierFriction::Paper,
+            friction_arm: FrictionArm::PaperSinglePair,
+            tout_consistent: false,
+            points_per_cycle: 400,
+            ring_tooth: RingToothModel::RackStraightFlank,
+        }
+    }
+}
+
+/// One straight crack at the root of one I1 tooth (MODEL.md §4.3).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Crack {
+    /// Crack length q [m].
+    /// ```text
+    /// range: [0, q_max] with q_max = r_b sin α_2 / sin ν (h_c ≥ 0); paper 0.5e-3, 1.0e-3, 1.5e-3 m
+    /// ```
+    pub length: f64,
+    /// Crack angle ν to the tooth centre line [rad].
+    /// ```text
+    /// range: (0, π/2) rad; paper 70° = 1.2217 rad
+    /// ```
+    pub angle: f64,
+}
+
+impl Crack {
+    /// A crack of `length_mm` [mm] at `angle_deg` [°].
+    pub fn from_mm_deg(length_mm: f64, angle_deg: f64) -> Self {
+        Self {
+            length: length_mm * 1e-3,
+            angle: angle_deg.to_radians(),
+        }
+    }
+}
+
+/// The complete parameter set of the gear train.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(default, deny_unknown_fields)]
+pub struct GearTrainParams {
+    /// Gears, tooth form and planetary layout.
+    pub gears: Gears,
+    /// Material data.
+    pub material: Material,
+    /// Lubricant and contact coefficients.
+    pub lubricant: Lubricant,
+    /// Operating point, excitation and temperatures.
+    pub operating: Operating,
+    /// Modelling switches.
+    pub options: Options,
+    /// The crack on one I1 tooth, or `None` for a healthy train.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub crack: Option<Crack>,
+}
+
+/// Checks that `value` is finite and inside `[lo, hi]` (with open ends as requested).
+fn check_range(
+    name: &str,
+    value: f64,
+    lo: f64,
+    lo_open: bool,
+    hi: f64,
+    hi_open: bool,
+) -> Result<(), ParamError> {
+    if !value.is_finite() {
+        return Err(ParamError::NotFinite {
+            name: name.to_string(),
+            value,
+        });
+    }
+    let above = if lo_open { value > lo } else { value >= lo };
+    let below = if hi_open { value < hi } else { value <= hi };
+    if above && below {
+        Ok(())
+    } else {
+        let range = format!(
+            "{}{}, {}{}",
+            if lo_open { "(" } else { "[" },
+            lo,
+            hi,
+            if hi_open { ")" } else { "]" }
+        );
+        Err(ParamError::OutOfRange {
+            name: name.to_string(),
+            value,
+            range,
+        })
+    }
+}
+
+/// `value` in (0, hi).
+fn positive_below(name: &str, value: f64, hi: f64) -> Result<(), ParamError> {
+    check_range(name, value, 0.0, true, hi, true)
+}
+
+/// `value` finite and > 0.
+fn positive(name: &str, value: f64) -> Result<(), ParamError> {
+    check_range(name, value, 0.0, true, f64::INFINITY, true)
+}
+
+impl GearTrainParams {
+    /// Checks every parameter, in file order, and returns the first violation.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        self.validate_gears()?;
+        self.validate_material_and_lubricant()?;
+        self.validate_operating_and_options()?;
+        self.validate_planetary()?;
+        self.validate_crack()?;
+        // Mesh-level checks (contact ratio, undercut) need the geometry.
+        crate::geometry::TrainGeometry::check_meshes(self)
+    }
+
+    fn validate_gears(&self) -> Result<(), ParamError> {
+        let g = &self.gears;
+        check_range(
+            "gears.pressure_angle",
+            g.pressure_angle,
+            0.0,
+            true,
+            std::f64::consts::FRAC_PI_4,
+            true,
+        )?;
+        check_range(
+            "gears.addendum_coefficient",
+            g.addendum_coefficient,
+            0.0,
+            true,
+            2.0,
+            false,
+        )?;
+        check_range(
+            "gears.dedendum_coefficient",
+            g.dedendum_coefficient,
+            g.addendum_coefficient,
+            true,
+            3.0,
+            false,
+        )?;
+        for (gear, p) in g.named() {
+            let field = |f: &str| format!("gears.{gear}.{f}");
+            if p.teeth == 0 {
+                return Err(ParamError::OutOfRange {
+                    name: field("teeth"),
+                    value: 0.0,
+                    range: "[1, 10000]".into(),
+                });
+            }
+            if p.teeth > 10000 {
+                return Err(ParamError::OutOfRange {
+                    name: field("teeth"),
+                    value: f64::from(p.teeth),
+                    range: "[1, 10000]".into(),
+                });
+            }
+            positive_below(&field("module"), p.module, 1.0)?;
+            positive_below(&field("face_width"), p.face_width, 1.0)?;
+            if gear == "ring" {
+                check_range(
+                    &field("bore_radius"),
+                    p.bore_radius,
+                    0.0,
+                    false,
+                    f64::INFINITY,
+                    true,
+                )?;
+                check_range(&field("mass"), p.mass, 0.0, false, f64::INFINITY, true)?;
+            } else {
+                positive(&field("bore_radius"), p.bore_radius)?;
+                positive(&field("mass"), p.mass)?;
+                let root = p.pitch_radius() - g.dedendum_coefficient * p.module;
+                if root <= 0.0 {
+                    return Err(ParamError::OutOfRange {
+                        name: field("teeth"),
+                        value: f64::from(p.teeth),
+                        range: format!(
+                            "[{}, 10000] (root radius r − {} m must be positive)",
+                            (2.0 * g.dedendum_coefficient).floor() + 1.0,
+                            g.dedendum_coefficient
+                        ),
+                    });
+                }
+                if p.bore_radius >= root {
+                    return Err(ParamError::BoreTooLarge {
+                        gear: gear.to_string(),
+                        bore: p.bore_radius,
+                        root,
+                    });
+                }
+            }
+            if let Some(j) = p.inertia {
+                positive(&field("inertia"), j)?;
+            }
+        }
+        // Mating gears share one module.
+        for (a, b, pa, pb) in [
+            ("i1", "i2", &g.i1, &g.i2),
+            ("ii1", "ii2", &g.ii1, &g.ii2),
+            ("sun", "planet", &g.sun, &g.planet),
+            ("ring", "planet", &g.ring, &g.planet),
+        ] {
+            if (pa.module - pb.module).abs() > 1e-12 * pa.module.max(pb.module) {
+                return Err(ParamError::ModuleMismatch {
+                    name: format!("gears.{a}.module"),
+                    value: pa.module,
+                    mate: format!("gears.{b}.module"),
+                    mate_value: pb.module,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    fn validate_material_and_lubricant(&self) -> Result<(), ParamError> {
+        let m = &self.material;
+        positive_below("material.elastic_modulus", m.elastic_modulus, 1e13)?;
+        check_range(
+            "material.poisson_ratio",
+            m.poisson_ratio,
+            0.0,
+            false,
+            0.5,
+            true,
+        )?;
+        positive("material.density", m.density)?;
+        positive("material.thermal_conductivity", m.thermal_conductivity)?;
+        positive("material.specific_heat", m.specific_heat)?;
+        check_range(
+            "material.expansion_coefficient",
+            m.expansion_coefficient,
+            0.0,
+            false,
+            1e-3,
+            true,
+        )?;
+        let l = &self.lubricant;
+        positive_below("lubricant.viscosity", l.viscosity, 10.0)?;
+        check_range("lubricant.roughness", l.roughness, 0.0, false, 1e-5, true)?;
+        check_range("lubricant.mu_max", l.mu_max, 0.0, false, 1.0, false)?;
+        check_range(
+            "lubricant.sliding_speed_min",
+            l.sliding_speed_min,
+            0.0,
+            true,
+            1.0,
+            false,
+        )?;
+        check_range(
+            "lubricant.flash_coefficient",
+            l.flash_coefficient,
+            0.0,
+            true,
+            10.0,
+            false,
+        )?;
+        check_range(
+            "lubricant.half_width_coefficient",
+            l.half_width_coefficient,
+            0.0,
+            true,
+            10.0,
+            false,
+        )?;
+        Ok(())
+    }
+
+    fn validate_operating_and_options(&self) -> Result<(), ParamError> {
+        let o = &self.operating;
+        positive_below("operating.input_torque", o.input_torque, 1e5)?;
+        positive_below("operating.output_torque", o.output_torque, 1e7)?;
+        positive_below("operating.motor_frequency", o.motor_frequency, 1e4)?;
+        check_range(
+            "operating.damping_ratio",
+            o.damping_ratio,
+            0.0,
+            false,
+            1.0,
+            false,
+        )?;
+        for (j, mesh) in MESH_NAMES.iter().enumerate() {
+            check_range(
+                &format!("operating.te_amplitude[{j}] ({mesh})"),
+                o.te_amplitude[j],
+                0.0,
+                false,
+                1e-3,
+                true,
+            )?;
+            positive_below(
+                &format!("operating.half_backlash[{j}] ({mesh})"),
+                o.half_backlash[j],
+                1e-3,
+            )?;
+        }
+        for (name, t) in [
+            ("operating.shaft_temperature", o.shaft_temperature),
+            (
+                "operating.base_circle_temperature",
+                o.base_circle_temperature,
+            ),
+            (
+                "operating.initial_surface_temperature",
+                o.initial_surface_temperature,
+            ),
+            ("operating.bulk_temperature", o.bulk_temperature),
+        ] {
+            check_range(name, t, -273.15, true, 1000.0, true)?;
+        }
+        let op = &self.options;
+        check_range("options.kappa_th", op.kappa_th, 0.0, false, 100.0, false)?;
+        if let FrictionModel::Constant(mu) = op.friction {
+            check_range("options.friction.constant", mu, 0.0, false, 1.0, false)?;
+        }
+        if !(400..=100_000).contains(&op.points_per_cycle) {
+            return Err(ParamError::OutOfRange {
+                name: "options.points_per_cycle".into(),
+                value: op.points_per_cycle as f64,
+                range: "[400, 100000]".into(),
+            });
+        }
+        // S_a must stay below B&K's 50 in the unit that enters 50/(50 − S_a).
+        let sa = roughness_in_unit(self.lubricant.roughness, self.lubricant.roughness_unit);
+        if sa >= 50.0 {
+            return Err(ParamError::OutOfRange {
+                name: "lubricant.roughness".into(),
+                value: self.lubricant.roughness,
+                range: "S_a < 50 in the selected roughness unit".into(),
+            });
+        }
+        Ok(())
+    }
+
+    fn validate_planetary(&self) -> Result<(), ParamError> {
+        let g = &self.gears;
+        let expected = g.sun.teeth + 2 * g.planet.teeth;
+        if g.ring.teeth != expected {
+            return Err(ParamError::RingTeeth {
+                ring: g.ring.teeth,
+                sun: g.sun.teeth,
+                planet: g.planet.teeth,
+                expected,
+            });
+        }
+        if g.planets == 0 || g.planets > 12 {
+            return Err(ParamError::OutOfRange {
+                name: "gears.planets".into(),
+                value: f64::from(g.planets),
+                range: "[1, 12]".into(),
+            });
+        }
+        let sum = g.sun.teeth + g.ring.teeth;
+        // Neighbouring planets must not touch: tip diameter < chord between planet centres.
+        let centre = 0.5 * (g.sun.module * f64::from(sum)) * 0.5;
+        let tip = g.planet.pitch_radius() + g.addendum_coefficient * g.planet.module;
+        let chord = 2.0 * centre * (std::f64::consts::PI / f64::from(g.planets)).sin();
+        if sum % g.planets != 0 || (g.planets > 1 && 2.0 * tip >= chord) {
+            return Err(ParamError::PlanetSpacing {
+                planets: g.planets,
+                sum,
+            });
+        }
+        positive("gears.carrier_body_inertia", g.carrier_body_inertia)?;
+        if let Some(j) = g.carrier_inertia {
+            positive("gears.carrier_inertia", j)?;
+        }
+        Ok(())
+    }
+
+    fn validate_crack(&self) -> Result<(), ParamError> {
+        let Some(crack) = self.crack else {
+            return Ok(());
+        };
+        check_range(
+            "crack.angle",
+            crack.angle,
+            0.0,
+            true,
+            std::f64::consts::FRAC_PI_2,
+            true,
+        )?;
+        check_range("crack.length", crack.length, 0.0, false, 1.0, true)?;
+        let g = &self.gears;
+        let tooth = crate::geometry::GearGeometry::external(&g.i1, g);
+        let h_c = tooth.base_half_thickness - crack.length * crack.angle.sin();
+        if h_c < 0.0 {
+            return Err(ParamError::CrackPastCentreLine {
+                length: crack.length,
+                angle: crack.angle,
+                angle_deg: crack.angle.to_degrees(),
+                h_c,
+                q_max: tooth.base_half_thickness / crack.angle.sin(),
+            });
+        }
+        Ok(())
+    }
+
+    /// Loads a parameter set from a `.toml` or `.json` file and validates it.
+    pub fn load(path: impl AsRef<Path>) -> Result<Self, ParamError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|e| ParamError::Io {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        let params: Self = match file_format(path)? {
+            FileFormat::Toml => toml::from_str(&text).map_err(|e| ParamError::Parse {
+                path: path.to_path_buf(),
+                message: e.to_string(),
+            })?,
+            FileFormat::Json => serde_json::from_str(&text).map_err(|e| ParamError::Parse {
+                path: path.to_path_buf(),
+                message: e.to_string(),
+            })?,
+        };
+        params.validate()?;
+        Ok(params)
+    }
+
+    /// Saves the parameter set to a `.toml` or `.json` file.
+    pub fn save(&self, path: impl AsRef<Path>) -> Result<(), ParamError> {
+        let path = path.as_ref();
+        let text = match file_format(path)? {
+            FileFormat::Toml => toml::to_string_pretty(self).map_err(|e| ParamError::Parse {
+                path: path.to_path_buf(),
+                message: e.to_string(),
+            })?,
+            FileFormat::Json => {
+                serde_json::to_string_pretty(self).map_err(|e| ParamError::Parse {
+                    path: path.to_path_buf(),
+                    message: e.to_string(),
+                })?
+            }
+        };
+        std::fs::write(path, text).map_err(|e| ParamError::Io {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })
+    }
+
+    /// Total ratio i_tot = (z_I2/z_I1)(z_II2/z_II1)(1 + z_r/z_s) [-].
+    pub fn total_ratio(&self) -> f64 {
+        let g = &self.gears;
+        let z = |p: &GearParams| f64::from(p.teeth);
+        z(&g.i2) / z(&g.i1) * z(&g.ii2) / z(&g.ii1) * (1.0 + z(&g.ring) / z(&g.sun))
+    }
+
+    /// Output torque actually applied [N m]: T_out, or T_in i_tot with `tout_consistent` (A10).
+    pub fn effective_output_torque(&self) -> f64 {
+        if self.options.tout_consistent {
+            self.operating.input_torque * self.total_ratio()
+        } else {
+            self.operating.output_torque
+        }
+    }
+}
+
+/// Mesh names in the order of the per-mesh arrays.
+pub const MESH_NAMES: [&str; 4] = ["I", "II", "sun-planet", "ring-planet"];
+
+/// S_a [m] expressed in the unit of the B&K factor (µin or µm).
+pub fn roughness_in_unit(roughness: f64, unit: RoughnessUnit) -> f64 {
+    match unit {
+        RoughnessUnit::MicroInch => roughness / 25.4e-9,
+        RoughnessUnit::Micrometre => roughness * 1e6,
+    }
+}
+
+enum FileFormat {
+    Toml,
+    Json,
+}
+
+fn file_format(path: &Path) -> Result<FileFormat, ParamError> {
+    match path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        .as_deref()
+    {
+        Some("toml") => Ok(FileFormat::Toml),
+        Some("json") => Ok(FileFormat::Json),
+        _ => Err(ParamError::UnknownFormat {
+            path: path.to_path_buf(),
+        }),
+    }
+}
