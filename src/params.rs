@@ -960,18 +960,7 @@ impl GearTrainParams {
         )?;
         check_range("crack.length", crack.length, 0.0, false, 1.0, true)?;
         let g = &self.gears;
-        let tooth = crate::geometry::GearGeometry::external(&g.i1, g);
-        let h_c = tooth.base_half_thickness - crack.length * crack.angle.sin();
-        if h_c < 0.0 {
-            return Err(ParamError::CrackPastCentreLine {
-                length: crack.length,
-                angle: crack.angle,
-                angle_deg: crack.angle.to_degrees(),
-                h_c,
-                q_max: tooth.base_half_thickness / crack.angle.sin(),
-            });
-        }
-        Ok(())
+        crack_tip_distance(&crate::geometry::GearGeometry::external(&g.i1, g), crack).map(|_| ())
     }
 
     /// Loads a parameter set from a `.toml` or `.json` file and validates it.
@@ -1030,6 +1019,26 @@ impl GearTrainParams {
         } else {
             self.operating.output_torque
         }
+    }
+}
+
+/// Distance of the crack tip from the tooth centre line h_c = r_b sin α₂ − q sin ν [m] (MODEL.md §4.3), or the
+/// error stating the largest admissible length q_max = r_b sin α₂ / sin ν when h_c < 0.
+pub fn crack_tip_distance(
+    gear: &crate::geometry::GearGeometry,
+    crack: Crack,
+) -> Result<f64, ParamError> {
+    let h_c = gear.base_half_thickness - crack.length * crack.angle.sin();
+    if h_c >= 0.0 && crack.length.is_finite() {
+        Ok(h_c)
+    } else {
+        Err(ParamError::CrackPastCentreLine {
+            length: crack.length,
+            angle: crack.angle,
+            angle_deg: crack.angle.to_degrees(),
+            h_c,
+            q_max: gear.base_half_thickness / crack.angle.sin(),
+        })
     }
 }
 
