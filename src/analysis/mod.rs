@@ -1,0 +1,15 @@
+//! Analysis of time series from the model: pure functions, no I/O.
+//!
+//! * [`spectrum`]: amplitude spectra (Hann window, Hz and orders of f_I) and the lines of MODEL.md §5 step 5;
+//! * [`poincare`]: sections at exact multiples of a section period from an interpolant;
+//! * [`classify`]: the motion classifier (periodic-n, quasi-periodic, 2T-quasi-periodic, chaotic);
+//! * [`lyapunov`]: the largest Lyapunov exponent from a perturbed twin trajectory;
+//! * [`sweep`]: parallel bifurcation sweeps with warm-start continuation, streamed to a sink;
+//! * [`intervals`]: regime intervals and their comparison with MODEL.md §7.
+
+pub mod classify;
+pub mod intervals;
+pub mod lyapunov;
+pub mod poincare;
+pub mod spectrum;
+pub mod sweep;
