@@ -7,3 +7,4 @@
 pub mod analysis;
 pub mod geometry;
 pub mod params;
+pub mod plot;

@@ -253,7 +253,7 @@ pub struct IdentifiedLine {
     pub amplitude: f64,
     /// Amplitude / local noise floor.
     pub prominence: f64,
-    /// Whether the line passes [`LineCriteria`].
+    /// Whether the line passes [`LineCriteria`] and is a local maximum of the spectrum.
     pub present: bool,
 }
 
@@ -279,7 +279,13 @@ pub fn identify_lines(
             } else {
                 f64::INFINITY
             };
+            // a bin on the skirt of a neighbouring stronger line is not a line of its own
+            let local_max = bin > 0
+                && bin < last
+                && amplitude > spectrum.amplitude[bin - 1]
+                && amplitude >= spectrum.amplitude[bin + 1];
             let present = global_max > 0.0
+                && local_max
                 && amplitude >= criteria.min_relative_amplitude * global_max
                 && prominence >= criteria.min_prominence;
             Some(IdentifiedLine {
