@@ -5,8 +5,10 @@
 //! * [`classify`]: the motion classifier (periodic-n, quasi-periodic, 2T-quasi-periodic, chaotic);
 //! * [`lyapunov`]: the largest Lyapunov exponent from a perturbed twin trajectory;
 //! * [`sweep`]: parallel bifurcation sweeps with warm-start continuation, streamed to a sink;
-//! * [`intervals`]: regime intervals and their comparison with MODEL.md §7.
+//! * [`intervals`]: regime intervals and their comparison with MODEL.md §7;
+//! * [`cases`]: the paper cases A, B, C as parameter sets.
 
+pub mod cases;
 pub mod classify;
 pub mod intervals;
 pub mod lyapunov;
