@@ -4,5 +4,6 @@
 //! Data flows one way: [`params`] → geometry / stiffness / tribology → tables (built once, cached) →
 //! dynamics (right-hand side) → solver → analysis. Only `fmi2` touches the C ABI.
 
+pub mod plot;
 pub mod thermal;
 pub mod tribology;
