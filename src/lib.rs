@@ -4,6 +4,9 @@
 //! Data flows one way: [`params`] → geometry / stiffness / tribology → tables (built once, cached) →
 //! dynamics (right-hand side) → solver → analysis. Only `fmi2` touches the C ABI.
 
+pub mod analysis;
+pub mod geometry;
+pub mod params;
 pub mod plot;
 pub mod thermal;
 pub mod tribology;

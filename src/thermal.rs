@@ -3,10 +3,8 @@
 //!
 //! Pure functions with explicit arguments in SI units (temperatures in °C).
 
-/// Involute function inv α = tan α − α [rad].
-fn involute(alpha: f64) -> f64 {
-    alpha.tan() - alpha
-}
+use crate::geometry::involute;
+use crate::params::CombinationLaw;
 
 /// Tooth thickness ι_g at the contact radius (MODEL.md §4.5) [m]:
 /// ι_g = l_g r_g / r_d,g ∓ 2 r_g [inv(arccos(r_b,g/r_g)) − inv α₀],
@@ -101,16 +99,6 @@ pub fn flash_stiffness(pair_load: f64, deformations: [f64; 2]) -> f64 {
     } else {
         f64::INFINITY
     }
-}
-
-/// Combination of the potential-energy stiffness k_t and the flash-temperature stiffness k_flash of one tooth pair
-/// into its resultant stiffness (eq. (1), MODEL.md A1).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum CombinationLaw {
-    /// k_sum = (1/k_t + 1/k_flash)⁻¹ (default; equals k_t + Δk_flash with Δk_flash ≤ 0).
-    Series,
-    /// k_sum = k_t + k_flash, the literal "sum"; an infinite k_flash (no thermal deformation) adds nothing.
-    Additive,
 }
 
 /// Resultant stiffness of one tooth pair k_sum,y [N/m] from k_t,y and k_flash,y [N/m] (eq. (1)).

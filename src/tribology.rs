@@ -2,7 +2,10 @@
 //! coefficient, Hertz half-width and Blok flash temperature (MODEL.md §4.4, eqs (15)–(20)).
 //!
 //! Pure functions with explicit arguments in SI units, except where a formula is defined in other units (the
-//! Benedict–Kelley lubricant viscosity in cP and roughness in µin); those conversions happen here and nowhere else.
+//! Benedict–Kelley lubricant viscosity in cP and roughness in µin); the viscosity conversion happens here, the roughness
+//! one in [`roughness_in_unit`].
+
+use crate::params::{RoughnessUnit, roughness_in_unit};
 
 /// Benedict–Kelley constant 29.66 for f_e [N/m], η [cP], v [m/s] (MODEL.md §4.4, derived from B&K's imperial
 /// 3.17×10⁸ for lb/in, cP, in/s).
@@ -11,25 +14,6 @@ pub const BENEDICT_KELLEY_CONSTANT: f64 = 29.66;
 pub const BENEDICT_KELLEY_BASE: f64 = 0.0127;
 /// Benedict–Kelley reference roughness 50 (in the unit of [`RoughnessUnit`]).
 pub const BENEDICT_KELLEY_REFERENCE_ROUGHNESS: f64 = 50.0;
-
-/// Unit in which the average roughness S_a enters the factor 50/(50 − S_a) of eq. (16) (MODEL.md A4).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum RoughnessUnit {
-    /// Benedict & Kelley's own unit: S_a in µin (50 µin is their reference roughness).
-    Microinch,
-    /// The reading of several later papers: S_a in µm, which makes the factor ≈ 1.
-    Micrometre,
-}
-
-impl RoughnessUnit {
-    /// The number that enters 50/(50 − S_a) for a roughness given in metres.
-    pub fn value_of(self, roughness: f64) -> f64 {
-        match self {
-            RoughnessUnit::Microinch => roughness / 25.4e-9,
-            RoughnessUnit::Micrometre => roughness / 1.0e-6,
-        }
-    }
-}
 
 /// Benedict–Kelley mixed-lubrication friction law, eq. (16), with the clamps of MODEL.md §2.3.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -49,7 +33,7 @@ pub struct BenedictKelley {
 impl BenedictKelley {
     /// Roughness factor C_R = 50/(50 − S_a) [-].
     pub fn roughness_factor(&self) -> f64 {
-        let sa = self.roughness_unit.value_of(self.roughness);
+        let sa = roughness_in_unit(self.roughness, self.roughness_unit);
         BENEDICT_KELLEY_REFERENCE_ROUGHNESS / (BENEDICT_KELLEY_REFERENCE_ROUGHNESS - sa)
     }
 
@@ -287,13 +271,6 @@ pub fn friction_direction(position: f64, pitch: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn roughness_units_work() {
-        // 0.4 µm = 15.748 µin (MODEL.md §2.3).
-        assert!((RoughnessUnit::Microinch.value_of(0.4e-6) - 15.748).abs() < 1e-3);
-        assert!((RoughnessUnit::Micrometre.value_of(0.4e-6) - 0.4).abs() < 1e-12);
-    }
 
     #[test]
     fn pitch_point_sliding_is_zero() {

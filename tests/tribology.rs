@@ -3,13 +3,14 @@
 //! The ranges along a whole mesh (μ 0.063–0.124, T_F 0–5.3 °C, B 19–30 µm) need the per-pair loads and are
 //! checked in tests/tables.rs.
 
+use geartrain::params::{CombinationLaw, RoughnessUnit};
 use geartrain::thermal::{
-    BaseCircleSign, CombinationLaw, FlankThermal, base_circle_deformation, combine_pair_stiffness,
-    flash_stiffness, profile_deformation, tooth_thickness_at_radius,
+    BaseCircleSign, FlankThermal, base_circle_deformation, combine_pair_stiffness, flash_stiffness,
+    profile_deformation, tooth_thickness_at_radius,
 };
 use geartrain::tribology::{
-    BenedictKelley, FrictionLaw, RoughnessUnit, SurfaceHeat, SurfaceVelocities, TrainSpeeds,
-    TrainTeeth, contact_compliance, effective_radius, flash_temperature, hertz_half_width,
+    BenedictKelley, FrictionLaw, SurfaceHeat, SurfaceVelocities, TrainSpeeds, TrainTeeth,
+    contact_compliance, effective_radius, flash_temperature, hertz_half_width,
 };
 use proptest::prelude::*;
 
@@ -25,7 +26,7 @@ fn default_friction() -> BenedictKelley {
     BenedictKelley {
         viscosity: 0.01,
         roughness: 0.4e-6,
-        roughness_unit: RoughnessUnit::Microinch,
+        roughness_unit: RoughnessUnit::MicroInch,
         mu_max: 0.15,
         sliding_velocity_min: 1.0e-3,
     }
@@ -203,7 +204,7 @@ proptest! {
         let bk = BenedictKelley {
             viscosity: eta,
             roughness: sa_um * 1e-6,
-            roughness_unit: if unit { RoughnessUnit::Microinch } else { RoughnessUnit::Micrometre },
+            roughness_unit: if unit { RoughnessUnit::MicroInch } else { RoughnessUnit::Micrometre },
             mu_max,
             sliding_velocity_min: 1e-3,
         };
