@@ -8,3 +8,5 @@ pub mod analysis;
 pub mod geometry;
 pub mod params;
 pub mod plot;
+pub mod thermal;
+pub mod tribology;

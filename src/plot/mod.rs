@@ -5,8 +5,11 @@
 
 pub mod bifurcation;
 pub mod campbell;
+pub mod lines;
 pub mod response;
 pub mod spectrum;
+
+pub use lines::{LineChart, draw_line_chart};
 
 use std::path::PathBuf;
 use thiserror::Error;
