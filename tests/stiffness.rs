@@ -143,6 +143,27 @@ fn components_at_the_stage_i_pitch_point() {
     );
 }
 
+#[test]
+fn i2_foundation_lies_outside_sainsot_range() {
+    let t = train(FoundationConvention::Paper);
+    let (i1, i2) = t.stage_i.foundation_coefficients();
+    let i2 = i2.expect("external driven gear");
+    // MODEL.md §4.2 / A16: I2 has h_f = 7.3 and P* = 14.3 > 13.47, outside Sainsot's fit; I1 is inside.
+    let g = &t.stage_i.mesh.driven;
+    assert!((g.root_radius / g.bore_radius - 7.3).abs() < 0.05);
+    assert!((i2.p - 14.3).abs() < 0.05, "P* = {}", i2.p);
+    assert!(!i2.in_fitted_range());
+    assert!(i1.in_fitted_range(), "I1 P* = {}", i1.p);
+    // The ring has no foundation term (A17).
+    assert!(t.ring_planet.foundation_coefficients().1.is_none());
+    assert_eq!(
+        t.ring_planet
+            .pair(t.ring_planet.mesh.s_pitch, false)
+            .driven_foundation,
+        0.0
+    );
+}
+
 fn ross_pair(convention: FoundationConvention) -> MeshStiffness {
     // MODEL.md §10: ROSS test pair 62/62, m 2 mm, b 20 mm, bore 35 mm diameter; E 206 GPa, χ 0.3.
     let gear = GearParams {
