@@ -9,5 +9,6 @@ pub mod geometry;
 pub mod params;
 pub mod plot;
 pub mod stiffness;
+pub mod tables;
 pub mod thermal;
 pub mod tribology;

@@ -144,28 +144,17 @@ pub struct TrainSpeeds {
     pub ring_relative: f64,
 }
 
-/// Tooth numbers of the train needed for its kinematics.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct TrainTeeth {
-    /// z_I1, z_I2, z_II1, z_II2, z_s, z_p, z_r.
-    pub i1: f64,
-    pub i2: f64,
-    pub ii1: f64,
-    pub ii2: f64,
-    pub sun: f64,
-    pub planet: f64,
-    pub ring: f64,
-}
-
 impl TrainSpeeds {
-    /// Speeds of every member for an input speed ω_I1 [rad/s] with the ring fixed and the carrier as output.
-    pub fn from_input(omega_i1: f64, z: &TrainTeeth) -> Self {
-        let i2 = omega_i1 * z.i1 / z.i2;
-        let ii2 = i2 * z.ii1 / z.ii2;
-        let carrier = ii2 * z.sun / (z.sun + z.ring);
+    /// Speeds of every member for an input speed ω_I1 [rad/s] with the ring fixed and the carrier as output;
+    /// `teeth` are z of I1, I2, II1, II2, sun, planet, ring (the order of `TrainGeometry::teeth`).
+    pub fn from_input(omega_i1: f64, teeth: [u32; 7]) -> Self {
+        let [z_i1, z_i2, z_ii1, z_ii2, z_s, z_p, z_r] = teeth.map(f64::from);
+        let i2 = omega_i1 * z_i1 / z_i2;
+        let ii2 = i2 * z_ii1 / z_ii2;
+        let carrier = ii2 * z_s / (z_s + z_r);
         let sun_relative = ii2 - carrier;
-        let planet_relative = sun_relative * z.sun / z.planet;
-        let ring_relative = planet_relative * z.planet / z.ring;
+        let planet_relative = sun_relative * z_s / z_p;
+        let ring_relative = planet_relative * z_p / z_r;
         TrainSpeeds {
             i1: omega_i1,
             i2,

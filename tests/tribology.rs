@@ -9,8 +9,8 @@ use geartrain::thermal::{
     profile_deformation, tooth_thickness_at_radius,
 };
 use geartrain::tribology::{
-    BenedictKelley, FrictionLaw, SurfaceHeat, SurfaceVelocities, TrainSpeeds, TrainTeeth,
-    contact_compliance, effective_radius, flash_temperature, hertz_half_width,
+    BenedictKelley, FrictionLaw, SurfaceHeat, SurfaceVelocities, TrainSpeeds, contact_compliance,
+    effective_radius, flash_temperature, hertz_half_width,
 };
 use proptest::prelude::*;
 
@@ -36,18 +36,8 @@ fn rel(a: f64, b: f64) -> f64 {
     ((a - b) / b).abs()
 }
 
-fn train_teeth() -> TrainTeeth {
-    // Table 1 tooth numbers (MODEL.md §2.1).
-    TrainTeeth {
-        i1: 29.0,
-        i2: 100.0,
-        ii1: 36.0,
-        ii2: 90.0,
-        sun: 28.0,
-        planet: 36.0,
-        ring: 100.0,
-    }
-}
+/// Table 1 tooth numbers of I1, I2, II1, II2, s, p, r (MODEL.md §2.1).
+const TEETH: [u32; 7] = [29, 100, 36, 90, 28, 36, 100];
 
 #[test]
 fn benedict_kelley_matches_hand_computation() {
@@ -127,10 +117,9 @@ fn flash_temperature_matches_hand_computation() {
 
 #[test]
 fn planetary_speeds_are_carrier_frame() {
-    let z = train_teeth();
-    let s = TrainSpeeds::from_input(2.0 * std::f64::consts::PI * 40.0, &z);
+    let s = TrainSpeeds::from_input(2.0 * std::f64::consts::PI * 40.0, TEETH);
     // MODEL.md §3: ω_sp = z_s (ω_s − ω_c) = z_r ω_c.
-    assert!(rel(z.sun * s.sun_relative, z.ring * s.carrier) < 1e-12);
+    assert!(rel(28.0 * s.sun_relative, 100.0 * s.carrier) < 1e-12);
     // Rolling without sliding at the pitch points: r ω equal on both sides (module 1 mm).
     assert!(rel(14e-3 * s.sun_relative, 18e-3 * s.planet_relative) < 1e-12);
     assert!(rel(18e-3 * s.planet_relative, 50e-3 * s.ring_relative) < 1e-12);
