@@ -436,6 +436,15 @@ impl TrainGeometry {
                 range,
             };
             for (role, gear) in [("driver", &mesh.driver), ("driven", &mesh.driven)] {
+                if gear.kind == GearKind::External
+                    && !(gear.alpha_3.is_finite() && gear.alpha_3 > 0.0)
+                {
+                    return Err(err(
+                        &format!("half tooth angle at the root circle α₃ of the {role} [rad]"),
+                        gear.alpha_3,
+                        "(0, π/2): use more teeth or a smaller dedendum".into(),
+                    ));
+                }
                 if gear.kind == GearKind::External && !(gear.tip_half_thickness > 0.0) {
                     return Err(err(
                         &format!("tip half-thickness of the {role} (pointed tooth) [m]"),

@@ -412,14 +412,23 @@ pub struct Operating {
     pub half_backlash: [f64; 4],
     /// Shaft temperature t(r_z) [°C].
     /// ```text
-    /// range: (-273.15, 1000) °C (all temperatures)
+    /// range: (-273.15, 1000) °C
     /// ```
     pub shaft_temperature: f64,
     /// Base-circle surface temperature t(r_b) [°C].
+    /// ```text
+    /// range: (-273.15, 1000) °C
+    /// ```
     pub base_circle_temperature: f64,
     /// Initial tooth-surface temperature T_0 [°C].
+    /// ```text
+    /// range: (-273.15, 1000) °C
+    /// ```
     pub initial_surface_temperature: f64,
     /// Steady bulk temperature of the tooth surface T_B [°C].
+    /// ```text
+    /// range: (-273.15, 1000) °C
+    /// ```
     pub bulk_temperature: f64,
 }
 

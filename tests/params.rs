@@ -336,3 +336,48 @@ fn crack_error_states_the_largest_admissible_length() {
     p.crack = Some(Crack::from_mm_deg(1.5, 70.0));
     p.validate().expect("q = 1.5 mm");
 }
+
+mod robustness {
+    use geartrain::params::{Crack, GearTrainParams};
+    use geartrain::stiffness::TrainStiffness;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+        /// Arbitrary (also absurd) values never panic: validation either rejects them with an error or the
+        /// stiffness model built from them is finite and positive.
+        #[test]
+        fn arbitrary_parameters_never_panic(
+            z1 in 0u32..80, z2 in 0u32..200, zs in prop_oneof![1 => 0u32..60, 2 => Just(28u32)], zp in prop_oneof![1 => 0u32..60, 2 => Just(36u32)],
+            module in prop_oneof![1 => Just(f64::NAN), 1 => -1e-3..0.2f64, 6 => 0.5e-3..5e-3f64],
+            bore in prop_oneof![1 => -1e-3..0.05f64, 4 => 1e-3..8e-3f64],
+            pressure_deg in prop_oneof![1 => -5.0f64..60.0, 4 => 14.0f64..28.0],
+            dedendum in prop_oneof![1 => 0.5f64..2.0, 4 => 1.1f64..1.4],
+            q_mm in prop_oneof![1 => -0.5f64..3.0, 2 => 0.0f64..1.4], nu_deg in prop_oneof![1 => -10.0f64..100.0, 2 => 70.0f64..89.0],
+            phase in -30.0f64..30.0,
+        ) {
+            let mut p = GearTrainParams::default();
+            p.gears.i1.teeth = z1;
+            p.gears.i2.teeth = z2;
+            p.gears.sun.teeth = zs;
+            p.gears.planet.teeth = zp;
+            p.gears.ring.teeth = zs + 2 * zp;
+            p.gears.i1.module = module;
+            p.gears.i2.module = module;
+            p.gears.i1.bore_radius = bore;
+            p.gears.pressure_angle = pressure_deg.to_radians();
+            p.gears.dedendum_coefficient = dedendum;
+            p.crack = Some(Crack::from_mm_deg(q_mm, nu_deg));
+            let outcome = std::panic::catch_unwind(|| {
+                TrainStiffness::new(&p).map(|t| t.meshes().map(|m| m.mesh_stiffness(phase)))
+            });
+            prop_assert!(outcome.is_ok(), "panicked for {:?}", p.gears);
+            if let Ok(Ok(k)) = outcome {
+                for v in k {
+                    prop_assert!(v.is_finite() && v > 0.0, "k = {} for {:?}", v, p.gears);
+                }
+            }
+        }
+    }
+}
