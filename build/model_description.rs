@@ -1,0 +1,945 @@
+//! The model description as data: parse `modelDescription/modelDescription.xml` (serde-xml-rs), check it against the
+//! FMI 2.0 rules that importers enforce, and generate the Rust variable table.
+//!
+//! Used by `build.rs` (a broken rule fails the build with a message naming the variable) and by
+//! `tests/model_description.rs` (which feeds it broken variants of the file and checks the messages).
+
+use serde::Deserialize;
+use std::collections::{BTreeMap, BTreeSet};
+use std::fmt::Write as _;
+
+/// `<fmiModelDescription>`: only the parts this FMU uses are mapped; unknown attributes are ignored here and left
+/// to the XSD validators (FMPy, fmutool).
+#[derive(Debug, Deserialize)]
+pub struct ModelDescription {
+    #[serde(rename = "@fmiVersion")]
+    pub fmi_version: String,
+    #[serde(rename = "@modelName")]
+    pub model_name: String,
+    #[serde(rename = "@guid")]
+    pub guid: String,
+    #[serde(rename = "@variableNamingConvention", default)]
+    pub naming: Option<String>,
+    #[serde(rename = "CoSimulation", default)]
+    pub co_simulation: Option<CoSimulation>,
+    #[serde(rename = "ModelExchange", default)]
+    pub model_exchange: Option<CoSimulation>,
+    #[serde(rename = "UnitDefinitions", default)]
+    pub unit_definitions: Option<UnitDefinitions>,
+    #[serde(rename = "TypeDefinitions", default)]
+    pub type_definitions: Option<TypeDefinitions>,
+    #[serde(rename = "LogCategories", default)]
+    pub log_categories: Option<LogCategories>,
+    #[serde(rename = "DefaultExperiment", default)]
+    pub default_experiment: Option<DefaultExperiment>,
+    #[serde(rename = "ModelVariables")]
+    pub model_variables: ModelVariables,
+    #[serde(rename = "ModelStructure")]
+    pub model_structure: ModelStructure,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct CoSimulation {
+    #[serde(rename = "@modelIdentifier")]
+    pub model_identifier: String,
+    #[serde(rename = "@canGetAndSetFMUstate", default)]
+    pub can_get_and_set_fmu_state: Option<String>,
+    #[serde(rename = "@canSerializeFMUstate", default)]
+    pub can_serialize_fmu_state: Option<String>,
+    #[serde(rename = "@canInterpolateInputs", default)]
+    pub can_interpolate_inputs: Option<String>,
+}
+
+#[derive(Debug, Deserialize, Default)]
+pub struct UnitDefinitions {
+    #[serde(rename = "Unit", default)]
+    pub units: Vec<Unit>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct Unit {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "DisplayUnit", default)]
+    pub display_units: Vec<DisplayUnit>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct DisplayUnit {
+    #[serde(rename = "@name")]
+    pub name: String,
+}
+
+#[derive(Debug, Deserialize, Default)]
+pub struct TypeDefinitions {
+    #[serde(rename = "SimpleType", default)]
+    pub simple_types: Vec<SimpleType>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct SimpleType {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "Enumeration", default)]
+    pub enumeration: Option<EnumerationType>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct EnumerationType {
+    #[serde(rename = "Item", default)]
+    pub items: Vec<EnumerationItem>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct EnumerationItem {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@value")]
+    pub value: i32,
+    #[serde(rename = "@description", default)]
+    pub description: Option<String>,
+}
+
+#[derive(Debug, Deserialize, Default)]
+pub struct LogCategories {
+    #[serde(rename = "Category", default)]
+    pub categories: Vec<Category>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct Category {
+    #[serde(rename = "@name")]
+    pub name: String,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct DefaultExperiment {
+    #[serde(rename = "@startTime", default)]
+    pub start_time: Option<f64>,
+    #[serde(rename = "@stopTime", default)]
+    pub stop_time: Option<f64>,
+    #[serde(rename = "@tolerance", default)]
+    pub tolerance: Option<f64>,
+    #[serde(rename = "@stepSize", default)]
+    pub step_size: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct ModelVariables {
+    #[serde(rename = "ScalarVariable", default)]
+    pub variables: Vec<ScalarVariable>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct ScalarVariable {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@valueReference")]
+    pub value_reference: u32,
+    #[serde(rename = "@description", default)]
+    pub description: Option<String>,
+    #[serde(rename = "@causality", default)]
+    pub causality: Option<String>,
+    #[serde(rename = "@variability", default)]
+    pub variability: Option<String>,
+    #[serde(rename = "@initial", default)]
+    pub initial: Option<String>,
+    #[serde(rename = "Real", default)]
+    pub real: Option<TypeAttributes>,
+    #[serde(rename = "Integer", default)]
+    pub integer: Option<TypeAttributes>,
+    #[serde(rename = "Boolean", default)]
+    pub boolean: Option<TypeAttributes>,
+    #[serde(rename = "String", default)]
+    pub string: Option<TypeAttributes>,
+    #[serde(rename = "Enumeration", default)]
+    pub enumeration: Option<TypeAttributes>,
+}
+
+/// The attributes of the type element (`<Real .../>` etc.); every one is optional in the schema.
+#[derive(Debug, Deserialize, Default, Clone)]
+pub struct TypeAttributes {
+    #[serde(rename = "@declaredType", default)]
+    pub declared_type: Option<String>,
+    #[serde(rename = "@unit", default)]
+    pub unit: Option<String>,
+    #[serde(rename = "@displayUnit", default)]
+    pub display_unit: Option<String>,
+    #[serde(rename = "@min", default)]
+    pub min: Option<String>,
+    #[serde(rename = "@max", default)]
+    pub max: Option<String>,
+    #[serde(rename = "@start", default)]
+    pub start: Option<String>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct ModelStructure {
+    #[serde(rename = "Outputs", default)]
+    pub outputs: Option<UnknownList>,
+    #[serde(rename = "Derivatives", default)]
+    pub derivatives: Option<UnknownList>,
+    #[serde(rename = "InitialUnknowns", default)]
+    pub initial_unknowns: Option<UnknownList>,
+}
+
+#[derive(Debug, Deserialize, Default)]
+pub struct UnknownList {
+    #[serde(rename = "Unknown", default)]
+    pub unknowns: Vec<Unknown>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct Unknown {
+    #[serde(rename = "@index")]
+    pub index: usize,
+}
+
+/// The FMI base type of a variable (Enumeration is read and written through the Integer functions).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum BaseType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+    Enumeration,
+}
+
+impl BaseType {
+    /// The value-reference space: FMI 2.0 value references are unique per C type, and Enumeration shares Integer's.
+    pub fn vr_space(self) -> &'static str {
+        match self {
+            BaseType::Real => "Real",
+            BaseType::Integer | BaseType::Enumeration => "Integer",
+            BaseType::Boolean => "Boolean",
+            BaseType::String => "String",
+        }
+    }
+}
+
+/// One variable after checking: causality, variability and initial resolved to their (default) values.
+#[derive(Debug, Clone)]
+pub struct CheckedVariable {
+    pub name: String,
+    pub value_reference: u32,
+    pub index: usize,
+    pub base_type: BaseType,
+    pub causality: String,
+    pub variability: String,
+    pub initial: Option<String>,
+    pub attributes: TypeAttributes,
+    pub description: String,
+}
+
+/// The result of a successful check.
+#[derive(Debug)]
+pub struct CheckedDescription {
+    pub guid: String,
+    pub model_name: String,
+    pub model_identifier: String,
+    pub variables: Vec<CheckedVariable>,
+    pub log_categories: Vec<String>,
+    pub enumerations: Vec<(String, Vec<(String, i32, String)>)>,
+    pub default_tolerance: Option<f64>,
+    pub default_step_size: Option<f64>,
+}
+
+/// Parse the XML text.
+pub fn parse(xml: &str) -> Result<ModelDescription, String> {
+    serde_xml_rs::from_str(xml).map_err(|e| format!("modelDescription.xml does not parse: {e}"))
+}
+
+/// The default `initial` of FMI 2.0 §2.2.7 for a legal (causality, variability) pair; `None` = no initial allowed.
+fn default_initial(causality: &str, variability: &str) -> Result<Option<&'static str>, String> {
+    Ok(match (causality, variability) {
+        ("parameter", "fixed" | "tunable") => Some("exact"),
+        ("calculatedParameter", "fixed" | "tunable") => Some("calculated"),
+        ("input", "discrete" | "continuous") => None,
+        ("output", "constant") => Some("exact"),
+        ("output", "discrete" | "continuous") => Some("calculated"),
+        ("local", "constant") => Some("exact"),
+        ("local", "fixed" | "tunable") => Some("calculated"),
+        ("local", "discrete" | "continuous") => Some("calculated"),
+        ("independent", "continuous") => None,
+        _ => {
+            return Err(format!(
+                "causality=\"{causality}\" with variability=\"{variability}\" is not a legal FMI 2.0 combination"
+            ));
+        }
+    })
+}
+
+/// The `initial` values allowed for a legal (causality, variability) pair (FMI 2.0 §2.2.7 table).
+fn allowed_initials(causality: &str, variability: &str) -> &'static [&'static str] {
+    match (causality, variability) {
+        ("parameter", _) => &["exact"],
+        ("calculatedParameter", _) => &["calculated", "approx"],
+        ("output", "constant") | ("local", "constant") => &["exact"],
+        ("local", "fixed" | "tunable") => &["calculated", "approx"],
+        ("output" | "local", _) => &["calculated", "exact", "approx"],
+        _ => &[],
+    }
+}
+
+/// A C-identifier check for `modelIdentifier` (it becomes the binary's file name and a symbol prefix).
+fn is_c_identifier(s: &str) -> bool {
+    let mut chars = s.chars();
+    matches!(chars.next(), Some(c) if c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
+/// Structured names as used here: identifiers joined by dots (the grammar's quoted names and arrays are not used).
+fn is_structured_name(s: &str) -> bool {
+    !s.is_empty() && s.split('.').all(is_c_identifier)
+}
+
+/// The Rust constant name of a variable's value reference: `crack.length` → `VR_CRACK_LENGTH`.
+pub fn const_name(variable_name: &str) -> String {
+    let mut s = String::from("VR_");
+    for c in variable_name.chars() {
+        s.push(if c.is_ascii_alphanumeric() {
+            c.to_ascii_uppercase()
+        } else {
+            '_'
+        });
+    }
+    s
+}
+
+/// The Rust constant name of an enumeration item: (`ExcitationInput`, `shaft_speed`) → `EXCITATION_INPUT_SHAFT_SPEED`.
+pub fn enum_const_name(type_name: &str, item: &str) -> String {
+    let mut s = String::new();
+    for (i, c) in type_name.chars().enumerate() {
+        if c.is_ascii_uppercase() && i > 0 {
+            s.push('_');
+        }
+        s.push(c.to_ascii_uppercase());
+    }
+    s.push('_');
+    for c in item.chars() {
+        s.push(if c.is_ascii_alphanumeric() {
+            c.to_ascii_uppercase()
+        } else {
+            '_'
+        });
+    }
+    s
+}
+
+fn parse_number(base: BaseType, text: &str) -> Result<f64, String> {
+    match base {
+        BaseType::Real => text
+            .trim()
+            .parse::<f64>()
+            .map_err(|_| format!("\"{text}\" is not a Real")),
+        BaseType::Integer | BaseType::Enumeration => text
+            .trim()
+            .parse::<i32>()
+            .map(f64::from)
+            .map_err(|_| format!("\"{text}\" is not an Integer")),
+        BaseType::Boolean => match text.trim() {
+            "true" | "1" => Ok(1.0),
+            "false" | "0" => Ok(0.0),
+            _ => Err(format!("\"{text}\" is not a Boolean (true/false)")),
+        },
+        BaseType::String => Ok(0.0),
+    }
+}
+
+/// Check every rule; `Err` carries one line per broken rule, each naming the variable (or the element).
+pub fn check(md: &ModelDescription) -> Result<CheckedDescription, Vec<String>> {
+    let mut errors = Vec::new();
+
+    if md.fmi_version != "2.0" {
+        errors.push(format!(
+            "fmiVersion is \"{}\", must be \"2.0\"",
+            md.fmi_version
+        ));
+    }
+    if md.guid.trim().is_empty() {
+        errors.push("guid is empty".to_string());
+    }
+    if md.naming.as_deref() != Some("structured") {
+        errors.push("variableNamingConvention must be \"structured\"".to_string());
+    }
+    if md.model_exchange.is_some() {
+        errors.push(
+            "<ModelExchange> is declared, but this FMU implements Co-Simulation only".to_string(),
+        );
+    }
+    let model_identifier = match &md.co_simulation {
+        None => {
+            errors.push("<CoSimulation> is missing".to_string());
+            String::new()
+        }
+        Some(cs) => {
+            if !is_c_identifier(&cs.model_identifier) {
+                errors.push(format!(
+                    "modelIdentifier \"{}\" is not a C identifier",
+                    cs.model_identifier
+                ));
+            }
+            for (flag, value) in [
+                ("canGetAndSetFMUstate", &cs.can_get_and_set_fmu_state),
+                ("canSerializeFMUstate", &cs.can_serialize_fmu_state),
+            ] {
+                if value.as_deref() != Some("true") {
+                    errors.push(format!(
+                        "<CoSimulation {flag}> must be \"true\": the FMU implements it"
+                    ));
+                }
+            }
+            if cs.can_interpolate_inputs.as_deref() == Some("true") {
+                errors.push(
+                    "canInterpolateInputs=\"true\": inputs are held over a step here".to_string(),
+                );
+            }
+            cs.model_identifier.clone()
+        }
+    };
+
+    if let Some(de) = &md.default_experiment {
+        if let (Some(start), Some(stop)) = (de.start_time, de.stop_time)
+            && !(start < stop)
+        {
+            errors.push(format!(
+                "<DefaultExperiment>: startTime {start} must be before stopTime {stop}"
+            ));
+        }
+        if de.step_size.is_some_and(|h| !(h > 0.0))
+            || de.tolerance.is_some_and(|t| !(t > 0.0 && t < 1.0))
+        {
+            errors.push(
+                "<DefaultExperiment>: stepSize must be > 0 and tolerance in (0, 1)".to_string(),
+            );
+        }
+    } else {
+        errors.push(
+            "<DefaultExperiment> is missing (FMPy takes the communication step from it)"
+                .to_string(),
+        );
+    }
+
+    // Units and display units.
+    let mut units: BTreeMap<&str, BTreeSet<&str>> = BTreeMap::new();
+    for unit in md.unit_definitions.iter().flat_map(|u| &u.units) {
+        let displays = unit.display_units.iter().map(|d| d.name.as_str()).collect();
+        if units.insert(unit.name.as_str(), displays).is_some() {
+            errors.push(format!(
+                "unit \"{}\" is declared twice in <UnitDefinitions>",
+                unit.name
+            ));
+        }
+    }
+
+    // Enumeration types.
+    let mut enumerations = Vec::new();
+    let mut enum_values: BTreeMap<&str, BTreeSet<i32>> = BTreeMap::new();
+    for st in md.type_definitions.iter().flat_map(|t| &t.simple_types) {
+        match &st.enumeration {
+            Some(e) => {
+                let mut values = BTreeSet::new();
+                let mut items = Vec::new();
+                for item in &e.items {
+                    if !values.insert(item.value) {
+                        errors.push(format!(
+                            "enumeration \"{}\": value {} is used twice",
+                            st.name, item.value
+                        ));
+                    }
+                    if !is_c_identifier(&item.name) {
+                        errors.push(format!(
+                            "enumeration \"{}\": item \"{}\" is not an identifier",
+                            st.name, item.name
+                        ));
+                    }
+                    items.push((
+                        item.name.clone(),
+                        item.value,
+                        item.description.clone().unwrap_or_default(),
+                    ));
+                }
+                if items.is_empty() {
+                    errors.push(format!("enumeration \"{}\" has no items", st.name));
+                }
+                enum_values.insert(st.name.as_str(), values);
+                enumerations.push((st.name.clone(), items));
+            }
+            None => errors.push(format!(
+                "<SimpleType name=\"{}\">: only Enumeration types are supported by the generator",
+                st.name
+            )),
+        }
+    }
+
+    let log_categories: Vec<String> = md
+        .log_categories
+        .iter()
+        .flat_map(|c| &c.categories)
+        .map(|c| c.name.clone())
+        .collect();
+    if log_categories.is_empty() {
+        errors.push("<LogCategories> is missing or empty".to_string());
+    }
+
+    // Variables.
+    let mut names = BTreeSet::new();
+    let mut const_names = BTreeMap::new();
+    let mut vrs: BTreeMap<(&str, u32), &str> = BTreeMap::new();
+    let mut variables = Vec::new();
+    for (i, v) in md.model_variables.variables.iter().enumerate() {
+        let index = i + 1;
+        let name = v.name.as_str();
+        let err = |msg: String| format!("variable \"{name}\" (index {index}): {msg}");
+        if !is_structured_name(name) {
+            errors.push(err(
+                "the name is not a structured name (identifiers joined by '.')".into(),
+            ));
+        }
+        if !names.insert(name) {
+            errors.push(err("the name is used twice".into()));
+        }
+        if let Some(other) = const_names.insert(const_name(name), name) {
+            errors.push(err(format!(
+                "its Rust constant {} collides with variable \"{other}\"",
+                const_name(name)
+            )));
+        }
+        let typed: Vec<(BaseType, &TypeAttributes)> = [
+            (BaseType::Real, &v.real),
+            (BaseType::Integer, &v.integer),
+            (BaseType::Boolean, &v.boolean),
+            (BaseType::String, &v.string),
+            (BaseType::Enumeration, &v.enumeration),
+        ]
+        .into_iter()
+        .filter_map(|(b, a)| a.as_ref().map(|a| (b, a)))
+        .collect();
+        let (base_type, attributes) = match typed.as_slice() {
+            [one] => (one.0, one.1.clone()),
+            _ => {
+                errors.push(err(format!(
+                    "needs exactly one type element, found {}",
+                    typed.len()
+                )));
+                continue;
+            }
+        };
+        if let Some(other) = vrs.insert((base_type.vr_space(), v.value_reference), name) {
+            errors.push(err(format!(
+                "valueReference {} is already used by \"{other}\" among the {} variables",
+                v.value_reference,
+                base_type.vr_space()
+            )));
+        }
+        let causality = v.causality.clone().unwrap_or_else(|| "local".into());
+        let variability = v.variability.clone().unwrap_or_else(|| "continuous".into());
+        if ![
+            "parameter",
+            "calculatedParameter",
+            "input",
+            "output",
+            "local",
+            "independent",
+        ]
+        .contains(&causality.as_str())
+        {
+            errors.push(err(format!("unknown causality \"{causality}\"")));
+            continue;
+        }
+        if !["constant", "fixed", "tunable", "discrete", "continuous"]
+            .contains(&variability.as_str())
+        {
+            errors.push(err(format!("unknown variability \"{variability}\"")));
+            continue;
+        }
+        if variability == "continuous" && base_type != BaseType::Real {
+            errors.push(err(format!(
+                "a {base_type:?} variable cannot be continuous"
+            )));
+        }
+        let initial = match default_initial(&causality, &variability) {
+            Err(msg) => {
+                errors.push(err(msg));
+                continue;
+            }
+            Ok(default) => match (&v.initial, default) {
+                (None, d) => d.map(str::to_string),
+                (Some(given), None) => {
+                    errors.push(err(format!(
+                        "initial=\"{given}\" is not allowed for causality=\"{causality}\""
+                    )));
+                    None
+                }
+                (Some(given), Some(_)) => {
+                    if !allowed_initials(&causality, &variability).contains(&given.as_str()) {
+                        errors.push(err(format!(
+                            "initial=\"{given}\" is not allowed with causality=\"{causality}\", variability=\"{variability}\""
+                        )));
+                    }
+                    Some(given.clone())
+                }
+            },
+        };
+        let needs_start =
+            causality == "input" || matches!(initial.as_deref(), Some("exact" | "approx"));
+        let forbids_start = causality == "independent" || initial.as_deref() == Some("calculated");
+        match (&attributes.start, needs_start, forbids_start) {
+            (None, true, _) => errors.push(err("a start value is required".into())),
+            (Some(_), _, true) => errors.push(err(format!(
+                "a start value is not allowed with initial=\"{}\"",
+                initial.as_deref().unwrap_or("none")
+            ))),
+            _ => {}
+        }
+        if let Some(unit) = &attributes.unit {
+            match units.get(unit.as_str()) {
+                None => errors.push(err(format!(
+                    "unit \"{unit}\" is not declared in <UnitDefinitions>"
+                ))),
+                Some(displays) => {
+                    if let Some(d) = &attributes.display_unit
+                        && !displays.contains(d.as_str())
+                    {
+                        errors.push(err(format!(
+                            "displayUnit \"{d}\" is not declared under unit \"{unit}\""
+                        )));
+                    }
+                }
+            }
+        } else if attributes.display_unit.is_some() {
+            errors.push(err("displayUnit without unit".into()));
+        } else if base_type == BaseType::Real {
+            errors.push(err(
+                "a Real variable needs a unit (use \"1\" for dimensionless)".into(),
+            ));
+        }
+        if base_type == BaseType::Enumeration {
+            match attributes
+                .declared_type
+                .as_deref()
+                .and_then(|t| enum_values.get(t))
+            {
+                None => errors.push(err(
+                    "an Enumeration needs a declaredType naming an enumeration".into(),
+                )),
+                Some(values) => {
+                    if let Some(start) = &attributes.start
+                        && let Ok(value) = start.trim().parse::<i32>()
+                        && !values.contains(&value)
+                    {
+                        errors.push(err(format!(
+                            "start {value} is not an item of its enumeration"
+                        )));
+                    }
+                }
+            }
+        } else if let Some(t) = &attributes.declared_type {
+            errors.push(err(format!(
+                "declaredType \"{t}\" is only supported on Enumeration variables"
+            )));
+        }
+        let mut bounds = [None, None, None];
+        for (slot, (label, text)) in [
+            ("min", &attributes.min),
+            ("max", &attributes.max),
+            ("start", &attributes.start),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            if let Some(text) = text
+                && base_type != BaseType::String
+            {
+                match parse_number(base_type, text) {
+                    Ok(x) => bounds[slot] = Some(x),
+                    Err(msg) => errors.push(err(format!("{label}: {msg}"))),
+                }
+            }
+        }
+        if let (Some(min), Some(max)) = (bounds[0], bounds[1])
+            && min > max
+        {
+            errors.push(err(format!("min {min} > max {max}")));
+        }
+        if let Some(start) = bounds[2]
+            && (bounds[0].is_some_and(|min| start < min)
+                || bounds[1].is_some_and(|max| start > max))
+        {
+            errors.push(err(format!("start {start} lies outside [min, max]")));
+        }
+        variables.push(CheckedVariable {
+            name: v.name.clone(),
+            value_reference: v.value_reference,
+            index,
+            base_type,
+            causality,
+            variability,
+            initial,
+            attributes,
+            description: v.description.clone().unwrap_or_default(),
+        });
+    }
+
+    // ModelStructure (FMI 2.0 §2.2.8): indices are 1-based positions in <ModelVariables>.
+    let by_index: BTreeMap<usize, &CheckedVariable> =
+        variables.iter().map(|v| (v.index, v)).collect();
+    let expected_outputs: BTreeSet<usize> = variables
+        .iter()
+        .filter(|v| v.causality == "output")
+        .map(|v| v.index)
+        .collect();
+    let expected_initial: BTreeSet<usize> = variables
+        .iter()
+        .filter(|v| {
+            (v.causality == "output"
+                && matches!(v.initial.as_deref(), Some("approx" | "calculated")))
+                || v.causality == "calculatedParameter"
+        })
+        .map(|v| v.index)
+        .collect();
+    let listed = |list: &Option<UnknownList>| -> Vec<usize> {
+        list.iter()
+            .flat_map(|l| &l.unknowns)
+            .map(|u| u.index)
+            .collect()
+    };
+    let mut check_list = |what: &str, listed: Vec<usize>, expected: &BTreeSet<usize>| {
+        let mut seen = BTreeSet::new();
+        for &i in &listed {
+            if !seen.insert(i) {
+                errors.push(format!("<{what}>: index {i} is listed twice"));
+            }
+            match by_index.get(&i) {
+                None => errors.push(format!("<{what}>: index {i} is not a variable")),
+                Some(v) if !expected.contains(&i) => errors.push(format!(
+                    "<{what}>: variable \"{}\" (index {i}) must not be listed (causality=\"{}\")",
+                    v.name, v.causality
+                )),
+                _ => {}
+            }
+        }
+        if listed.windows(2).any(|w| w[0] >= w[1]) {
+            errors.push(format!("<{what}>: indices must be in ascending order"));
+        }
+        for i in expected.difference(&seen) {
+            errors.push(format!(
+                "<{what}>: variable \"{}\" (index {i}) is missing",
+                by_index[i].name
+            ));
+        }
+    };
+    check_list(
+        "Outputs",
+        listed(&md.model_structure.outputs),
+        &expected_outputs,
+    );
+    check_list(
+        "InitialUnknowns",
+        listed(&md.model_structure.initial_unknowns),
+        &expected_initial,
+    );
+    if md
+        .model_structure
+        .derivatives
+        .as_ref()
+        .is_some_and(|d| !d.unknowns.is_empty())
+    {
+        errors
+            .push("<Derivatives>: this Co-Simulation FMU exposes no state derivatives".to_string());
+    }
+
+    if !errors.is_empty() {
+        return Err(errors);
+    }
+    let de = md.default_experiment.as_ref();
+    Ok(CheckedDescription {
+        guid: md.guid.clone(),
+        model_name: md.model_name.clone(),
+        model_identifier,
+        variables,
+        log_categories,
+        enumerations,
+        default_tolerance: de.and_then(|d| d.tolerance),
+        default_step_size: de.and_then(|d| d.step_size),
+    })
+}
+
+fn rust_string(s: &str) -> String {
+    format!("{s:?}")
+}
+
+fn rust_f64(x: f64) -> String {
+    // `{:?}` prints the shortest text that parses back to the same f64, always with a '.' or an exponent.
+    format!("{x:?}")
+}
+
+/// The setting rules of FMI 2.0 §2.2.7 for one variable, per model state.
+/// Returns (before initialization, in initialization mode, at a communication point).
+pub fn set_rules(v: &CheckedVariable) -> (bool, bool, bool) {
+    let not_constant = v.variability != "constant";
+    let exact_or_approx = matches!(v.initial.as_deref(), Some("exact" | "approx"));
+    let instantiated = v.causality == "input" || (not_constant && exact_or_approx);
+    let initialization =
+        v.causality == "input" || (not_constant && v.initial.as_deref() == Some("exact"));
+    let step_complete =
+        v.causality == "input" || (v.causality == "parameter" && v.variability == "tunable");
+    (instantiated, initialization, step_complete)
+}
+
+/// Generate the Rust source included by `src/fmi2/description.rs`.
+pub fn generate(d: &CheckedDescription) -> String {
+    let mut out = String::new();
+    let w = &mut out;
+    let _ = writeln!(
+        w,
+        "// Generated by build.rs from modelDescription/modelDescription.xml. Do not edit."
+    );
+    let _ = writeln!(
+        w,
+        "/// The GUID of the model description; `fmi2Instantiate` rejects any other."
+    );
+    let _ = writeln!(w, "pub const GUID: &str = {};", rust_string(&d.guid));
+    let _ = writeln!(
+        w,
+        "/// The model identifier (binary name and `<CoSimulation modelIdentifier>`)."
+    );
+    let _ = writeln!(
+        w,
+        "pub const MODEL_IDENTIFIER: &str = {};",
+        rust_string(&d.model_identifier)
+    );
+    let _ = writeln!(w, "/// `modelName` of the model description.");
+    let _ = writeln!(
+        w,
+        "pub const MODEL_NAME: &str = {};",
+        rust_string(&d.model_name)
+    );
+    let _ = writeln!(
+        w,
+        "/// `<DefaultExperiment tolerance>` (the integrator's relative tolerance when none is set up)."
+    );
+    let _ = writeln!(
+        w,
+        "pub const DEFAULT_TOLERANCE: Option<f64> = {};",
+        d.default_tolerance
+            .map_or("None".to_string(), |t| format!("Some({})", rust_f64(t)))
+    );
+    let _ = writeln!(w, "/// `<DefaultExperiment stepSize>` [s].");
+    let _ = writeln!(
+        w,
+        "pub const DEFAULT_STEP_SIZE: Option<f64> = {};",
+        d.default_step_size
+            .map_or("None".to_string(), |t| format!("Some({})", rust_f64(t)))
+    );
+    let _ = writeln!(w, "/// The `<LogCategories>` names.");
+    let _ = writeln!(
+        w,
+        "pub const LOG_CATEGORIES: &[&str] = &[{}];",
+        d.log_categories
+            .iter()
+            .map(|c| rust_string(c))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    for v in &d.variables {
+        let _ = writeln!(
+            w,
+            "/// `{}` ({:?}, {}): {}",
+            v.name, v.base_type, v.causality, v.description
+        );
+        let _ = writeln!(
+            w,
+            "pub const {}: u32 = {};",
+            const_name(&v.name),
+            v.value_reference
+        );
+    }
+    for (type_name, items) in &d.enumerations {
+        for (item, value, description) in items {
+            let _ = writeln!(w, "/// `{type_name}.{item}`: {description}");
+            let _ = writeln!(
+                w,
+                "pub const {}: i32 = {value};",
+                enum_const_name(type_name, item)
+            );
+        }
+    }
+    let _ = writeln!(
+        w,
+        "/// Every variable of the model description, in `<ModelVariables>` order."
+    );
+    let _ = writeln!(w, "pub const VARIABLES: &[VariableInfo] = &[");
+    for v in &d.variables {
+        let (before, init, step) = set_rules(v);
+        let kind = match v.base_type {
+            BaseType::Real => "Real",
+            BaseType::Integer => "Integer",
+            BaseType::Enumeration => "Enumeration",
+            BaseType::Boolean => "Boolean",
+            BaseType::String => "String",
+        };
+        let start = match (&v.attributes.start, v.base_type) {
+            (None, _) => "Start::None".to_string(),
+            (Some(s), BaseType::Real) => format!(
+                "Start::Real({})",
+                rust_f64(s.trim().parse::<f64>().unwrap_or(0.0))
+            ),
+            (Some(s), BaseType::Integer | BaseType::Enumeration) => {
+                format!("Start::Integer({})", s.trim().parse::<i32>().unwrap_or(0))
+            }
+            (Some(s), BaseType::Boolean) => {
+                format!("Start::Boolean({})", matches!(s.trim(), "true" | "1"))
+            }
+            (Some(s), BaseType::String) => format!("Start::String({})", rust_string(s)),
+        };
+        let causality = match v.causality.as_str() {
+            "parameter" => "Parameter",
+            "calculatedParameter" => "CalculatedParameter",
+            "input" => "Input",
+            "output" => "Output",
+            "independent" => "Independent",
+            _ => "Local",
+        };
+        let variability = match v.variability.as_str() {
+            "constant" => "Constant",
+            "fixed" => "Fixed",
+            "tunable" => "Tunable",
+            "discrete" => "Discrete",
+            _ => "Continuous",
+        };
+        let bound = |b: &Option<String>| match b.as_ref().and_then(|t| t.trim().parse::<f64>().ok())
+        {
+            Some(x) => format!("Some({})", rust_f64(x)),
+            None => "None".to_string(),
+        };
+        let items = d
+            .enumerations
+            .iter()
+            .find(|(t, _)| {
+                v.base_type == BaseType::Enumeration
+                    && Some(t) == v.attributes.declared_type.as_ref()
+            })
+            .map(|(_, items)| {
+                items
+                    .iter()
+                    .map(|(_, value, _)| value.to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            })
+            .unwrap_or_default();
+        let _ = writeln!(
+            w,
+            "    VariableInfo {{ name: {}, value_reference: {}, kind: Kind::{kind}, causality: Causality::{causality}, \
+             variability: Variability::{variability}, start: {start}, min: {}, max: {}, unit: {}, items: &[{items}], \
+             settable: Settable {{ instantiated: {before}, initialization: {init}, step_complete: {step} }} }},",
+            rust_string(&v.name),
+            v.value_reference,
+            bound(&v.attributes.min),
+            bound(&v.attributes.max),
+            rust_string(v.attributes.unit.as_deref().unwrap_or("")),
+        );
+    }
+    let _ = writeln!(w, "];");
+    out
+}

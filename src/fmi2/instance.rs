@@ -1,0 +1,661 @@
+//! One FMU instance: the FMI 2.0 Co-Simulation state machine (FMI 2.0 §4.2.4) with the allowed-state mask of every
+//! function, the time bookkeeping of `fmi2DoStep`, and the owner of the co-simulation facade.
+//!
+//! Every method returns `Fmi2Result`; a rejected call logs why (naming the variable, the value and the rule) and
+//! changes nothing, so the instance stays in its state.
+
+use super::description::{Causality, GUID, Kind, VARIABLES, Variability};
+use super::logger::Logger;
+use super::status::{Fmi2Error, Fmi2Res, Fmi2Result};
+use super::sys::fmi2Status;
+use super::variables::{Value, VariableIndex, VariableStore, check_value, output_value};
+use crate::cosim::{CoSimError, CoSimulation, Snapshot};
+use serde::{Deserialize, Serialize};
+use std::ffi::CString;
+use std::path::PathBuf;
+
+/// The states of FMI 2.0 §4.2.4 (Co-Simulation), plus the error state that a failed or panicking call leaves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ModelState {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepInProgress,
+    StepFailed,
+    StepCanceled,
+    Terminated,
+    Error,
+}
+
+impl ModelState {
+    const fn bit(self) -> u16 {
+        1 << self as u16
+    }
+}
+
+const INSTANTIATED: u16 = ModelState::Instantiated.bit();
+const INITIALIZATION_MODE: u16 = ModelState::InitializationMode.bit();
+const STEP_COMPLETE: u16 = ModelState::StepComplete.bit();
+const STEP_IN_PROGRESS: u16 = ModelState::StepInProgress.bit();
+const STEP_FAILED: u16 = ModelState::StepFailed.bit();
+const STEP_CANCELED: u16 = ModelState::StepCanceled.bit();
+const TERMINATED: u16 = ModelState::Terminated.bit();
+const ERROR: u16 = ModelState::Error.bit();
+const ANY: u16 = INSTANTIATED
+    | INITIALIZATION_MODE
+    | STEP_COMPLETE
+    | STEP_IN_PROGRESS
+    | STEP_FAILED
+    | STEP_CANCELED
+    | TERMINATED
+    | ERROR;
+
+/// Every FMI function that takes an instance; [`Call::allowed`] is its allowed-state mask (FMI.md §6, the same as the
+/// Reference-FMUs masks).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Call {
+    SetDebugLogging,
+    SetupExperiment,
+    EnterInitializationMode,
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+    GetReal,
+    GetInteger,
+    GetBoolean,
+    GetString,
+    SetReal,
+    SetInteger,
+    SetBoolean,
+    SetString,
+    GetFMUstate,
+    SetFMUstate,
+    FreeFMUstate,
+    SerializedFMUstateSize,
+    SerializeFMUstate,
+    DeSerializeFMUstate,
+    GetDirectionalDerivative,
+    SetRealInputDerivatives,
+    GetRealOutputDerivatives,
+    DoStep,
+    CancelStep,
+    GetStatus,
+    GetRealStatus,
+    GetIntegerStatus,
+    GetBooleanStatus,
+    GetStringStatus,
+}
+
+impl Call {
+    /// The C name of the function.
+    pub fn name(self) -> &'static str {
+        match self {
+            Call::SetDebugLogging => "fmi2SetDebugLogging",
+            Call::SetupExperiment => "fmi2SetupExperiment",
+            Call::EnterInitializationMode => "fmi2EnterInitializationMode",
+            Call::ExitInitializationMode => "fmi2ExitInitializationMode",
+            Call::Terminate => "fmi2Terminate",
+            Call::Reset => "fmi2Reset",
+            Call::GetReal => "fmi2GetReal",
+            Call::GetInteger => "fmi2GetInteger",
+            Call::GetBoolean => "fmi2GetBoolean",
+            Call::GetString => "fmi2GetString",
+            Call::SetReal => "fmi2SetReal",
+            Call::SetInteger => "fmi2SetInteger",
+            Call::SetBoolean => "fmi2SetBoolean",
+            Call::SetString => "fmi2SetString",
+            Call::GetFMUstate => "fmi2GetFMUstate",
+            Call::SetFMUstate => "fmi2SetFMUstate",
+            Call::FreeFMUstate => "fmi2FreeFMUstate",
+            Call::SerializedFMUstateSize => "fmi2SerializedFMUstateSize",
+            Call::SerializeFMUstate => "fmi2SerializeFMUstate",
+            Call::DeSerializeFMUstate => "fmi2DeSerializeFMUstate",
+            Call::GetDirectionalDerivative => "fmi2GetDirectionalDerivative",
+            Call::SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
+            Call::GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
+            Call::DoStep => "fmi2DoStep",
+            Call::CancelStep => "fmi2CancelStep",
+            Call::GetStatus => "fmi2GetStatus",
+            Call::GetRealStatus => "fmi2GetRealStatus",
+            Call::GetIntegerStatus => "fmi2GetIntegerStatus",
+            Call::GetBooleanStatus => "fmi2GetBooleanStatus",
+            Call::GetStringStatus => "fmi2GetStringStatus",
+        }
+    }
+
+    /// The states in which the function may be called.
+    pub fn allowed(self) -> u16 {
+        const GETTERS: u16 =
+            INITIALIZATION_MODE | STEP_COMPLETE | STEP_FAILED | STEP_CANCELED | TERMINATED | ERROR;
+        const SETTERS: u16 = INSTANTIATED | INITIALIZATION_MODE | STEP_COMPLETE;
+        const STATUS: u16 = STEP_COMPLETE | STEP_IN_PROGRESS | STEP_FAILED | TERMINATED;
+        match self {
+            Call::SetDebugLogging => ANY,
+            Call::SetupExperiment | Call::EnterInitializationMode => INSTANTIATED,
+            Call::ExitInitializationMode => INITIALIZATION_MODE,
+            Call::Terminate => STEP_COMPLETE | STEP_FAILED,
+            Call::Reset
+            | Call::GetFMUstate
+            | Call::SetFMUstate
+            | Call::FreeFMUstate
+            | Call::SerializedFMUstateSize
+            | Call::SerializeFMUstate
+            | Call::DeSerializeFMUstate => ANY & !STEP_IN_PROGRESS,
+            Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::GetString => GETTERS,
+            Call::SetReal | Call::SetInteger | Call::SetBoolean | Call::SetString => SETTERS,
+            Call::GetDirectionalDerivative => GETTERS & !ERROR,
+            Call::SetRealInputDerivatives => SETTERS,
+            Call::GetRealOutputDerivatives => {
+                STEP_COMPLETE | STEP_FAILED | STEP_CANCELED | TERMINATED
+            }
+            Call::DoStep => STEP_COMPLETE,
+            Call::CancelStep => STEP_IN_PROGRESS,
+            Call::GetStatus
+            | Call::GetRealStatus
+            | Call::GetIntegerStatus
+            | Call::GetBooleanStatus
+            | Call::GetStringStatus => STATUS,
+        }
+    }
+}
+
+/// The values of `fmi2SetupExperiment`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Experiment {
+    pub tolerance: Option<f64>,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+}
+
+impl Default for Experiment {
+    fn default() -> Self {
+        Experiment {
+            tolerance: None,
+            start_time: 0.0,
+            stop_time: None,
+        }
+    }
+}
+
+/// Is `a` the same communication point as `b`? Masters add step sizes in floating point, so allow a few ulps
+/// of accumulated round-off relative to the time (and 1e-12 s absolute near t = 0), no more.
+pub fn is_close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-12_f64.max(1e-9 * a.abs().max(b.abs()))
+}
+
+/// The whole evolving state of an instance: what `fmi2GetFMUstate` saves.
+#[derive(Debug, Clone)]
+pub struct SavedState {
+    pub state: ModelState,
+    pub time: f64,
+    pub last_successful_time: f64,
+    pub experiment: Experiment,
+    pub store: VariableStore,
+    pub pending: Pending,
+    pub cosim: Option<Snapshot>,
+}
+
+/// Changes set by the importer that the co-simulation has not taken up yet.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Pending {
+    /// A parameter or input changed before/in initialisation: the co-simulation is rebuilt before it is used.
+    pub rebuild: bool,
+    /// An input changed at a communication point: handed over at the next `fmi2DoStep`.
+    pub inputs: bool,
+    /// A tunable solver parameter changed at a communication point.
+    pub solver: bool,
+}
+
+/// One FMU instance (`fmi2Component` points to a `Box<ModelInstance>`).
+pub struct ModelInstance {
+    name: String,
+    resources: Option<PathBuf>,
+    pub(crate) logger: Logger,
+    state: ModelState,
+    index: VariableIndex,
+    store: VariableStore,
+    experiment: Experiment,
+    /// The FMU time [s]: the end of the last completed step.
+    time: f64,
+    last_successful_time: f64,
+    pending: Pending,
+    cosim: Option<CoSimulation>,
+    /// Strings handed out by `fmi2GetString`, valid until the next call on this instance.
+    returned_strings: Vec<CString>,
+}
+
+impl ModelInstance {
+    /// A new instance in state Instantiated with all start values. Fails (with a message for the logger) only if
+    /// the model description and the co-simulation facade disagree.
+    pub fn new(name: &str, resources: Option<PathBuf>, logger: Logger) -> Result<Self, String> {
+        Ok(ModelInstance {
+            name: name.to_string(),
+            resources,
+            logger,
+            state: ModelState::Instantiated,
+            index: VariableIndex::new()?,
+            store: VariableStore::new(),
+            experiment: Experiment::default(),
+            time: 0.0,
+            last_successful_time: 0.0,
+            pending: Pending {
+                rebuild: true,
+                ..Pending::default()
+            },
+            cosim: None,
+            returned_strings: Vec::new(),
+        })
+    }
+
+    /// The instance name given to `fmi2Instantiate`.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The current model state.
+    pub fn state(&self) -> ModelState {
+        self.state
+    }
+
+    /// Log an error message and return `Err(Error)`.
+    pub fn error<T>(&self, message: &str) -> Result<T, Fmi2Error> {
+        self.logger.log(fmi2Status::fmi2Error, message);
+        Err(Fmi2Error::Error)
+    }
+
+    fn event(&self, message: &str) {
+        self.logger.log(fmi2Status::fmi2OK, message);
+    }
+
+    /// Log one line in `logCalls` (formatted only when that category is on).
+    pub fn log_call(&self, message: impl FnOnce() -> String) {
+        if self.logger.is_enabled(fmi2Status::fmi2OK, "logCalls") {
+            self.logger
+                .log_in(fmi2Status::fmi2OK, "logCalls", &message());
+        }
+    }
+
+    /// The state check every export does first.
+    pub fn check_call(&self, call: Call) -> Fmi2Result {
+        if call.allowed() & self.state.bit() == 0 {
+            return self.error(&format!(
+                "{}: Illegal call sequence (state = {:?})",
+                call.name(),
+                self.state
+            ));
+        }
+        Ok(Fmi2Res::OK)
+    }
+
+    /// After a caught panic: log it and move to the error state.
+    pub fn on_panic(&mut self, call: Call, message: &str) {
+        self.logger.log(
+            fmi2Status::fmi2Error,
+            &format!("{}: internal error (panic): {message}", call.name()),
+        );
+        self.state = ModelState::Error;
+    }
+
+    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[String]) -> Fmi2Result {
+        match self.logger.set_debug_logging(logging_on, categories) {
+            Ok(()) => Ok(Fmi2Res::OK),
+            Err(message) => self.error(&message),
+        }
+    }
+
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Fmi2Result {
+        if !start_time.is_finite() {
+            return self.error(&format!(
+                "fmi2SetupExperiment: startTime = {start_time} is not finite"
+            ));
+        }
+        if let Some(tol) = tolerance
+            && !(tol > 0.0 && tol < 1.0)
+        {
+            return self.error(&format!(
+                "fmi2SetupExperiment: tolerance = {tol} is outside the allowed range (0, 1)"
+            ));
+        }
+        if let Some(stop) = stop_time
+            && !(stop.is_finite() && stop >= start_time)
+        {
+            return self.error(&format!(
+                "fmi2SetupExperiment: stopTime = {stop:.16e} must be finite and not before startTime = {start_time:.16e}"
+            ));
+        }
+        self.experiment = Experiment {
+            tolerance,
+            start_time,
+            stop_time,
+        };
+        self.time = start_time;
+        self.last_successful_time = start_time;
+        self.pending.rebuild = true;
+        Ok(Fmi2Res::OK)
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Fmi2Result {
+        self.state = ModelState::InitializationMode;
+        self.time = self.experiment.start_time;
+        Ok(Fmi2Res::OK)
+    }
+
+    /// Build (or rebuild) the co-simulation from the current values when something changed.
+    fn ensure_model(&mut self) -> Fmi2Result {
+        if self.cosim.is_some() && !self.pending.rebuild {
+            return Ok(Fmi2Res::OK);
+        }
+        let configuration = match self
+            .store
+            .configuration(self.resources.as_deref(), self.experiment.tolerance)
+        {
+            Ok(c) => c,
+            Err(message) => return self.error(&message),
+        };
+        if let Some(file) = &configuration.params_file {
+            self.event(&format!("loading the parameter set {}", file.display()));
+        }
+        match CoSimulation::new(
+            &configuration,
+            &self.store.inputs(),
+            self.experiment.start_time,
+        ) {
+            Ok(mut cosim) => {
+                self.store.write_back(&cosim.effective_parameters());
+                self.event(&format!(
+                    "mesh tables built; static solution at t = {} s, omega_e = {} rad/s",
+                    self.experiment.start_time,
+                    cosim.outputs().real[0]
+                ));
+                self.cosim = Some(cosim);
+                self.pending = Pending::default();
+                Ok(Fmi2Res::OK)
+            }
+            Err(e) => self.error(&format!("cannot set up the model: {e}")),
+        }
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Fmi2Result {
+        self.ensure_model()?;
+        self.state = ModelState::StepComplete;
+        self.time = self.experiment.start_time;
+        self.last_successful_time = self.time;
+        Ok(Fmi2Res::OK)
+    }
+
+    pub fn terminate(&mut self) -> Fmi2Result {
+        self.state = ModelState::Terminated;
+        Ok(Fmi2Res::OK)
+    }
+
+    /// `fmi2Reset`: back to Instantiated with every start value restored and no model.
+    pub fn reset(&mut self) -> Fmi2Result {
+        self.state = ModelState::Instantiated;
+        self.store = VariableStore::new();
+        self.experiment = Experiment::default();
+        self.time = 0.0;
+        self.last_successful_time = 0.0;
+        self.pending = Pending {
+            rebuild: true,
+            ..Pending::default()
+        };
+        self.cosim = None;
+        self.returned_strings.clear();
+        Ok(Fmi2Res::OK)
+    }
+
+    /// Resolve all value references first, so that nothing is written when one of them is bad.
+    fn resolve(&self, call: Call, accessor: Kind, vrs: &[u32]) -> Result<(), Fmi2Error> {
+        for &vr in vrs {
+            if self.index.find(accessor, vr).is_none() {
+                return self.error(&format!(
+                    "{}: unknown value reference {vr} (no {accessor:?} variable has it)",
+                    call.name()
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The current value of variable `i`.
+    fn value_of(&mut self, call: Call, i: usize) -> Result<Value, Fmi2Error> {
+        match self.index.output_slot(i) {
+            None => Ok(self.store.get(i).clone()),
+            Some(slot) => {
+                if self.state == ModelState::InitializationMode {
+                    self.ensure_model()?;
+                }
+                match self.cosim.as_mut() {
+                    Some(cosim) => Ok(output_value(cosim.outputs(), slot)),
+                    None => self.error(&format!(
+                        "{}: output \"{}\" has no value: the model was not set up",
+                        call.name(),
+                        VARIABLES[i].name
+                    )),
+                }
+            }
+        }
+    }
+
+    /// The common getter: `write(k, value)` fills element k of the importer's array.
+    pub fn get(
+        &mut self,
+        call: Call,
+        accessor: Kind,
+        vrs: &[u32],
+        mut write: impl FnMut(usize, Value),
+    ) -> Fmi2Result {
+        self.resolve(call, accessor, vrs)?;
+        let mut values = Vec::with_capacity(vrs.len());
+        for &vr in vrs {
+            let i = self.index.find(accessor, vr).ok_or(Fmi2Error::Error)?;
+            values.push(self.value_of(call, i)?);
+        }
+        // Written only on success.
+        for (k, value) in values.into_iter().enumerate() {
+            write(k, value);
+        }
+        Ok(Fmi2Res::OK)
+    }
+
+    /// `fmi2GetString` keeps the returned strings alive in the instance until the next call.
+    pub fn get_strings(&mut self, vrs: &[u32]) -> Result<Vec<*const std::ffi::c_char>, Fmi2Error> {
+        let mut strings = Vec::with_capacity(vrs.len());
+        self.get(Call::GetString, Kind::String, vrs, |_, value| {
+            if let Value::String(s) = value {
+                strings.push(super::logger::c_string(&s));
+            }
+        })?;
+        self.returned_strings = strings;
+        Ok(self.returned_strings.iter().map(|s| s.as_ptr()).collect())
+    }
+
+    /// The common setter: checks every value first (known VR, settable in this state, finite, in range), then
+    /// stores all of them.
+    pub fn set(
+        &mut self,
+        call: Call,
+        accessor: Kind,
+        vrs: &[u32],
+        value: impl Fn(usize) -> Value,
+    ) -> Fmi2Result {
+        self.resolve(call, accessor, vrs)?;
+        for (k, &vr) in vrs.iter().enumerate() {
+            let i = self.index.find(accessor, vr).ok_or(Fmi2Error::Error)?;
+            let v = &VARIABLES[i];
+            let allowed = match self.state {
+                ModelState::Instantiated => v.settable.instantiated,
+                ModelState::InitializationMode => v.settable.initialization,
+                ModelState::StepComplete => v.settable.step_complete,
+                _ => false,
+            };
+            if !allowed {
+                let what = match (v.causality, v.variability) {
+                    (Causality::Parameter, Variability::Fixed) => {
+                        format!(
+                            "fixed parameter \"{}\" cannot be set after initialization",
+                            v.name
+                        )
+                    }
+                    (Causality::Output, _) => {
+                        format!("\"{}\" is an output and cannot be set", v.name)
+                    }
+                    _ => format!(
+                        "variable \"{}\" cannot be set in state {:?}",
+                        v.name, self.state
+                    ),
+                };
+                return self.error(&format!("{}: {what}", call.name()));
+            }
+            if let Err(message) = check_value(v, &value(k)) {
+                return self.error(&format!("{}: {message}", call.name()));
+            }
+        }
+        for (k, &vr) in vrs.iter().enumerate() {
+            let i = self.index.find(accessor, vr).ok_or(Fmi2Error::Error)?;
+            self.store.set(i, value(k));
+            match (self.state, VARIABLES[i].causality) {
+                (ModelState::StepComplete, Causality::Input) => self.pending.inputs = true,
+                (ModelState::StepComplete, _) => self.pending.solver = true,
+                _ => self.pending.rebuild = true,
+            }
+        }
+        Ok(Fmi2Res::OK)
+    }
+
+    /// Hand the inputs and tunable parameters set since the last step to the co-simulation.
+    fn apply_pending(&mut self) -> Fmi2Result {
+        let Some(cosim) = self.cosim.as_mut() else {
+            return self.error("fmi2DoStep: the model was not set up");
+        };
+        if self.pending.solver {
+            let solver = self.store.solver(self.experiment.tolerance);
+            if let Err(e) = cosim.set_solver(solver) {
+                return self.error(&format!("fmi2DoStep: solver parameters rejected: {e}"));
+            }
+            self.pending.solver = false;
+        }
+        if self.pending.inputs {
+            let inputs = self.store.inputs();
+            match cosim.set_inputs(&inputs) {
+                Ok(change) => {
+                    if change.tables_rebuilt {
+                        let message = format!(
+                            "t = {} s: crack input changed to length = {} m, angle = {} rad; mesh tables rebuilt",
+                            self.time, inputs.crack_length, inputs.crack_angle
+                        );
+                        self.event(&message);
+                    }
+                }
+                Err(e) => {
+                    return self.error(&format!(
+                        "fmi2DoStep: inputs rejected at t = {} s: {e}",
+                        self.time
+                    ));
+                }
+            }
+            self.pending.inputs = false;
+        }
+        Ok(Fmi2Res::OK)
+    }
+
+    /// `fmi2DoStep`: integrate from the current communication point to exactly `t + h` with the inputs held.
+    pub fn do_step(&mut self, t: f64, h: f64) -> Fmi2Result {
+        self.log_call(|| {
+            format!(
+                "fmi2DoStep(currentCommunicationPoint = {t:.16e}, communicationStepSize = {h:.16e})"
+            )
+        });
+        if !t.is_finite() || !is_close(t, self.time) {
+            return self.error(&format!(
+                "fmi2DoStep: currentCommunicationPoint = {t:.16e} does not match the FMU time {:.16e}",
+                self.time
+            ));
+        }
+        if !(h > 0.0 && h.is_finite()) {
+            return self.error(&format!(
+                "fmi2DoStep: communicationStepSize = {h:.16e} must be > 0 and finite"
+            ));
+        }
+        let target = t + h;
+        if let Some(stop) = self.experiment.stop_time
+            && target > stop
+            && !is_close(target, stop)
+        {
+            return self.error(&format!(
+                "fmi2DoStep: t + h = {target:.16e} passes stopTime = {stop:.16e}"
+            ));
+        }
+        self.apply_pending()?;
+        let Some(cosim) = self.cosim.as_mut() else {
+            return self.error("fmi2DoStep: the model was not set up");
+        };
+        match cosim.advance_to(target) {
+            Ok(()) => {
+                self.time = target;
+                self.last_successful_time = target;
+                Ok(Fmi2Res::OK)
+            }
+            Err(CoSimError::StepFailed { time, reason }) => {
+                // The co-simulation keeps its last accepted state, at `time`.
+                self.time = time;
+                self.last_successful_time = time;
+                self.state = ModelState::StepFailed;
+                self.logger.log(
+                    fmi2Status::fmi2Discard,
+                    &format!(
+                        "fmi2DoStep: step from {t:.16e} s to {target:.16e} s discarded: {reason}; last successful time {time:.16e} s"
+                    ),
+                );
+                Err(Fmi2Error::Discard)
+            }
+            Err(e) => self.error(&format!("fmi2DoStep: {e}")),
+        }
+    }
+
+    /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`.
+    pub fn last_successful_time(&self) -> f64 {
+        self.last_successful_time
+    }
+
+    /// `fmi2GetBooleanStatus(fmi2Terminated)`: true after a discarded step (the integrator cannot continue from
+    /// there without a rollback) and after fmi2Terminate.
+    pub fn terminated(&self) -> bool {
+        matches!(self.state, ModelState::StepFailed | ModelState::Terminated)
+    }
+
+    /// `fmi2GetFMUstate`.
+    pub fn save(&self) -> SavedState {
+        SavedState {
+            state: self.state,
+            time: self.time,
+            last_successful_time: self.last_successful_time,
+            experiment: self.experiment,
+            store: self.store.clone(),
+            pending: self.pending,
+            cosim: self.cosim.as_ref().map(CoSimulation::snapshot),
+        }
+    }
+
+    /// `fmi2SetFMUstate`.
+    pub fn restore(&mut self, saved: &SavedState) -> Fmi2Result {
+        self.state = saved.state;
+        self.time = saved.time;
+        self.last_successful_time = saved.last_successful_time;
+        self.experiment = saved.experiment;
+        self.store = saved.store.clone();
+        self.pending = saved.pending;
+        self.cosim = saved.cosim.as_ref().map(CoSimulation::from_snapshot);
+        Ok(Fmi2Res::OK)
+    }
+
+    /// Is this GUID ours?
+    pub fn guid_matches(guid: &str) -> bool {
+        guid == GUID
+    }
+}

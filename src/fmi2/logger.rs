@@ -1,0 +1,127 @@
+//! The importer's logger, wrapped so that any message is safe: the callback always receives the format `"%s"` and
+//! one pre-formatted argument, so a `%` in a message (a file name, a percentage) is never read as a directive.
+//! Categories come from `<LogCategories>`; `fmi2SetDebugLogging` switches them. Errors and fatal errors are
+//! logged even when debug logging is off, because they explain a failed call.
+
+use super::description::LOG_CATEGORIES;
+use super::sys::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
+use std::ffi::CString;
+
+/// Where the log messages of one instance go.
+pub struct Logger {
+    callback: fmi2CallbackLogger,
+    environment: fmi2ComponentEnvironment,
+    instance_name: CString,
+    logging_on: bool,
+    /// Per entry of `LOG_CATEGORIES`: switched on by `fmi2SetDebugLogging`.
+    enabled: Vec<bool>,
+}
+
+/// The category used for a message of a given status.
+pub fn category_for(status: fmi2Status) -> &'static str {
+    match status {
+        fmi2Status::fmi2OK | fmi2Status::fmi2Pending => "logEvents",
+        fmi2Status::fmi2Warning => "logStatusWarning",
+        fmi2Status::fmi2Discard => "logStatusDiscard",
+        fmi2Status::fmi2Error => "logStatusError",
+        fmi2Status::fmi2Fatal => "logStatusFatal",
+    }
+}
+
+/// A `CString` from any text: interior NUL bytes (which C cannot carry) are replaced by spaces.
+pub fn c_string(text: &str) -> CString {
+    CString::new(text.replace('\0', " ")).unwrap_or_default()
+}
+
+impl Logger {
+    /// A logger over the importer's callback (`None` = messages are dropped). Debug logging starts as requested by
+    /// `fmi2Instantiate(..., loggingOn)`, with every category enabled.
+    pub fn new(
+        callback: fmi2CallbackLogger,
+        environment: fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
+        Logger {
+            callback,
+            environment,
+            instance_name: c_string(instance_name),
+            logging_on,
+            enabled: vec![true; LOG_CATEGORIES.len()],
+        }
+    }
+
+    /// `fmi2SetDebugLogging`: with no categories, switch all of them; otherwise switch the named ones.
+    /// An unknown category name is an error that names it and lists the known ones (nothing is changed then).
+    pub fn set_debug_logging(
+        &mut self,
+        logging_on: bool,
+        categories: &[String],
+    ) -> Result<(), String> {
+        let mut indices = Vec::with_capacity(categories.len());
+        for name in categories {
+            match LOG_CATEGORIES.iter().position(|c| c == name) {
+                Some(i) => indices.push(i),
+                None => {
+                    return Err(format!(
+                        "fmi2SetDebugLogging: unknown log category \"{name}\" (known: {})",
+                        LOG_CATEGORIES.join(", ")
+                    ));
+                }
+            }
+        }
+        self.logging_on = logging_on;
+        if indices.is_empty() {
+            self.enabled.iter_mut().for_each(|e| *e = logging_on);
+        } else {
+            indices
+                .into_iter()
+                .for_each(|i| self.enabled[i] = logging_on);
+        }
+        Ok(())
+    }
+
+    /// Would a message in this category reach the importer? Errors always do.
+    pub fn is_enabled(&self, status: fmi2Status, category: &str) -> bool {
+        if self.callback.is_none() {
+            return false;
+        }
+        if matches!(status, fmi2Status::fmi2Error | fmi2Status::fmi2Fatal) {
+            return true;
+        }
+        self.logging_on
+            && LOG_CATEGORIES
+                .iter()
+                .position(|c| *c == category)
+                .is_some_and(|i| self.enabled[i])
+    }
+
+    /// Send one message in the category that belongs to its status.
+    pub fn log(&self, status: fmi2Status, message: &str) {
+        self.log_in(status, category_for(status), message);
+    }
+
+    /// Send one message in an explicit category (e.g. `logCalls`).
+    pub fn log_in(&self, status: fmi2Status, category: &str, message: &str) {
+        if !self.is_enabled(status, category) {
+            return;
+        }
+        let Some(callback) = self.callback else {
+            return;
+        };
+        let category = c_string(category);
+        let message = c_string(message);
+        // SAFETY: the importer gave us this callback and environment in fmi2Instantiate and guarantees they stay
+        // valid for the lifetime of the instance; all strings are NUL-terminated and outlive the call.
+        unsafe {
+            callback(
+                self.environment,
+                self.instance_name.as_ptr(),
+                status,
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                message.as_ptr(),
+            );
+        }
+    }
+}

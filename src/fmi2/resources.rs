@@ -1,0 +1,117 @@
+//! `fmuResourceLocation` (FMI 2.0 §2.1.5) → a directory path. The location is a percent-encoded `file` URI:
+//! `file:///abs/path`, `file:/abs/path` or `file://localhost/abs/path`; NULL or empty means "no resources".
+
+use std::path::PathBuf;
+
+/// Decode `%XX` escapes; an incomplete or non-hex escape is an error.
+fn percent_decode(text: &str) -> Result<Vec<u8>, String> {
+    let bytes = text.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'%' {
+            let hex = bytes
+                .get(i + 1..i + 3)
+                .ok_or_else(|| format!("incomplete escape at byte {i}"))?;
+            let hex = std::str::from_utf8(hex).map_err(|_| format!("bad escape at byte {i}"))?;
+            out.push(
+                u8::from_str_radix(hex, 16)
+                    .map_err(|_| format!("bad escape \"%{hex}\" at byte {i}"))?,
+            );
+            i += 3;
+        } else {
+            out.push(bytes[i]);
+            i += 1;
+        }
+    }
+    Ok(out)
+}
+
+/// The directory a resource location names, `Ok(None)` when there is none.
+pub fn resource_directory(location: Option<&str>) -> Result<Option<PathBuf>, String> {
+    let Some(location) = location.map(str::trim).filter(|s| !s.is_empty()) else {
+        return Ok(None);
+    };
+    let rest = location
+        .strip_prefix("file:")
+        .ok_or_else(|| format!("fmuResourceLocation \"{location}\" is not a file URI"))?;
+    let path = match rest.strip_prefix("//") {
+        // An authority: only the local host can be read.
+        Some(after) => {
+            let slash = after.find('/').unwrap_or(after.len());
+            let host = &after[..slash];
+            if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
+                return Err(format!(
+                    "fmuResourceLocation \"{location}\" names the remote host \"{host}\""
+                ));
+            }
+            &after[slash..]
+        }
+        None => rest,
+    };
+    if !path.starts_with('/') {
+        return Err(format!(
+            "fmuResourceLocation \"{location}\" is not an absolute file URI"
+        ));
+    }
+    let decoded =
+        percent_decode(path).map_err(|e| format!("fmuResourceLocation \"{location}\": {e}"))?;
+    #[cfg(unix)]
+    {
+        use std::os::unix::ffi::OsStringExt;
+        Ok(Some(PathBuf::from(std::ffi::OsString::from_vec(decoded))))
+    }
+    #[cfg(not(unix))]
+    {
+        let text = String::from_utf8(decoded)
+            .map_err(|_| format!("fmuResourceLocation \"{location}\" is not UTF-8"))?;
+        // file:///C:/dir → C:/dir
+        let text = text
+            .strip_prefix('/')
+            .filter(|t| t.as_bytes().get(1) == Some(&b':'))
+            .unwrap_or(&text);
+        Ok(Some(PathBuf::from(text)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn resource_locations_work() {
+        let p = |s| resource_directory(Some(s)).unwrap().unwrap();
+        assert_eq!(
+            p("file:///tmp/a%20b/resources"),
+            PathBuf::from("/tmp/a b/resources")
+        );
+        assert_eq!(p("file:/tmp/x"), PathBuf::from("/tmp/x"));
+        assert_eq!(p("file://localhost/tmp/x%25y"), PathBuf::from("/tmp/x%y"));
+        assert_eq!(resource_directory(None).unwrap(), None);
+        assert_eq!(resource_directory(Some("")).unwrap(), None);
+    }
+
+    #[test]
+    fn resource_locations_capture_errors() {
+        assert!(
+            resource_directory(Some("http://x/y"))
+                .unwrap_err()
+                .contains("not a file URI")
+        );
+        assert!(
+            resource_directory(Some("file://server/share"))
+                .unwrap_err()
+                .contains("remote host \"server\"")
+        );
+        assert!(
+            resource_directory(Some("file:///a%2"))
+                .unwrap_err()
+                .contains("incomplete escape")
+        );
+        assert!(
+            resource_directory(Some("file:///a%zz"))
+                .unwrap_err()
+                .contains("bad escape")
+        );
+    }
+}

@@ -1,0 +1,181 @@
+//! The serialized FMU state: a versioned, pointer-free byte blob that can be written in one process and read in
+//! another (`fmi2SerializeFMUstate` / `fmi2DeSerializeFMUstate`).
+//!
+//! Layout (all integers little-endian):
+//!
+//! | bytes | content |
+//! |---|---|
+//! | 8 | magic `GTFMUST\0` |
+//! | 4 | format version ([`FORMAT_VERSION`]) |
+//! | 4 + n | GUID length and the GUID of the model description |
+//! | 4 + m | length and JSON of the instance part (state machine, time, input/parameter values) |
+//! | 4 + k | length and bytes of the co-simulation snapshot (`k = 0`: no model yet) |
+//! | 4 | CRC-32 of everything before it |
+//!
+//! Reading checks the magic, the version, every length against the bytes present, the checksum and the GUID, and
+//! says which one failed; it never trusts a length before checking it.
+
+use super::description::GUID;
+use super::instance::{Experiment, ModelState, Pending, SavedState};
+use super::variables::VariableStore;
+use crate::cosim::Snapshot;
+use serde::{Deserialize, Serialize};
+
+/// The first bytes of every serialized state.
+pub const MAGIC: &[u8; 8] = b"GTFMUST\0";
+/// Incremented whenever the layout or the meaning of a field changes.
+pub const FORMAT_VERSION: u32 = 1;
+
+/// Why a blob was rejected.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum StateFormatError {
+    #[error(
+        "serialized FMU state is truncated: {what} needs {needed} bytes at offset {offset}, only {available} present"
+    )]
+    Truncated {
+        what: &'static str,
+        offset: usize,
+        needed: usize,
+        available: usize,
+    },
+    #[error("serialized FMU state has a wrong magic number (not a GearTrain FMU state)")]
+    BadMagic,
+    #[error("serialized FMU state has format version {found}; this FMU reads version {expected}")]
+    Version { found: u32, expected: u32 },
+    #[error("serialized FMU state belongs to GUID {found}, this FMU has GUID {expected}")]
+    Guid { found: String, expected: String },
+    #[error("serialized FMU state is corrupted: checksum {found:#010x}, computed {computed:#010x}")]
+    Checksum { found: u32, computed: u32 },
+    #[error("serialized FMU state has {extra} unexpected trailing bytes")]
+    Trailing { extra: usize },
+    #[error("serialized FMU state: {0}")]
+    Content(String),
+}
+
+/// The instance part of the blob.
+#[derive(Serialize, Deserialize)]
+struct InstancePart {
+    state: ModelState,
+    time: f64,
+    last_successful_time: f64,
+    experiment: Experiment,
+    store: VariableStore,
+    pending: Pending,
+}
+
+fn put_block(out: &mut Vec<u8>, bytes: &[u8]) {
+    out.extend_from_slice(&(bytes.len() as u32).to_le_bytes());
+    out.extend_from_slice(bytes);
+}
+
+/// Serialize a saved state.
+pub fn serialize(saved: &SavedState) -> Vec<u8> {
+    let instance = InstancePart {
+        state: saved.state,
+        time: saved.time,
+        last_successful_time: saved.last_successful_time,
+        experiment: saved.experiment,
+        store: saved.store.clone(),
+        pending: saved.pending,
+    };
+    // Serializing plain data (numbers, strings, enums) into JSON cannot fail.
+    let instance = serde_json::to_vec(&instance).unwrap_or_default();
+    let cosim = saved
+        .cosim
+        .as_ref()
+        .map(Snapshot::to_bytes)
+        .unwrap_or_default();
+    let mut out = Vec::with_capacity(32 + GUID.len() + instance.len() + cosim.len());
+    out.extend_from_slice(MAGIC);
+    out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+    put_block(&mut out, GUID.as_bytes());
+    put_block(&mut out, &instance);
+    put_block(&mut out, &cosim);
+    let crc = crc32fast::hash(&out);
+    out.extend_from_slice(&crc.to_le_bytes());
+    out
+}
+
+/// A cursor that checks every length before it reads.
+struct Reader<'a> {
+    bytes: &'a [u8],
+    offset: usize,
+}
+
+impl<'a> Reader<'a> {
+    fn take(&mut self, what: &'static str, n: usize) -> Result<&'a [u8], StateFormatError> {
+        let available = self.bytes.len() - self.offset;
+        if n > available {
+            return Err(StateFormatError::Truncated {
+                what,
+                offset: self.offset,
+                needed: n,
+                available,
+            });
+        }
+        let slice = &self.bytes[self.offset..self.offset + n];
+        self.offset += n;
+        Ok(slice)
+    }
+
+    fn u32(&mut self, what: &'static str) -> Result<u32, StateFormatError> {
+        let b = self.take(what, 4)?;
+        Ok(u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+    }
+
+    fn block(&mut self, what: &'static str) -> Result<&'a [u8], StateFormatError> {
+        let n = self.u32(what)? as usize;
+        self.take(what, n)
+    }
+}
+
+/// Read a blob written by [`serialize`].
+pub fn deserialize(bytes: &[u8]) -> Result<SavedState, StateFormatError> {
+    let mut r = Reader { bytes, offset: 0 };
+    if r.take("the magic number", MAGIC.len())? != MAGIC {
+        return Err(StateFormatError::BadMagic);
+    }
+    let version = r.u32("the format version")?;
+    if version != FORMAT_VERSION {
+        return Err(StateFormatError::Version {
+            found: version,
+            expected: FORMAT_VERSION,
+        });
+    }
+    let guid = r.block("the GUID")?;
+    let instance = r.block("the instance part")?;
+    let cosim = r.block("the model part")?;
+    let body_end = r.offset;
+    let found = r.u32("the checksum")?;
+    if r.offset != bytes.len() {
+        return Err(StateFormatError::Trailing {
+            extra: bytes.len() - r.offset,
+        });
+    }
+    let computed = crc32fast::hash(&bytes[..body_end]);
+    if found != computed {
+        return Err(StateFormatError::Checksum { found, computed });
+    }
+    if guid != GUID.as_bytes() {
+        return Err(StateFormatError::Guid {
+            found: String::from_utf8_lossy(guid).into_owned(),
+            expected: GUID.to_string(),
+        });
+    }
+    let instance: InstancePart = serde_json::from_slice(instance)
+        .map_err(|e| StateFormatError::Content(format!("instance part: {e}")))?;
+    let cosim = if cosim.is_empty() {
+        None
+    } else {
+        Some(Snapshot::from_bytes(cosim).map_err(|e| StateFormatError::Content(e.to_string()))?)
+    };
+    Ok(SavedState {
+        state: instance.state,
+        time: instance.time,
+        last_successful_time: instance.last_successful_time,
+        experiment: instance.experiment,
+        store: instance.store,
+        pending: instance.pending,
+        cosim,
+    })
+}
