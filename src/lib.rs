@@ -3,5 +3,12 @@
 //!
 //! Data flows one way: [`params`] → geometry / stiffness / tribology → tables (built once, cached) →
 //! dynamics (right-hand side) → solver → analysis. Only `fmi2` touches the C ABI.
+
+pub mod analysis;
 pub mod cosim;
 pub mod fmi2;
+pub mod geometry;
+pub mod params;
+pub mod plot;
+pub mod thermal;
+pub mod tribology;
