@@ -10,5 +10,6 @@ pub mod fmi2;
 pub mod geometry;
 pub mod params;
 pub mod plot;
+pub mod stiffness;
 pub mod thermal;
 pub mod tribology;
