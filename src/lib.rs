@@ -5,6 +5,8 @@
 //! dynamics (right-hand side) → solver → analysis. Only `fmi2` touches the C ABI.
 
 pub mod analysis;
+pub mod cosim;
+pub mod fmi2;
 pub mod geometry;
 pub mod params;
 pub mod plot;
