@@ -979,16 +979,23 @@ impl GearTrainParams {
             path: path.to_path_buf(),
             message: e.to_string(),
         })?;
-        let params: Self = match file_format(path)? {
-            FileFormat::Toml => toml::from_str(&text).map_err(|e| ParamError::Parse {
-                path: path.to_path_buf(),
-                message: e.to_string(),
-            })?,
-            FileFormat::Json => serde_json::from_str(&text).map_err(|e| ParamError::Parse {
-                path: path.to_path_buf(),
-                message: e.to_string(),
-            })?,
+        let parse_error = |message: String| ParamError::Parse {
+            path: path.to_path_buf(),
+            message,
         };
+        let given: serde_json::Value = match file_format(path)? {
+            FileFormat::Toml => toml::from_str(&text).map_err(|e| parse_error(e.to_string()))?,
+            FileFormat::Json => {
+                serde_json::from_str(&text).map_err(|e| parse_error(e.to_string()))?
+            }
+        };
+        // Every field the file leaves out keeps its default, also inside a gear table (e.g. only
+        // `gears.i1.bore_radius`); unknown fields are still rejected by `deny_unknown_fields`.
+        let mut merged =
+            serde_json::to_value(Self::default()).map_err(|e| parse_error(e.to_string()))?;
+        merge_json(&mut merged, given);
+        let params: Self =
+            serde_json::from_value(merged).map_err(|e| parse_error(e.to_string()))?;
         params.validate()?;
         Ok(params)
     }
@@ -1048,6 +1055,23 @@ pub fn crack_tip_distance(
             h_c,
             q_max: gear.base_half_thickness / crack.angle.sin(),
         })
+    }
+}
+
+/// Overwrites `base` with `given`, recursing into tables present in both.
+fn merge_json(base: &mut serde_json::Value, given: serde_json::Value) {
+    match (base, given) {
+        (serde_json::Value::Object(b), serde_json::Value::Object(g)) => {
+            for (key, value) in g {
+                match b.get_mut(&key) {
+                    Some(slot) => merge_json(slot, value),
+                    None => {
+                        b.insert(key, value);
+                    }
+                }
+            }
+        }
+        (slot, value) => *slot = value,
     }
 }
 

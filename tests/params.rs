@@ -103,13 +103,33 @@ fn partial_file_takes_defaults_and_unknown_fields_are_rejected() {
     let path = temp_path("partial.toml");
     std::fs::write(
         &path,
-        "[operating]\ninput_torque = 10.0\n[options]\nfoundation = \"sainsot\"\n",
+        "[operating]\ninput_torque = 10.0\n[options]\nfoundation = \"sainsot\"\n[gears.i1]\nbore_radius = 0.006\n",
     )
     .unwrap();
     let p = GearTrainParams::load(&path).expect("partial file");
+    // A partial gear table keeps the other fields of that gear.
+    assert_eq!(p.gears.i1.bore_radius, 0.006);
+    assert_eq!(p.gears.i1.teeth, 29);
+    assert_eq!(p.gears.i1.inertia, Some(0.056));
     assert_eq!(p.operating.input_torque, 10.0);
     assert_eq!(p.operating.output_torque, 265.0);
     assert_eq!(p.options.foundation, FoundationConvention::Sainsot);
+    let json = temp_path("partial.json");
+    std::fs::write(
+        &json,
+        r#"{"crack": {"length": 0.001, "angle": 1.2217304763960306}}"#,
+    )
+    .unwrap();
+    let p = GearTrainParams::load(&json).expect("partial JSON");
+    std::fs::remove_file(&json).ok();
+    assert_eq!(
+        p.crack,
+        Some(Crack {
+            length: 0.001,
+            angle: 1.2217304763960306
+        })
+    );
+    assert_eq!(p.gears, GearTrainParams::default().gears);
     std::fs::write(&path, "[operating]\ninput_torqe = 10.0\n").unwrap();
     let err = GearTrainParams::load(&path).unwrap_err();
     std::fs::remove_file(&path).ok();
