@@ -262,8 +262,9 @@ impl MeshStiffness {
     /// reused in every cycle; only the cracked tooth's pairs are recomputed.
     pub fn sample_period(&self, points_per_cycle: usize) -> Vec<f64> {
         let n = points_per_cycle.max(1);
+        let healthy_mesh = self.healthy();
         let healthy: Vec<MeshState> = (0..n)
-            .map(|i| self.healthy().at_phase(i as f64 / n as f64))
+            .map(|i| healthy_mesh.at_phase(i as f64 / n as f64))
             .collect();
         let cycles = self.period_cycles();
         let mut out = Vec::with_capacity(n * cycles);
