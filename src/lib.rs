@@ -3,3 +3,5 @@
 //!
 //! Data flows one way: [`params`] → geometry / stiffness / tribology → tables (built once, cached) →
 //! dynamics (right-hand side) → solver → analysis. Only `fmi2` touches the C ABI.
+
+pub mod solver;

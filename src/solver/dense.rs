@@ -1,0 +1,64 @@
+//! Dense output: the 4th-order continuous extension of Dormand–Prince 5(4) over one accepted step.
+
+use nalgebra::SVector;
+
+/// The interpolant of one accepted step from `t0` to `t0 + h` (coefficients as in `CONTD5` of `dopri5.f`).
+///
+/// `y(t0 + θh) = r0 + θ (r1 + (1−θ) (r2 + θ (r3 + (1−θ) r4)))`, θ ∈ [0, 1]. It matches the step's end points and
+/// the derivatives there; the local error of the interpolant is O(h^5).
+#[derive(Clone, Debug)]
+pub struct DenseStep<const N: usize> {
+    /// Start of the step.
+    pub t0: f64,
+    /// Length of the step (> 0).
+    pub h: f64,
+    pub(crate) r: [SVector<f64, N>; 5],
+}
+
+impl<const N: usize> DenseStep<N> {
+    pub(crate) fn zeros() -> Self {
+        Self {
+            t0: 0.0,
+            h: 0.0,
+            r: [SVector::zeros(); 5],
+        }
+    }
+
+    /// End of the step.
+    pub fn t1(&self) -> f64 {
+        self.t0 + self.h
+    }
+
+    /// The state at the start of the step.
+    pub fn y0(&self) -> &SVector<f64, N> {
+        &self.r[0]
+    }
+
+    /// The interpolated state at `t` (meant for t inside the step; outside it extrapolates).
+    pub fn eval(&self, t: f64) -> SVector<f64, N> {
+        let mut out = SVector::zeros();
+        self.eval_into(t, &mut out);
+        out
+    }
+
+    /// The interpolated state at `t`, written into `out` (no allocation).
+    pub fn eval_into(&self, t: f64, out: &mut SVector<f64, N>) {
+        let theta = (t - self.t0) / self.h;
+        let theta1 = 1.0 - theta;
+        for i in 0..N {
+            out[i] = self.component_at(i, theta, theta1);
+        }
+    }
+
+    /// One interpolated component at `t`.
+    pub fn eval_component(&self, i: usize, t: f64) -> f64 {
+        let theta = (t - self.t0) / self.h;
+        self.component_at(i, theta, 1.0 - theta)
+    }
+
+    #[inline]
+    fn component_at(&self, i: usize, theta: f64, theta1: f64) -> f64 {
+        let r = &self.r;
+        r[0][i] + theta * (r[1][i] + theta1 * (r[2][i] + theta * (r[3][i] + theta1 * r[4][i])))
+    }
+}
