@@ -8,5 +8,6 @@ pub mod analysis;
 pub mod geometry;
 pub mod params;
 pub mod plot;
+pub mod solver;
 pub mod thermal;
 pub mod tribology;
