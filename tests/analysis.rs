@@ -571,3 +571,123 @@ fn intervals_merge_and_compare_with_model_md() {
         (RegimeFamily::Periodic, 0.005, 59)
     );
 }
+
+// ---------- one operating point of a forced system (generic over the solver's System) ----------
+
+mod operating_point {
+    use super::*;
+    use geartrain::analysis::operating_point::{
+        LyapunovMode, PointSettings, StateLayout, run_point,
+    };
+    use geartrain::solver::System;
+    use nalgebra::SVector;
+
+    /// x'' + c x' + a x + b x³ = F cos(w t) as a solver system.
+    struct Duffing {
+        c: f64,
+        a: f64,
+        b: f64,
+        force: f64,
+        w: f64,
+    }
+
+    impl System<2> for Duffing {
+        fn rhs(&self, t: f64, y: &SVector<f64, 2>, dydt: &mut SVector<f64, 2>) {
+            dydt[0] = y[1];
+            dydt[1] = self.force * (self.w * t).cos()
+                - self.c * y[1]
+                - self.a * y[0]
+                - self.b * y[0].powi(3);
+        }
+    }
+
+    const LAYOUT: StateLayout<2> = StateLayout {
+        displacement: 0,
+        velocity: 1,
+        weights: [1.0, 1.0],
+    };
+
+    fn settings(w: f64) -> PointSettings {
+        let mut s = PointSettings::paper(2.0 * PI / w);
+        s.transient_periods = 100;
+        s.kept_periods = 200;
+        s.solver.rtol = 1e-9;
+        s.solver.atol = 1e-11;
+        s
+    }
+
+    #[test]
+    fn operating_point_labels_periodic_and_chaotic_duffing() {
+        let periodic = Duffing {
+            c: 0.2,
+            a: 1.0,
+            b: 1.0,
+            force: 0.3,
+            w: 1.2,
+        };
+        let run = run_point(
+            &periodic,
+            SVector::from([0.1, 0.0]),
+            &LAYOUT,
+            &settings(1.2),
+        )
+        .expect("run");
+        assert_eq!(run.sections.len(), 200);
+        assert!(
+            run.locked_ratio.expect("ratio") < 1e-6,
+            "{:?}",
+            run.locked_ratio
+        );
+        assert_eq!(run.lyapunov, None, "a locked orbit needs no twin");
+        assert_eq!(run.regime, Regime::Periodic(1));
+        // the section times are exact multiples of T
+        assert_eq!(run.section_times[0], 101.0 * 2.0 * PI / 1.2);
+
+        let ueda = Duffing {
+            c: 0.05,
+            a: 0.0,
+            b: 1.0,
+            force: 7.5,
+            w: 1.0,
+        };
+        let mut s = settings(1.0);
+        s.lyapunov = LyapunovMode::Always;
+        let run = run_point(&ueda, SVector::from([0.1, 0.0]), &LAYOUT, &s).expect("run");
+        let lyapunov = run.lyapunov.expect("twin ran");
+        assert!(lyapunov > 0.1, "Ueda λ per period = {lyapunov}");
+        assert_eq!(run.regime, Regime::Chaotic);
+        assert!(run.final_state.is_some());
+    }
+
+    /// x'' = x: grows like e^t and must trip the divergence guard.
+    struct Unstable;
+    impl System<2> for Unstable {
+        fn rhs(&self, _t: f64, y: &SVector<f64, 2>, dydt: &mut SVector<f64, 2>) {
+            dydt[0] = y[1];
+            dydt[1] = y[0];
+        }
+    }
+
+    #[test]
+    fn operating_point_stops_a_diverging_run() {
+        let mut s = settings(1.0);
+        s.transient_periods = 1;
+        s.kept_periods = 10;
+        s.divergence_bound = 100.0;
+        let run = run_point(&Unstable, SVector::from([1.0, 1.0]), &LAYOUT, &s).expect("run");
+        assert_eq!(run.regime, Regime::Diverged);
+        let d = run.divergence.expect("divergence");
+        // e^t = 100 at t = ln 100 = 4.6, inside the first (transient) period 2π
+        assert!(d.t > 4.0 && d.t < 2.0 * PI, "stopped at {}", d.t);
+        assert!(run.final_state.is_none());
+        // a divergence in the kept window keeps the section points taken before it
+        s.divergence_bound = 1e6;
+        let run = run_point(&Unstable, SVector::from([1e-6, 1e-6]), &LAYOUT, &s).expect("run");
+        assert_eq!(run.regime, Regime::Diverged);
+        assert!(
+            !run.sections.is_empty() && run.sections.len() < 10,
+            "{} sections",
+            run.sections.len()
+        );
+    }
+}

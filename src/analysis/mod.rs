@@ -6,12 +6,14 @@
 //! * [`lyapunov`]: the largest Lyapunov exponent from a perturbed twin trajectory;
 //! * [`sweep`]: parallel bifurcation sweeps with warm-start continuation, streamed to a sink;
 //! * [`intervals`]: regime intervals and their comparison with MODEL.md §7;
-//! * [`cases`]: the paper cases A, B, C as parameter sets.
+//! * [`cases`]: the paper cases A, B, C as parameter sets;
+//! * [`operating_point`]: one Ω point of any forced system: section, locked test, Lyapunov, regime.
 
 pub mod cases;
 pub mod classify;
 pub mod intervals;
 pub mod lyapunov;
+pub mod operating_point;
 pub mod poincare;
 pub mod spectrum;
 pub mod sweep;

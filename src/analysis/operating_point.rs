@@ -1,0 +1,366 @@
+//! One operating point of a periodically forced system, as the bifurcation sweep and the single-run commands need
+//! it (MODEL.md §5 steps 3–4, §13): integrate over the transient (400 T by default), take the Poincaré section of
+//! one displacement/velocity pair at exact multiples of the section period from the dense output over the kept
+//! window (400 T), measure the excitation-locked ratio ‖y(end) − y(end of transient)‖/‖y‖, estimate the largest
+//! Lyapunov exponent from a twin trajectory when needed, and classify the motion. A divergence guard stops a run
+//! whose displacement leaves a bound and keeps what was sampled until then.
+//!
+//! Generic over any [`System<N>`], so it is tested on a forced Duffing oscillator.
+
+use super::classify::{Classification, ClassifierParams, Regime, classify, locked_ratio};
+use super::lyapunov::{LyapunovError, LyapunovParams, Trajectory, largest_exponent};
+use crate::solver::{Advance, DenseStep, DormandPrince, SolverError, SolverParams, Stats, System};
+use nalgebra::SVector;
+use std::ops::ControlFlow;
+use thiserror::Error;
+
+/// Why a point could not be run (bad settings; a divergence is a result, not an error).
+#[derive(Debug, Error, PartialEq)]
+pub enum PointError {
+    #[error("section period {period} must be finite and > 0")]
+    BadPeriod { period: f64 },
+    #[error("kept window must hold at least 1 period, got {kept}")]
+    NoKeptPeriods { kept: u64 },
+    #[error("state index {index} is outside the state of dimension {dimension}")]
+    BadIndex { index: usize, dimension: usize },
+    #[error("divergence bound {bound} must be finite and > 0")]
+    BadBound { bound: f64 },
+    #[error("uniform sample interval {dt} must be finite and > 0")]
+    BadSampleInterval { dt: f64 },
+    #[error("solver: {0}")]
+    Solver(#[from] SolverError),
+}
+
+/// When to run the twin trajectory.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LyapunovMode {
+    /// Never.
+    Off,
+    /// Only if the excitation-locked test fails (a locked orbit is regular; saves the twin's cost).
+    WhenUnlocked,
+    /// Always.
+    Always,
+}
+
+/// Which state components the section and the distances use.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StateLayout<const N: usize> {
+    /// Index of the sectioned displacement (u_I).
+    pub displacement: usize,
+    /// Index of its velocity (du_I/dτ).
+    pub velocity: usize,
+    /// Weights of the locked-ratio and Lyapunov norms; 0 excludes a component (e.g. a mesh phase).
+    pub weights: [f64; N],
+}
+
+/// Settings of one point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointSettings {
+    /// Section period T (e.g. 2π/Ω_I).
+    pub period: f64,
+    /// Periods discarded before the section (MODEL.md §5 step 3: 400).
+    pub transient_periods: u64,
+    /// Periods kept (MODEL.md §5 step 4: 400, samples n = 401 … 800).
+    pub kept_periods: u64,
+    pub lyapunov: LyapunovMode,
+    /// Intervals (of one period) of the twin trajectory: alignment, then accumulation.
+    pub lyapunov_transient: usize,
+    pub lyapunov_intervals: usize,
+    /// Initial separation of the twin [units of the state].
+    pub lyapunov_d0: f64,
+    /// |displacement| above this stops the run as diverged.
+    pub divergence_bound: f64,
+    /// Record the state every this many time units over the kept window (`None`: no time series).
+    pub uniform_dt: Option<f64>,
+    pub solver: SolverParams,
+    pub classifier: ClassifierParams,
+}
+
+impl PointSettings {
+    /// MODEL.md §5 defaults for section period `period`: 400 + 400 periods, twin only when unlocked.
+    pub fn paper(period: f64) -> Self {
+        Self {
+            period,
+            transient_periods: 400,
+            kept_periods: 400,
+            lyapunov: LyapunovMode::WhenUnlocked,
+            lyapunov_transient: 10,
+            lyapunov_intervals: 100,
+            lyapunov_d0: 1e-7,
+            divergence_bound: 1e3,
+            uniform_dt: None,
+            solver: SolverParams::default(),
+            classifier: ClassifierParams::default(),
+        }
+    }
+}
+
+/// The run was stopped before its end.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Divergence {
+    /// Time at which the run stopped.
+    pub t: f64,
+    /// What stopped it.
+    pub reason: String,
+}
+
+/// Everything one point produced.
+#[derive(Debug, Clone)]
+pub struct PointRun<const N: usize> {
+    /// Section times and points (displacement, velocity) over the kept window (as far as it got).
+    pub section_times: Vec<f64>,
+    pub sections: Vec<[f64; 2]>,
+    /// Uniform samples (t, state) over the kept window, if requested.
+    pub samples: Vec<(f64, SVector<f64, N>)>,
+    /// ‖y(end) − y(end of transient)‖/‖y(end)‖ (weighted).
+    pub locked_ratio: Option<f64>,
+    /// Largest Lyapunov exponent per section period.
+    pub lyapunov: Option<f64>,
+    /// The classifier's verdict and evidence (`Diverged` carries none).
+    pub classification: Option<Classification>,
+    pub regime: Regime,
+    /// State at the end (the warm start of the next point), `None` if diverged.
+    pub final_state: Option<SVector<f64, N>>,
+    pub divergence: Option<Divergence>,
+    /// Solver counters of the main trajectory.
+    pub stats: Stats,
+}
+
+/// Observer of the kept window: section points at exact n·T from the dense output, uniform samples, and the
+/// divergence guard.
+struct WindowObserver<'a, const N: usize> {
+    layout: &'a StateLayout<N>,
+    period: f64,
+    next_section: u64,
+    last_section: u64,
+    uniform_dt: Option<f64>,
+    next_uniform: u64,
+    t_start: f64,
+    bound: f64,
+    section_times: Vec<f64>,
+    sections: Vec<[f64; 2]>,
+    samples: Vec<(f64, SVector<f64, N>)>,
+    diverged_at: Option<f64>,
+}
+
+impl<const N: usize> WindowObserver<'_, N> {
+    fn record(&mut self, step: &DenseStep<N>, y_end: &SVector<f64, N>) -> ControlFlow<()> {
+        let t1 = step.t1();
+        while self.next_section <= self.last_section {
+            let t = self.next_section as f64 * self.period;
+            // a section time on the step's end uses the end state itself (exact)
+            if t > t1 + 1e-12 * t1.abs().max(1.0) {
+                break;
+            }
+            let (u, v) = if (t - t1).abs() <= 1e-12 * t1.abs().max(1.0) {
+                (y_end[self.layout.displacement], y_end[self.layout.velocity])
+            } else {
+                (
+                    step.eval_component(self.layout.displacement, t),
+                    step.eval_component(self.layout.velocity, t),
+                )
+            };
+            self.section_times.push(t);
+            self.sections.push([u, v]);
+            self.next_section += 1;
+        }
+        if let Some(dt) = self.uniform_dt {
+            loop {
+                let t = self.t_start + self.next_uniform as f64 * dt;
+                if t > t1 {
+                    break;
+                }
+                self.samples.push((t, step.eval(t)));
+                self.next_uniform += 1;
+            }
+        }
+        self.guard(t1, y_end)
+    }
+
+    fn guard(&mut self, t: f64, y: &SVector<f64, N>) -> ControlFlow<()> {
+        if y[self.layout.displacement].abs() > self.bound {
+            self.diverged_at = Some(t);
+            return ControlFlow::Break(());
+        }
+        ControlFlow::Continue(())
+    }
+}
+
+/// Runs one point of `system` from state `y0` at τ = 0.
+pub fn run_point<const N: usize, S: System<N> + ?Sized>(
+    system: &S,
+    y0: SVector<f64, N>,
+    layout: &StateLayout<N>,
+    settings: &PointSettings,
+) -> Result<PointRun<N>, PointError> {
+    let period = settings.period;
+    if !(period.is_finite() && period > 0.0) {
+        return Err(PointError::BadPeriod { period });
+    }
+    if settings.kept_periods == 0 {
+        return Err(PointError::NoKeptPeriods { kept: 0 });
+    }
+    for index in [layout.displacement, layout.velocity] {
+        if index >= N {
+            return Err(PointError::BadIndex {
+                index,
+                dimension: N,
+            });
+        }
+    }
+    if !(settings.divergence_bound.is_finite() && settings.divergence_bound > 0.0) {
+        return Err(PointError::BadBound {
+            bound: settings.divergence_bound,
+        });
+    }
+    if let Some(dt) = settings.uniform_dt {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(PointError::BadSampleInterval { dt });
+        }
+    }
+    let mut solver = DormandPrince::new(settings.solver.clone(), 0.0, y0)?;
+    let t_transient = settings.transient_periods as f64 * period;
+    let t_end = (settings.transient_periods + settings.kept_periods) as f64 * period;
+    let mut obs = WindowObserver {
+        layout,
+        period,
+        next_section: settings.transient_periods + 1,
+        last_section: settings.transient_periods + settings.kept_periods,
+        uniform_dt: settings.uniform_dt,
+        next_uniform: 0,
+        t_start: t_transient,
+        bound: settings.divergence_bound,
+        section_times: Vec::with_capacity(settings.kept_periods as usize),
+        sections: Vec::with_capacity(settings.kept_periods as usize),
+        samples: Vec::new(),
+        diverged_at: None,
+    };
+    let diverged =
+        |obs: &WindowObserver<'_, N>, solver: &DormandPrince<N>, reason: String| PointRun {
+            section_times: obs.section_times.clone(),
+            sections: obs.sections.clone(),
+            samples: obs.samples.clone(),
+            locked_ratio: None,
+            lyapunov: None,
+            classification: None,
+            regime: Regime::Diverged,
+            final_state: None,
+            divergence: Some(Divergence {
+                t: obs.diverged_at.unwrap_or(solver.t()),
+                reason,
+            }),
+            stats: solver.stats().clone(),
+        };
+    // transient: only the guard
+    let mut guard = |_: &DenseStep<N>, y: &SVector<f64, N>| {
+        if y[layout.displacement].abs() > settings.divergence_bound {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
+    };
+    match solver.advance_to(system, t_transient, &mut guard) {
+        Ok(Advance::Reached) => {}
+        Ok(Advance::Stopped { t }) => {
+            obs.diverged_at = Some(t);
+            let reason = format!(
+                "|u| exceeded the divergence bound {}",
+                settings.divergence_bound
+            );
+            return Ok(diverged(&obs, &solver, reason));
+        }
+        Err(e) => return Ok(diverged(&obs, &solver, e.to_string())),
+    }
+    if settings.uniform_dt.is_some() {
+        obs.samples.push((t_transient, *solver.y()));
+        obs.next_uniform = 1;
+    }
+    let y_transient = *solver.y();
+    let mut record = |step: &DenseStep<N>, y: &SVector<f64, N>| obs.record(step, y);
+    let outcome = solver.advance_to(system, t_end, &mut record);
+    match outcome {
+        Ok(Advance::Reached) => {}
+        Ok(Advance::Stopped { .. }) => {
+            let reason = format!(
+                "|u| exceeded the divergence bound {}",
+                settings.divergence_bound
+            );
+            return Ok(diverged(&obs, &solver, reason));
+        }
+        Err(e) => return Ok(diverged(&obs, &solver, e.to_string())),
+    }
+    let y_end = *solver.y();
+    let ratio = locked_ratio(y_transient.as_slice(), y_end.as_slice(), &layout.weights);
+    let stats = solver.stats().clone();
+    let want_twin = match settings.lyapunov {
+        LyapunovMode::Off => false,
+        LyapunovMode::Always => true,
+        LyapunovMode::WhenUnlocked => ratio >= settings.classifier.locked_tolerance,
+    };
+    let lyapunov = if want_twin {
+        match twin_exponent(system, &y_end, t_end, layout, settings) {
+            Ok(l) => Some(l),
+            Err(LyapunovError::Flow(e)) => {
+                return Ok(diverged(&obs, &solver, format!("twin trajectory: {e}")));
+            }
+            // a degenerate separation (e.g. the twin collapsed exactly onto the base) carries no exponent
+            Err(_) => None,
+        }
+    } else {
+        None
+    };
+    let classification = classify(&obs.sections, Some(ratio), lyapunov, &settings.classifier).ok();
+    let regime = classification
+        .as_ref()
+        .map(|c| c.regime)
+        .unwrap_or(Regime::Diverged);
+    Ok(PointRun {
+        section_times: obs.section_times,
+        sections: obs.sections,
+        samples: obs.samples,
+        locked_ratio: Some(ratio),
+        lyapunov,
+        classification,
+        regime,
+        final_state: Some(y_end),
+        divergence: None,
+        stats,
+    })
+}
+
+/// The largest Lyapunov exponent per period from `y_start` at `t_start`, by a twin trajectory.
+fn twin_exponent<const N: usize, S: System<N> + ?Sized>(
+    system: &S,
+    y_start: &SVector<f64, N>,
+    t_start: f64,
+    layout: &StateLayout<N>,
+    settings: &PointSettings,
+) -> Result<f64, LyapunovError<SolverError>> {
+    let mut base_solver = DormandPrince::new(settings.solver.clone(), t_start, *y_start)
+        .map_err(LyapunovError::Flow)?;
+    let mut twin_solver = base_solver.clone();
+    let params = LyapunovParams {
+        d0: settings.lyapunov_d0,
+        n_transient: settings.lyapunov_transient,
+        n_intervals: settings.lyapunov_intervals,
+        weights: Some(layout.weights.to_vec()),
+    };
+    let mut base = y_start.as_slice().to_vec();
+    let period = settings.period;
+    let estimate = largest_exponent(&mut base, &params, |which, k, state| {
+        let solver = match which {
+            Trajectory::Base => &mut base_solver,
+            Trajectory::Twin => &mut twin_solver,
+        };
+        let t0 = t_start + k as f64 * period;
+        let t1 = t_start + (k + 1) as f64 * period;
+        solver.reset_state(t0, SVector::from_column_slice(state));
+        match solver.advance_to(system, t1, &mut crate::solver::NoObserver)? {
+            Advance::Reached => {}
+            Advance::Stopped { t } => return Err(SolverError::NonFinite { t }),
+        }
+        state.copy_from_slice(solver.y().as_slice());
+        Ok(())
+    })?;
+    Ok(estimate.per_interval)
+}
