@@ -10,6 +10,7 @@ pub mod fmi2;
 pub mod geometry;
 pub mod params;
 pub mod plot;
+pub mod solver;
 pub mod stiffness;
 pub mod tables;
 pub mod thermal;
