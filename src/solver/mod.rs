@@ -341,6 +341,11 @@ impl<const N: usize> DormandPrince<N> {
             if remaining <= 0.0 {
                 return Ok(Advance::Reached);
             }
+            if remaining <= 16.0 * f64::EPSILON * t_end.abs() {
+                // A boundary or event landed within round-off of the end: that is the end.
+                self.t = t_end;
+                return Ok(Advance::Reached);
+            }
             if attempts >= self.params.max_steps {
                 return Err(SolverError::StepLimit {
                     t: self.t,
