@@ -6,6 +6,7 @@
 
 pub mod analysis;
 pub mod cosim;
+pub mod dynamics;
 pub mod fmi2;
 pub mod geometry;
 pub mod params;

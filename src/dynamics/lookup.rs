@@ -1,0 +1,199 @@
+//! Piecewise-linear periodic lookup of tabulated mesh columns that keeps the jumps of the tabulated functions
+//! sharp.
+//!
+//! The mesh tables are sampled at φ_i = i / points_per_cycle. Their columns jump where a tooth pair enters or
+//! leaves (φ = 0 and the exit phase ε − ⌊ε⌋ of every cycle) and where the friction direction flips (the pitch
+//! phase). A plain linear interpolation would turn each jump into a ramp one grid interval wide, which the
+//! integrator sees as two kinks. Here every grid interval holds one linear piece, and an interval that contains
+//! a jump holds two, each extrapolated from the neighbouring interval on its own side. The integrator ends its
+//! steps exactly on these phases (step boundaries), so the right-hand side is smooth inside every step.
+
+/// Number of columns held per row.
+pub const COLUMNS: usize = 4;
+
+/// One grid interval: value = a + b·t for t < `split`, a2 + b2·t beyond it (t ∈ [0, 1) inside the interval).
+#[derive(Clone, Copy, Debug)]
+struct Interval {
+    a: [f64; COLUMNS],
+    b: [f64; COLUMNS],
+    split: f64,
+    a2: [f64; COLUMNS],
+    b2: [f64; COLUMNS],
+}
+
+/// Which one-sided value to take exactly on a jump.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Limit {
+    /// Ordinary evaluation (exactly on a jump, the value after it).
+    Plain,
+    /// The value just before the phase.
+    Left,
+    /// The value just after the phase.
+    Right,
+}
+
+/// A periodic table of `COLUMNS` columns over `cycles` mesh cycles with jumps at fixed phases of every cycle.
+#[derive(Clone, Debug)]
+pub struct JumpTable {
+    points_per_cycle: f64,
+    rows: f64,
+    intervals: Vec<Interval>,
+}
+
+/// Phases closer than this [grid intervals] to a grid node count as on the node.
+const NODE_TOL: f64 = 1e-9;
+
+impl JumpTable {
+    /// Builds the table from `values[i]` at φ_i = i / `points_per_cycle` (i < cycles·points_per_cycle) and the
+    /// jump phases `jumps` inside one cycle (in [0, 1)). A value tabulated exactly on a jump belongs to the side
+    /// after it. Each piece beside a jump needs two rows on its side: jumps must be ≥ 2 grid intervals apart.
+    pub fn new(values: &[[f64; COLUMNS]], points_per_cycle: usize, jumps: &[f64]) -> Self {
+        let n = values.len();
+        let ppc = points_per_cycle as f64;
+        let cycles = n / points_per_cycle.max(1);
+        // Jump positions in grid units over the whole table.
+        let mut jump_pos: Vec<f64> = Vec::new();
+        // One cycle beyond the end, so that the jump at the wrap (φ = cycles ≡ 0) is seen by the last interval.
+        for c in 0..=cycles {
+            for &j in jumps {
+                jump_pos.push((c as f64 + j.rem_euclid(1.0)) * ppc);
+            }
+        }
+        let v = |i: isize| values[i.rem_euclid(n as isize) as usize];
+        let line_from = |i0: isize, i1: isize, origin: isize| {
+            // Line through rows i0, i1, expressed in t = x − origin.
+            let (y0, y1) = (v(i0), v(i1));
+            let mut a = [0.0; COLUMNS];
+            let mut b = [0.0; COLUMNS];
+            for k in 0..COLUMNS {
+                b[k] = y1[k] - y0[k];
+                a[k] = y0[k] + b[k] * (origin - i0) as f64;
+            }
+            (a, b)
+        };
+        let intervals = (0..n as isize)
+            .map(|i| {
+                let lo = i as f64;
+                // A jump strictly inside (lo, lo + 1], in local units; on the right node counts as inside.
+                let inside = jump_pos
+                    .iter()
+                    .map(|&p| p - lo)
+                    .find(|&d| d > NODE_TOL && d <= 1.0 + NODE_TOL);
+                let plain = line_from(i, i + 1, i);
+                match inside {
+                    None => Interval {
+                        a: plain.0,
+                        b: plain.1,
+                        split: 2.0,
+                        a2: plain.0,
+                        b2: plain.1,
+                    },
+                    Some(d) if d >= 1.0 - NODE_TOL => {
+                        // The right node belongs to the next regime: extrapolate from the left.
+                        let left = line_from(i - 1, i, i);
+                        Interval {
+                            a: left.0,
+                            b: left.1,
+                            split: 2.0,
+                            a2: left.0,
+                            b2: left.1,
+                        }
+                    }
+                    Some(d) => {
+                        let left = line_from(i - 1, i, i);
+                        let right = line_from(i + 1, i + 2, i);
+                        Interval {
+                            a: left.0,
+                            b: left.1,
+                            split: d,
+                            a2: right.0,
+                            b2: right.1,
+                        }
+                    }
+                }
+            })
+            .collect();
+        Self {
+            points_per_cycle: ppc,
+            rows: n as f64,
+            intervals,
+        }
+    }
+
+    /// The columns at phase `phase_cycles` (any finite real, periodic). O(1).
+    #[inline]
+    pub fn eval(&self, phase_cycles: f64, limit: Limit) -> [f64; COLUMNS] {
+        let x = phase_cycles * self.points_per_cycle;
+        let x = x - self.rows * super::cycles::floor(x / self.rows);
+        let mut i = x as usize;
+        let mut t = x - i as f64;
+        if i >= self.intervals.len() {
+            i = 0;
+            t = 0.0;
+        }
+        // Exactly on a node that is a jump, the left limit is the previous interval's end.
+        if limit == Limit::Left && t < NODE_TOL {
+            i = if i == 0 {
+                self.intervals.len() - 1
+            } else {
+                i - 1
+            };
+            t = 1.0;
+        }
+        let iv = &self.intervals[i];
+        let second = match limit {
+            Limit::Left => t > iv.split + NODE_TOL,
+            Limit::Right => t >= iv.split - NODE_TOL,
+            Limit::Plain => t >= iv.split,
+        };
+        let (a, b) = if second {
+            (&iv.a2, &iv.b2)
+        } else {
+            (&iv.a, &iv.b)
+        };
+        let mut out = [0.0; COLUMNS];
+        for k in 0..COLUMNS {
+            out[k] = a[k] + b[k] * t;
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A sawtooth φ − ⌊φ⌋ with a second jump of +1 at φ = 0.6 of every cycle: reproduced exactly.
+    #[test]
+    fn jumps_stay_sharp() {
+        let ppc = 10;
+        let f = |phi: f64| {
+            let c = phi.rem_euclid(1.0);
+            c + if c >= 0.6 { 1.0 } else { 0.0 } + 0.37
+        };
+        let rows: Vec<[f64; COLUMNS]> = (0..2 * ppc)
+            .map(|i| [f(i as f64 / ppc as f64); COLUMNS])
+            .collect();
+        let table = JumpTable::new(&rows, ppc, &[0.0, 0.63]);
+        let table_06 = JumpTable::new(&rows, ppc, &[0.0, 0.6]);
+        for k in 0..1000 {
+            let phi = -1.0 + k as f64 * 0.00371;
+            let c = phi.rem_euclid(1.0);
+            if (c - 0.6).abs() < 1e-9 || c < 1e-9 || c > 1.0 - 1e-9 {
+                continue;
+            }
+            let got = table_06.eval(phi, Limit::Plain)[0];
+            assert!(
+                (got - f(phi)).abs() < 1e-12,
+                "φ = {phi}: {got} vs {}",
+                f(phi)
+            );
+        }
+        assert!((table_06.eval(0.6, Limit::Left)[0] - (0.6 + 0.37)).abs() < 1e-9);
+        assert!((table_06.eval(0.6, Limit::Right)[0] - (1.6 + 0.37)).abs() < 1e-9);
+        assert!((table_06.eval(1.0, Limit::Left)[0] - (2.0 + 0.37)).abs() < 1e-9);
+        assert!((table_06.eval(1.0, Limit::Right)[0] - 0.37).abs() < 1e-9);
+        // A jump declared off the true position still gives a table that matches away from both.
+        assert!((table.eval(0.3, Limit::Plain)[0] - f(0.3)).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,490 @@
+//! The torsional model of the train as an ODE for the integrator: the dimensionless equations (44)–(47) of
+//! MODEL.md §4.10 with the stiffness, backlash, transmission error, damping and friction of §4.9.
+//!
+//! State layout for N planets (`S = 4N + 5`; [`FourPlanetModel`] is N = 4, S = 21):
+//! `y = [u_0 .. u_{M−1}, u̇_0 .. u̇_{M−1}, φ_I]`, M = 2 + 2N relative coordinates in the order of
+//! [`super::coupling`], and the stage-I mesh phase φ_I in mesh cycles, integrated as dφ_I/dτ = Ω_I / 2π.
+
+use std::f64::consts::TAU;
+use std::sync::Arc;
+
+use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
+
+use super::coupling::{Forcing, FrictionProducts, InverseMasses, accelerations};
+use super::cycles::{floor, sin_cos_cycles};
+use super::error::DynamicsError;
+use super::lookup::{COLUMNS, JumpTable, Limit};
+use crate::params::{CarrierFriction, GearTrainParams, StiffnessRepresentation};
+use crate::solver::{Side, System};
+use crate::tables::{MeshTable, TrainTables};
+
+/// The inputs that may change between integration calls.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Inputs {
+    /// Dimensionless stage-I mesh frequency Ω_I = ω_I / ω_e [-], ≥ 0 (0 = standstill).
+    pub omega: f64,
+    /// Input torque on I1 [N m].
+    pub input_torque: f64,
+    /// Output (load) torque on the carrier [N m].
+    pub output_torque: f64,
+}
+
+/// Dead-zone function f(u) of eq. (37) with half backlash β.
+#[inline]
+pub fn dead_zone(u: f64, beta: f64) -> f64 {
+    if u > beta {
+        u - beta
+    } else if u < -beta {
+        u + beta
+    } else {
+        0.0
+    }
+}
+
+/// Constants of the dimensionless equations, computed once per parameter set.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct ModelConstants {
+    /// ω_e [rad/s].
+    pub omega_e: f64,
+    /// Length scale p = b_I [m].
+    pub length_scale: f64,
+    /// Inverse mass groups [1/kg].
+    pub inv: InverseMasses,
+    /// c_j / ω_e [kg] of I, II, s–p, r–p.
+    pub damping: [f64; 4],
+    /// Mean stiffness of the table of each mesh [N/m] (for a cracked stage I: over one I1 revolution).
+    pub k_mean: [f64; 4],
+    /// First-harmonic mean, amplitude and phase of eq. (38) [N/m, N/m, rad]; zero with the full table.
+    pub k_avg: [f64; 4],
+    pub k_amp: [f64; 4],
+    pub k_phase_cos: [f64; 4],
+    pub k_phase_sin: [f64; 4],
+    /// β_j = b_j / p [-].
+    pub beta: [f64; 4],
+    /// e_amp,j / p [-].
+    pub te: [f64; 4],
+    /// Ω_j / Ω_I [-].
+    pub ratio: [f64; 4],
+    /// r_bI1 / (J_I1 p ω_e²) [1/(N m)].
+    pub input_per_torque: f64,
+    /// 1 / (m_c r_bc p ω_e²) [1/(N m)].
+    pub output_per_torque: f64,
+    /// The consistent carrier friction torque (§12 item 1).
+    pub consistent_carrier: bool,
+    /// tan α of the working pressure angle [-].
+    pub tan_alpha: f64,
+    /// 1 / ω_e² [s²].
+    pub inv_omega_e_sq: f64,
+    /// Number of planets.
+    pub planets: usize,
+}
+
+/// Bound on |u_j| beyond which a run counts as diverged (|x| > 1000 p = 5 mm for p = 5 μm).
+pub const DEFAULT_DIVERGENCE_BOUND: f64 = 1e3;
+
+/// Phase tolerance [cycles] within which the state counts as sitting on a kink.
+const KINK_TOL: f64 = 1e-9;
+
+/// The model of a train with N = (S − 5) / 4 planets.
+#[derive(Clone, Debug)]
+pub struct GearTrainModel<const S: usize> {
+    tables: Arc<TrainTables>,
+    constants: ModelConstants,
+    /// Per mesh: columns [stiffness part, friction products …] with sharp jumps (see [`super::lookup`]).
+    lookup: [JumpTable; 4],
+    /// Sorted kink phases inside one cycle of each mesh, empty if the mesh's columns are smooth.
+    kinks: [Vec<f64>; 4],
+    inputs: Inputs,
+}
+
+/// The model with the paper's four planets.
+pub type FourPlanetModel = GearTrainModel<21>;
+
+impl<const S: usize> GearTrainModel<S> {
+    /// Planets N.
+    pub const PLANETS: usize = (S - 5) / 4;
+    /// Relative coordinates M = 2 + 2N.
+    pub const COORDS: usize = 2 + 2 * Self::PLANETS;
+    /// Index of φ_I in the state.
+    pub const PHASE: usize = 2 * Self::COORDS;
+    const LAYOUT_OK: () = assert!(S >= 9 && (S - 5) % 4 == 0, "state dimension must be 4N + 5");
+
+    /// The model of `params` with the tables built from them (`crate::tables::build_tables`).
+    pub fn new(params: &GearTrainParams, tables: Arc<TrainTables>) -> Result<Self, DynamicsError> {
+        let () = Self::LAYOUT_OK;
+        params.validate()?;
+        if params.gears.planets as usize != Self::PLANETS {
+            return Err(DynamicsError::PlanetCount {
+                params: params.gears.planets,
+                model: Self::PLANETS,
+            });
+        }
+        let d = &tables.derived;
+        let we2 = d.omega_e * d.omega_e;
+        let p = d.length_scale;
+        let full = params.options.stiffness_repr == StiffnessRepresentation::FullTable;
+        let cracked = tables.stage_i_healthy.is_some();
+        // Eq. (38) from the healthy table; with a crack the deviation from it is tabulated (A13).
+        let harmonic_of = |j: usize| -> &MeshTable {
+            match (&tables.stage_i_healthy, j) {
+                (Some(h), 0) => h,
+                _ => &tables.meshes[j],
+            }
+        };
+        let mut k_avg = [0.0; 4];
+        let mut k_amp = [0.0; 4];
+        let mut k_phase_cos = [0.0; 4];
+        let mut k_phase_sin = [0.0; 4];
+        if !full {
+            for j in 0..4 {
+                let t = harmonic_of(j);
+                k_avg[j] = t.k_avg;
+                k_amp[j] = t.k_amp;
+                k_phase_cos[j] = t.k_phase.cos();
+                k_phase_sin[j] = t.k_phase.sin();
+            }
+        }
+        let r = &d.base_radius;
+        let jn = &d.inertia;
+        let tan_alpha = params.gears.pressure_angle.tan();
+        // Columns per mesh: [stiffness part, λμq products], SI arms divided by the radii of MODEL.md §4.10.
+        let den_q1 = jn.i1 * r.i2 * r.i2 + jn.i2_ii1 * r.i1 * r.i1;
+        let den_q4 = jn.i2_ii1 * r.ii2 * r.ii2 + jn.ii2_sun * r.ii1 * r.ii1;
+        let column_row = |j: usize, i: usize, s: &crate::tables::MeshSample| -> [f64; COLUMNS] {
+            let lm = s.lambda * s.mu;
+            let stiff = if full {
+                s.k_sum
+            } else if j == 0 && cracked {
+                let h = tables
+                    .stage_i_healthy
+                    .as_ref()
+                    .map(|h| h.rows()[i % h.rows().len()].k_sum);
+                s.k_sum - h.unwrap_or(s.k_sum)
+            } else {
+                0.0
+            };
+            match j {
+                // q1 (own mesh, stage I), q2 = L_I2 / r_bI2.
+                0 => [
+                    stiff,
+                    lm * (jn.i1 * s.arm_driven * r.i2 + jn.i2_ii1 * s.arm_driver * r.i1) / den_q1,
+                    lm * s.arm_driven / r.i2,
+                    0.0,
+                ],
+                // q3 = L_II1 / r_bII1, q4 (own mesh, stage II, J'' consistently), q6 = L_II2 / r_bII2.
+                1 => [
+                    stiff,
+                    lm * s.arm_driver / r.ii1,
+                    lm * (jn.i2_ii1 * s.arm_driven * r.ii2 + jn.ii2_sun * s.arm_driver * r.ii1)
+                        / den_q4,
+                    lm * s.arm_driven / r.ii2,
+                ],
+                // q5 = L_s / r_bs, q7 = L_pns / r_bp, λμ tan α.
+                2 => [
+                    stiff,
+                    lm * s.arm_driver / r.sun,
+                    lm * s.arm_driven / r.planet,
+                    lm * tan_alpha,
+                ],
+                // q8 = L_pnr / r_bp, λμ tan α.
+                _ => [stiff, lm * s.arm_driver / r.planet, lm * tan_alpha, 0.0],
+            }
+        };
+        let mut kinks: [Vec<f64>; 4] = Default::default();
+        let lookup: [JumpTable; 4] = std::array::from_fn(|j| {
+            let t = &tables.meshes[j];
+            let rows: Vec<[f64; COLUMNS]> = t
+                .rows()
+                .iter()
+                .enumerate()
+                .map(|(i, s)| column_row(j, i, s))
+                .collect();
+            let mut jumps = vec![
+                0.0,
+                t.exit_phase.rem_euclid(1.0),
+                t.pitch_phase.rem_euclid(1.0),
+            ];
+            jumps.sort_by(f64::total_cmp);
+            jumps.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
+            if rows.iter().any(|row| row.iter().any(|v| *v != 0.0)) {
+                kinks[j] = jumps.clone();
+            }
+            JumpTable::new(&rows, t.points_per_cycle, &jumps)
+        });
+        let constants = ModelConstants {
+            omega_e: d.omega_e,
+            length_scale: p,
+            inv: InverseMasses {
+                a1: 1.0 / d.m_a1,
+                a2: 1.0 / d.m_a2,
+                a3: 1.0 / d.m_a3,
+                a4: 1.0 / d.m_a4,
+                s: 1.0 / d.m_s,
+                c: 1.0 / d.m_c,
+                p: 1.0 / d.m_p,
+            },
+            damping: d.damping.map(|c| c / d.omega_e),
+            k_mean: std::array::from_fn(|j| tables.meshes[j].k_avg),
+            k_avg,
+            k_amp,
+            k_phase_cos,
+            k_phase_sin,
+            beta: d.beta,
+            te: d.te_over_p,
+            ratio: d.frequency_ratio,
+            input_per_torque: r.i1 / (jn.i1 * p * we2),
+            output_per_torque: 1.0 / (d.m_c * r.carrier * p * we2),
+            consistent_carrier: params.options.carrier_friction == CarrierFriction::Consistent,
+            tan_alpha,
+            inv_omega_e_sq: 1.0 / we2,
+            planets: Self::PLANETS,
+        };
+        let inputs = Inputs {
+            omega: 1.0,
+            input_torque: d.input_torque,
+            output_torque: d.output_torque,
+        };
+        Ok(Self {
+            tables,
+            constants,
+            lookup,
+            kinks,
+            inputs,
+        })
+    }
+
+    /// The constants of the equations.
+    pub fn constants(&self) -> &ModelConstants {
+        &self.constants
+    }
+    /// The mesh tables the model was built from.
+    pub fn tables(&self) -> &Arc<TrainTables> {
+        &self.tables
+    }
+    /// The current inputs.
+    pub fn inputs(&self) -> &Inputs {
+        &self.inputs
+    }
+
+    /// Sets the inputs (checked: Ω ≥ 0 and finite torques).
+    pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), DynamicsError> {
+        if !(inputs.omega >= 0.0 && inputs.omega.is_finite()) {
+            return Err(DynamicsError::Input {
+                name: "omega",
+                value: inputs.omega,
+                allowed: "finite, >= 0",
+            });
+        }
+        if !inputs.input_torque.is_finite() {
+            return Err(DynamicsError::Input {
+                name: "input_torque",
+                value: inputs.input_torque,
+                allowed: "finite",
+            });
+        }
+        if !inputs.output_torque.is_finite() {
+            return Err(DynamicsError::Input {
+                name: "output_torque",
+                value: inputs.output_torque,
+                allowed: "finite",
+            });
+        }
+        self.inputs = inputs;
+        Ok(())
+    }
+
+    /// Phases of the four meshes [cycles] at stage-I phase `phi` (exact ratios, docs/ARCHITECTURE.md).
+    #[inline]
+    pub fn mesh_phases(&self, phi: f64) -> [f64; 4] {
+        let r = &self.constants.ratio;
+        [phi, phi * r[1], phi * r[2], phi * r[3]]
+    }
+
+    /// Everything the right-hand side needs at one state: stiffness k_j [N/m], friction products, forcing.
+    #[inline]
+    pub(crate) fn mesh_state(
+        &self,
+        phi: f64,
+        limit: Limit,
+    ) -> ([f64; 4], FrictionProducts, Forcing) {
+        let c = &self.constants;
+        let ph = self.mesh_phases(phi);
+        let col = [
+            self.lookup[0].eval(ph[0], limit),
+            self.lookup[1].eval(ph[1], limit),
+            self.lookup[2].eval(ph[2], limit),
+            self.lookup[3].eval(ph[3], limit),
+        ];
+        // One sin/cos per distinct mesh frequency (s–p and r–p share theirs).
+        let sc = sin_cos_cycles;
+        let (s0, c0) = sc(ph[0]);
+        let (s1, c1) = sc(ph[1]);
+        let (s2, c2) = sc(ph[2]);
+        let (s3, c3) = if c.ratio[2] == c.ratio[3] {
+            (s2, c2)
+        } else {
+            sc(ph[3])
+        };
+        let sin = [s0, s1, s2, s3];
+        let cos = [c0, c1, c2, c3];
+        let mut k = [0.0; 4];
+        let mut te = [0.0; 4];
+        let omega = self.inputs.omega;
+        for j in 0..4 {
+            let harmonic = cos[j] * c.k_phase_cos[j] - sin[j] * c.k_phase_sin[j];
+            k[j] = c.k_avg[j] + c.k_amp[j] * harmonic + col[j][0];
+            let w = omega * c.ratio[j];
+            te[j] = c.te[j] * w * w * sin[j];
+        }
+        let fr = FrictionProducts {
+            q1: col[0][1],
+            q2: col[0][2],
+            q3: col[1][1],
+            q4: col[1][2],
+            q6: col[1][3],
+            q5: col[2][1],
+            q7: col[2][2],
+            tan_sp: col[2][3],
+            q8: col[3][1],
+            tan_rp: col[3][2],
+        };
+        let forcing = Forcing {
+            input: c.input_per_torque * self.inputs.input_torque,
+            output: c.output_per_torque * self.inputs.output_torque,
+            te,
+        };
+        (k, fr, forcing)
+    }
+
+    /// Mesh index (I, II, s–p, r–p) of relative coordinate `i`.
+    #[inline]
+    pub fn mesh_of(i: usize) -> usize {
+        match i {
+            0 => 0,
+            1 => 1,
+            _ if i < 2 + Self::PLANETS => 2,
+            _ => 3,
+        }
+    }
+
+    /// Force groups G(j) = (c_j/ω_e) u̇_j + (k_j/ω_e²) f(u_j) [kg] of every coordinate.
+    #[inline]
+    fn force_groups(&self, y: &SVector<f64, S>, k: &[f64; 4], g: &mut [f64]) {
+        let c = &self.constants;
+        let inv_we2 = c.inv_omega_e_sq;
+        let m = Self::COORDS;
+        for i in 0..m {
+            let j = Self::mesh_of(i);
+            g[i] = c.damping[j] * y[m + i] + inv_we2 * k[j] * dead_zone(y[i], c.beta[j]);
+        }
+    }
+
+    fn rhs_with(&self, y: &SVector<f64, S>, dy: &mut SVector<f64, S>, limit: Limit) {
+        let m = Self::COORDS;
+        let (k, fr, forcing) = self.mesh_state(y[Self::PHASE], limit);
+        let mut g = [0.0; S];
+        self.force_groups(y, &k, &mut g[..m]);
+        let mut acc = [0.0; S];
+        accelerations(
+            &self.constants.inv,
+            &fr,
+            &forcing,
+            self.constants.consistent_carrier,
+            &g[..m],
+            &mut acc[..m],
+        );
+        for i in 0..m {
+            dy[i] = y[m + i];
+            dy[m + i] = acc[i];
+        }
+        dy[Self::PHASE] = self.inputs.omega / TAU;
+    }
+
+    /// The force groups G(j) [kg] and the accelerations ü_j [-] at state `y` (for outputs).
+    pub(crate) fn groups_and_accelerations(&self, y: &SVector<f64, S>) -> (Vec<f64>, Vec<f64>) {
+        let m = Self::COORDS;
+        let (k, fr, forcing) = self.mesh_state(y[Self::PHASE], Limit::Plain);
+        let mut g = vec![0.0; m];
+        self.force_groups(y, &k, &mut g);
+        let mut acc = vec![0.0; m];
+        accelerations(
+            &self.constants.inv,
+            &fr,
+            &forcing,
+            self.constants.consistent_carrier,
+            &g,
+            &mut acc,
+        );
+        (g, acc)
+    }
+
+    /// Stiffness k_j [N/m] of the four meshes at stage-I phase `phi`.
+    pub fn stiffness_at(&self, phi: f64) -> [f64; 4] {
+        self.mesh_state(phi, Limit::Plain).0
+    }
+
+    /// Largest |u_j| of the state, or infinity if any state component is not finite.
+    pub fn displacement_norm(y: &SVector<f64, S>) -> f64 {
+        if y.iter().any(|v| !v.is_finite()) {
+            return f64::INFINITY;
+        }
+        (0..Self::COORDS).map(|i| y[i].abs()).fold(0.0, f64::max)
+    }
+}
+
+impl<const S: usize> System<S> for GearTrainModel<S> {
+    #[inline]
+    fn rhs(&self, _t: f64, y: &SVector<f64, S>, dy: &mut SVector<f64, S>) {
+        self.rhs_with(y, dy, Limit::Plain)
+    }
+
+    fn rhs_on_boundary(&self, _t: f64, y: &SVector<f64, S>, dy: &mut SVector<f64, S>, side: Side) {
+        let limit = match side {
+            Side::Before => Limit::Left,
+            Side::After => Limit::Right,
+        };
+        self.rhs_with(y, dy, limit)
+    }
+
+    /// The next mesh-phase kink (contact-zone change, pitch point, pair entry) of any mesh whose tabulated
+    /// columns are not all zero. None at standstill.
+    fn next_boundary(&self, t: f64, y: &SVector<f64, S>) -> Option<f64> {
+        let omega = self.inputs.omega;
+        if !(omega > 0.0) {
+            return None;
+        }
+        let ph = self.mesh_phases(y[Self::PHASE]);
+        let mut best_dphi = f64::INFINITY;
+        for j in 0..4 {
+            let kinks = &self.kinks[j];
+            if kinks.is_empty() {
+                continue;
+            }
+            let frac = ph[j] - floor(ph[j]);
+            // The first kink ahead, more than the phase round-off beyond the current phase (we may sit on one).
+            let ahead = |k: &f64| *k > frac + KINK_TOL;
+            let next = kinks
+                .iter()
+                .copied()
+                .find(ahead)
+                .or_else(|| kinks.iter().map(|k| k + 1.0).find(ahead))
+                .unwrap_or(kinks[0] + 2.0);
+            best_dphi = best_dphi.min((next - frac) / self.constants.ratio[j]);
+        }
+        best_dphi.is_finite().then(|| t + best_dphi * TAU / omega)
+    }
+
+    /// Backlash kinks: u_j − β_j and u_j + β_j of every coordinate.
+    fn n_events(&self) -> usize {
+        2 * Self::COORDS
+    }
+
+    fn events(&self, _t: f64, y: &SVector<f64, S>, g: &mut [f64]) {
+        for i in 0..Self::COORDS {
+            let beta = self.constants.beta[Self::mesh_of(i)];
+            g[2 * i] = y[i] - beta;
+            g[2 * i + 1] = y[i] + beta;
+        }
+    }
+}

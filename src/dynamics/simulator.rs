@@ -1,0 +1,244 @@
+//! [`Simulator`]: the model, the integrator and the time in one value that can be advanced, sampled, cloned and
+//! snapshotted. This is the API the analysis toolkit and the co-simulation facade build on.
+//!
+//! * `advance_to(τ_end)` integrates to exactly τ_end with the mesh-phase step boundaries and the backlash events
+//!   (both switchable in [`SolverParams`]), checking the divergence bound after every step.
+//! * `advance_sampled(τ_end, origin, spacing, f)` also calls `f(τ, y)` at every τ = origin + k·spacing inside the
+//!   interval, interpolated from the dense output (Poincaré sections at τ = nT, uniform samples for spectra).
+//! * `advance_with(τ_end, observer)` hands every accepted step's interpolant to a [`StepObserver`].
+//! * Inputs (Ω, T_in, T_out) may change between calls; the mesh phase is integrated, so a changed Ω continues
+//!   without a phase jump.
+//! * `snapshot()` returns a [`SimulatorState`] (Clone + serde); `restore` on a simulator of the same parameters
+//!   continues bit for bit as the original did.
+
+use std::ops::ControlFlow;
+use std::sync::Arc;
+
+use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
+
+use super::error::DynamicsError;
+use super::model::{DEFAULT_DIVERGENCE_BOUND, GearTrainModel, Inputs};
+use super::outputs::Outputs;
+use super::static_solution::StaticSolution;
+use crate::params::GearTrainParams;
+use crate::solver::{Advance, DenseStep, DormandPrince, SolverParams, Stats, StepObserver};
+use crate::tables::{TrainTables, build_tables};
+
+/// The restorable state of a [`Simulator`]: integrator (τ, y, step size, controller memory, FSAL derivative,
+/// counters), inputs and divergence bound. The parameters and tables are not part of it.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct SimulatorState<const S: usize> {
+    pub solver: DormandPrince<S>,
+    pub inputs: Inputs,
+    pub divergence_bound: f64,
+}
+
+/// A running simulation of the train with N = (S − 5)/4 planets (default: four).
+#[derive(Clone, Debug)]
+pub struct Simulator<const S: usize = 21> {
+    model: GearTrainModel<S>,
+    solver: DormandPrince<S>,
+    divergence_bound: f64,
+}
+
+/// Default integrator settings of a simulation: MODEL.md §5 step 3 (rtol 1e-6, atol 1e-9), mesh-phase
+/// boundaries and backlash events on.
+pub fn default_solver_params() -> SolverParams {
+    SolverParams::default()
+}
+
+impl<const S: usize> Simulator<S> {
+    /// A simulation of `params` (tables built or taken from the cache) at Ω_I = `omega`, started from the static
+    /// solution at τ = 0.
+    pub fn new(
+        params: &GearTrainParams,
+        omega: f64,
+        solver: SolverParams,
+    ) -> Result<Self, DynamicsError> {
+        let tables = build_tables(params)?;
+        Self::with_tables(params, tables, omega, solver)
+    }
+
+    /// As [`Simulator::new`] with tables already built for `params`.
+    pub fn with_tables(
+        params: &GearTrainParams,
+        tables: Arc<TrainTables>,
+        omega: f64,
+        solver: SolverParams,
+    ) -> Result<Self, DynamicsError> {
+        let mut model = GearTrainModel::<S>::new(params, tables)?;
+        let inputs = Inputs {
+            omega,
+            ..*model.inputs()
+        };
+        model.set_inputs(inputs)?;
+        let start = model.static_solution()?;
+        let solver = DormandPrince::new(solver, 0.0, start.state)?;
+        Ok(Self {
+            model,
+            solver,
+            divergence_bound: DEFAULT_DIVERGENCE_BOUND,
+        })
+    }
+
+    /// The model (constants, tables, right-hand side, outputs).
+    pub fn model(&self) -> &GearTrainModel<S> {
+        &self.model
+    }
+    /// Current dimensionless time τ.
+    pub fn tau(&self) -> f64 {
+        self.solver.t()
+    }
+    /// Current state y = [u, u̇, φ_I].
+    pub fn state(&self) -> &SVector<f64, S> {
+        self.solver.y()
+    }
+    /// Current inputs.
+    pub fn inputs(&self) -> &Inputs {
+        self.model.inputs()
+    }
+    /// Integrator work counters since construction.
+    pub fn stats(&self) -> &Stats {
+        self.solver.stats()
+    }
+    /// The bound on |u_j| beyond which `advance_*` stops with [`DynamicsError::Diverged`].
+    pub fn divergence_bound(&self) -> f64 {
+        self.divergence_bound
+    }
+    /// Sets the divergence bound (> 0).
+    pub fn set_divergence_bound(&mut self, bound: f64) -> Result<(), DynamicsError> {
+        if !(bound > 0.0) {
+            return Err(DynamicsError::Input {
+                name: "divergence_bound",
+                value: bound,
+                allowed: "> 0",
+            });
+        }
+        self.divergence_bound = bound;
+        Ok(())
+    }
+
+    /// Changes the inputs from the current time on (the integrator recomputes its derivative).
+    pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), DynamicsError> {
+        self.model.set_inputs(inputs)?;
+        self.solver.invalidate_derivative();
+        Ok(())
+    }
+
+    /// Changes Ω_I only.
+    pub fn set_omega(&mut self, omega: f64) -> Result<(), DynamicsError> {
+        let inputs = Inputs {
+            omega,
+            ..*self.inputs()
+        };
+        self.set_inputs(inputs)
+    }
+
+    /// The static solution at the current inputs.
+    pub fn static_solution(&self) -> Result<StaticSolution<S>, DynamicsError> {
+        self.model.static_solution()
+    }
+
+    /// Restarts at time `tau` from state `y` (e.g. the static solution, or a warm start from another run).
+    pub fn reset(&mut self, tau: f64, y: SVector<f64, S>) -> Result<(), DynamicsError> {
+        if !tau.is_finite() || y.iter().any(|v| !v.is_finite()) {
+            return Err(DynamicsError::Input {
+                name: "state",
+                value: f64::NAN,
+                allowed: "finite τ and y",
+            });
+        }
+        self.solver.reset_state(tau, y);
+        Ok(())
+    }
+
+    /// Integrates to exactly `tau_end`.
+    pub fn advance_to(&mut self, tau_end: f64) -> Result<(), DynamicsError> {
+        self.advance_with(tau_end, &mut crate::solver::NoObserver)
+    }
+
+    /// Integrates to exactly `tau_end`, handing every accepted step's interpolant to `observer` (which may stop
+    /// the run early: then τ is where it stopped).
+    pub fn advance_with<O: StepObserver<S> + ?Sized>(
+        &mut self,
+        tau_end: f64,
+        observer: &mut O,
+    ) -> Result<(), DynamicsError> {
+        let bound = self.divergence_bound;
+        let mut diverged: Option<f64> = None;
+        let mut guard = |step: &DenseStep<S>, y: &SVector<f64, S>| {
+            let norm = GearTrainModel::<S>::displacement_norm(y);
+            if norm > bound {
+                diverged = Some(norm);
+                return ControlFlow::Break(());
+            }
+            observer.on_step(step, y)
+        };
+        let outcome = self.solver.advance_to(&self.model, tau_end, &mut guard)?;
+        if let (Advance::Stopped { t }, Some(value)) = (outcome, diverged) {
+            return Err(DynamicsError::Diverged {
+                tau: t,
+                value,
+                bound,
+            });
+        }
+        Ok(())
+    }
+
+    /// Integrates to exactly `tau_end` and calls `sample(τ_k, y(τ_k))` at every τ_k = origin + k·spacing with
+    /// τ < τ_k ≤ τ_end, from the dense output (τ_k computed as origin + k·spacing, so no drift).
+    pub fn advance_sampled<F: FnMut(f64, &SVector<f64, S>)>(
+        &mut self,
+        tau_end: f64,
+        origin: f64,
+        spacing: f64,
+        mut sample: F,
+    ) -> Result<(), DynamicsError> {
+        if !(spacing > 0.0 && spacing.is_finite()) {
+            return Err(DynamicsError::Input {
+                name: "spacing",
+                value: spacing,
+                allowed: "finite, > 0",
+            });
+        }
+        let first = ((self.tau() - origin) / spacing).floor() as i64 + 1;
+        let mut k = first;
+        let mut y = SVector::<f64, S>::zeros();
+        let mut observer = |step: &DenseStep<S>, _: &SVector<f64, S>| {
+            loop {
+                let t = origin + k as f64 * spacing;
+                if t > step.t1() || t > tau_end {
+                    break;
+                }
+                step.eval_into(t, &mut y);
+                sample(t, &y);
+                k += 1;
+            }
+            ControlFlow::Continue(())
+        };
+        self.advance_with(tau_end, &mut observer)
+    }
+
+    /// The outputs at the current state.
+    pub fn outputs(&self) -> Outputs {
+        self.model.outputs(self.tau(), self.state())
+    }
+
+    /// The restorable state.
+    pub fn snapshot(&self) -> SimulatorState<S> {
+        SimulatorState {
+            solver: self.solver.clone(),
+            inputs: *self.model.inputs(),
+            divergence_bound: self.divergence_bound,
+        }
+    }
+
+    /// Restores a state taken with [`Simulator::snapshot`] from a simulator of the same parameters.
+    pub fn restore(&mut self, state: &SimulatorState<S>) -> Result<(), DynamicsError> {
+        self.model.set_inputs(state.inputs)?;
+        self.solver = state.solver.clone();
+        self.divergence_bound = state.divergence_bound;
+        Ok(())
+    }
+}
