@@ -1,7 +1,9 @@
-//! Speed of the dynamics: the bare right-hand side, the right-hand side inside the integrator, and the wall time
-//! of one Ω point (800 T_I from the static solution, paper case A settings), medians of repeated runs.
+//! Speed of the dynamics: the bare right-hand side, the right-hand side inside the integrator, and the time of
+//! one Ω point (800 T_I from the static solution, default parameters = the paper's §4.1 settings with flash mode
+//! M1), medians of repeated runs. Times are the thread's CPU time (from /proc/thread-self/schedstat, so that other
+//! processes on a shared machine do not inflate them), with the wall time beside them.
 //!
-//! `cargo bench --bench dynamics` (add `-- quick` for fewer repetitions).
+//! `cargo bench --bench dynamics` (add `-- quick` for one repetition).
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -12,23 +14,45 @@ use geartrain::solver::{SolverParams, Stats, System};
 use geartrain::tables::build_tables;
 use nalgebra::SVector;
 
+/// CPU time of this thread [s] (0 where /proc is missing: then only the wall times mean something).
+fn cpu_seconds() -> f64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| {
+            s.split_whitespace()
+                .next()
+                .and_then(|v| v.parse::<f64>().ok())
+        })
+        .map_or(0.0, |ns| ns * 1e-9)
+}
+
+/// Wall and CPU time of `f` [s].
+fn timed(f: impl FnOnce()) -> (f64, f64) {
+    let (wall, cpu) = (Instant::now(), cpu_seconds());
+    f();
+    (wall.elapsed().as_secs_f64(), cpu_seconds() - cpu)
+}
+
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
 }
 
-/// One Ω point: 800 T_I from the static solution. Returns (wall time [s], stats).
-fn omega_point(params: &GearTrainParams, omega: f64, solver: &SolverParams) -> (f64, Stats) {
+/// One Ω point: 800 T_I from the static solution with Poincaré samples at τ = nT. Returns (wall, CPU, stats).
+fn omega_point(params: &GearTrainParams, omega: f64, solver: &SolverParams) -> (f64, f64, Stats) {
     let tables = build_tables(params).expect("tables");
-    let start = Instant::now();
-    let mut sim =
-        Simulator::<21>::with_tables(params, tables, omega, solver.clone()).expect("simulator");
-    let period = std::f64::consts::TAU / omega;
-    let mut last = 0.0;
-    sim.advance_sampled(800.0 * period, 0.0, period, |_, y| last = y[0])
-        .expect("run");
-    black_box(last);
-    (start.elapsed().as_secs_f64(), *sim.stats())
+    let mut stats = Stats::default();
+    let (wall, cpu) = timed(|| {
+        let mut sim =
+            Simulator::<21>::with_tables(params, tables, omega, solver.clone()).expect("simulator");
+        let period = std::f64::consts::TAU / omega;
+        let mut last = 0.0;
+        sim.advance_sampled(800.0 * period, 0.0, period, |_, y| last = y[0])
+            .expect("run");
+        black_box(last);
+        stats = *sim.stats();
+    });
+    (wall, cpu, stats)
 }
 
 fn main() {
@@ -36,48 +60,63 @@ fn main() {
     let runs = if quick { 1 } else { 3 };
     let params = GearTrainParams::default();
     let tables = build_tables(&params).expect("tables");
-    let model = FourPlanetModel::new(&params, tables.clone()).expect("model");
+    let model = FourPlanetModel::new(&params, tables).expect("model");
     let y0 = model.static_solution().expect("static").state;
 
     // Bare right-hand side: 2e6 evaluations at states whose phase advances (all table intervals are visited).
     let n_bare = 2_000_000usize;
-    let bare: Vec<f64> = (0..5)
+    let bare: Vec<(f64, f64)> = (0..5)
         .map(|_| {
             let mut y: SVector<f64, 21> = y0;
             let mut dy = SVector::<f64, 21>::zeros();
-            let start = Instant::now();
-            for i in 0..n_bare {
-                y[20] = i as f64 * 1.3e-4;
-                y[10] = (i & 7) as f64 * 0.1;
-                model.rhs(0.0, black_box(&y), &mut dy);
-                black_box(&dy);
-            }
-            n_bare as f64 / start.elapsed().as_secs_f64()
+            let (wall, cpu) = timed(|| {
+                for i in 0..n_bare {
+                    y[20] = i as f64 * 1.3e-4;
+                    y[10] = (i & 7) as f64 * 0.1;
+                    model.rhs(0.0, black_box(&y), &mut dy);
+                    black_box(&dy);
+                }
+            });
+            (n_bare as f64 / cpu, n_bare as f64 / wall)
         })
         .collect();
-    let bare = median(bare);
+    let bare_wall = median(bare.iter().map(|b| b.1).collect());
+    let bare = median(bare.iter().map(|b| b.0).collect());
 
+    println!("dynamics benchmark (default parameters, rtol 1e-6, atol 1e-9; medians of {runs})");
     println!(
-        "dynamics benchmark (paper case A defaults, rtol 1e-6, atol 1e-9, boundaries + backlash events on)"
+        "bare RHS: {:.2} M evaluations/s of CPU time ({:.2} M/s of wall time)",
+        bare / 1e6,
+        bare_wall / 1e6
     );
-    println!("bare RHS: {:.2} M evaluations/s", bare / 1e6);
     let solver = SolverParams::default();
-    let mut no_events = solver.clone();
-    no_events.locate_events = false;
-    no_events.use_boundaries = false;
+    let plain = SolverParams {
+        locate_events: false,
+        use_boundaries: false,
+        ..SolverParams::default()
+    };
     println!(
-        "{:>6} {:>10} {:>12} {:>10} {:>10} {:>9} {:>14} {:>12}",
-        "Omega", "variant", "wall [s]", "RHS", "accepted", "rejected", "RHS/s [M]", "of bare"
+        "{:>6} {:>8} {:>8} {:>8} {:>10} {:>10} {:>9} {:>10} {:>8}",
+        "Omega",
+        "variant",
+        "CPU [s]",
+        "wall [s]",
+        "RHS",
+        "accepted",
+        "rejected",
+        "RHS/s [M]",
+        "of bare"
     );
     for omega in [0.05, 0.62, 1.5] {
-        for (name, s) in [("default", &solver), ("plain", &no_events)] {
-            let results: Vec<(f64, Stats)> =
+        for (name, s) in [("default", &solver), ("plain", &plain)] {
+            let results: Vec<(f64, f64, Stats)> =
                 (0..runs).map(|_| omega_point(&params, omega, s)).collect();
             let wall = median(results.iter().map(|r| r.0).collect());
-            let stats = results[0].1;
-            let rate = stats.n_function as f64 / wall;
+            let cpu = median(results.iter().map(|r| r.1).collect());
+            let stats = results[0].2;
+            let rate = stats.n_function as f64 / cpu;
             println!(
-                "{omega:>6} {name:>10} {wall:>12.3} {:>10} {:>10} {:>9} {:>14.2} {:>11.0}%",
+                "{omega:>6} {name:>8} {cpu:>8.3} {wall:>8.3} {:>10} {:>10} {:>9} {:>10.2} {:>7.0}%",
                 stats.n_function,
                 stats.n_accepted,
                 stats.n_rejected,
@@ -86,7 +125,8 @@ fn main() {
             );
         }
     }
+    println!("(default: mesh-phase step boundaries and backlash events; plain: neither;");
     println!(
-        "(\"plain\": no step boundaries, no event location; \"of bare\": in-integrator rate / bare RHS rate)"
+        " RHS/s: evaluations per CPU second inside the integrator; of bare: that rate / the bare RHS rate)"
     );
 }

@@ -425,3 +425,104 @@ fn divergence_guard_stops_with_the_time() {
         other => panic!("expected divergence, got {other:?}"),
     }
 }
+
+/// A13: with the crack (q = 1.0 mm, ν = 70°) the first-harmonic stiffness of stage I carries the crack's deviation
+/// from the healthy table, k = k_avg + k_amp cos(·) + Δk_crack, once per I1 revolution (29 mesh cycles); with
+/// `full_table` it is the tabulated k_sum. Checked away from the jumps (pair entry/exit) of the tables.
+#[test]
+fn crack_deviation_and_full_table_stiffness() {
+    use geartrain::params::{Crack, StiffnessRepresentation};
+    let mut params = GearTrainParams::default();
+    params.crack = Some(Crack::from_mm_deg(1.0, 70.0));
+    let tables = build_tables(&params).unwrap();
+    let cracked = Model::new(&params, tables.clone()).unwrap();
+    let healthy_table = tables
+        .stage_i_healthy
+        .as_ref()
+        .expect("a cracked train keeps its healthy stage-I table");
+    let table = &tables.meshes[0];
+    assert_eq!(table.cycles, 29);
+    let near_jump = |phi: f64| {
+        let f = phi.rem_euclid(1.0);
+        [
+            0.0,
+            1.0,
+            table.exit_phase.rem_euclid(1.0),
+            table.pitch_phase.rem_euclid(1.0),
+        ]
+        .iter()
+        .any(|j| (f - j).abs() < 2.0 / table.points_per_cycle as f64)
+    };
+    let mut worst: f64 = 0.0;
+    let mut deepest: f64 = 0.0;
+    let mut far_from_crack: f64 = 0.0;
+    for i in 0..29 * 97 {
+        let phi = (i as f64 + 0.5) / 97.0;
+        if near_jump(phi) {
+            continue;
+        }
+        let harmonic = healthy_table.k_avg
+            + healthy_table.k_amp * (std::f64::consts::TAU * phi + healthy_table.k_phase).cos();
+        let delta = tables.crack_deviation(phi);
+        let k = cracked.stiffness_at(phi)[0];
+        worst = worst.max((k - harmonic - delta).abs() / healthy_table.k_avg);
+        deepest = deepest.min(delta);
+        if (3.0..26.0).contains(&phi) {
+            far_from_crack = far_from_crack.max(delta.abs());
+        }
+    }
+    println!(
+        "Δk_crack: deepest {deepest:e} N/m; largest |Δk| far from the cracked tooth {far_from_crack:e} N/m"
+    );
+    assert!(
+        worst < 1e-9,
+        "first harmonic + Δk differs by {worst:e} (relative)"
+    );
+    // MODEL.md §6: the q = 1.0 mm crack lowers the worst-position pair stiffness to ×0.745.
+    assert!(
+        deepest < -0.05 * healthy_table.k_avg,
+        "the crack must lower the stiffness"
+    );
+    assert_eq!(
+        far_from_crack, 0.0,
+        "Δk vanishes while the cracked tooth is out of mesh"
+    );
+
+    params.options.stiffness_repr = StiffnessRepresentation::FullTable;
+    let full = Model::new(&params, tables.clone()).unwrap();
+    for i in 0..29 * 13 {
+        let phi = (i as f64 + 0.37) / 13.0;
+        if near_jump(phi) {
+            continue;
+        }
+        let k = full.stiffness_at(phi);
+        let phases = full.mesh_phases(phi);
+        for j in 0..4 {
+            let expected = tables.meshes[j].sample(phases[j]).k_sum;
+            let tj = &tables.meshes[j];
+            let fj = phases[j].rem_euclid(1.0);
+            let jumps = [
+                0.0,
+                1.0,
+                tj.exit_phase.rem_euclid(1.0),
+                tj.pitch_phase.rem_euclid(1.0),
+            ];
+            if jumps
+                .iter()
+                .any(|x| (fj - x).abs() < 2.0 / tj.points_per_cycle as f64)
+            {
+                continue;
+            }
+            assert!(
+                (k[j] - expected).abs() < 1e-9 * expected,
+                "mesh {j} at φ_I = {phi}: {} vs {expected}",
+                k[j]
+            );
+        }
+    }
+    // A short cracked run stays bounded.
+    let mut sim =
+        Simulator::<21>::with_tables(&params, tables, 1.0, SolverParams::default()).unwrap();
+    sim.advance_to(29.0 * std::f64::consts::TAU).unwrap();
+    assert!(Model::displacement_norm(sim.state()) < 20.0);
+}

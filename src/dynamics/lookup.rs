@@ -11,15 +11,23 @@
 /// Number of columns held per row.
 pub const COLUMNS: usize = 4;
 
-/// One grid interval: value = a + b·t for t < `split`, a2 + b2·t beyond it (t ∈ [0, 1) inside the interval).
+/// One linear piece: value = a + b·t, t ∈ [0, 1) inside its grid interval (8 values: one cache line).
 #[derive(Clone, Copy, Debug)]
-struct Interval {
+#[repr(align(64))]
+struct Piece {
     a: [f64; COLUMNS],
     b: [f64; COLUMNS],
-    split: f64,
-    a2: [f64; COLUMNS],
-    b2: [f64; COLUMNS],
 }
+
+/// The second piece of an interval that contains a jump, beyond `split` (t units).
+#[derive(Clone, Copy, Debug)]
+struct Split {
+    split: f64,
+    piece: Piece,
+}
+
+/// No split in this interval.
+const NO_SPLIT: u32 = u32::MAX;
 
 /// Which one-sided value to take exactly on a jump.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -37,7 +45,11 @@ pub enum Limit {
 pub struct JumpTable {
     points_per_cycle: f64,
     rows: f64,
-    intervals: Vec<Interval>,
+    /// The piece before any jump, one per grid interval.
+    pieces: Vec<Piece>,
+    /// Index into `splits` per interval, or `NO_SPLIT` (jumps are two or three per cycle: kept apart).
+    split_index: Vec<u32>,
+    splits: Vec<Split>,
 }
 
 /// Phases closer than this [grid intervals] to a grid node count as on the node.
@@ -71,52 +83,41 @@ impl JumpTable {
             }
             (a, b)
         };
-        let intervals = (0..n as isize)
-            .map(|i| {
-                let lo = i as f64;
-                // A jump strictly inside (lo, lo + 1], in local units; on the right node counts as inside.
-                let inside = jump_pos
-                    .iter()
-                    .map(|&p| p - lo)
-                    .find(|&d| d > NODE_TOL && d <= 1.0 + NODE_TOL);
-                let plain = line_from(i, i + 1, i);
-                match inside {
-                    None => Interval {
-                        a: plain.0,
-                        b: plain.1,
-                        split: 2.0,
-                        a2: plain.0,
-                        b2: plain.1,
-                    },
-                    Some(d) if d >= 1.0 - NODE_TOL => {
-                        // The right node belongs to the next regime: extrapolate from the left.
-                        let left = line_from(i - 1, i, i);
-                        Interval {
-                            a: left.0,
-                            b: left.1,
-                            split: 2.0,
-                            a2: left.0,
-                            b2: left.1,
-                        }
-                    }
-                    Some(d) => {
-                        let left = line_from(i - 1, i, i);
-                        let right = line_from(i + 1, i + 2, i);
-                        Interval {
-                            a: left.0,
-                            b: left.1,
-                            split: d,
-                            a2: right.0,
-                            b2: right.1,
-                        }
-                    }
+        let mut pieces = Vec::with_capacity(n);
+        let mut split_index = Vec::with_capacity(n);
+        let mut splits = Vec::new();
+        for i in 0..n as isize {
+            let lo = i as f64;
+            // A jump strictly inside (lo, lo + 1], in local units; on the right node counts as inside.
+            let inside = jump_pos
+                .iter()
+                .map(|&p| p - lo)
+                .find(|&d| d > NODE_TOL && d <= 1.0 + NODE_TOL);
+            let (a, b) = match inside {
+                None => line_from(i, i + 1, i),
+                // The right node (or the part beyond the split) belongs to the next regime: extrapolate from
+                // the left for the first piece.
+                Some(_) => line_from(i - 1, i, i),
+            };
+            pieces.push(Piece { a, b });
+            match inside {
+                Some(d) if d < 1.0 - NODE_TOL => {
+                    let (a, b) = line_from(i + 1, i + 2, i);
+                    split_index.push(splits.len() as u32);
+                    splits.push(Split {
+                        split: d,
+                        piece: Piece { a, b },
+                    });
                 }
-            })
-            .collect();
+                _ => split_index.push(NO_SPLIT),
+            }
+        }
         Self {
             points_per_cycle: ppc,
             rows: n as f64,
-            intervals,
+            pieces,
+            split_index,
+            splits,
         }
     }
 
@@ -127,33 +128,31 @@ impl JumpTable {
         let x = x - self.rows * super::cycles::floor(x / self.rows);
         let mut i = x as usize;
         let mut t = x - i as f64;
-        if i >= self.intervals.len() {
+        if i >= self.pieces.len() {
             i = 0;
             t = 0.0;
         }
         // Exactly on a node that is a jump, the left limit is the previous interval's end.
         if limit == Limit::Left && t < NODE_TOL {
-            i = if i == 0 {
-                self.intervals.len() - 1
-            } else {
-                i - 1
-            };
+            i = if i == 0 { self.pieces.len() - 1 } else { i - 1 };
             t = 1.0;
         }
-        let iv = &self.intervals[i];
-        let second = match limit {
-            Limit::Left => t > iv.split + NODE_TOL,
-            Limit::Right => t >= iv.split - NODE_TOL,
-            Limit::Plain => t >= iv.split,
-        };
-        let (a, b) = if second {
-            (&iv.a2, &iv.b2)
-        } else {
-            (&iv.a, &iv.b)
-        };
+        let mut piece = &self.pieces[i];
+        let si = self.split_index[i];
+        if si != NO_SPLIT {
+            let sp = &self.splits[si as usize];
+            let second = match limit {
+                Limit::Left => t > sp.split + NODE_TOL,
+                Limit::Right => t >= sp.split - NODE_TOL,
+                Limit::Plain => t >= sp.split,
+            };
+            if second {
+                piece = &sp.piece;
+            }
+        }
         let mut out = [0.0; COLUMNS];
         for k in 0..COLUMNS {
-            out[k] = a[k] + b[k] * t;
+            out[k] = piece.a[k] + piece.b[k] * t;
         }
         out
     }

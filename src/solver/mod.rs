@@ -394,11 +394,16 @@ impl<const N: usize> DormandPrince<N> {
             non_finite_in_a_row = 0;
             // Look for events in every trial (also one that failed the error test, whose interpolant still
             // brackets the kink well enough): a trial that crosses one is redone to end on it.
-            if n_events > 0 {
-                self.fill_dense(h);
+            let mut dense_filled = false;
+            if n_events > 0 && !(on_event && precise_root) {
                 let sc = &mut self.scratch;
                 system.events(self.t + h, &sc.y_new, &mut sc.g_end);
-                if !(on_event && precise_root) {
+                let any_crossing =
+                    (0..n_events).any(|i| events::crosses(self.g_start[i], sc.g_end[i]));
+                if any_crossing {
+                    self.fill_dense(h);
+                    dense_filled = true;
+                    let sc = &mut self.scratch;
                     if let Some((index, t_root)) = events::earliest_event(
                         system,
                         &sc.dense,
@@ -416,6 +421,9 @@ impl<const N: usize> DormandPrince<N> {
                         }
                     }
                 }
+            } else if n_events > 0 {
+                let sc = &mut self.scratch;
+                system.events(self.t + h, &sc.y_new, &mut sc.g_end);
             }
             if err > 1.0 {
                 self.stats.n_rejected += 1;
@@ -424,7 +432,7 @@ impl<const N: usize> DormandPrince<N> {
                 on_event = false;
                 continue;
             }
-            if n_events == 0 {
+            if !dense_filled {
                 self.fill_dense(h);
             }
             // Accept.
