@@ -17,6 +17,30 @@ pub struct LineChart {
     pub series: Vec<Series>,
     /// Image size [px].
     pub size: (u32, u32),
+    /// Where the legend box sits inside the plot area.
+    pub legend: LegendPosition,
+}
+
+/// Position of the legend inside the plot area.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LegendPosition {
+    UpperLeft,
+    UpperRight,
+    MiddleRight,
+    LowerLeft,
+    LowerRight,
+}
+
+impl LegendPosition {
+    fn to_plotters(self) -> SeriesLabelPosition {
+        match self {
+            LegendPosition::UpperLeft => SeriesLabelPosition::UpperLeft,
+            LegendPosition::UpperRight => SeriesLabelPosition::UpperRight,
+            LegendPosition::MiddleRight => SeriesLabelPosition::MiddleRight,
+            LegendPosition::LowerLeft => SeriesLabelPosition::LowerLeft,
+            LegendPosition::LowerRight => SeriesLabelPosition::LowerRight,
+        }
+    }
 }
 
 impl LineChart {
@@ -32,7 +56,14 @@ impl LineChart {
             y_label: y_label.into(),
             series: Vec::new(),
             size: (1200, 700),
+            legend: LegendPosition::LowerRight,
         }
+    }
+
+    /// Sets the legend position (builder style).
+    pub fn with_legend(mut self, legend: LegendPosition) -> Self {
+        self.legend = legend;
+        self
     }
 
     /// Adds a curve (builder style).
@@ -105,14 +136,18 @@ pub fn draw_line_chart(chart: &LineChart, path: &Path) -> Result<(), PlotError> 
         .y_label_formatter(&|v| format!("{v:.3e}"))
         .draw()
         .map_err(|e| backend_error(&e))?;
+    // plotters polygonises lines wider than 1 px, which draws spikes where a dense curve doubles back within a
+    // pixel (vertical jumps of a stiffness table); dense series are therefore drawn 1 px wide.
+    let plot_width = chart.size.0 as usize;
     for (i, s) in chart.series.iter().enumerate() {
         let colour = series_colour(i);
+        let width = if s.x.len() > plot_width / 4 { 1 } else { 2 };
         let points =
             s.x.iter()
                 .zip(&s.y)
                 .filter(|(x, y)| x.is_finite() && y.is_finite())
                 .map(|(x, y)| (*x, *y));
-        ctx.draw_series(LineSeries::new(points, colour.stroke_width(2)))
+        ctx.draw_series(LineSeries::new(points, colour.stroke_width(width)))
             .map_err(|e| backend_error(&e))?
             .label(s.label.as_str())
             .legend(move |(x, y)| {
@@ -123,7 +158,7 @@ pub fn draw_line_chart(chart: &LineChart, path: &Path) -> Result<(), PlotError> 
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .label_font(("sans-serif", 18))
-        .position(SeriesLabelPosition::LowerRight)
+        .position(chart.legend.to_plotters())
         .draw()
         .map_err(|e| backend_error(&e))?;
     root.present().map_err(|e| backend_error(&e))?;

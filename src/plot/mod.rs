@@ -9,7 +9,7 @@ pub mod lines;
 pub mod response;
 pub mod spectrum;
 
-pub use lines::{LineChart, draw_line_chart};
+pub use lines::{LegendPosition, LineChart, draw_line_chart};
 
 use std::path::PathBuf;
 use thiserror::Error;

@@ -1,0 +1,182 @@
+//! `gearsim figures`: the paper's stiffness figures. Fig. 3: stage-I TVMS, healthy and with cracks
+//! q = 0.5, 1.0, 1.5 mm at ν = 70°. Fig. 4: stage-I resultant stiffness with and without flash temperature,
+//! healthy and cracked (q = 1.0 mm). Each PNG comes with the CSV of the plotted curves.
+
+use crate::output::{CliError, ensure_dir, load_params, write_csv};
+use crate::stiffness::{FlashArg, case_params, tables_for};
+use geartrain::params::GearTrainParams;
+use geartrain::plot::{LegendPosition, LineChart, Series, draw_line_chart};
+use geartrain::tables::MeshId;
+use std::path::{Path, PathBuf};
+
+/// Options of `gearsim figures`.
+#[derive(Debug, clap::Args)]
+pub struct FiguresArgs {
+    /// Output directory for the PNG and CSV files.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Flash-temperature mode of the "with flash" curves of Fig. 4 (MODEL.md §4.5; M1 is the default mode).
+    #[arg(long, value_enum, ignore_case = true, default_value = "m1")]
+    pub flash: FlashArg,
+    /// Mesh cycles of stage I shown, starting where the cracked tooth enters contact (1 to 29).
+    #[arg(long, value_name = "N", default_value_t = 3)]
+    pub cycles: usize,
+    /// Parameter file (TOML or JSON); missing fields take the paper's defaults.
+    #[arg(long, value_name = "FILE")]
+    pub params: Option<PathBuf>,
+}
+
+/// One curve of a figure: legend label and case (crack length [mm], flash mode).
+struct Case {
+    label: String,
+    crack_q_mm: Option<f64>,
+    flash: FlashArg,
+}
+
+/// Stage-I k_t and k_sum of each case over the first `cycles` mesh cycles: (phase, [k_t per case], [k_sum]).
+fn stage_i_curves(
+    base: &GearTrainParams,
+    cases: &[Case],
+    cycles: usize,
+) -> Result<(Vec<f64>, Vec<Vec<f64>>, Vec<Vec<f64>>), CliError> {
+    let mut phase = Vec::new();
+    let (mut k_t, mut k_sum) = (Vec::new(), Vec::new());
+    for case in cases {
+        let params = case_params(base, case.crack_q_mm, None, case.flash)?;
+        let tables = tables_for(&params, &format!("figure case `{}`", case.label))?;
+        let table = tables.mesh(MeshId::I);
+        let n = table.points_per_cycle * cycles;
+        // A healthy table has one cycle; its lookup is periodic, so sample it on the same phases.
+        phase = (0..n)
+            .map(|i| i as f64 / table.points_per_cycle as f64)
+            .collect();
+        k_t.push(phase.iter().map(|&p| table.sample(p).k_t).collect());
+        k_sum.push(phase.iter().map(|&p| table.sample(p).k_sum).collect());
+    }
+    Ok((phase, k_t, k_sum))
+}
+
+/// CSV column name of a legend label: lower case, every run of other characters than letters, digits and '.'
+/// replaced by one '_' ("crack q = 1.0 mm, flash M1" → "crack_q_1.0_mm_flash_m1").
+fn column_name(label: &str) -> String {
+    let mut name = String::new();
+    for c in label.chars().flat_map(char::to_lowercase) {
+        if c.is_ascii_alphanumeric() || c == '.' {
+            name.push(c);
+        } else if !name.is_empty() && !name.ends_with('_') {
+            name.push('_');
+        }
+    }
+    name.trim_end_matches('_').to_string()
+}
+
+/// Draws one figure and writes its CSV (phase, then one column per curve).
+fn figure(
+    dir: &Path,
+    name: &str,
+    title: &str,
+    y_label: &str,
+    phase: &[f64],
+    curves: Vec<(String, Vec<f64>)>,
+) -> Result<(), CliError> {
+    let mut header = vec!["phase".to_string()];
+    header.extend(curves.iter().map(|(label, _)| column_name(label)));
+    let header_refs: Vec<&str> = header.iter().map(String::as_str).collect();
+    let rows = (0..phase.len()).map(|i| {
+        let mut row = vec![phase[i]];
+        row.extend(curves.iter().map(|(_, y)| y[i]));
+        row
+    });
+    write_csv(&dir.join(format!("{name}.csv")), &header_refs, rows)?;
+    let mut chart = LineChart::new(
+        title,
+        "mesh phase φ_I [cycles] (cracked tooth enters at 0)",
+        y_label,
+    )
+    .with_legend(LegendPosition::MiddleRight);
+    for (label, y) in curves {
+        chart = chart.with_series(Series::new(label, phase.to_vec(), y));
+    }
+    draw_line_chart(&chart, &dir.join(format!("{name}.png")))?;
+    Ok(())
+}
+
+/// Runs `gearsim figures`.
+pub fn run(args: &FiguresArgs) -> Result<(), CliError> {
+    if !(1..=29).contains(&args.cycles) {
+        return Err(CliError::Option {
+            option: "--cycles".into(),
+            value: args.cycles.to_string(),
+            reason: "allowed range 1 ..= 29 (one I1 revolution)".into(),
+        });
+    }
+    if args.flash == FlashArg::Off {
+        return Err(CliError::Option {
+            option: "--flash".into(),
+            value: "off".into(),
+            reason: "Fig. 4 compares with and without flash: choose m1, m2 or m3".into(),
+        });
+    }
+    let base = load_params(args.params.as_deref())?;
+    ensure_dir(&args.out)?;
+
+    let fig3: Vec<Case> = [None, Some(0.5), Some(1.0), Some(1.5)]
+        .into_iter()
+        .map(|q| Case {
+            label: q.map_or("healthy".to_string(), |q| format!("crack q = {q} mm")),
+            crack_q_mm: q,
+            flash: FlashArg::Off,
+        })
+        .collect();
+    let (phase, k_t, _) = stage_i_curves(&base, &fig3, args.cycles)?;
+    let curves = fig3.iter().map(|c| c.label.clone()).zip(k_t).collect();
+    figure(
+        &args.out,
+        "fig3_tvms_crack",
+        "Fig. 3: stage I time-varying mesh stiffness k_t, crack angle ν = 70°",
+        "k_t [N/m]",
+        &phase,
+        curves,
+    )?;
+
+    let mode = format!("{:?}", args.flash);
+    let fig4 = [
+        ("healthy, no flash", None, FlashArg::Off),
+        ("healthy, flash", None, args.flash),
+        ("crack q = 1.0 mm, no flash", Some(1.0), FlashArg::Off),
+        ("crack q = 1.0 mm, flash", Some(1.0), args.flash),
+    ]
+    .map(|(label, q, flash)| Case {
+        label: format!(
+            "{label}{}",
+            if flash == FlashArg::Off {
+                String::new()
+            } else {
+                format!(" {mode}")
+            }
+        ),
+        crack_q_mm: q,
+        flash,
+    });
+    let (phase, _, k_sum) = stage_i_curves(&base, &fig4, args.cycles)?;
+    let curves = fig4.iter().map(|c| c.label.clone()).zip(k_sum).collect();
+    figure(
+        &args.out,
+        "fig4_resultant_flash",
+        &format!(
+            "Fig. 4: stage I resultant stiffness k_sum without and with flash temperature ({mode})"
+        ),
+        "k_sum [N/m]",
+        &phase,
+        curves,
+    )?;
+    println!(
+        "wrote {}",
+        args.out.join("fig3_tvms_crack.{png,csv}").display()
+    );
+    println!(
+        "wrote {}",
+        args.out.join("fig4_resultant_flash.{png,csv}").display()
+    );
+    Ok(())
+}
