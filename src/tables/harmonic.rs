@@ -7,9 +7,12 @@
 pub fn first_harmonic(values: &[f64], points_per_cycle: usize) -> (f64, f64, f64) {
     let n = values.len() as f64;
     let step = std::f64::consts::TAU / points_per_cycle as f64;
+    // cos and sin repeat every cycle: compute them once.
+    let basis: Vec<(f64, f64)> = (0..points_per_cycle)
+        .map(|i| (step * i as f64).sin_cos())
+        .collect();
     let (mut sum, mut a, mut b) = (0.0, 0.0, 0.0);
-    for (i, &k) in values.iter().enumerate() {
-        let (sin, cos) = (step * i as f64).sin_cos();
+    for (&k, &(sin, cos)) in values.iter().zip(basis.iter().cycle()) {
         sum += k;
         a += k * cos;
         b += k * sin;
