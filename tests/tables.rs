@@ -1,7 +1,9 @@
 //! Mesh tables against MODEL.md §6 (within 1 % where it gives a number), the derived groups of §4.10, the
 //! tribology ranges along the stage-I path, the flash-mode ratios, the crack tables and the O(1) lookup.
 
-use geartrain::params::{Crack, DampingMass, FrictionArm, GearTrainParams, ThermalMode};
+use geartrain::params::{
+    CombinationLaw, Crack, DampingMass, FrictionArm, GearTrainParams, ThermalMode,
+};
 use geartrain::tables::{MeshId, MeshTable, build_tables, build_tables_uncached, pair_contacts};
 use geartrain::tribology::{contact_compliance, effective_radius, hertz_half_width};
 use proptest::prelude::*;
@@ -204,6 +206,42 @@ fn flash_modes_reduce_stiffness_as_model_says() {
     assert!(double < single, "double {double}, single {single}");
     close("M2 double-tooth reduction", double, -0.71, 0.03);
     close("M2 single-tooth reduction", single, -0.58, 0.03);
+}
+
+#[test]
+fn thermal_mode_m3_kappa_and_additive_law() {
+    let k0 = build_tables(&params(ThermalMode::Off, None))
+        .unwrap()
+        .mesh(MeshId::I)
+        .k_avg;
+    // MODEL.md §4.5 table: M3 ("contact + base circle") reduces the stage-I k_avg by 97 %.
+    let m3 = build_tables(&params(ThermalMode::M3, None)).unwrap();
+    close(
+        "k_avg M3 / healthy",
+        m3.mesh(MeshId::I).k_avg / k0,
+        0.03,
+        0.05,
+    );
+    // κ_th = 0 switches the thermal deformation off: k_sum = k_t (eq. (21) is proportional to κ_th).
+    let mut zero = params(ThermalMode::M2, None);
+    zero.options.kappa_th = 0.0;
+    let t = build_tables(&zero).unwrap();
+    assert!(
+        t.meshes
+            .iter()
+            .all(|m| m.rows().iter().all(|r| r.k_sum == r.k_t))
+    );
+    // A larger κ_th deforms more and lowers k_sum further.
+    let mut double = params(ThermalMode::M1, None);
+    double.options.kappa_th = 2.0;
+    let m1 = build_tables(&params(ThermalMode::M1, None)).unwrap();
+    assert!(build_tables(&double).unwrap().mesh(MeshId::I).k_avg < m1.mesh(MeshId::I).k_avg);
+    // The additive reading of eq. (1) (A1) raises the stiffness above k_t, which contradicts the paper.
+    let mut additive = params(ThermalMode::M2, None);
+    additive.options.combination = CombinationLaw::Additive;
+    let a = build_tables(&additive).unwrap();
+    assert!(a.mesh(MeshId::I).rows().iter().all(|r| r.k_sum >= r.k_t));
+    assert!(a.mesh(MeshId::I).k_avg > k0);
 }
 
 #[test]
