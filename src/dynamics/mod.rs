@@ -29,5 +29,5 @@ pub mod static_solution;
 pub use error::DynamicsError;
 pub use model::{FourPlanetModel, GearTrainModel, Inputs, ModelConstants, dead_zone};
 pub use outputs::{BodyAccelerations, Contact, MeshOutput, Outputs};
-pub use simulator::{Simulator, SimulatorState, default_solver_params};
+pub use simulator::{FourPlanetSimulator, Simulator, SimulatorState, default_solver_params};
 pub use static_solution::StaticSolution;
