@@ -691,3 +691,26 @@ mod operating_point {
         );
     }
 }
+
+#[test]
+fn paper_cases_set_flash_and_crack() {
+    use geartrain::analysis::cases::{case_params, parse_case};
+    use geartrain::params::{GearTrainParams, ThermalMode};
+    let base = GearTrainParams::default();
+    let a = case_params(&base, ReferenceCase::A);
+    assert_eq!((a.options.thermal_mode, a.crack), (ThermalMode::Off, None));
+    let b = case_params(&a, ReferenceCase::B);
+    // B restores flash temperature even from a no-flash base (mode M1, MODEL.md A2 default)
+    assert_eq!((b.options.thermal_mode, b.crack), (ThermalMode::M1, None));
+    let c = case_params(&base, ReferenceCase::C);
+    let crack = c.crack.expect("case C is cracked");
+    // MODEL.md §7: q = 1.0 mm, ν = 70°
+    assert_relative_eq!(crack.length, 1.0e-3, epsilon = 1e-15);
+    assert_relative_eq!(crack.angle, 70f64.to_radians(), epsilon = 1e-15);
+    assert_eq!(c.options.thermal_mode, ThermalMode::M1);
+    for p in [&a, &b, &c] {
+        p.validate().expect("each case is a valid parameter set");
+    }
+    assert_eq!(parse_case("c"), Some(ReferenceCase::C));
+    assert_eq!(parse_case("D"), None);
+}

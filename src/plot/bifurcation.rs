@@ -1,7 +1,7 @@
 //! Bifurcation diagram: section samples against the swept parameter, each point coloured by the regime the
 //! classifier gave its parameter value (the paper's Figs 6 and 11, with the regimes computed rather than by eye).
 
-use super::spectrum::backend_error;
+use super::axes::{AxesStyle, backend_error, draw_axes};
 use super::{PlotError, finite_range};
 use crate::analysis::classify::RegimeFamily;
 use plotters::prelude::*;
@@ -52,20 +52,18 @@ pub fn draw_bifurcation(diagram: &BifurcationDiagram, path: &Path) -> Result<(),
     let err = |e: &dyn std::fmt::Display| backend_error(&diagram.title, path, e);
     let root = BitMapBackend::new(path, (1400, 800)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
-    let mut ctx = ChartBuilder::on(&root)
-        .caption(&diagram.title, ("sans-serif", 28))
-        .margin(20)
-        .x_label_area_size(55)
-        .y_label_area_size(80)
-        .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))
-        .map_err(|e| err(&e))?;
-    ctx.configure_mesh()
-        .x_desc(&diagram.x_label)
-        .y_desc(&diagram.y_label)
-        .label_style(("sans-serif", 18))
-        .axis_desc_style(("sans-serif", 22))
-        .draw()
-        .map_err(|e| err(&e))?;
+    let labels = (diagram.x_label.as_str(), diagram.y_label.as_str());
+    let y_range = (y0 - pad)..(y1 + pad);
+    let mut ctx = draw_axes(
+        &root,
+        AxesStyle::Figure,
+        &diagram.title,
+        labels,
+        x0..x1,
+        y_range,
+        None,
+        path,
+    )?;
     for family in FAMILIES {
         let colour = regime_colour(family);
         let mut subset = finite().filter(|p| p.2 == family).peekable();

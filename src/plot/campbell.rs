@@ -2,7 +2,7 @@
 //! origin) over the mesh frequency Ω_I; a crossing is a candidate resonance.
 
 use super::PlotError;
-use super::spectrum::backend_error;
+use super::axes::{AxesStyle, backend_error, draw_axes};
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -52,20 +52,18 @@ pub fn draw_campbell(diagram: &CampbellDiagram, path: &Path) -> Result<(), PlotE
     let err = |e: &dyn std::fmt::Display| backend_error(&diagram.title, path, e);
     let root = BitMapBackend::new(path, (1200, 800)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
-    let mut ctx = ChartBuilder::on(&root)
-        .caption(&diagram.title, ("sans-serif", 28))
-        .margin(20)
-        .x_label_area_size(55)
-        .y_label_area_size(80)
-        .build_cartesian_2d(0.0..diagram.omega_max, 0.0..diagram.frequency_max)
-        .map_err(|e| err(&e))?;
-    ctx.configure_mesh()
-        .x_desc(&diagram.x_label)
-        .y_desc(&diagram.y_label)
-        .label_style(("sans-serif", 18))
-        .axis_desc_style(("sans-serif", 22))
-        .draw()
-        .map_err(|e| err(&e))?;
+    let labels = (diagram.x_label.as_str(), diagram.y_label.as_str());
+    let (x, y) = (0.0..diagram.omega_max, 0.0..diagram.frequency_max);
+    let mut ctx = draw_axes(
+        &root,
+        AxesStyle::Figure,
+        &diagram.title,
+        labels,
+        x,
+        y,
+        None,
+        path,
+    )?;
     let grey = RGBColor(90, 90, 90);
     for (label, f) in diagram
         .modes

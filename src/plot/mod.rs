@@ -3,6 +3,7 @@
 //! Every chart has a title, axis labels with units and a legend. Drawing never panics on bad data: empty series,
 //! non-finite values and degenerate ranges are handled or reported as [`PlotError`].
 
+pub mod axes;
 pub mod bifurcation;
 pub mod campbell;
 pub mod lines;

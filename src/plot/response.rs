@@ -1,7 +1,8 @@
 //! The paper's Fig. 7 layout for one operating point: time history, phase portrait, Poincaré map and spectrum in
 //! four panels.
 
-use super::spectrum::{SpectrumChart, backend_error, draw_spectrum_on};
+use super::axes::{AxesStyle, backend_error, draw_axes};
+use super::spectrum::{SpectrumChart, draw_spectrum_on};
 use super::{PlotError, finite_range};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -48,20 +49,8 @@ fn draw_xy_panel<DB: DrawingBackend>(
     let (y0, y1) = finite_range(finite().map(|p| p.1)).ok_or_else(no_data)?;
     let (px, py) = (0.03 * (x1 - x0), 0.05 * (y1 - y0));
     let err = |e: &dyn std::fmt::Display| backend_error(title, path, e);
-    let mut ctx = ChartBuilder::on(area)
-        .caption(title, ("sans-serif", 22))
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(70)
-        .build_cartesian_2d((x0 - px)..(x1 + px), (y0 - py)..(y1 + py))
-        .map_err(|e| err(&e))?;
-    ctx.configure_mesh()
-        .x_desc(labels.0)
-        .y_desc(labels.1)
-        .label_style(("sans-serif", 15))
-        .axis_desc_style(("sans-serif", 17))
-        .draw()
-        .map_err(|e| err(&e))?;
+    let (xr, yr) = ((x0 - px)..(x1 + px), (y0 - py)..(y1 + py));
+    let mut ctx = draw_axes(area, AxesStyle::Panel, title, labels, xr, yr, None, path)?;
     let blue = RGBColor(31, 119, 180);
     if as_line {
         ctx.draw_series(LineSeries::new(finite(), blue.stroke_width(1)))

@@ -1,5 +1,6 @@
 //! Amplitude spectrum with its identified lines labelled (the paper's Figs 7, 10 and 12 spectrum panels).
 
+use super::axes::{AxesStyle, backend_error, draw_axes};
 use super::{PlotError, finite_range};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -27,14 +28,6 @@ pub struct SpectrumChart {
     /// Upper end of the x axis (`None`: the last bin).
     pub x_max: Option<f64>,
     pub markers: Vec<LineMarker>,
-}
-
-pub(crate) fn backend_error(title: &str, path: &Path, e: &dyn std::fmt::Display) -> PlotError {
-    PlotError::Backend {
-        title: title.to_string(),
-        path: path.to_path_buf(),
-        message: e.to_string(),
-    }
 }
 
 /// Draws `chart` into an existing drawing area (a panel of a larger figure).
@@ -67,21 +60,17 @@ pub fn draw_spectrum_on<DB: DrawingBackend>(
     let (_, a_max) = finite_range(visible().map(|(_, a)| *a)).ok_or_else(no_data)?;
     let x_min = chart.x.first().copied().unwrap_or(0.0);
     let err = |e: &dyn std::fmt::Display| backend_error(&chart.title, path, e);
-    let mut ctx = ChartBuilder::on(area)
-        .caption(&chart.title, ("sans-serif", 22))
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(75)
-        .build_cartesian_2d(x_min..x_max, 0.0..a_max * 1.18)
-        .map_err(|e| err(&e))?;
-    ctx.configure_mesh()
-        .x_desc(&chart.x_label)
-        .y_desc(&chart.y_label)
-        .label_style(("sans-serif", 15))
-        .axis_desc_style(("sans-serif", 17))
-        .y_label_formatter(&|v| format!("{v:.2e}"))
-        .draw()
-        .map_err(|e| err(&e))?;
+    let y_format = |v: &f64| format!("{v:.2e}");
+    let mut ctx = draw_axes(
+        area,
+        AxesStyle::Panel,
+        &chart.title,
+        (&chart.x_label, &chart.y_label),
+        x_min..x_max,
+        0.0..a_max * 1.18,
+        Some(&y_format),
+        path,
+    )?;
     let blue = RGBColor(31, 119, 180);
     ctx.draw_series(
         visible().map(|(x, a)| PathElement::new(vec![(*x, 0.0), (*x, *a)], blue.stroke_width(1))),
