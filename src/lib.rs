@@ -12,5 +12,6 @@ pub mod params;
 pub mod plot;
 pub mod solver;
 pub mod stiffness;
+pub mod tables;
 pub mod thermal;
 pub mod tribology;
