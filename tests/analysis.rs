@@ -714,3 +714,40 @@ fn paper_cases_set_flash_and_crack() {
     assert_eq!(parse_case("c"), Some(ReferenceCase::C));
     assert_eq!(parse_case("D"), None);
 }
+
+#[test]
+fn a_missing_reference_window_is_measured_one_sided() {
+    // ours: the paper's case A sequence without its 0.56–0.70 chaos window, the periodic branch jumping at 0.64
+    // straight to quasi-periodic motion (as MODEL.md §13 reports); every other boundary exact
+    let reference = reference_intervals(ReferenceCase::A);
+    let iv = |regime, start, end| RegimeInterval {
+        regime,
+        start,
+        end,
+        points: 1,
+    };
+    let ours = vec![
+        iv(RegimeFamily::Periodic, 0.01, 0.64),
+        iv(RegimeFamily::QuasiPeriodic, 0.64, 0.92),
+        iv(RegimeFamily::TwoTQuasiPeriodic, 0.92, 1.14),
+        iv(RegimeFamily::Chaotic, 1.14, 1.77),
+        iv(RegimeFamily::TwoTQuasiPeriodic, 1.77, 1.88),
+        iv(RegimeFamily::QuasiPeriodic, 1.88, 2.5),
+    ];
+    let cmp = compare_intervals(&ours, &reference);
+    assert_eq!(cmp.unmatched_reference, 1);
+    assert_relative_eq!(cmp.mean_abs_error.expect("strict"), 0.0, epsilon = 1e-12);
+    let one_sided: Vec<f64> = cmp
+        .boundaries
+        .iter()
+        .filter(|b| b.one_sided)
+        .filter_map(|b| b.simulated)
+        .collect();
+    assert_eq!(one_sided, vec![0.64, 0.64]);
+    // (|0.64 − 0.56| + |0.64 − 0.70| + 4 × 0) / 6
+    assert_relative_eq!(
+        cmp.mean_abs_error_with_one_sided.expect("all"),
+        (0.08 + 0.06) / 6.0,
+        epsilon = 1e-12
+    );
+}

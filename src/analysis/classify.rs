@@ -96,7 +96,8 @@ impl fmt::Display for RegimeFamily {
 pub struct ClassifierParams {
     /// Largest stride n tried for periodic-n.
     pub max_period: u32,
-    /// Stride-n recurrence below this (max ‖P_{k+n} − P_k‖ / scale) is periodic-n.
+    /// RMS spread of the points below this (relative to their RMS norm) is periodic-1; for n ≥ 2, a stride-n
+    /// recurrence max ‖P_{k+n} − P_k‖ / scale below this is periodic-n.
     pub periodic_tolerance: f64,
     /// ‖y(800T) − y(400T)‖/‖y‖ below this is excitation-locked, i.e. regular (MODEL.md §13 measured 1e-6…1e-4).
     pub locked_tolerance: f64,
@@ -203,9 +204,14 @@ pub fn classify(
 
     let locked = locked_ratio.map(|r| r < params.locked_tolerance);
     let chaotic_exponent = lyapunov.map(|l| l > params.lyapunov_threshold);
-    // the smallest n whose stride-n recurrence passes: periodic-1 before periodic-2 …
-    let periodic_n = (1..=params.max_period)
-        .find(|&n| stride_recurrence(points, n as usize) / scale < params.periodic_tolerance);
+    // periodic-1: the points sit on one spot (thinner than the tolerance, as a single dot of the diagram);
+    // otherwise the smallest n ≥ 2 whose stride-n recurrence passes
+    let periodic_n = if spread < params.periodic_tolerance {
+        Some(1)
+    } else {
+        (2..=params.max_period)
+            .find(|&n| stride_recurrence(points, n as usize) / scale < params.periodic_tolerance)
+    };
 
     let regime = match (periodic_n, locked, chaotic_exponent) {
         // a positive exponent overrides geometry unless the orbit provably repeats with the excitation

@@ -85,16 +85,22 @@ pub struct BoundaryMatch {
     pub from: RegimeFamily,
     pub to: RegimeFamily,
     pub reference: f64,
-    /// The simulated boundary, if both neighbouring reference intervals were aligned.
+    /// The simulated boundary: the midpoint of the aligned neighbours' facing ends when both neighbouring
+    /// reference intervals were aligned, else the facing end of the one that was (`one_sided`), else none.
     pub simulated: Option<f64>,
+    /// Only one neighbouring reference interval had a counterpart.
+    pub one_sided: bool,
 }
 
 /// Outcome of a comparison with a reference.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct IntervalComparison {
     pub boundaries: Vec<BoundaryMatch>,
-    /// Mean |simulated − reference| over the aligned boundaries (`None` if none aligned).
+    /// Mean |simulated − reference| over the boundaries with both neighbours aligned (`None` if none).
     pub mean_abs_error: Option<f64>,
+    /// The same mean including the one-sided boundaries (a reference interval we do not show, e.g. the paper's
+    /// chaos window 0.56–0.70: its two boundaries are measured against the facing ends of our neighbours).
+    pub mean_abs_error_with_one_sided: Option<f64>,
     /// Reference intervals with no simulated counterpart.
     pub unmatched_reference: usize,
     /// Simulated intervals with no reference counterpart.
@@ -152,18 +158,27 @@ pub fn compare_intervals(
             reference: refs[i].end,
             simulated: match (aligned[i], aligned[i + 1]) {
                 (Some(a), Some(b)) => Some(0.5 * (sim[a].end + sim[b].start)),
-                _ => None,
+                (Some(a), None) => Some(sim[a].end),
+                (None, Some(b)) => Some(sim[b].start),
+                (None, None) => None,
             },
+            one_sided: aligned[i].is_some() != aligned[i + 1].is_some(),
         })
         .collect();
-    let errors: Vec<f64> = boundaries
-        .iter()
-        .filter_map(|b| b.simulated.map(|s| (s - b.reference).abs()))
-        .collect();
+    let mean = |errors: Vec<f64>| {
+        (!errors.is_empty()).then(|| errors.iter().sum::<f64>() / errors.len() as f64)
+    };
+    let error_of = |b: &BoundaryMatch| b.simulated.map(|s| (s - b.reference).abs());
     let matched = aligned.iter().filter(|a| a.is_some()).count();
     IntervalComparison {
-        mean_abs_error: (!errors.is_empty())
-            .then(|| errors.iter().sum::<f64>() / errors.len() as f64),
+        mean_abs_error: mean(
+            boundaries
+                .iter()
+                .filter(|b| !b.one_sided)
+                .filter_map(error_of)
+                .collect(),
+        ),
+        mean_abs_error_with_one_sided: mean(boundaries.iter().filter_map(error_of).collect()),
         boundaries,
         unmatched_reference: n - matched,
         unmatched_simulated: m - matched,

@@ -11,6 +11,8 @@
 
 pub mod cases;
 pub mod classify;
+pub mod gear_point;
+pub mod gear_sweep;
 pub mod intervals;
 pub mod lyapunov;
 pub mod operating_point;

@@ -253,7 +253,8 @@ pub struct IdentifiedLine {
     pub amplitude: f64,
     /// Amplitude / local noise floor.
     pub prominence: f64,
-    /// Whether the line passes [`LineCriteria`] and is a local maximum of the spectrum.
+    /// Whether the line passes [`LineCriteria`], is a local maximum of the spectrum and its bin lies nearer to this
+    /// line than to any other of the list.
     pub present: bool,
 }
 
@@ -284,8 +285,19 @@ pub fn identify_lines(
                 && bin < last
                 && amplitude > spectrum.amplitude[bin - 1]
                 && amplitude >= spectrum.amplitude[bin + 1];
+            // at a coarse resolution two lines can share a bin: it belongs to the nearer expected frequency
+            let f = spectrum.frequency[bin];
+            let nearest = lines
+                .iter()
+                .min_by(|a, b| {
+                    (a.order * f_mesh_i - f)
+                        .abs()
+                        .total_cmp(&(b.order * f_mesh_i - f).abs())
+                })
+                .is_some_and(|l| l.label == line.label);
             let present = global_max > 0.0
                 && local_max
+                && nearest
                 && amplitude >= criteria.min_relative_amplitude * global_max
                 && prominence >= criteria.min_prominence;
             Some(IdentifiedLine {

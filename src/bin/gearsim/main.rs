@@ -1,9 +1,19 @@
 //! `gearsim`: the command-line front end of the GearTrain library. One file per subcommand; `output.rs` holds the
-//! shared file helpers and the error type. Bad input prints a message naming the offending value and exits with
-//! code 2 (clap's own usage errors use the same code).
+//! file helpers and error type of the stiffness commands, `analysis_files.rs` and `cli_error.rs` those of the
+//! analysis commands. Bad input prints a message naming the offending value and exits with code 2 (clap's own
+//! usage errors use the same code); a run that diverges writes its samples so far and exits with code 1.
 
+mod analysis_files;
+mod bifurcation;
+mod case_arg;
+mod cli_error;
+mod experiment;
+mod export;
 mod figures;
+mod modal;
 mod output;
+mod reproduce;
+mod simulate;
 mod stiffness;
 
 use clap::{Parser, Subcommand};
@@ -23,19 +33,44 @@ enum Command {
     Stiffness(stiffness::StiffnessArgs),
     /// The paper's stiffness figures (Fig. 3 and Fig. 4) as PNG plus the CSV behind each.
     Figures(figures::FiguresArgs),
+    /// One operating point: time series, Poincaré section, spectrum and the Fig. 7 panels of u_I.
+    Simulate(simulate::SimulateArgs),
+    /// Bifurcation sweep over Omega_I with the regime of every point (Figs 6, 11).
+    Bifurcation(bifurcation::BifurcationArgs),
+    /// The paper's §4.2.1 experiment comparison: SI run at the motor speed, FFT of the stage-I acceleration.
+    Experiment(experiment::ExperimentArgs),
+    /// Linearised natural frequencies and the Campbell diagram.
+    Modal(modal::ModalArgs),
+    /// Parameters, model constants and mesh tables as JSON (for the SciPy peer in benches/).
+    Export(export::ExportArgs),
+    /// Every figure the model can make, and comparison.md against MODEL.md §7.
+    Reproduce(reproduce::ReproduceArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result = match cli.command {
-        Command::Stiffness(args) => stiffness::run(&args),
-        Command::Figures(args) => figures::run(&args),
+    let analysis = |result: Result<(), cli_error::CliError>| match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("gearsim: error: {e}");
+            ExitCode::from(e.exit_code())
+        }
     };
-    match result {
+    let tables = |result: Result<(), output::CliError>| match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("gearsim: error: {e}");
             ExitCode::from(2)
         }
+    };
+    match cli.command {
+        Command::Stiffness(args) => tables(stiffness::run(&args)),
+        Command::Figures(args) => tables(figures::run(&args)),
+        Command::Simulate(args) => analysis(simulate::run(&args)),
+        Command::Bifurcation(args) => analysis(bifurcation::run(&args)),
+        Command::Experiment(args) => analysis(experiment::run(&args)),
+        Command::Modal(args) => analysis(modal::run(&args)),
+        Command::Export(args) => analysis(export::run(&args)),
+        Command::Reproduce(args) => analysis(reproduce::run(&args)),
     }
 }

@@ -1,0 +1,129 @@
+//! Speed of the analysis on the gear model, measured side by side in one run:
+//! * one Ω point (800 T_I, case B) at Ω = 0.05, 0.62, 1.5: median wall time and RHS evaluations per second
+//!   inside the integrator;
+//! * the bare right-hand side (evaluations per second, for comparison);
+//! * the full case-B sweep Ω = 0.01:2.5:0.01 on all cores: wall time and peak memory (VmHWM).
+//!
+//! `cargo bench --bench sweep`. Environment: `SWEEP_STEP` (default 0.01) changes the sweep's Ω step,
+//! `SWEEP_SKIP=1` skips the sweep, `POINT_REPEATS` (default 3) the repetitions of each single point.
+
+use geartrain::analysis::cases::case_params;
+use geartrain::analysis::gear_point::GearPoint;
+use geartrain::analysis::gear_sweep::sweep_gear_train;
+use geartrain::analysis::intervals::ReferenceCase;
+use geartrain::analysis::operating_point::LyapunovMode;
+use geartrain::analysis::sweep::{ParameterRange, SweepParams};
+use geartrain::params::GearTrainParams;
+use geartrain::solver::System;
+use nalgebra::SVector;
+use std::time::Instant;
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// Peak resident memory of this process [MiB] (Linux /proc; None elsewhere).
+fn peak_memory_mib() -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib / 1024.0)
+}
+
+fn env_or<T: std::str::FromStr>(name: &str, default: T) -> T {
+    std::env::var(name)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
+fn main() {
+    let params = case_params(&GearTrainParams::default(), ReferenceCase::B);
+    let point = GearPoint::new(&params).expect("case-B model");
+    let repeats: usize = env_or("POINT_REPEATS", 3);
+    println!(
+        "case B, 800 T_I per point (400 discarded + 400 sectioned), rtol 1e-6, atol 1e-9, events on"
+    );
+    println!(
+        "{:>8} {:>12} {:>12} {:>14} {:>10}",
+        "Omega_I", "median [s]", "RHS calls", "RHS/s (1 core)", "rejected"
+    );
+    for omega in [0.05, 0.62, 1.5] {
+        let mut times = Vec::new();
+        let mut last = None;
+        for _ in 0..repeats {
+            let mut settings = GearPoint::paper_settings(omega);
+            settings.lyapunov = LyapunovMode::Off;
+            let start = point.static_start(omega).expect("static");
+            let t0 = Instant::now();
+            let run = point.run(omega, &start, &settings).expect("point");
+            times.push(t0.elapsed().as_secs_f64());
+            last = Some(run.stats);
+        }
+        let stats = last.expect("one repeat");
+        let t = median(times);
+        println!(
+            "{omega:>8} {t:>12.3} {:>12} {:>14.3e} {:>9.1}%",
+            stats.n_function,
+            stats.n_function as f64 / t,
+            100.0 * stats.rejection_ratio()
+        );
+    }
+
+    // the bare right-hand side at a representative state
+    let model = point.model_at(1.0).expect("model");
+    let mut y: SVector<f64, 21> = point.static_start(1.0).expect("static");
+    let mut dy = SVector::<f64, 21>::zeros();
+    let n = 2_000_000;
+    let t0 = Instant::now();
+    let mut acc = 0.0;
+    for i in 0..n {
+        y[20] = i as f64 * 1e-4; // walk the mesh phase so the lookups vary
+        model.rhs(i as f64 * 1e-3, &y, &mut dy);
+        acc += dy[10];
+    }
+    let t = t0.elapsed().as_secs_f64();
+    println!(
+        "bare RHS: {:.3e} evaluations/s (checksum {acc:.3e})",
+        n as f64 / t
+    );
+
+    if env_or("SWEEP_SKIP", 0) == 1 {
+        return;
+    }
+    let step: f64 = env_or("SWEEP_STEP", 0.01);
+    let omegas = ParameterRange {
+        start: 0.01,
+        stop: 2.5,
+        step,
+    }
+    .values("SWEEP_STEP")
+    .expect("range");
+    let sweep = SweepParams {
+        progress: false,
+        ..SweepParams::default()
+    };
+    let t0 = Instant::now();
+    let mut samples = 0usize;
+    let rows = sweep_gear_train(&point, &omegas, &sweep, GearPoint::paper_settings, |s| {
+        samples += s.u.len()
+    });
+    let t = t0.elapsed().as_secs_f64();
+    let rhs: u64 = rows.iter().map(|r| r.rhs_calls).sum();
+    let diverged = rows
+        .iter()
+        .filter(|r| r.regime == geartrain::analysis::classify::Regime::Diverged)
+        .count();
+    println!(
+        "case-B sweep 0.01:2.5:{step}: {} points on {} threads in {t:.1} s ({samples} section samples, {diverged} diverged, \
+         {:.3e} RHS calls of the main trajectories); goal <= 60 s, stretch <= 20 s",
+        rows.len(),
+        rayon::current_num_threads(),
+        rhs as f64
+    );
+    match peak_memory_mib() {
+        Some(m) => println!("peak memory (VmHWM): {m:.1} MiB"),
+        None => println!("peak memory: not available on this platform"),
+    }
+}

@@ -1,0 +1,98 @@
+//! The bifurcation sweep of the gear train over Ω_I (MODEL.md §5 step 4): warm-start continuation in the sweep
+//! direction, parallel contiguous segments, section samples streamed to a sink as each point finishes.
+
+use super::classify::Regime;
+use super::gear_point::{GearPoint, STATE};
+use super::operating_point::PointSettings;
+use super::sweep::{PointOutcome, SweepParams, run_sweep};
+use nalgebra::SVector;
+use serde::Serialize;
+
+/// The per-Ω summary of a sweep (one row of `regimes.csv`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RegimeRow {
+    pub omega: f64,
+    pub regime: Regime,
+    /// Largest Lyapunov exponent per T_I, if the twin ran.
+    pub lyapunov: Option<f64>,
+    /// ‖y(800T) − y(400T)‖/‖y‖.
+    pub locked_ratio: Option<f64>,
+    /// τ at which a diverged run stopped.
+    pub diverged_at: Option<f64>,
+    /// RHS evaluations of the main trajectory.
+    pub rhs_calls: u64,
+}
+
+/// One finished point as the sink sees it: its row and its section samples u_I(nT).
+pub struct SweepSample<'a> {
+    pub order: usize,
+    pub row: &'a RegimeRow,
+    pub u: &'a [f64],
+}
+
+/// Sweeps Ω_I over `omegas` (ascending) in `params.direction`; `settings(omega)` gives each point's settings.
+/// Every finished point goes to `sink` at once; the rows are returned sorted by Ω_I.
+pub fn sweep_gear_train(
+    point: &GearPoint,
+    omegas: &[f64],
+    params: &SweepParams,
+    settings: impl Fn(f64) -> PointSettings + Sync,
+    mut sink: impl FnMut(SweepSample<'_>),
+) -> Vec<RegimeRow> {
+    // a point that cannot even start has no state to continue from: the zero state is never used because
+    // `next_start = None` sends the next point back to its own static solution
+    let cold = |omega: f64| point.static_start(omega).ok();
+    // cost model of MODEL.md §13: stability-bound below Ω ≈ 0.2 (∝ 1/Ω), accuracy-bound above (∝ periods)
+    let cost = |omega: f64| 1.0 / omega.max(1e-3) + 1.6;
+    let compute = |omega: f64,
+                   start: &Option<SVector<f64, STATE>>|
+     -> PointOutcome<(RegimeRow, Vec<f64>), Option<SVector<f64, STATE>>> {
+        let failed = |reason: Option<f64>| PointOutcome {
+            result: (
+                RegimeRow {
+                    omega,
+                    regime: Regime::Diverged,
+                    lyapunov: None,
+                    locked_ratio: None,
+                    diverged_at: reason,
+                    rhs_calls: 0,
+                },
+                Vec::new(),
+            ),
+            next_start: None,
+        };
+        let Some(start) = start.or_else(|| cold(omega)) else {
+            return failed(None);
+        };
+        match point.run(omega, &start, &settings(omega)) {
+            Ok(run) => {
+                let row = RegimeRow {
+                    omega,
+                    regime: run.regime,
+                    lyapunov: run.lyapunov,
+                    locked_ratio: run.locked_ratio,
+                    diverged_at: run.divergence.as_ref().map(|d| d.t),
+                    rhs_calls: run.stats.n_function,
+                };
+                let u = run.sections.iter().map(|p| p[0]).collect();
+                PointOutcome {
+                    result: (row, u),
+                    next_start: run.final_state.map(Some),
+                }
+            }
+            Err(_) => failed(None),
+        }
+    };
+    let mut rows = Vec::with_capacity(omegas.len());
+    run_sweep(omegas, params, cold, cost, compute, |finished| {
+        let (row, u) = &finished.result;
+        sink(SweepSample {
+            order: finished.order,
+            row,
+            u,
+        });
+        rows.push(finished.result.0);
+    });
+    rows.sort_by(|a, b| a.omega.total_cmp(&b.omega));
+    rows
+}

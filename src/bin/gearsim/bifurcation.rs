@@ -1,0 +1,261 @@
+//! `gearsim bifurcation`: the Ω_I sweep of MODEL.md §5 step 4 with the regime of every point computed —
+//! DIR/points.csv (`omega,u`: u_I at τ = nT, n = 401…800, streamed as points finish), DIR/regimes.csv
+//! (`omega,regime,lyapunov`), DIR/diagnostics.csv, DIR/intervals.json (merged regime intervals and their
+//! comparison with MODEL.md §7) and DIR/bifurcation.png coloured by regime.
+
+use crate::analysis_files::{CsvFile, prepare_dir, write_json};
+use crate::case_arg::{CaseArg, load_case_params};
+use crate::cli_error::{CliError, invalid};
+use clap::{Args, ValueEnum};
+use geartrain::analysis::classify::Regime;
+use geartrain::analysis::gear_point::GearPoint;
+use geartrain::analysis::gear_sweep::{RegimeRow, sweep_gear_train};
+use geartrain::analysis::intervals::{
+    IntervalComparison, ReferenceCase, RegimeInterval, compare_intervals, merge_intervals,
+    reference_intervals,
+};
+use geartrain::analysis::sweep::{Direction, ParameterRange, SweepParams};
+use geartrain::plot::bifurcation::{BifurcationDiagram, draw_bifurcation};
+use serde::Serialize;
+use std::io::BufRead;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// Sweep direction on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DirectionArg {
+    Up,
+    Down,
+}
+
+#[derive(Args, Debug)]
+pub struct BifurcationArgs {
+    /// Paper case: A healthy, B flash, C flash + crack.
+    #[arg(long, value_enum, default_value = "b")]
+    pub case: CaseArg,
+    /// Omega_I range START:STOP:STEP (inclusive), e.g. 0.01:2.5:0.01.
+    #[arg(long, default_value = "0.01:2.5:0.01", allow_hyphen_values = true)]
+    pub omega: String,
+    /// Continuation direction.
+    #[arg(long, value_enum, default_value = "up")]
+    pub direction: DirectionArg,
+    /// Parameter file (TOML or JSON); the case is applied on top of it.
+    #[arg(long)]
+    pub params: Option<PathBuf>,
+    /// Contiguous segments run in parallel (default: one per core). 1 = one unbroken continuation.
+    #[arg(long)]
+    pub segments: Option<usize>,
+    /// Mesh periods discarded per point (MODEL.md §5: 400).
+    #[arg(long, default_value_t = 400)]
+    pub transient_periods: u64,
+    /// Mesh periods sectioned per point (MODEL.md §5: 400).
+    #[arg(long, default_value_t = 400)]
+    pub periods: u64,
+    /// Output folder.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+/// DIR/intervals.json.
+#[derive(Debug, Clone, Serialize)]
+pub struct IntervalsFile {
+    pub case: ReferenceCase,
+    pub direction: Direction,
+    pub omega: String,
+    pub points: usize,
+    pub wall_seconds: f64,
+    pub intervals: Vec<RegimeInterval>,
+    /// Against MODEL.md §7 (merged by regime family, aligned in order).
+    pub comparison_with_model_md: IntervalComparison,
+}
+
+pub fn run(args: &BifurcationArgs) -> Result<(), CliError> {
+    let range = ParameterRange::parse("--omega", &args.omega)
+        .map_err(|e| invalid("--omega", &args.omega, &e.to_string()))?;
+    let omegas = range
+        .values("--omega")
+        .map_err(|e| invalid("--omega", &args.omega, &e.to_string()))?;
+    if omegas[0] <= 0.0 {
+        return Err(invalid(
+            "--omega",
+            &args.omega,
+            "START > 0: Omega_I = 0 has no Poincare section",
+        ));
+    }
+    if let Some(s) = args.segments {
+        if s == 0 {
+            return Err(invalid("--segments", s, ">= 1"));
+        }
+    }
+    if args.periods < 8 {
+        return Err(invalid("--periods", args.periods, ">= 8 mesh periods"));
+    }
+    let dir = prepare_dir(&args.out)?;
+    let params = load_case_params(args.params.as_deref(), args.case)?;
+    let point = GearPoint::new(&params)?;
+    let direction = match args.direction {
+        DirectionArg::Up => Direction::Up,
+        DirectionArg::Down => Direction::Down,
+    };
+    let sweep = SweepParams {
+        direction,
+        segments: args.segments.unwrap_or_else(rayon::current_num_threads),
+        progress: true,
+        ..SweepParams::default()
+    };
+    let title = format!(
+        "case {:?}: u_I at tau = nT, sweep {:?}",
+        args.case, direction
+    );
+    let file = bifurcation_to_dir(
+        &point,
+        &omegas,
+        &sweep,
+        (args.transient_periods, args.periods),
+        args.case.reference(),
+        &args.omega,
+        &dir,
+        &title,
+    )?;
+    eprintln!(
+        "gearsim bifurcation: {} points in {:.1} s; {} intervals; mean boundary error vs MODEL.md §7: {}",
+        file.points,
+        file.wall_seconds,
+        file.intervals.len(),
+        file.comparison_with_model_md
+            .mean_abs_error
+            .map_or("n/a".to_string(), |e| format!("{e:.3}"))
+    );
+    Ok(())
+}
+
+/// Runs the sweep and writes every file of the subcommand into `dir`.
+#[allow(clippy::too_many_arguments)]
+pub fn bifurcation_to_dir(
+    point: &GearPoint,
+    omegas: &[f64],
+    sweep: &SweepParams,
+    (transient, kept): (u64, u64),
+    case: ReferenceCase,
+    omega_text: &str,
+    dir: &Path,
+    title: &str,
+) -> Result<IntervalsFile, CliError> {
+    let started = Instant::now();
+    let points_path = dir.join("points.csv");
+    let mut points = CsvFile::create(&points_path, &["omega", "u"])?;
+    let mut write_error = None;
+    let rows = sweep_gear_train(
+        point,
+        omegas,
+        sweep,
+        |omega| {
+            let mut s = GearPoint::paper_settings(omega);
+            s.transient_periods = transient;
+            s.kept_periods = kept;
+            s
+        },
+        |sample| {
+            for u in sample.u {
+                if let Err(e) = points.row(&[sample.row.omega, *u]) {
+                    write_error.get_or_insert(e);
+                }
+            }
+        },
+    );
+    if let Some(e) = write_error {
+        return Err(e);
+    }
+    points.finish()?;
+    let wall_seconds = started.elapsed().as_secs_f64();
+    write_regimes(dir, &rows)?;
+    let classified: Vec<(f64, Regime)> = rows.iter().map(|r| (r.omega, r.regime)).collect();
+    let intervals = merge_intervals(&classified, 1);
+    let file = IntervalsFile {
+        case,
+        direction: sweep.direction,
+        omega: omega_text.to_string(),
+        points: rows.len(),
+        wall_seconds,
+        comparison_with_model_md: compare_intervals(&intervals, &reference_intervals(case)),
+        intervals,
+    };
+    write_json(&dir.join("intervals.json"), &file)?;
+    draw_from_points(&points_path, &rows, title, &dir.join("bifurcation.png"))?;
+    Ok(file)
+}
+
+fn write_regimes(dir: &Path, rows: &[RegimeRow]) -> Result<(), CliError> {
+    let mut regimes = CsvFile::create(&dir.join("regimes.csv"), &["omega", "regime", "lyapunov"])?;
+    let mut diagnostics = CsvFile::create(
+        &dir.join("diagnostics.csv"),
+        &[
+            "omega",
+            "regime",
+            "lyapunov",
+            "locked_ratio",
+            "diverged_at_tau",
+            "rhs_calls",
+        ],
+    )?;
+    let opt = |v: Option<f64>| v.map_or(String::new(), |x| format!("{x}"));
+    for r in rows {
+        regimes.line(&format!("{},{},{}", r.omega, r.regime, opt(r.lyapunov)))?;
+        diagnostics.line(&format!(
+            "{},{},{},{},{},{}",
+            r.omega,
+            r.regime,
+            opt(r.lyapunov),
+            opt(r.locked_ratio),
+            opt(r.diverged_at),
+            r.rhs_calls
+        ))?;
+    }
+    regimes.finish()?;
+    diagnostics.finish()?;
+    Ok(())
+}
+
+/// Reads points.csv back (so the sweep itself never held the samples) and draws the diagram.
+fn draw_from_points(
+    points_path: &Path,
+    rows: &[RegimeRow],
+    title: &str,
+    png: &Path,
+) -> Result<(), CliError> {
+    let file = std::fs::File::open(points_path).map_err(|e| CliError::Unwritable {
+        what: "points file",
+        path: points_path.to_path_buf(),
+        message: e.to_string(),
+    })?;
+    let regime_of = |omega: f64| {
+        let i = rows
+            .partition_point(|r| r.omega < omega)
+            .min(rows.len().saturating_sub(1));
+        rows.get(i).map(|r| r.regime.family())
+    };
+    let mut pts = Vec::new();
+    for line in std::io::BufReader::new(file)
+        .lines()
+        .skip(1)
+        .map_while(Result::ok)
+    {
+        let mut it = line.split(',').map(|s| s.parse::<f64>());
+        if let (Some(Ok(omega)), Some(Ok(u))) = (it.next(), it.next()) {
+            if let Some(family) = regime_of(omega) {
+                pts.push((omega, u, family));
+            }
+        }
+    }
+    if pts.is_empty() {
+        return Ok(()); // every point diverged: regimes.csv says so, there is nothing to draw
+    }
+    let diagram = BifurcationDiagram {
+        title: title.to_string(),
+        x_label: "Omega_I".into(),
+        y_label: "u_I(nT)".into(),
+        points: pts,
+    };
+    draw_bifurcation(&diagram, png)?;
+    Ok(())
+}

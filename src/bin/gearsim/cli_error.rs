@@ -1,0 +1,71 @@
+//! Errors of the analysis subcommands and their exit codes: bad input → 2, a diverged run → 1.
+
+use geartrain::params::ParamError;
+use geartrain::plot::PlotError;
+use std::path::PathBuf;
+use thiserror::Error;
+
+/// Why an analysis subcommand failed.
+#[derive(Debug, Error)]
+pub enum CliError {
+    /// A command-line value is outside its allowed range.
+    #[error("invalid value for {name}: {value} (allowed: {allowed})")]
+    InvalidArgument {
+        name: String,
+        value: String,
+        allowed: String,
+    },
+    /// The parameter set is invalid (names the parameter, the value and the range).
+    #[error("{0}")]
+    Params(#[from] ParamError),
+    /// An output folder or file cannot be written.
+    #[error("cannot write {what} `{path}`: {message}")]
+    Unwritable {
+        what: &'static str,
+        path: PathBuf,
+        message: String,
+    },
+    /// A figure could not be drawn.
+    #[error("{0}")]
+    Plot(#[from] PlotError),
+    /// The model or the solver failed to set up.
+    #[error("{0}")]
+    Model(String),
+    /// The run diverged; the samples up to `tau` were written.
+    #[error(
+        "the run diverged at tau = {tau:.6} ({reason}); the {samples} samples up to that time were written to `{path}`"
+    )]
+    Diverged {
+        tau: f64,
+        reason: String,
+        samples: usize,
+        path: PathBuf,
+    },
+}
+
+impl CliError {
+    /// Exit code: 2 for bad input (arguments, parameters, output folder), 1 for a failed or diverged run.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            CliError::InvalidArgument { .. }
+            | CliError::Params(_)
+            | CliError::Unwritable { .. } => 2,
+            CliError::Plot(_) | CliError::Model(_) | CliError::Diverged { .. } => 1,
+        }
+    }
+}
+
+impl From<geartrain::analysis::gear_point::GearPointError> for CliError {
+    fn from(e: geartrain::analysis::gear_point::GearPointError) -> Self {
+        CliError::Model(e.to_string())
+    }
+}
+
+/// An `InvalidArgument` for `name` = `value`.
+pub fn invalid(name: &str, value: impl ToString, allowed: &str) -> CliError {
+    CliError::InvalidArgument {
+        name: name.to_string(),
+        value: value.to_string(),
+        allowed: allowed.to_string(),
+    }
+}
