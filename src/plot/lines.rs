@@ -141,7 +141,7 @@ pub fn draw_line_chart(chart: &LineChart, path: &Path) -> Result<(), PlotError> 
     let plot_width = chart.size.0 as usize;
     for (i, s) in chart.series.iter().enumerate() {
         let colour = series_colour(i);
-        let width = if s.x.len() > plot_width / 4 { 1 } else { 2 };
+        let width = if s.x.len() > 2 * plot_width { 1 } else { 2 };
         let points =
             s.x.iter()
                 .zip(&s.y)
