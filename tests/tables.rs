@@ -108,6 +108,26 @@ fn derived_groups_match_model() {
     close("F_II", d.static_force[1], 883.4, 0.001);
     close("F_sp", d.static_force[2], 1064.8, 0.001);
     close("F_rp", d.static_force[3], 1064.8, 0.001);
+    // MODEL.md §6: static elastic deflection of stage I F_I / k_avg,I = 0.92 µm; the paper's damping (gear
+    // masses) gives an effective ratio 0.0047 on the stage-I mode; motor 40 Hz ⇒ f_I = 1160 Hz ⇒ Ω_I = 1.95.
+    close(
+        "static deflection",
+        d.static_force[0] / d.k_avg[0],
+        0.92e-6,
+        0.01,
+    );
+    close(
+        "effective ratio",
+        0.07 * d.damping_gear[0] / d.damping_equivalent[0],
+        0.0047,
+        0.01,
+    );
+    close(
+        "Omega_I at 40 Hz",
+        std::f64::consts::TAU * 40.0 * 29.0 / d.omega_e,
+        1.95,
+        0.01,
+    );
     // MODEL.md §3: Ω_II/Ω_I = 9/25, Ω_sp/Ω_I = 7/80.
     close("ratio II", d.frequency_ratio[1], 0.36, 1e-12);
     close("ratio sp", d.frequency_ratio[2], 0.0875, 1e-12);

@@ -21,7 +21,8 @@ impl PhaseGrid {
     pub fn new(mesh: &MeshGeometry, points_per_cycle: usize) -> Self {
         // Relative tolerance so that a pair exactly at s_E still counts as in contact.
         let s_last = mesh.s_end + 1e-12 * (mesh.s_end - mesh.s_start);
-        let pairs = mesh.contact_ratio.ceil().max(1.0) as usize;
+        // A pair at s_A + m p_b is in contact for m ≤ ε, so ⌊ε⌋ + 1 slots cover every row.
+        let pairs = mesh.contact_ratio.floor().max(0.0) as usize + 1;
         let mut points = Vec::with_capacity(points_per_cycle * pairs);
         for k in 0..points_per_cycle {
             let phase = k as f64 / points_per_cycle as f64;
