@@ -10,9 +10,9 @@ mod build;
 mod cache;
 pub mod contact;
 pub mod derived;
-pub mod grid;
+mod grid;
 pub mod harmonic;
-pub mod rows;
+mod rows;
 
 pub use build::{build_tables_uncached, pair_contacts};
 pub use derived::Derived;
