@@ -394,3 +394,30 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    #[test]
+    fn tables_stay_physical_over_crack_and_flash_ranges(q in 0.05f64..1.5, m2 in prop::bool::ANY, kappa in 0.0f64..3.0) {
+        let mode = if m2 { ThermalMode::M2 } else { ThermalMode::M1 };
+        let mut p = params(mode, Some(q));
+        p.options.kappa_th = kappa;
+        let t = build_tables(&p).unwrap();
+        let healthy = t.stage_i_healthy.as_ref().unwrap();
+        let mu_max = p.lubricant.mu_max;
+        for m in &t.meshes {
+            for r in m.rows() {
+                // Series combination: 0 < k_sum ≤ k_t; μ inside its clamp; T_F ≥ 0 (MODEL.md §4.1, §2.3).
+                prop_assert!(r.k_sum > 0.0 && r.k_sum <= r.k_t, "{:?}: {} vs {}", m.id, r.k_sum, r.k_t);
+                prop_assert!((0.0..=mu_max).contains(&r.mu) && r.t_flash >= 0.0);
+            }
+        }
+        // A crack never raises the potential-energy stiffness of stage I.
+        let i = t.mesh(MeshId::I);
+        for (r, row) in i.rows().iter().enumerate() {
+            let h = healthy.rows()[r % healthy.rows().len()];
+            prop_assert!(row.k_t <= h.k_t * (1.0 + 1e-12), "row {}: {} > {}", r, row.k_t, h.k_t);
+        }
+    }
+}
