@@ -255,44 +255,44 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="dte_I" valueReference="1020" causality="output" variability="continuous"
-      description="Dynamic transmission error of mesh I: x_I + e_I(t), the relative displacement of the base circles [stage I (I1-I2)]">
-      <Real unit="m" displayUnit="um"/>
+      description="Dimensionless dynamic transmission error u_I = x_I / p of mesh I (p = b_I; the quantity of the paper's bifurcation diagrams) [stage I (I1-I2)]">
+      <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="dte_II" valueReference="1021" causality="output" variability="continuous"
-      description="Dynamic transmission error of mesh II: x_II + e_II(t), the relative displacement of the base circles [stage II (II1-II2)]">
-      <Real unit="m" displayUnit="um"/>
+      description="Dimensionless dynamic transmission error u_II = x_II / p of mesh II (p = b_I; the quantity of the paper's bifurcation diagrams) [stage II (II1-II2)]">
+      <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="dte_sp1" valueReference="1022" causality="output" variability="continuous"
-      description="Dynamic transmission error of mesh sp1: x_sp1 + e_sp1(t), the relative displacement of the base circles [sun-planet 1]">
-      <Real unit="m" displayUnit="um"/>
+      description="Dimensionless dynamic transmission error u_sp1 = x_sp1 / p of mesh sp1 (p = b_I; the quantity of the paper's bifurcation diagrams) [sun-planet 1]">
+      <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="dte_sp2" valueReference="1023" causality="output" variability="continuous"
-      description="Dynamic transmission error of mesh sp2: x_sp2 + e_sp2(t), the relative displacement of the base circles [sun-planet 2]">
-      <Real unit="m" displayUnit="um"/>
+      description="Dimensionless dynamic transmission error u_sp2 = x_sp2 / p of mesh sp2 (p = b_I; the quantity of the paper's bifurcation diagrams) [sun-planet 2]">
+      <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="dte_sp3" valueReference="1024" causality="output" variability="continuous"
-      description="Dynamic transmission error of mesh sp3: x_sp3 + e_sp3(t), the relative displacement of the base circles [sun-planet 3]">
-      <Real unit="m" displayUnit="um"/>
+      description="Dimensionless dynamic transmission error u_sp3 = x_sp3 / p of mesh sp3 (p = b_I; the quantity of the paper's bifurcation diagrams) [sun-planet 3]">
+      <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="dte_sp4" valueReference="1025" causality="output" variability="continuous"
-      description="Dynamic transmission error of mesh sp4: x_sp4 + e_sp4(t), the relative displacement of the base circles [sun-planet 4]">
-      <Real unit="m" displayUnit="um"/>
+      description="Dimensionless dynamic transmission error u_sp4 = x_sp4 / p of mesh sp4 (p = b_I; the quantity of the paper's bifurcation diagrams) [sun-planet 4]">
+      <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="dte_rp1" valueReference="1026" causality="output" variability="continuous"
-      description="Dynamic transmission error of mesh rp1: x_rp1 + e_rp1(t), the relative displacement of the base circles [ring-planet 1]">
-      <Real unit="m" displayUnit="um"/>
+      description="Dimensionless dynamic transmission error u_rp1 = x_rp1 / p of mesh rp1 (p = b_I; the quantity of the paper's bifurcation diagrams) [ring-planet 1]">
+      <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="dte_rp2" valueReference="1027" causality="output" variability="continuous"
-      description="Dynamic transmission error of mesh rp2: x_rp2 + e_rp2(t), the relative displacement of the base circles [ring-planet 2]">
-      <Real unit="m" displayUnit="um"/>
+      description="Dimensionless dynamic transmission error u_rp2 = x_rp2 / p of mesh rp2 (p = b_I; the quantity of the paper's bifurcation diagrams) [ring-planet 2]">
+      <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="dte_rp3" valueReference="1028" causality="output" variability="continuous"
-      description="Dynamic transmission error of mesh rp3: x_rp3 + e_rp3(t), the relative displacement of the base circles [ring-planet 3]">
-      <Real unit="m" displayUnit="um"/>
+      description="Dimensionless dynamic transmission error u_rp3 = x_rp3 / p of mesh rp3 (p = b_I; the quantity of the paper's bifurcation diagrams) [ring-planet 3]">
+      <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="dte_rp4" valueReference="1029" causality="output" variability="continuous"
-      description="Dynamic transmission error of mesh rp4: x_rp4 + e_rp4(t), the relative displacement of the base circles [ring-planet 4]">
-      <Real unit="m" displayUnit="um"/>
+      description="Dimensionless dynamic transmission error u_rp4 = x_rp4 / p of mesh rp4 (p = b_I; the quantity of the paper's bifurcation diagrams) [ring-planet 4]">
+      <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="F_I" valueReference="1030" causality="output" variability="continuous"
       description="Mesh force F_I = c_I dx/dt + k_I f(x_I) [stage I (I1-I2)]">

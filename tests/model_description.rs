@@ -17,7 +17,10 @@ use geartrain::fmi2::description::{self as generated, Causality, Kind, Start, VA
 use geartrain::fmi2::variables::{Value, VariableIndex, VariableStore};
 use std::collections::BTreeSet;
 
-const XML_PATH: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/modelDescription.xml");
+const XML_PATH: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/modelDescription/modelDescription.xml"
+);
 
 fn xml() -> String {
     std::fs::read_to_string(XML_PATH).expect("modelDescription.xml is readable")
@@ -31,9 +34,16 @@ fn checked() -> model_description::CheckedDescription {
 #[test]
 fn generated_table_equals_the_xml() {
     let d = checked();
-    assert_eq!(d.guid, generated::GUID, "GUID: rebuild (build.rs regenerates it)");
+    assert_eq!(
+        d.guid,
+        generated::GUID,
+        "GUID: rebuild (build.rs regenerates it)"
+    );
     assert_eq!(d.model_identifier, generated::MODEL_IDENTIFIER);
-    assert_eq!(d.model_identifier, "GearTrain", "the packaged binary is binaries/linux64/GearTrain.so");
+    assert_eq!(
+        d.model_identifier, "GearTrain",
+        "the packaged binary is binaries/linux64/GearTrain.so"
+    );
     assert_eq!(d.variables.len(), VARIABLES.len());
     for (x, g) in d.variables.iter().zip(VARIABLES) {
         assert_eq!(x.name, g.name);
@@ -49,8 +59,18 @@ fn generated_table_equals_the_xml() {
         let start = x.attributes.start.as_deref();
         match g.start {
             Start::None => assert_eq!(start, None, "{}", x.name),
-            Start::Real(v) => assert_eq!(start.map(|s| s.parse::<f64>().unwrap()), Some(v), "{}", x.name),
-            Start::Integer(v) => assert_eq!(start.map(|s| s.parse::<i32>().unwrap()), Some(v), "{}", x.name),
+            Start::Real(v) => assert_eq!(
+                start.map(|s| s.parse::<f64>().unwrap()),
+                Some(v),
+                "{}",
+                x.name
+            ),
+            Start::Integer(v) => assert_eq!(
+                start.map(|s| s.parse::<i32>().unwrap()),
+                Some(v),
+                "{}",
+                x.name
+            ),
             Start::Boolean(v) => assert_eq!(start == Some("true"), v, "{}", x.name),
             Start::String(v) => assert_eq!(start, Some(v), "{}", x.name),
         }
@@ -62,12 +82,24 @@ fn set_rules_follow_fmi2_section_2_2_7() {
     for v in VARIABLES {
         let s = v.settable;
         match v.causality {
-            Causality::Input => assert!(s.instantiated && s.initialization && s.step_complete, "{}", v.name),
-            Causality::Output => assert!(!s.instantiated && !s.initialization && !s.step_complete, "{}", v.name),
+            Causality::Input => assert!(
+                s.instantiated && s.initialization && s.step_complete,
+                "{}",
+                v.name
+            ),
+            Causality::Output => assert!(
+                !s.instantiated && !s.initialization && !s.step_complete,
+                "{}",
+                v.name
+            ),
             Causality::Parameter => {
                 assert!(s.instantiated && s.initialization, "{}", v.name);
                 let tunable = v.variability == generated::Variability::Tunable;
-                assert_eq!(s.step_complete, tunable, "{}: only tunable parameters change at communication points", v.name);
+                assert_eq!(
+                    s.step_complete, tunable,
+                    "{}: only tunable parameters change at communication points",
+                    v.name
+                );
             }
             _ => {}
         }
@@ -77,8 +109,11 @@ fn set_rules_follow_fmi2_section_2_2_7() {
 #[test]
 fn outputs_of_the_xml_and_of_the_facade_are_the_same() {
     VariableIndex::new().expect("every XML output has a co-simulation value");
-    let xml_outputs: BTreeSet<&str> =
-        VARIABLES.iter().filter(|v| v.causality == Causality::Output).map(|v| v.name).collect();
+    let xml_outputs: BTreeSet<&str> = VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| v.name)
+        .collect();
     let mut facade = BTreeSet::new();
     for g in cosim::GLOBAL_OUTPUTS {
         facade.insert(g.to_string());
@@ -94,11 +129,20 @@ fn outputs_of_the_xml_and_of_the_facade_are_the_same() {
     let xml_outputs: BTreeSet<String> = xml_outputs.into_iter().map(str::to_string).collect();
     let missing_in_xml: Vec<_> = facade.difference(&xml_outputs).collect();
     let missing_in_facade: Vec<_> = xml_outputs.difference(&facade).collect();
-    assert!(missing_in_xml.is_empty(), "cosim.rs outputs missing in modelDescription.xml: {missing_in_xml:?}");
-    assert!(missing_in_facade.is_empty(), "modelDescription.xml outputs missing in cosim.rs: {missing_in_facade:?}");
+    assert!(
+        missing_in_xml.is_empty(),
+        "cosim.rs outputs missing in modelDescription.xml: {missing_in_xml:?}"
+    );
+    assert!(
+        missing_in_facade.is_empty(),
+        "modelDescription.xml outputs missing in cosim.rs: {missing_in_facade:?}"
+    );
     // The slots are a bijection onto the facade's arrays.
-    let slots: BTreeSet<usize> =
-        VARIABLES.iter().filter(|v| v.kind == Kind::Real).filter_map(|v| cosim::real_output_slot(v.name)).collect();
+    let slots: BTreeSet<usize> = VARIABLES
+        .iter()
+        .filter(|v| v.kind == Kind::Real)
+        .filter_map(|v| cosim::real_output_slot(v.name))
+        .collect();
     assert_eq!(slots.len(), cosim::N_REAL_OUTPUTS);
 }
 
@@ -112,7 +156,9 @@ fn changed(v: &generated::VariableInfo, current: &Value) -> Value {
             }
             Value::Real(y)
         }
-        Value::Integer(n) if !v.items.is_empty() => Value::Integer(*v.items.iter().find(|i| *i != n).unwrap()),
+        Value::Integer(n) if !v.items.is_empty() => {
+            Value::Integer(*v.items.iter().find(|i| *i != n).unwrap())
+        }
         Value::Integer(n) => Value::Integer(n + 1),
         Value::Boolean(b) => Value::Boolean(!b),
         Value::String(_) => Value::String("other.toml".into()),
@@ -123,7 +169,9 @@ fn changed(v: &generated::VariableInfo, current: &Value) -> Value {
 fn every_input_and_parameter_reaches_the_cosimulation() {
     let base = VariableStore::new();
     let view = |s: &VariableStore| {
-        let c = s.configuration(None, None).expect("start values form a configuration");
+        let c = s
+            .configuration(None, None)
+            .expect("start values form a configuration");
         format!("{:?} {:?} {:?}", s.inputs(), c, s.solver(None))
     };
     let reference = view(&base);
@@ -146,7 +194,11 @@ fn every_input_and_parameter_reaches_the_cosimulation() {
 /// The checker's errors for the XML with `from` replaced by `to` (exactly once).
 fn errors_after(from: &str, to: &str) -> String {
     let text = xml();
-    assert_eq!(text.matches(from).count(), 1, "the test's anchor {from:?} must occur once");
+    assert_eq!(
+        text.matches(from).count(),
+        1,
+        "the test's anchor {from:?} must occur once"
+    );
     let broken = text.replacen(from, to, 1);
     match model_description::parse(&broken) {
         Err(e) => e,
@@ -160,20 +212,41 @@ fn errors_after(from: &str, to: &str) -> String {
 #[test]
 fn checker_names_the_variable_of_a_broken_rule() {
     // Duplicate name.
-    let e = errors_after(r#"name="T_out" valueReference="2""#, r#"name="T_in" valueReference="2""#);
-    assert!(e.contains("variable \"T_in\"") && e.contains("used twice"), "{e}");
+    let e = errors_after(
+        r#"name="T_out" valueReference="2""#,
+        r#"name="T_in" valueReference="2""#,
+    );
+    assert!(
+        e.contains("variable \"T_in\"") && e.contains("used twice"),
+        "{e}"
+    );
     // Duplicate value reference among the Reals.
-    let e = errors_after(r#"name="T_out" valueReference="2""#, r#"name="T_out" valueReference="1""#);
-    assert!(e.contains("\"T_out\"") && e.contains("valueReference 1 is already used by \"T_in\""), "{e}");
+    let e = errors_after(
+        r#"name="T_out" valueReference="2""#,
+        r#"name="T_out" valueReference="1""#,
+    );
+    assert!(
+        e.contains("\"T_out\"") && e.contains("valueReference 1 is already used by \"T_in\""),
+        "{e}"
+    );
     // Illegal causality/variability.
     let e = errors_after(
         r#"name="T_in" valueReference="1" causality="input" variability="continuous""#,
         r#"name="T_in" valueReference="1" causality="input" variability="fixed""#,
     );
-    assert!(e.contains("\"T_in\"") && e.contains("not a legal FMI 2.0 combination"), "{e}");
+    assert!(
+        e.contains("\"T_in\"") && e.contains("not a legal FMI 2.0 combination"),
+        "{e}"
+    );
     // Undeclared unit.
-    let e = errors_after(r#"<Real unit="rad/s" min="0" start="251"#, r#"<Real unit="rpm" min="0" start="251"#);
-    assert!(e.contains("\"w_in\"") && e.contains("unit \"rpm\" is not declared"), "{e}");
+    let e = errors_after(
+        r#"<Real unit="rad/s" min="0" start="251"#,
+        r#"<Real unit="rpm" min="0" start="251"#,
+    );
+    assert!(
+        e.contains("\"w_in\"") && e.contains("unit \"rpm\" is not declared"),
+        "{e}"
+    );
     // A start value on a calculated output.
     let e = errors_after(
         r#"description="Dimensionless time tau integrated so far">
@@ -181,16 +254,26 @@ fn checker_names_the_variable_of_a_broken_rule() {
         r#"description="Dimensionless time tau integrated so far">
       <Real unit="1" start="0"/>"#,
     );
-    assert!(e.contains("\"tau\"") && e.contains("start value is not allowed"), "{e}");
+    assert!(
+        e.contains("\"tau\"") && e.contains("start value is not allowed"),
+        "{e}"
+    );
     // An input without a start value.
     let e = errors_after(r#"unit="N.m" start="265""#, r#"unit="N.m""#);
-    assert!(e.contains("\"T_out\"") && e.contains("start value is required"), "{e}");
+    assert!(
+        e.contains("\"T_out\"") && e.contains("start value is required"),
+        "{e}"
+    );
 }
 
 #[test]
 fn checker_enforces_the_model_structure() {
     let tau = VARIABLES.iter().position(|v| v.name == "tau").unwrap() + 1;
-    let damping = VARIABLES.iter().position(|v| v.name == "damping_ratio").unwrap() + 1;
+    let damping = VARIABLES
+        .iter()
+        .position(|v| v.name == "damping_ratio")
+        .unwrap()
+        + 1;
     let text = xml();
     let outputs_start = text.find("<Outputs>").unwrap();
     let initial_start = text.find("<InitialUnknowns>").unwrap();
@@ -199,19 +282,36 @@ fn checker_enforces_the_model_structure() {
     let mut broken = text.clone();
     let at = outputs_start + text[outputs_start..].find(&unknown).unwrap();
     broken.replace_range(at..at + unknown.len(), "");
-    let e = model_description::check(&model_description::parse(&broken).unwrap()).unwrap_err().join("\n");
-    assert!(e.contains(&format!("<Outputs>: variable \"tau\" (index {tau}) is missing")), "{e}");
+    let e = model_description::check(&model_description::parse(&broken).unwrap())
+        .unwrap_err()
+        .join("\n");
+    assert!(
+        e.contains(&format!(
+            "<Outputs>: variable \"tau\" (index {tau}) is missing"
+        )),
+        "{e}"
+    );
     // A parameter listed among the InitialUnknowns.
     let mut broken = text.clone();
-    broken.insert_str(initial_start + "<InitialUnknowns>".len(), &format!("<Unknown index=\"{damping}\"/>"));
-    let e = model_description::check(&model_description::parse(&broken).unwrap()).unwrap_err().join("\n");
-    assert!(e.contains("\"damping_ratio\"") && e.contains("must not be listed"), "{e}");
+    broken.insert_str(
+        initial_start + "<InitialUnknowns>".len(),
+        &format!("<Unknown index=\"{damping}\"/>"),
+    );
+    let e = model_description::check(&model_description::parse(&broken).unwrap())
+        .unwrap_err()
+        .join("\n");
+    assert!(
+        e.contains("\"damping_ratio\"") && e.contains("must not be listed"),
+        "{e}"
+    );
 }
 
 #[test]
 fn fmi_rs_validates_the_model_description_without_problems() {
-    let md = fmi_rs::model_description::fmi2::ModelDescription::from_path(std::path::Path::new(XML_PATH))
-        .expect("fmi-rs reads the model description");
+    let md = fmi_rs::model_description::fmi2::ModelDescription::from_path(std::path::Path::new(
+        XML_PATH,
+    ))
+    .expect("fmi-rs reads the model description");
     let problems = md.validate();
     let messages: Vec<&str> = problems.iter().map(|p| p.message.as_str()).collect();
     assert!(messages.is_empty(), "fmi-rs found problems: {messages:#?}");
