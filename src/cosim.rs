@@ -1,11 +1,21 @@
 //! Co-simulation facade over the dynamics: plain values in (inputs, parameters), `advance_to(t_seconds)`, plain
 //! values out, snapshot/restore and a versioned byte serialization. No FMI type appears here; `fmi2` calls only this.
 //!
-//! (The dynamics `Simulator` is wired in as soon as it is available; until then `CoSimulation::new` reports that
-//! the model is missing.)
+//! * Time: the facade's time is seconds; the dynamics runs in τ = ω_e t (ARCHITECTURE.md "Time and units"). A
+//!   crack change rebuilds the tables and so changes ω_e; the physical state (x, ẋ, mesh phase) is carried over and
+//!   τ continues from where it was, with the new scale from then on.
+//! * Inputs are held until they are changed; Ω_I comes from `omega`, or from the shaft speed as z_I1 w / ω_e.
+//! * Parameters: the paper case or a parameter file, with the overrides applied. The loads and the crack always
+//!   come from the inputs (the file's operating torques stay the nominal point of the tables, MODEL.md A18).
+//! * A failed integration (step limit, step-size underflow, divergence) keeps the last accepted state.
 
+use crate::dynamics::{self, Contact, DynamicsError, FourPlanetModel, Simulator, SimulatorState};
+use crate::params::{Crack, FrictionModel, GearTrainParams, ParamError, ThermalMode};
+use crate::solver::SolverParams;
+use crate::tables::{TrainTables, build_tables};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
+use std::sync::Arc;
 
 /// The meshes j whose outputs are reported, in output order.
 pub const MESHES: [&str; 10] = [
@@ -203,9 +213,6 @@ pub enum CoSimError {
     /// A serialized state that cannot be read.
     #[error("serialized co-simulation state: {0}")]
     Format(String),
-    /// The dynamics model is not part of this build yet.
-    #[error("the dynamics model is not available in this build")]
-    ModelUnavailable,
 }
 
 /// What a change of inputs did.
@@ -215,68 +222,520 @@ pub struct InputChange {
     pub tables_rebuilt: bool,
 }
 
-/// A saved co-simulation state (clone of everything that evolves).
-#[derive(Debug, Clone)]
-pub struct Snapshot {
-    never: std::convert::Infallible,
+/// The constant friction coefficient used when `Constant` is chosen without a value (MODEL.md §13) [-].
+pub const DEFAULT_MU_CONSTANT: f64 = 0.06;
+
+/// Version of the byte form of [`Snapshot::to_bytes`]; incremented when its content changes.
+pub const SNAPSHOT_FORMAT: u32 = 1;
+
+impl From<ParamError> for CoSimError {
+    fn from(e: ParamError) -> Self {
+        CoSimError::Parameters(e.to_string())
+    }
+}
+
+impl Inputs {
+    /// Finite values and the ranges of the model: Ω ≥ 0, shaft speed ≥ 0, crack length ≥ 0, crack angle in
+    /// (0, π/2) when there is a crack.
+    pub fn validate(&self) -> Result<(), CoSimError> {
+        let fields = [
+            ("T_in", self.input_torque),
+            ("T_out", self.output_torque),
+            ("Omega", self.omega),
+            ("w_in", self.shaft_speed),
+            ("crack.length", self.crack_length),
+            ("crack.angle", self.crack_angle),
+        ];
+        for (name, value) in fields {
+            if !value.is_finite() {
+                return Err(CoSimError::NotFinite { name, value });
+            }
+        }
+        let checks = [
+            ("Omega", self.omega, self.omega >= 0.0, "[0, inf)"),
+            (
+                "w_in",
+                self.shaft_speed,
+                self.shaft_speed >= 0.0,
+                "[0, inf) rad/s",
+            ),
+            (
+                "crack.length",
+                self.crack_length,
+                self.crack_length >= 0.0,
+                "[0, q_max] m",
+            ),
+            (
+                "crack.angle",
+                self.crack_angle,
+                self.crack_length == 0.0
+                    || (self.crack_angle > 0.0 && self.crack_angle < std::f64::consts::FRAC_PI_2),
+                "(0, pi/2) rad",
+            ),
+        ];
+        for (name, value, ok, range) in checks {
+            if !ok {
+                return Err(CoSimError::OutOfRange { name, value, range });
+            }
+        }
+        Ok(())
+    }
+
+    fn crack(&self) -> Option<Crack> {
+        (self.crack_length > 0.0).then_some(Crack {
+            length: self.crack_length,
+            angle: self.crack_angle,
+        })
+    }
+}
+
+impl SolverSettings {
+    fn solver_params(&self) -> SolverParams {
+        SolverParams {
+            rtol: self.rtol,
+            atol: self.atol,
+            max_steps: self.max_steps,
+            ..dynamics::default_solver_params()
+        }
+    }
+}
+
+/// The parameter set a configuration describes, before the crack input is applied.
+fn base_parameters(configuration: &Configuration) -> Result<GearTrainParams, CoSimError> {
+    let mut p = match &configuration.params_file {
+        Some(path) => GearTrainParams::load(path)?,
+        None => GearTrainParams::default(),
+    };
+    let o = &configuration.overrides;
+    match o.flash {
+        Some(false) => p.options.thermal_mode = ThermalMode::Off,
+        Some(true) | None => {
+            let flash_on = o.flash == Some(true) || p.options.thermal_mode != ThermalMode::Off;
+            if flash_on {
+                p.options.thermal_mode = match (o.thermal_mode, p.options.thermal_mode) {
+                    (Some(ThermalChoice::M1), _) => ThermalMode::M1,
+                    (Some(ThermalChoice::M2), _) => ThermalMode::M2,
+                    (Some(ThermalChoice::M3), _) => ThermalMode::M3,
+                    (None, ThermalMode::Off) => ThermalMode::M1,
+                    (None, mode) => mode,
+                };
+            }
+        }
+    }
+    let base_mu = match p.options.friction {
+        FrictionModel::Constant(mu) => mu,
+        _ => DEFAULT_MU_CONSTANT,
+    };
+    let mu = o.mu_constant.unwrap_or(base_mu);
+    p.options.friction = match (o.friction, p.options.friction) {
+        (Some(FrictionChoice::BenedictKelley), _) => FrictionModel::BenedictKelley,
+        (Some(FrictionChoice::Constant), _) | (None, FrictionModel::Constant(_)) => {
+            FrictionModel::Constant(mu)
+        }
+        (Some(FrictionChoice::Off), _) => FrictionModel::Off,
+        (None, model) => model,
+    };
+    if let Some(xi) = o.damping_ratio {
+        p.operating.damping_ratio = xi;
+    }
+    for j in 0..4 {
+        if let Some(b) = o.half_backlash[j] {
+            p.operating.half_backlash[j] = b;
+        }
+        if let Some(e) = o.te_amplitude[j] {
+            p.operating.te_amplitude[j] = e;
+        }
+    }
+    Ok(p)
+}
+
+fn effective_parameters(p: &GearTrainParams) -> EffectiveParameters {
+    let (flash, thermal_mode) = match p.options.thermal_mode {
+        ThermalMode::Off => (false, ThermalChoice::M1),
+        ThermalMode::M1 => (true, ThermalChoice::M1),
+        ThermalMode::M2 => (true, ThermalChoice::M2),
+        ThermalMode::M3 => (true, ThermalChoice::M3),
+    };
+    let (friction, mu_constant) = match p.options.friction {
+        FrictionModel::BenedictKelley => (FrictionChoice::BenedictKelley, DEFAULT_MU_CONSTANT),
+        FrictionModel::Constant(mu) => (FrictionChoice::Constant, mu),
+        FrictionModel::Off => (FrictionChoice::Off, DEFAULT_MU_CONSTANT),
+    };
+    EffectiveParameters {
+        flash,
+        thermal_mode,
+        friction,
+        mu_constant,
+        damping_ratio: p.operating.damping_ratio,
+        half_backlash: p.operating.half_backlash,
+        te_amplitude: p.operating.te_amplitude,
+    }
+}
+
+/// An integration failure that keeps the last accepted state → `StepFailed`; anything else is a bad request.
+fn step_error(e: DynamicsError, time: f64) -> CoSimError {
+    match e {
+        DynamicsError::Solver(_) | DynamicsError::Diverged { .. } => CoSimError::StepFailed {
+            time,
+            reason: e.to_string(),
+        },
+        other => CoSimError::Parameters(other.to_string()),
+    }
+}
+
+/// The facade's outputs from the simulator's, in the order of [`GLOBAL_OUTPUTS`] and [`MESH_QUANTITIES`].
+fn compute_outputs(sim: &Simulator<21>) -> Outputs {
+    let o = sim.outputs();
+    let ratio = sim.model().constants().ratio;
+
+    let f_i = o.omega * o.omega_e / (2.0 * std::f64::consts::PI);
+    let a = &o.angular_acceleration;
+    let planet = |n: usize| a.planets.get(n).copied().unwrap_or(f64::NAN);
+    let globals = [
+        o.omega_e,
+        o.omega,
+        f_i,
+        ratio[1] * f_i,
+        ratio[2] * f_i,
+        o.tau,
+        a.i1,
+        a.i2,
+        a.sun,
+        a.carrier,
+        planet(0),
+        planet(1),
+        planet(2),
+        planet(3),
+    ];
+    let mut real = [f64::NAN; N_REAL_OUTPUTS];
+    real[..GLOBAL_OUTPUTS.len()].copy_from_slice(&globals);
+    let mut contact = [ContactState::Separated; 10];
+    for (m, mesh) in o.meshes.iter().enumerate().take(MESHES.len()) {
+        // In MESH_QUANTITIES order; temperatures from °C: the flash temperature is a rise (K = °C difference),
+        // the contact temperature absolute.
+        let values = [
+            mesh.x,
+            mesh.x_dot,
+            mesh.u,
+            mesh.force,
+            mesh.friction_force,
+            mesh.k_sum,
+            mesh.mu,
+            mesh.t_flash,
+            mesh.t_contact + 273.15,
+        ];
+        for (q, value) in values.into_iter().enumerate() {
+            real[GLOBAL_OUTPUTS.len() + q * MESHES.len() + m] = value;
+        }
+        contact[m] = match mesh.contact {
+            Contact::Drive => ContactState::InContact,
+            Contact::Separated => ContactState::Separated,
+            Contact::Back => ContactState::BackSide,
+        };
+    }
+    Outputs { real, contact }
+}
+
+/// The inputs of the dynamics: Ω_I from `omega`, or from the shaft speed as Ω_I = z_I1 w / ω_e.
+fn dynamics_inputs(
+    inputs: &Inputs,
+    excitation: Excitation,
+    z_i1: u32,
+    omega_e: f64,
+) -> dynamics::Inputs {
+    let omega = match excitation {
+        Excitation::Omega => inputs.omega,
+        Excitation::ShaftSpeed => f64::from(z_i1) * inputs.shaft_speed / omega_e,
+    };
+    dynamics::Inputs {
+        omega,
+        input_torque: inputs.input_torque,
+        output_torque: inputs.output_torque,
+    }
 }
 
 /// One running co-simulation.
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub struct CoSimulation {
-    never: std::convert::Infallible,
+    /// The parameters in use, crack included.
+    params: GearTrainParams,
+    tables: Arc<TrainTables>,
+    sim: Simulator<21>,
+    inputs: Inputs,
+    excitation: Excitation,
+    solver: SolverSettings,
+    /// Current time [s].
+    time: f64,
+    /// τ = tau_origin + ω_e (t − t_origin): the origin moves when ω_e changes (a table rebuild).
+    t_origin: f64,
+    tau_origin: f64,
+    outputs: Option<Outputs>,
+}
+
+/// A saved co-simulation state: a clone of everything that evolves (the tables are shared, not copied).
+#[derive(Debug, Clone)]
+pub struct Snapshot(CoSimulation);
+
+/// The byte form of a snapshot (the tables are rebuilt from `params` on reading).
+#[derive(Serialize, Deserialize)]
+struct SnapshotData {
+    format: u32,
+    params: GearTrainParams,
+    inputs: Inputs,
+    excitation: Excitation,
+    solver: SolverSettings,
+    time: f64,
+    t_origin: f64,
+    tau_origin: f64,
+    simulator: SimulatorState<21>,
 }
 
 impl CoSimulation {
-    /// Build the tables and the dynamics at `start_time` [s] from the static solution.
+    /// Build the tables and the dynamics at `start_time` [s], starting from the static solution at the inputs.
     pub fn new(
-        _configuration: &Configuration,
-        _inputs: &Inputs,
-        _start_time: f64,
+        configuration: &Configuration,
+        inputs: &Inputs,
+        start_time: f64,
     ) -> Result<Self, CoSimError> {
-        Err(CoSimError::ModelUnavailable)
+        inputs.validate()?;
+        let mut params = base_parameters(configuration)?;
+        params.crack = inputs.crack();
+        params.validate()?;
+        let tables = build_tables(&params)?;
+        let mut cosim = Self::assemble(
+            params,
+            tables,
+            *inputs,
+            configuration.excitation,
+            configuration.solver,
+            start_time,
+        )?;
+        let start = cosim
+            .sim
+            .static_solution()
+            .map_err(|e| CoSimError::Parameters(e.to_string()))?;
+        cosim
+            .sim
+            .reset(0.0, start.state)
+            .map_err(|e| CoSimError::Parameters(e.to_string()))?;
+        Ok(cosim)
     }
-    /// Replace the inputs (held until the next change); a crack change rebuilds the tables.
-    pub fn set_inputs(&mut self, _inputs: &Inputs) -> Result<InputChange, CoSimError> {
-        match self.never {}
+
+    /// A simulator over `tables` at the inputs, τ = 0 at `time` (the state is set by the caller).
+    fn assemble(
+        params: GearTrainParams,
+        tables: Arc<TrainTables>,
+        inputs: Inputs,
+        excitation: Excitation,
+        solver: SolverSettings,
+        time: f64,
+    ) -> Result<Self, CoSimError> {
+        let bad = |e: DynamicsError| CoSimError::Parameters(e.to_string());
+        let mut sim =
+            Simulator::<21>::with_tables(&params, tables.clone(), 0.0, solver.solver_params())
+                .map_err(bad)?;
+        let omega_e = sim.model().constants().omega_e;
+        sim.set_inputs(dynamics_inputs(
+            &inputs,
+            excitation,
+            params.gears.i1.teeth,
+            omega_e,
+        ))
+        .map_err(bad)?;
+        Ok(CoSimulation {
+            params,
+            tables,
+            sim,
+            inputs,
+            excitation,
+            solver,
+            time,
+            t_origin: time,
+            tau_origin: 0.0,
+            outputs: None,
+        })
     }
-    /// Replace the integrator settings.
-    pub fn set_solver(&mut self, _solver: SolverSettings) -> Result<(), CoSimError> {
-        match self.never {}
+
+    /// ω_e of the current tables [rad/s].
+    pub fn omega_e(&self) -> f64 {
+        self.sim.model().constants().omega_e
     }
-    /// Integrate to exactly `t` [s].
-    pub fn advance_to(&mut self, _t: f64) -> Result<(), CoSimError> {
-        match self.never {}
+
+    /// The parameters in use (crack included).
+    pub fn parameters(&self) -> &GearTrainParams {
+        &self.params
     }
+
+    /// Replace the inputs (held until the next change). A crack change rebuilds the tables (cached by value) and
+    /// carries the physical state over; a rejected change (e.g. a crack past the tooth centre line) changes nothing.
+    pub fn set_inputs(&mut self, inputs: &Inputs) -> Result<InputChange, CoSimError> {
+        inputs.validate()?;
+        let crack_changed = inputs.crack() != self.params.crack;
+        if crack_changed {
+            let mut params = self.params.clone();
+            params.crack = inputs.crack();
+            params.validate()?;
+            let tables = build_tables(&params)?;
+            let old_omega_e = self.omega_e();
+            let (tau, mut y) = (self.sim.tau(), *self.sim.state());
+            let mut next = Self::assemble(
+                params,
+                tables,
+                *inputs,
+                self.excitation,
+                self.solver,
+                self.time,
+            )?;
+            // State layout y = [u, u̇, φ_I] (ARCHITECTURE.md "dynamics"): u = x/p and φ_I keep their values, u̇ =
+            // ẋ/(p ω_e) is rescaled so that the physical velocity ẋ is continuous.
+            let scale = old_omega_e / next.omega_e();
+            let n = FourPlanetModel::COORDS;
+            for i in n..2 * n {
+                y[i] *= scale;
+            }
+            next.sim
+                .reset(tau, y)
+                .map_err(|e| CoSimError::Parameters(e.to_string()))?;
+            next.t_origin = self.time;
+            next.tau_origin = tau;
+            *self = next;
+        } else {
+            let next = dynamics_inputs(
+                inputs,
+                self.excitation,
+                self.params.gears.i1.teeth,
+                self.omega_e(),
+            );
+            self.sim
+                .set_inputs(next)
+                .map_err(|e| CoSimError::Parameters(e.to_string()))?;
+            self.inputs = *inputs;
+        }
+        self.outputs = None;
+        Ok(InputChange {
+            tables_rebuilt: crack_changed,
+        })
+    }
+
+    /// Replace the integrator settings: a new integrator continues from the current state (its step-size
+    /// controller starts afresh).
+    pub fn set_solver(&mut self, solver: SolverSettings) -> Result<(), CoSimError> {
+        if solver == self.solver {
+            return Ok(());
+        }
+        let (tau, y) = (self.sim.tau(), *self.sim.state());
+        let mut next = Self::assemble(
+            self.params.clone(),
+            self.tables.clone(),
+            self.inputs,
+            self.excitation,
+            solver,
+            self.time,
+        )?;
+        next.sim
+            .reset(tau, y)
+            .map_err(|e| CoSimError::Parameters(e.to_string()))?;
+        next.t_origin = self.t_origin;
+        next.tau_origin = self.tau_origin;
+        *self = next;
+        Ok(())
+    }
+
+    /// Integrate to exactly `t` [s] with the inputs held. On failure the last accepted state is kept and the error
+    /// says at which time.
+    pub fn advance_to(&mut self, t: f64) -> Result<(), CoSimError> {
+        if !(t >= self.time) {
+            return Err(CoSimError::BackwardsInTime {
+                target: t,
+                time: self.time,
+            });
+        }
+        let tau_end = self.tau_origin + self.omega_e() * (t - self.t_origin);
+        self.outputs = None;
+        match self.sim.advance_to(tau_end) {
+            Ok(()) => {
+                self.time = t;
+                Ok(())
+            }
+            Err(e) => {
+                self.time = self.t_origin + (self.sim.tau() - self.tau_origin) / self.omega_e();
+                Err(step_error(e, self.time))
+            }
+        }
+    }
+
     /// Current time [s].
     pub fn time(&self) -> f64 {
-        match self.never {}
+        self.time
     }
-    /// The outputs at the current time.
+
+    /// The outputs at the current time (computed once per state).
     pub fn outputs(&mut self) -> &Outputs {
-        match self.never {}
+        self.outputs
+            .get_or_insert_with(|| compute_outputs(&self.sim))
     }
+
     /// The parameter values in use.
     pub fn effective_parameters(&self) -> EffectiveParameters {
-        match self.never {}
+        effective_parameters(&self.params)
     }
+
     /// Save the evolving state.
     pub fn snapshot(&self) -> Snapshot {
-        match self.never {}
+        Snapshot(self.clone())
     }
+
     /// A co-simulation continuing from a saved state.
     pub fn from_snapshot(snapshot: &Snapshot) -> Self {
-        match snapshot.never {}
+        snapshot.0.clone()
     }
 }
 
 impl Snapshot {
-    /// The versioned byte form.
+    /// The versioned byte form (JSON with round-trip exact floats; the tables are not included).
     pub fn to_bytes(&self) -> Vec<u8> {
-        match self.never {}
+        let c = &self.0;
+        let data = SnapshotData {
+            format: SNAPSHOT_FORMAT,
+            params: c.params.clone(),
+            inputs: c.inputs,
+            excitation: c.excitation,
+            solver: c.solver,
+            time: c.time,
+            t_origin: c.t_origin,
+            tau_origin: c.tau_origin,
+            simulator: c.sim.snapshot(),
+        };
+        // Plain data with finite numbers serializes; a non-finite state (never kept after a failure) would give
+        // an empty blob, which `from_bytes` rejects.
+        serde_json::to_vec(&data).unwrap_or_default()
     }
-    /// Read [`Snapshot::to_bytes`] back (the tables are rebuilt from the parameters it holds).
-    pub fn from_bytes(_bytes: &[u8]) -> Result<Self, CoSimError> {
-        Err(CoSimError::ModelUnavailable)
+
+    /// Read [`Snapshot::to_bytes`] back: the tables are rebuilt from the parameters (or taken from the cache).
+    pub fn from_bytes(bytes: &[u8]) -> Result<Self, CoSimError> {
+        let data: SnapshotData = serde_json::from_slice(bytes)
+            .map_err(|e| CoSimError::Format(format!("cannot read the model state: {e}")))?;
+        if data.format != SNAPSHOT_FORMAT {
+            return Err(CoSimError::Format(format!(
+                "model state format {} is not the supported format {SNAPSHOT_FORMAT}",
+                data.format
+            )));
+        }
+        data.params.validate()?;
+        let tables = build_tables(&data.params)?;
+        let mut c = CoSimulation::assemble(
+            data.params,
+            tables,
+            data.inputs,
+            data.excitation,
+            data.solver,
+            data.time,
+        )?;
+        c.sim
+            .restore(&data.simulator)
+            .map_err(|e| CoSimError::Format(format!("model state rejected: {e}")))?;
+        c.t_origin = data.t_origin;
+        c.tau_origin = data.tau_origin;
+        Ok(Snapshot(c))
     }
 }

@@ -1,0 +1,184 @@
+//! The cost of the FMU over the plain library, measured side by side in one run:
+//!
+//! 1. the same trajectory (paper case, Ω = 1.5, 1 s simulated at a 1e-4 s communication step = 10 000 steps) once
+//!    through the exported `fmi2*` functions (set the inputs, `fmi2DoStep`, `fmi2GetReal` of every Real output per
+//!    step) and once through `dynamics::Simulator` directly (set the inputs, `advance_to`, `outputs()` per step);
+//!    goal: overhead ≤ 5 %;
+//! 2. instantiate + initialise (`fmi2Instantiate` … `fmi2ExitInitializationMode`), cold (tables built: each sample
+//!    uses a damping ratio not seen before, so the by-value cache misses) and warm (tables from the cache);
+//!    goal ≤ 50 ms including the table construction.
+//!
+//! `cargo bench --bench fmu_overhead` (harness = false: prints medians and the ratio).
+
+use geartrain::dynamics::{Inputs, Simulator, default_solver_params};
+use geartrain::fmi2::description::{
+    Causality, GUID, Kind, VARIABLES, VR_DAMPING_RATIO, VR_OMEGA, VR_T_IN,
+};
+use geartrain::fmi2::exports::*;
+use geartrain::fmi2::sys::*;
+use geartrain::params::GearTrainParams;
+use std::ffi::CString;
+use std::hint::black_box;
+use std::time::Instant;
+
+const H: f64 = 1e-4;
+const STEPS: usize = 10_000;
+const OMEGA: f64 = 1.5;
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn instantiate() -> fmi2Component {
+    let callbacks = fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    let name = CString::new("bench").unwrap();
+    let guid = CString::new(GUID).unwrap();
+    let c = unsafe {
+        fmi2_instantiate(
+            name.as_ptr(),
+            1,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &callbacks,
+            0,
+            0,
+        )
+    };
+    assert!(!c.is_null());
+    c
+}
+
+/// Instantiate and initialise with `damping_ratio`; returns the instance and the seconds it took.
+fn initialise(damping_ratio: f64) -> (fmi2Component, f64) {
+    let start = Instant::now();
+    let c = instantiate();
+    unsafe {
+        assert_eq!(
+            fmi2_setup_experiment(c, 1, 1e-6, 0.0, 0, 0.0),
+            fmi2Status::fmi2OK
+        );
+        assert_eq!(fmi2_enter_initialization_mode(c), fmi2Status::fmi2OK);
+        let (vrs, values) = ([VR_DAMPING_RATIO, VR_OMEGA], [damping_ratio, OMEGA]);
+        assert_eq!(
+            fmi2_set_real(c, vrs.as_ptr(), 2, values.as_ptr()),
+            fmi2Status::fmi2OK
+        );
+        assert_eq!(fmi2_exit_initialization_mode(c), fmi2Status::fmi2OK);
+    }
+    (c, start.elapsed().as_secs_f64())
+}
+
+fn fmu_run() -> (f64, f64) {
+    let (c, _) = initialise(0.07);
+    let outputs: Vec<u32> = VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output && v.kind == Kind::Real)
+        .map(|v| v.value_reference)
+        .collect();
+    let mut values = vec![0.0; outputs.len()];
+    let inputs = [VR_OMEGA, VR_T_IN];
+    let start = Instant::now();
+    for k in 0..STEPS {
+        unsafe {
+            assert_eq!(
+                fmi2_set_real(c, inputs.as_ptr(), 2, [OMEGA, 6.5].as_ptr()),
+                fmi2Status::fmi2OK
+            );
+            assert_eq!(fmi2_do_step(c, k as f64 * H, H, 1), fmi2Status::fmi2OK);
+            assert_eq!(
+                fmi2_get_real(c, outputs.as_ptr(), outputs.len(), values.as_mut_ptr()),
+                fmi2Status::fmi2OK
+            );
+        }
+        black_box(&values);
+    }
+    let seconds = start.elapsed().as_secs_f64();
+    let x_i = values[0];
+    unsafe { fmi2_free_instance(c) };
+    (seconds, x_i)
+}
+
+fn plain_run() -> (f64, f64) {
+    let params = GearTrainParams::default();
+    let mut sim = Simulator::<21>::new(&params, OMEGA, default_solver_params()).unwrap();
+    let inputs = Inputs {
+        omega: OMEGA,
+        input_torque: 6.5,
+        output_torque: 265.0,
+    };
+    sim.set_inputs(inputs).unwrap();
+    let s = sim.static_solution().unwrap();
+    sim.reset(0.0, s.state).unwrap();
+    let omega_e = sim.model().constants().omega_e;
+    let start = Instant::now();
+    let mut x_i = 0.0;
+    for k in 0..STEPS {
+        sim.set_inputs(inputs).unwrap();
+        sim.advance_to(omega_e * ((k + 1) as f64 * H)).unwrap();
+        let o = sim.outputs();
+        x_i = o.meshes[0].x;
+        black_box(&o);
+    }
+    (start.elapsed().as_secs_f64(), x_i)
+}
+
+fn main() {
+    let repetitions = 5;
+    println!(
+        "fmu_overhead: {STEPS} communication steps of {H} s (1 s simulated), paper case, Omega = {OMEGA}"
+    );
+    let (mut fmu, mut plain) = (Vec::new(), Vec::new());
+    for _ in 0..repetitions {
+        let (t, x_plain) = plain_run();
+        plain.push(t);
+        let (t, x_fmu) = fmu_run();
+        fmu.push(t);
+        assert!(
+            (x_fmu - x_plain).abs() <= 1e-9 * x_plain.abs().max(1e-12),
+            "same trajectory: {x_fmu} vs {x_plain}"
+        );
+    }
+    let (f, p) = (median(fmu), median(plain));
+    println!(
+        "  plain Simulator: median {:.1} ms over {repetitions} runs",
+        p * 1e3
+    );
+    println!(
+        "  through the FMU: median {:.1} ms over {repetitions} runs",
+        f * 1e3
+    );
+    println!(
+        "  FMU overhead:    {:+.2} % (goal <= 5 %)",
+        (f / p - 1.0) * 100.0
+    );
+
+    let cold: Vec<f64> = (0..5)
+        .map(|k| {
+            let (c, t) = initialise(0.0701 + 1e-4 * k as f64);
+            unsafe { fmi2_free_instance(c) };
+            t
+        })
+        .collect();
+    let warm: Vec<f64> = (0..20)
+        .map(|_| {
+            let (c, t) = initialise(0.0701);
+            unsafe { fmi2_free_instance(c) };
+            t
+        })
+        .collect();
+    println!(
+        "  instantiate + initialise, tables built:     median {:.2} ms (goal <= 50 ms)",
+        median(cold) * 1e3
+    );
+    println!(
+        "  instantiate + initialise, tables from cache: median {:.2} ms",
+        median(warm) * 1e3
+    );
+}
