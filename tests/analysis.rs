@@ -691,3 +691,63 @@ mod operating_point {
         );
     }
 }
+
+#[test]
+fn paper_cases_set_flash_and_crack() {
+    use geartrain::analysis::cases::{case_params, parse_case};
+    use geartrain::params::{GearTrainParams, ThermalMode};
+    let base = GearTrainParams::default();
+    let a = case_params(&base, ReferenceCase::A);
+    assert_eq!((a.options.thermal_mode, a.crack), (ThermalMode::Off, None));
+    let b = case_params(&a, ReferenceCase::B);
+    // B restores flash temperature even from a no-flash base (mode M1, MODEL.md A2 default)
+    assert_eq!((b.options.thermal_mode, b.crack), (ThermalMode::M1, None));
+    let c = case_params(&base, ReferenceCase::C);
+    let crack = c.crack.expect("case C is cracked");
+    // MODEL.md §7: q = 1.0 mm, ν = 70°
+    assert_relative_eq!(crack.length, 1.0e-3, epsilon = 1e-15);
+    assert_relative_eq!(crack.angle, 70f64.to_radians(), epsilon = 1e-15);
+    assert_eq!(c.options.thermal_mode, ThermalMode::M1);
+    for p in [&a, &b, &c] {
+        p.validate().expect("each case is a valid parameter set");
+    }
+    assert_eq!(parse_case("c"), Some(ReferenceCase::C));
+    assert_eq!(parse_case("D"), None);
+}
+
+#[test]
+fn a_missing_reference_window_is_measured_one_sided() {
+    // ours: the paper's case A sequence without its 0.56–0.70 chaos window, the periodic branch jumping at 0.64
+    // straight to quasi-periodic motion (as MODEL.md §13 reports); every other boundary exact
+    let reference = reference_intervals(ReferenceCase::A);
+    let iv = |regime, start, end| RegimeInterval {
+        regime,
+        start,
+        end,
+        points: 1,
+    };
+    let ours = vec![
+        iv(RegimeFamily::Periodic, 0.01, 0.64),
+        iv(RegimeFamily::QuasiPeriodic, 0.64, 0.92),
+        iv(RegimeFamily::TwoTQuasiPeriodic, 0.92, 1.14),
+        iv(RegimeFamily::Chaotic, 1.14, 1.77),
+        iv(RegimeFamily::TwoTQuasiPeriodic, 1.77, 1.88),
+        iv(RegimeFamily::QuasiPeriodic, 1.88, 2.5),
+    ];
+    let cmp = compare_intervals(&ours, &reference);
+    assert_eq!(cmp.unmatched_reference, 1);
+    assert_relative_eq!(cmp.mean_abs_error.expect("strict"), 0.0, epsilon = 1e-12);
+    let one_sided: Vec<f64> = cmp
+        .boundaries
+        .iter()
+        .filter(|b| b.one_sided)
+        .filter_map(|b| b.simulated)
+        .collect();
+    assert_eq!(one_sided, vec![0.64, 0.64]);
+    // (|0.64 − 0.56| + |0.64 − 0.70| + 4 × 0) / 6
+    assert_relative_eq!(
+        cmp.mean_abs_error_with_one_sided.expect("all"),
+        (0.08 + 0.06) / 6.0,
+        epsilon = 1e-12
+    );
+}

@@ -108,6 +108,26 @@ fn derived_groups_match_model() {
     close("F_II", d.static_force[1], 883.4, 0.001);
     close("F_sp", d.static_force[2], 1064.8, 0.001);
     close("F_rp", d.static_force[3], 1064.8, 0.001);
+    // MODEL.md §6: static elastic deflection of stage I F_I / k_avg,I = 0.92 µm; the paper's damping (gear
+    // masses) gives an effective ratio 0.0047 on the stage-I mode; motor 40 Hz ⇒ f_I = 1160 Hz ⇒ Ω_I = 1.95.
+    close(
+        "static deflection",
+        d.static_force[0] / d.k_avg[0],
+        0.92e-6,
+        0.01,
+    );
+    close(
+        "effective ratio",
+        0.07 * d.damping_gear[0] / d.damping_equivalent[0],
+        0.0047,
+        0.01,
+    );
+    close(
+        "Omega_I at 40 Hz",
+        std::f64::consts::TAU * 40.0 * 29.0 / d.omega_e,
+        1.95,
+        0.01,
+    );
     // MODEL.md §3: Ω_II/Ω_I = 9/25, Ω_sp/Ω_I = 7/80.
     close("ratio II", d.frequency_ratio[1], 0.36, 1e-12);
     close("ratio sp", d.frequency_ratio[2], 0.0875, 1e-12);
@@ -371,6 +391,33 @@ proptest! {
             // At a grid phase the lookup returns the row itself.
             let r = row % m.rows().len();
             prop_assert!((m.sample(m.phase_of_row(r)).k_sum - m.rows()[r].k_sum).abs() <= 1e-6 * m.rows()[r].k_sum);
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    #[test]
+    fn tables_stay_physical_over_crack_and_flash_ranges(q in 0.05f64..1.5, m2 in prop::bool::ANY, kappa in 0.0f64..3.0) {
+        let mode = if m2 { ThermalMode::M2 } else { ThermalMode::M1 };
+        let mut p = params(mode, Some(q));
+        p.options.kappa_th = kappa;
+        let t = build_tables(&p).unwrap();
+        let healthy = t.stage_i_healthy.as_ref().unwrap();
+        let mu_max = p.lubricant.mu_max;
+        for m in &t.meshes {
+            for r in m.rows() {
+                // Series combination: 0 < k_sum ≤ k_t; μ inside its clamp; T_F ≥ 0 (MODEL.md §4.1, §2.3).
+                prop_assert!(r.k_sum > 0.0 && r.k_sum <= r.k_t, "{:?}: {} vs {}", m.id, r.k_sum, r.k_t);
+                prop_assert!((0.0..=mu_max).contains(&r.mu) && r.t_flash >= 0.0);
+            }
+        }
+        // A crack never raises the potential-energy stiffness of stage I.
+        let i = t.mesh(MeshId::I);
+        for (r, row) in i.rows().iter().enumerate() {
+            let h = healthy.rows()[r % healthy.rows().len()];
+            prop_assert!(row.k_t <= h.k_t * (1.0 + 1e-12), "row {}: {} > {}", r, row.k_t, h.k_t);
         }
     }
 }
