@@ -1,29 +1,43 @@
 //! The cost of the FMU over the plain library, measured side by side in one run:
 //!
-//! 1. the same trajectory (paper case, Ω = 1.5, 1 s simulated at a 1e-4 s communication step = 10 000 steps) once
+//! 1. the same trajectory (paper case, Ω = 1.2, 1 s simulated at a 1e-4 s communication step = 10 000 steps) once
 //!    through the exported `fmi2*` functions (set the inputs, `fmi2DoStep`, `fmi2GetReal` of every Real output per
-//!    step) and once through `dynamics::Simulator` directly (set the inputs, `advance_to`, `outputs()` per step);
+//!    step) and once through `dynamics::Simulator` directly (`advance_to`, `outputs()` per step);
 //!    goal: overhead ≤ 5 %;
-//! 2. instantiate + initialise (`fmi2Instantiate` … `fmi2ExitInitializationMode`), cold (tables built: each sample
-//!    uses a damping ratio not seen before, so the by-value cache misses) and warm (tables from the cache);
-//!    goal ≤ 50 ms including the table construction.
+//! 2. instantiate + initialise (`fmi2Instantiate` … `fmi2ExitInitializationMode`): the first one in the process
+//!    (every table built from scratch), with a crack length not seen before (the cracked stage-I table built), and
+//!    with tables from the by-value cache; goal ≤ 50 ms including the table construction.
+//!
+//! Times are the CPU time of the measuring thread (`CLOCK_THREAD_CPUTIME_ID`), so that other processes on a shared
+//! machine do not count; the runs of the two variants alternate.
 //!
 //! `cargo bench --bench fmu_overhead` (harness = false: prints medians and the ratio).
 
 use geartrain::dynamics::{Inputs, Simulator, default_solver_params};
 use geartrain::fmi2::description::{
-    Causality, GUID, Kind, VARIABLES, VR_DAMPING_RATIO, VR_OMEGA, VR_T_IN,
+    Causality, GUID, Kind, VARIABLES, VR_CRACK_LENGTH, VR_OMEGA, VR_T_IN,
 };
 use geartrain::fmi2::exports::*;
 use geartrain::fmi2::sys::*;
 use geartrain::params::GearTrainParams;
 use std::ffi::CString;
 use std::hint::black_box;
-use std::time::Instant;
+
+/// CPU time of the calling thread [s].
+fn cpu_seconds() -> f64 {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: a valid clock id and a valid out pointer.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    assert_eq!(rc, 0);
+    ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
+}
 
 const H: f64 = 1e-4;
 const STEPS: usize = 10_000;
-const OMEGA: f64 = 1.5;
+const OMEGA: f64 = 1.2;
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
@@ -55,9 +69,9 @@ fn instantiate() -> fmi2Component {
     c
 }
 
-/// Instantiate and initialise with `damping_ratio`; returns the instance and the seconds it took.
-fn initialise(damping_ratio: f64) -> (fmi2Component, f64) {
-    let start = Instant::now();
+/// Instantiate and initialise with a crack of `crack_length` [m]; returns the instance and the seconds it took.
+fn initialise(crack_length: f64) -> (fmi2Component, f64) {
+    let start = cpu_seconds();
     let c = instantiate();
     unsafe {
         assert_eq!(
@@ -65,18 +79,18 @@ fn initialise(damping_ratio: f64) -> (fmi2Component, f64) {
             fmi2Status::fmi2OK
         );
         assert_eq!(fmi2_enter_initialization_mode(c), fmi2Status::fmi2OK);
-        let (vrs, values) = ([VR_DAMPING_RATIO, VR_OMEGA], [damping_ratio, OMEGA]);
+        let (vrs, values) = ([VR_CRACK_LENGTH, VR_OMEGA], [crack_length, OMEGA]);
         assert_eq!(
             fmi2_set_real(c, vrs.as_ptr(), 2, values.as_ptr()),
             fmi2Status::fmi2OK
         );
         assert_eq!(fmi2_exit_initialization_mode(c), fmi2Status::fmi2OK);
     }
-    (c, start.elapsed().as_secs_f64())
+    (c, cpu_seconds() - start)
 }
 
 fn fmu_run() -> (f64, f64) {
-    let (c, _) = initialise(0.07);
+    let (c, _) = initialise(0.0);
     let outputs: Vec<u32> = VARIABLES
         .iter()
         .filter(|v| v.causality == Causality::Output && v.kind == Kind::Real)
@@ -84,7 +98,7 @@ fn fmu_run() -> (f64, f64) {
         .collect();
     let mut values = vec![0.0; outputs.len()];
     let inputs = [VR_OMEGA, VR_T_IN];
-    let start = Instant::now();
+    let start = cpu_seconds();
     for k in 0..STEPS {
         unsafe {
             assert_eq!(
@@ -99,7 +113,7 @@ fn fmu_run() -> (f64, f64) {
         }
         black_box(&values);
     }
-    let seconds = start.elapsed().as_secs_f64();
+    let seconds = cpu_seconds() - start;
     let x_i = values[0];
     unsafe { fmi2_free_instance(c) };
     (seconds, x_i)
@@ -117,20 +131,24 @@ fn plain_run() -> (f64, f64) {
     let s = sim.static_solution().unwrap();
     sim.reset(0.0, s.state).unwrap();
     let omega_e = sim.model().constants().omega_e;
-    let start = Instant::now();
+    let start = cpu_seconds();
     let mut x_i = 0.0;
+    // The inputs are constant: a library user sets them once (the FMU skips a set to unchanged values too).
     for k in 0..STEPS {
-        sim.set_inputs(inputs).unwrap();
-        sim.advance_to(omega_e * ((k + 1) as f64 * H)).unwrap();
+        // The same end times as the FMU receives them (t + h from the master).
+        sim.advance_to(omega_e * (k as f64 * H + H)).unwrap();
         let o = sim.outputs();
         x_i = o.meshes[0].x;
         black_box(&o);
     }
-    (start.elapsed().as_secs_f64(), x_i)
+    (cpu_seconds() - start, x_i)
 }
 
 fn main() {
-    let repetitions = 5;
+    // First, before anything has filled the table cache.
+    let (c, first) = initialise(0.0);
+    unsafe { fmi2_free_instance(c) };
+    let repetitions = 7;
     println!(
         "fmu_overhead: {STEPS} communication steps of {H} s (1 s simulated), paper case, Omega = {OMEGA}"
     );
@@ -159,26 +177,30 @@ fn main() {
         (f / p - 1.0) * 100.0
     );
 
-    let cold: Vec<f64> = (0..5)
+    let cracked: Vec<f64> = (0..5)
         .map(|k| {
-            let (c, t) = initialise(0.0701 + 1e-4 * k as f64);
+            let (c, t) = initialise(0.5e-3 + 0.1e-3 * k as f64);
             unsafe { fmi2_free_instance(c) };
             t
         })
         .collect();
     let warm: Vec<f64> = (0..20)
         .map(|_| {
-            let (c, t) = initialise(0.0701);
+            let (c, t) = initialise(0.5e-3);
             unsafe { fmi2_free_instance(c) };
             t
         })
         .collect();
     println!(
-        "  instantiate + initialise, tables built:     median {:.2} ms (goal <= 50 ms)",
-        median(cold) * 1e3
+        "  instantiate + initialise, first in the process (all tables built): {:.2} ms (goal <= 50 ms)",
+        first * 1e3
     );
     println!(
-        "  instantiate + initialise, tables from cache: median {:.2} ms",
+        "  instantiate + initialise, new crack length (stage-I table built): median {:.2} ms",
+        median(cracked) * 1e3
+    );
+    println!(
+        "  instantiate + initialise, tables from the cache:                  median {:.2} ms",
         median(warm) * 1e3
     );
 }

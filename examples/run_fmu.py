@@ -2,7 +2,7 @@
 
     cargo xtask fmu
     python3 -m venv .venv && .venv/bin/pip install -r tests/python/requirements.txt
-    .venv/bin/python examples/run_fmu.py [--omega 1.5] [--crack-length 0.001] [--periods 800] [--out results/fmu]
+    .venv/bin/python examples/run_fmu.py [--omega 1.2] [--crack-length 0.001] [--periods 800] [--out results/fmu]
 
 The FMU runs 0 … N·T with T = 2π/(Ω ω_e) the stage-I mesh period, sampled 32 times per period (MODEL.md §5: the
 first half is discarded as the transient). Writes `<out>/fmu_result.csv` and `<out>/fmu_response.png` with four
@@ -43,7 +43,7 @@ def reference_frequency(fmu_path, start_values):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--fmu", default=str(REPO / "target" / "fmu" / "GearTrain.fmu"))
-    parser.add_argument("--omega", type=float, default=1.5, help="dimensionless excitation frequency Omega_I")
+    parser.add_argument("--omega", type=float, default=1.2, help="dimensionless excitation frequency Omega_I")
     parser.add_argument("--crack-length", type=float, default=0.0, help="crack length on one I1 tooth [m]")
     parser.add_argument("--periods", type=int, default=800, help="stage-I mesh periods to simulate")
     parser.add_argument("--samples-per-period", type=int, default=32)

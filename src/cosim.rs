@@ -561,6 +561,11 @@ impl CoSimulation {
         self.sim.model().constants().omega_e
     }
 
+    /// The inputs in use.
+    pub fn inputs(&self) -> &Inputs {
+        &self.inputs
+    }
+
     /// The parameters in use (crack included).
     pub fn parameters(&self) -> &GearTrainParams {
         &self.params

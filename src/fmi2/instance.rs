@@ -9,7 +9,7 @@ use super::logger::Logger;
 use super::status::{Fmi2Error, Fmi2Res, Fmi2Result};
 use super::sys::fmi2Status;
 use super::variables::{Value, VariableIndex, VariableStore, check_value, output_value};
-use crate::cosim::{CoSimError, CoSimulation, Snapshot};
+use crate::cosim::{CoSimError, CoSimulation, InputChange, Snapshot};
 use serde::{Deserialize, Serialize};
 use std::ffi::CString;
 use std::path::PathBuf;
@@ -422,26 +422,6 @@ impl ModelInstance {
         Ok(())
     }
 
-    /// The current value of variable `i`.
-    fn value_of(&mut self, call: Call, i: usize) -> Result<Value, Fmi2Error> {
-        match self.index.output_slot(i) {
-            None => Ok(self.store.get(i).clone()),
-            Some(slot) => {
-                if self.state == ModelState::InitializationMode {
-                    self.ensure_model()?;
-                }
-                match self.cosim.as_mut() {
-                    Some(cosim) => Ok(output_value(cosim.outputs(), slot)),
-                    None => self.error(&format!(
-                        "{}: output \"{}\" has no value: the model was not set up",
-                        call.name(),
-                        VARIABLES[i].name
-                    )),
-                }
-            }
-        }
-    }
-
     /// The common getter: `write(k, value)` fills element k of the importer's array.
     pub fn get(
         &mut self,
@@ -451,14 +431,33 @@ impl ModelInstance {
         mut write: impl FnMut(usize, Value),
     ) -> Fmi2Result {
         self.resolve(call, accessor, vrs)?;
-        let mut values = Vec::with_capacity(vrs.len());
-        for &vr in vrs {
-            let i = self.index.find(accessor, vr).ok_or(Fmi2Error::Error)?;
-            values.push(self.value_of(call, i)?);
+        // First make sure every requested value exists, so that the importer's array is written only on success.
+        let wants_outputs = vrs.iter().any(|&vr| {
+            self.index
+                .find(accessor, vr)
+                .and_then(|i| self.index.output_slot(i))
+                .is_some()
+        });
+        if wants_outputs {
+            if self.state == ModelState::InitializationMode {
+                self.ensure_model()?;
+            }
+            if self.cosim.is_none() {
+                return self.error(&format!(
+                    "{}: the outputs have no value: the model was not set up",
+                    call.name()
+                ));
+            }
         }
-        // Written only on success.
-        for (k, value) in values.into_iter().enumerate() {
-            write(k, value);
+        let outputs = self.cosim.as_mut().map(|c| &*c.outputs());
+        for (k, &vr) in vrs.iter().enumerate() {
+            let Some(i) = self.index.find(accessor, vr) else {
+                continue;
+            };
+            match (self.index.output_slot(i), outputs) {
+                (Some(slot), Some(outputs)) => write(k, output_value(outputs, slot)),
+                _ => write(k, self.store.get(i).clone()),
+            }
         }
         Ok(Fmi2Res::OK)
     }
@@ -542,7 +541,15 @@ impl ModelInstance {
         }
         if self.pending.inputs {
             let inputs = self.store.inputs();
-            match cosim.set_inputs(&inputs) {
+            // Inputs set again to the values they have change nothing (and keep the integrator's derivative).
+            let change = if inputs == *cosim.inputs() {
+                Ok(InputChange {
+                    tables_rebuilt: false,
+                })
+            } else {
+                cosim.set_inputs(&inputs)
+            };
+            match change {
                 Ok(change) => {
                     if change.tables_rebuilt {
                         let message = format!(
