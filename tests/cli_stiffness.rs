@@ -58,9 +58,16 @@ fn summary_has_the_published_keys() {
     assert!(rel(v("omega_e"), 3736.0) < 0.01);
     assert_eq!(v("k_min"), v("single_min"));
     assert_eq!(v("k_max"), v("double_max"));
+    // MODEL.md §4.2 / A16: I2 (h_f = 7.3, P* = 14.3) lies outside Sainsot's fitted P* range 2.56–13.47; I1 inside.
+    let warnings = s["warnings"].as_array().expect("`warnings` is an array");
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    let warning = warnings[0].as_str().unwrap();
+    assert!(warning.starts_with("gear I2:"), "{warning}");
+    assert!(warning.contains("P* = 14.30"), "{warning}");
     // ω_e belongs to stage I only.
     let s2 = summary_of(&["stiffness", "--mesh", "II", "--summary"]);
     assert!(s2.get("omega_e").is_none());
+    assert!(s2["warnings"].is_array());
     // MODEL.md §6: stage II mean 4.03e8 N/m.
     assert!(rel(s2["k_mean"].as_f64().unwrap(), 4.03e8) < 0.01);
 }

@@ -4,6 +4,8 @@ use crate::output::{CliError, ensure_dir, load_params, write_csv, write_json};
 use clap::ValueEnum;
 use geartrain::params::{Crack, GearTrainParams, ThermalMode};
 use geartrain::plot::{LineChart, Series, draw_line_chart};
+use geartrain::stiffness::TrainStiffness;
+use geartrain::stiffness::foundation::SAINSOT_P_RANGE;
 use geartrain::tables::{MeshId, MeshTable, TrainTables, build_tables};
 use serde_json::json;
 use std::path::PathBuf;
@@ -199,6 +201,40 @@ pub fn summary(
     value
 }
 
+/// Names of the (driver, driven) gears of each mesh, in `MeshId` order.
+const GEAR_NAMES: [(&str, &str); 4] = [
+    ("I1", "I2"),
+    ("II1", "II2"),
+    ("sun", "planet"),
+    ("planet", "ring"),
+];
+
+/// One warning per gear of mesh `id` whose foundation coefficient P* lies outside the range Sainsot's formula was
+/// fitted on (MODEL.md A16: its foundation compliance is extrapolated). The ring has no foundation term (A17).
+pub fn foundation_warnings(
+    params: &GearTrainParams,
+    id: MeshId,
+    context: &str,
+) -> Result<Vec<String>, CliError> {
+    let train = TrainStiffness::new(params).map_err(|source| CliError::Params {
+        context: context.to_string(),
+        source,
+    })?;
+    let (driver, driven) = train.meshes()[id as usize].foundation_coefficients();
+    let (driver_name, driven_name) = GEAR_NAMES[id as usize];
+    Ok([(driver_name, Some(driver)), (driven_name, driven)]
+        .into_iter()
+        .filter_map(|(gear, c)| c.filter(|c| !c.in_fitted_range()).map(|c| (gear, c)))
+        .map(|(gear, c)| {
+            format!(
+                "gear {gear}: foundation coefficient P* = {:.2} lies outside Sainsot's fitted range {}–{} \
+                 (MODEL.md A16); its foundation compliance is extrapolated",
+                c.p, SAINSOT_P_RANGE.0, SAINSOT_P_RANGE.1
+            )
+        })
+        .collect())
+}
+
 /// Runs `gearsim stiffness`.
 pub fn run(args: &StiffnessArgs) -> Result<(), CliError> {
     if args.out.is_none() && !args.summary {
@@ -224,7 +260,12 @@ pub fn run(args: &StiffnessArgs) -> Result<(), CliError> {
     }
     let tables = tables_for(&params, &context)?;
     let table = tables.mesh(args.mesh.into());
-    let summary = summary(&tables, table, &params);
+    let mut summary = summary(&tables, table, &params);
+    let warnings = foundation_warnings(&params, table.id, &context)?;
+    for w in &warnings {
+        eprintln!("warning: {w}");
+    }
+    summary["warnings"] = json!(warnings);
     if let Some(dir) = &args.out {
         ensure_dir(dir)?;
         write_table_csv(&dir.join("stiffness.csv"), table)?;
