@@ -1,6 +1,7 @@
 //! A small bifurcation diagram of case B over Ω with warm-start continuation (`analysis::sweep::run_sweep`):
 //! every point runs 300 mesh periods T_I = 2π/Ω from the final state of the previous Ω and keeps the Poincaré
-//! samples u_I(nT_I) of the last 100 periods.
+//! samples u_I(nT_I) of the last 100 periods. (`analysis::gear_sweep::sweep_gear_train` runs the full
+//! MODEL.md §5 procedure, 400 + 400 periods and a classified regime per point, on the same sweep machinery.)
 //!
 //! Run: `cargo run --release --example bifurcation -- [START:STOP:STEP] [OUT.csv]`
 //! (defaults `0.5:1.2:0.05`, `bifurcation.csv`). Writes OUT.csv with columns `omega,u` (one row per section point).

@@ -7,16 +7,10 @@
 //! Writes OUT.csv with columns `n,u_I,u_dot_I` (section index n, dimensionless displacement and velocity).
 
 use geartrain::analysis::cases::case_params;
+use geartrain::analysis::gear_point::GearPoint;
 use geartrain::analysis::intervals::ReferenceCase;
-use geartrain::analysis::operating_point::{PointSettings, StateLayout, run_point};
-use geartrain::dynamics::Simulator;
 use geartrain::params::GearTrainParams;
-use geartrain::solver::SolverParams;
-use std::f64::consts::PI;
 use std::io::Write;
-
-/// State size of the four-planet train: 10 displacements, 10 velocities, the mesh phase φ_I.
-const S: usize = 21;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
@@ -24,16 +18,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let out = args.next().unwrap_or_else(|| "poincare.csv".into());
 
     let params = case_params(&GearTrainParams::default(), ReferenceCase::B);
-    // The simulator supplies the model at this Ω and its static solution; run_point integrates it itself.
-    let sim = Simulator::<S>::new(&params, omega, SolverParams::default())?;
-    let layout = StateLayout::<S> {
-        displacement: 0, // u_I
-        velocity: 10,    // du_I/dτ
-        // distances over the ten displacements and velocities; the ever-growing mesh phase is left out
-        weights: std::array::from_fn(|i| if i < S - 1 { 1.0 } else { 0.0 }),
-    };
-    let settings = PointSettings::paper(2.0 * PI / omega);
-    let run = run_point(sim.model(), *sim.state(), &layout, &settings)?;
+    // GearPoint binds the four-planet model to the operating-point runner: section on (u_I, du_I/dτ), the mesh
+    // phase left out of the distances, start from the static solution.
+    let point = GearPoint::new(&params)?;
+    let settings = GearPoint::paper_settings(omega); // T_I = 2π/Ω, 400 + 400 periods
+    let run = point.run_from_static(omega, &settings)?;
 
     let mut csv = std::io::BufWriter::new(std::fs::File::create(&out)?);
     writeln!(csv, "n,u_I,u_dot_I")?;
