@@ -6,8 +6,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo test --workspace --release
 cargo xtask fmu
-if [ ! -x .venv/bin/python ]; then
-    python3 -m venv .venv
-fi
-.venv/bin/python -m pip install --quiet --disable-pip-version-check -r tests/python/requirements.txt
+scripts/python-env.sh
 .venv/bin/python -m pytest tests/python
