@@ -25,6 +25,10 @@ use crate::params::GearTrainParams;
 use crate::solver::{Advance, DenseStep, DormandPrince, SolverParams, Stats, StepObserver};
 use crate::tables::{TrainTables, build_tables};
 
+/// Relative (to the sample spacing) distance within which a grid time counts as the interval's end point in
+/// [`Simulator::advance_sampled`].
+const SAMPLE_TIME_TOLERANCE: f64 = 1e-9;
+
 /// The restorable state of a [`Simulator`]: integrator (τ, y, step size, controller memory, FSAL derivative,
 /// counters), inputs and divergence bound. The parameters and tables are not part of it.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -205,16 +209,21 @@ impl<const S: usize> Simulator<S> {
                 allowed: "finite, > 0",
             });
         }
-        let first = ((self.tau() - origin) / spacing).floor() as i64 + 1;
-        let mut k = first;
+        // Grid times are computed in floating point, and a step's end t0 + h can round just below τ_end: a
+        // sample within `tol` of the interval's start belongs to the previous call, one within `tol` of τ_end
+        // to this one, so chunked calls neither repeat nor drop a grid point.
+        let tol = SAMPLE_TIME_TOLERANCE * spacing;
+        let mut k = ((self.tau() - origin + tol) / spacing).floor() as i64 + 1;
         let mut y = SVector::<f64, S>::zeros();
         let mut observer = |step: &DenseStep<S>, _: &SVector<f64, S>| {
+            let last_step = tau_end - step.t1() <= tol;
+            let limit = if last_step { tau_end + tol } else { step.t1() };
             loop {
                 let t = origin + k as f64 * spacing;
-                if t > step.t1() || t > tau_end {
+                if t > limit {
                     break;
                 }
-                step.eval_into(t, &mut y);
+                step.eval_into(t.min(step.t1()), &mut y);
                 sample(t, &y);
                 k += 1;
             }
