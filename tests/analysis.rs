@@ -751,3 +751,15 @@ fn a_missing_reference_window_is_measured_one_sided() {
         epsilon = 1e-12
     );
 }
+
+#[test]
+fn classifier_uses_fewer_strides_for_short_sections() {
+    // 8 points of a period-2 orbit: strides above 2 cannot be tested, period 2 still is
+    let points: Vec<[f64; 2]> = (0..8)
+        .map(|k| if k % 2 == 0 { [1.0, 0.5] } else { [-1.0, 0.2] })
+        .collect();
+    let c = classify(&points, Some(1e-9), None, &ClassifierParams::default())
+        .expect("8 points are enough");
+    assert_eq!(c.regime, Regime::Periodic(2), "{c:?}");
+    assert!(classify(&points[..5], None, None, &ClassifierParams::default()).is_err());
+}

@@ -162,13 +162,18 @@ pub fn classify(
     lyapunov: Option<f64>,
     params: &ClassifierParams,
 ) -> Result<Classification, ClassifyError> {
-    let needed = 2 * params.max_period as usize + 4;
+    // a stride n needs 2n + 4 points to be meaningful: fewer points try fewer strides
+    let needed = 6;
     if points.len() < needed {
         return Err(ClassifyError::TooFewPoints {
             needed,
             got: points.len(),
         });
     }
+    let max_period = params
+        .max_period
+        .min(((points.len() - 4) / 2) as u32)
+        .max(1);
     if let Some(index) = points
         .iter()
         .position(|p| !(p[0].is_finite() && p[1].is_finite()))
@@ -183,7 +188,7 @@ pub fn classify(
         .sqrt()
         .max(f64::MIN_POSITIVE);
     let spread = rms_spread(points) / scale;
-    let best_recurrence = (1..=params.max_period)
+    let best_recurrence = (1..=max_period)
         .map(|n| (n, stride_recurrence(points, n as usize) / scale))
         .min_by(|a, b| a.1.total_cmp(&b.1))
         .unwrap_or((1, f64::INFINITY));
@@ -209,7 +214,7 @@ pub fn classify(
     let periodic_n = if spread < params.periodic_tolerance {
         Some(1)
     } else {
-        (2..=params.max_period)
+        (2..=max_period)
             .find(|&n| stride_recurrence(points, n as usize) / scale < params.periodic_tolerance)
     };
 
