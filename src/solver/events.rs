@@ -13,9 +13,17 @@ const REL_TOL: f64 = 1e-13;
 /// Iteration cap of the Illinois iteration (it converges superlinearly; the cap guards pathological g).
 const MAX_ITER: usize = 80;
 
+/// The smallest step the integrator takes from `t`: shorter ones are lost in the round-off of t
+/// (`SolverError::StepSizeUnderflow`).
+pub(crate) fn min_step(t: f64) -> f64 {
+    10.0 * f64::EPSILON * t.abs().max(1e-300)
+}
+
 /// Roots closer than this to the start of a step are the event the previous step ended on, not a new one.
+/// At least twice [`min_step`]: a root the integrator could not step to lies within round-off of the start
+/// (e.g. a step redone onto a root estimated from a failed trial ends a hair short of the accurate root).
 pub(crate) fn min_separation(t0: f64, h: f64) -> f64 {
-    8.0 * f64::EPSILON * t0.abs().max(h.abs()) + 1e-10 * h.abs()
+    2.0 * min_step(t0.abs().max(h.abs())) + 1e-10 * h.abs()
 }
 
 /// True if `a` and `b` lie strictly on opposite sides of zero.

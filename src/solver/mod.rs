@@ -374,7 +374,7 @@ impl<const N: usize> DormandPrince<N> {
             } else {
                 ends_at = Some(self.t + self.h);
             }
-            if h <= 10.0 * f64::EPSILON * self.t.abs().max(1e-300) {
+            if h <= events::min_step(self.t) {
                 return Err(SolverError::StepSizeUnderflow { t: self.t, h });
             }
             attempts += 1;
