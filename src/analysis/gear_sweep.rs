@@ -17,8 +17,9 @@ pub struct RegimeRow {
     pub lyapunov: Option<f64>,
     /// ‖y(800T) − y(400T)‖/‖y‖.
     pub locked_ratio: Option<f64>,
-    /// τ at which a diverged run stopped.
+    /// τ at which a diverged run stopped, and why.
     pub diverged_at: Option<f64>,
+    pub diverged_reason: Option<String>,
     /// RHS evaluations of the main trajectory.
     pub rhs_calls: u64,
 }
@@ -55,6 +56,7 @@ pub fn sweep_gear_train(
                     lyapunov: None,
                     locked_ratio: None,
                     diverged_at: reason,
+                    diverged_reason: Some("no start state (static solution failed)".into()),
                     rhs_calls: 0,
                 },
                 Vec::new(),
@@ -72,6 +74,7 @@ pub fn sweep_gear_train(
                     lyapunov: run.lyapunov,
                     locked_ratio: run.locked_ratio,
                     diverged_at: run.divergence.as_ref().map(|d| d.t),
+                    diverged_reason: run.divergence.as_ref().map(|d| d.reason.clone()),
                     rhs_calls: run.stats.n_function,
                 };
                 let u = run.sections.iter().map(|p| p[0]).collect();

@@ -196,19 +196,21 @@ fn write_regimes(dir: &Path, rows: &[RegimeRow]) -> Result<(), CliError> {
             "locked_ratio",
             "diverged_at_tau",
             "rhs_calls",
+            "diverged_reason",
         ],
     )?;
     let opt = |v: Option<f64>| v.map_or(String::new(), |x| format!("{x}"));
     for r in rows {
         regimes.line(&format!("{},{},{}", r.omega, r.regime, opt(r.lyapunov)))?;
         diagnostics.line(&format!(
-            "{},{},{},{},{},{}",
+            "{},{},{},{},{},{},\"{}\"",
             r.omega,
             r.regime,
             opt(r.lyapunov),
             opt(r.locked_ratio),
             opt(r.diverged_at),
-            r.rhs_calls
+            r.rhs_calls,
+            r.diverged_reason.as_deref().unwrap_or("").replace('"', "'")
         ))?;
     }
     regimes.finish()?;
