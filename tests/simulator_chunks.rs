@@ -83,9 +83,23 @@ fn chunked_run_at_omega_1_5_completes_and_matches_one_call() {
     // The second half (MODEL.md §5: the first half is the transient): RMS of u_I agrees within 5 %.
     let from = 0.5 * tau_end;
     let (r_chunked, r_one) = (rms(&chunked_samples, from), rms(&one_call_samples, from));
-    eprintln!("rms chunked {r_chunked} one call {r_one}");
     assert!(
         (r_chunked - r_one).abs() <= 0.05 * r_one,
         "RMS u_I over the second half: chunked {r_chunked}, one call {r_one}"
     );
+}
+
+#[test]
+fn chunked_runs_at_other_omegas_complete() {
+    // The neighbours of Ω = 1.5 in the FMU runs: 1 s in 10 000 calls each.
+    for omega in [1.0, 1.2, 1.8] {
+        let mut sim = paper_case(omega);
+        let omega_e = sim.model().constants().omega_e;
+        for k in 1..=10_000 {
+            let tau_end = omega_e * (k as f64 * DT);
+            if let Err(e) = sim.advance_to(tau_end) {
+                panic!("Omega = {omega}, call {k} to tau = {tau_end}: {e}");
+            }
+        }
+    }
 }
