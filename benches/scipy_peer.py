@@ -6,9 +6,10 @@ sampled at the same section times tau = n T_I. Prints both wall times, their rat
 the agreement of the Poincare samples.
 
 Usage (from the repository root, after `cargo build --release`):
-    .venv/bin/python benches/scipy_peer.py [--omega 2.1] [--case b] [--periods 400]
+    python3 -m venv .venv-bench && .venv-bench/bin/pip install -r benches/requirements.txt
+    .venv-bench/bin/python benches/scipy_peer.py [--omega 2.1] [--case b] [--periods 400]
 It runs `target/release/gearsim export --omega W --out <tmp>.json` first (which times the Rust run of that point).
-Pinned versions: numpy 2.2.6, scipy 1.15.3.
+Pinned versions: benches/requirements.txt (numpy 2.2.6, scipy 1.15.3).
 """
 
 import argparse

@@ -4,6 +4,9 @@
 //! Data flows one way: [`params`] → geometry / stiffness / tribology → tables (built once, cached) →
 //! dynamics (right-hand side) → solver → analysis. Only `fmi2` touches the C ABI.
 
+// Doc comments give units in brackets (`[N/m]`, `[s]`), which rustdoc would otherwise read as links.
+#![allow(rustdoc::broken_intra_doc_links)]
+
 pub mod analysis;
 pub mod cosim;
 pub mod dynamics;
