@@ -50,22 +50,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let period = 2.0 * PI / omega;
         let first_kept = PERIODS - KEPT_PERIODS;
         sim.advance_to(first_kept * period)?;
-        // sections at τ = nT_I for n = 201 … 300; n is checked because τ = 200·T_I itself may come out a rounding
-        // error after the current time and be handed over again
+        // sections at τ = nT_I for n = 201 … 300, interpolated from the dense output
         let mut sections = Vec::new();
-        let mut last_n = first_kept;
-        sim.advance_sampled(PERIODS * period, 0.0, period, |tau, y| {
-            let n = (tau / period).round();
-            if n > last_n {
-                sections.push(y[0]);
-                last_n = n;
-            }
-        })?;
-        // the section at the end time itself can be missed when the last step's t0 + h rounds below it; the
-        // simulator stands exactly there
-        if last_n < PERIODS {
-            sections.push(sim.state()[0]);
-        }
+        sim.advance_sampled(PERIODS * period, 0.0, period, |_, y| sections.push(y[0]))?;
         Ok((sections, *sim.state()))
     };
 
