@@ -1,8 +1,9 @@
 //! The amplitude spectrum of u_I for case C (flash temperature M1, crack q = 1.0 mm, ν = 70° on one I1 tooth) at
 //! one Ω, with the lines of MODEL.md §5 step 5 looked up: the mesh frequencies f_I, f_II, the crack's rotation
 //! frequency f_d = f_I/29 and its sidebands f_I ± f_d, and so on. Frequencies are in orders of f_I (f_I = Ω/2π in
-//! the dimensionless time τ). A line is "present" by the library's default `LineCriteria` (a local maximum, at least
-//! 1 % of the largest line and 3× the local noise floor); the amplitude and prominence show how close the others come.
+//! the dimensionless time τ). A line is "present" by the library's default `LineCriteria` (a local maximum at least 10×
+//! the local noise floor, however small against the largest line); the amplitude and prominence show how close the
+//! others come.
 //!
 //! Run: `cargo run --release --example spectrum -- [OMEGA]` (default Ω = 0.6, the chaotic point of Fig. 12 where
 //! the paper reports f_I, f_II, f_I − f_II and the fault sidebands f_I ± f_d). Writes nothing.

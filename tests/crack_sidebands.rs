@@ -12,9 +12,9 @@
 //!   below f_I − f_d. A shorter window (8 revolutions: 0.7 bin apart) smears that line onto f_I − f_d, which is
 //!   what made an earlier comparison at Ω = 0.6 read 8.3e-4 (C) against 3.7e-4 (B).
 //! * The sidebands are weak by the physics, not by a defect: the crack's once-per-revolution stiffness component
-//!   (2.1e6 N/m) is 0.6 % of k_avg, and the f_I line is mostly driven by the 2 μm transmission error. So the
-//!   library's 1 %-of-the-largest-line display rule is not a detection criterion here; a line is a local maximum
-//!   standing 20 dB (10×) above the median of its ±20 neighbouring bins.
+//!   (2.1e6 N/m) is 0.6 % of k_avg, and the f_I line is mostly driven by the 2 μm transmission error. So no
+//!   fraction-of-the-largest-line rule can detect them; a line is the library's presence rule, a local maximum
+//!   standing 20 dB (10×) above the median of its ±20 neighbouring bins (its own ±2 leakage bins left out).
 
 use geartrain::analysis::cases::case_params;
 use geartrain::analysis::intervals::ReferenceCase;
@@ -37,14 +37,6 @@ const SAMPLES_PER_PERIOD: usize = 16;
 /// Period of the healthy train's excitation [T_I] (MODEL.md §5 step 6).
 const EXCITATION_PERIODS: usize = 400;
 
-/// A line: local maximum at least 10× (20 dB) its local floor; no fraction-of-the-largest-line rule, because the
-/// crack sidebands are expected at 0.1–1 % of f_I (module comment). Lines sit exactly on bins: no search width.
-const SIDEBAND_LINE: LineCriteria = LineCriteria {
-    half_width_bins: 0,
-    min_relative_amplitude: 0.0,
-    min_prominence: 10.0,
-    floor_half_width_bins: 20,
-};
 /// "Not a line" in case B: below the library's own presence threshold (3× the local floor) …
 const ABSENT_PROMINENCE: f64 = 3.0;
 /// … and at least 20 dB below the same bin in case C.
@@ -76,7 +68,12 @@ fn response(case: ReferenceCase, omega: f64) -> Response {
         .fold(0.0, f64::max);
     let spectrum = amplitude_spectrum(&u_i, dt, Window::Hann).unwrap();
     Response {
-        lines: identify_lines(&spectrum, omega / TAU, &GEAR_TRAIN_LINES, &SIDEBAND_LINE),
+        lines: identify_lines(
+            &spectrum,
+            omega / TAU,
+            &GEAR_TRAIN_LINES,
+            &LineCriteria::on_bin(),
+        ),
         locked_ratio: drift / largest,
     }
 }
@@ -140,7 +137,7 @@ fn fig_12_point_has_fault_sidebands_only_with_the_crack() {
 }
 
 // Measured (same command): Ω = 1.95, f_I − f_d: C 1.6e-4 (×156 floor, 3.4e-4 of f_I), B 7.8e-8 (×1.3);
-// f_I + f_d: C 1.3e-4 (×99), B 3.2e-8 (×0.2); case B locked ratio 1.3e-5.
+// f_I + f_d: C 1.3e-4 (×99), B 3.2e-8 (×0.12); case B locked ratio 1.3e-5.
 #[test]
 fn experiment_speed_has_fault_sidebands_only_with_the_crack() {
     // Ω = 1.95: motor 40 Hz, f_I = 1160 Hz (MODEL.md §6), the speed of the Figs 9–10 spectra.

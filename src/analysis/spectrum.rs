@@ -1,6 +1,10 @@
 //! Amplitude spectrum of a uniformly sampled signal (rustfft), with a Hann window, an amplitude-true
 //! normalisation, a frequency axis in Hz and in orders of the stage-I mesh frequency f_I, peak picking and the
 //! identification of the mesh-frequency lines of MODEL.md §5 step 5.
+//!
+//! A line is *present* when it is a local peak standing [`PRESENCE_FACTOR`] above the local floor (the median of
+//! its neighbouring bins, its own leakage bins excluded), whatever the largest line is; how large it is against the
+//! largest line is reported beside it ([`IdentifiedLine::relative_amplitude`]).
 
 use rustfft::{FftPlanner, num_complex::Complex};
 use thiserror::Error;
@@ -113,6 +117,24 @@ impl Spectrum {
         }
     }
 
+    /// The spectrum of the `order`-th time derivative of the signal: amplitude × (2πf)^order. With the Hann
+    /// window the product rule adds the window's derivative, whose spectrum has only the bins ±1: at bin k the
+    /// error is about 1/(2k) of the neighbouring bins. Why: the acceleration of a gear mesh jumps when a pair enters
+    /// or leaves, so its sampled spectrum folds a slowly decaying tail onto every bin; the displacement is smooth
+    /// enough for its samples to be alias-free, and this turns its spectrum into the acceleration's.
+    pub fn derivative(&self, order: i32) -> Spectrum {
+        Spectrum {
+            frequency: self.frequency.clone(),
+            amplitude: self
+                .frequency
+                .iter()
+                .zip(&self.amplitude)
+                .map(|(f, a)| a * (2.0 * std::f64::consts::PI * f).powi(order))
+                .collect(),
+            resolution: self.resolution,
+        }
+    }
+
     /// Local maxima above `min_amplitude`, largest first, at most `max_peaks`.
     pub fn peaks(&self, min_amplitude: f64, max_peaks: usize) -> Vec<Peak> {
         let a = &self.amplitude;
@@ -145,9 +167,19 @@ impl Spectrum {
             .max_by(|x, y| x.1.total_cmp(&y.1))
     }
 
-    /// Median amplitude over bins `lo..=hi`: the local noise floor.
-    fn median_between(&self, lo: usize, hi: usize) -> f64 {
-        let mut values: Vec<f64> = self.amplitude[lo..=hi].to_vec();
+    /// The local floor at `bin`: the median amplitude of the bins within ±`half_width` (DC excluded), leaving out
+    /// the bins within ±`leakage` of `bin`, which carry the line's own main lobe. 0 when no bin remains.
+    fn floor_around(&self, bin: usize, half_width: usize, leakage: usize) -> f64 {
+        let last = self.amplitude.len() - 1;
+        let lo = bin.saturating_sub(half_width).max(1);
+        let hi = (bin + half_width).min(last);
+        let mut values: Vec<f64> = (lo..=hi)
+            .filter(|k| k.abs_diff(bin) > leakage)
+            .map(|k| self.amplitude[k])
+            .collect();
+        if values.is_empty() {
+            return 0.0;
+        }
         values.sort_by(f64::total_cmp);
         values[values.len() / 2]
     }
@@ -217,26 +249,51 @@ pub const GEAR_TRAIN_LINES: [SpectralLine; 9] = [
     },
 ];
 
+/// Presence factor of a line over its local floor: 10× (20 dB). Why this value: in a broadband (chaotic or
+/// noisy) spectrum the Hann-windowed bin amplitudes are close to Rayleigh-distributed, and a Rayleigh variable
+/// exceeds 10× its median with probability exp(−(10·1.177)²/2) ≈ 1e-30, while 3× already happens with 2e-3 per bin
+/// (so a 3× rule over nine lines and ±1 bin gives a false line in a few percent of chaotic windows). And it
+/// separates the measured physics cleanly: the crack sidebands f_I ± f_d of case C stand 100–650× above their floor
+/// in an 80-revolution window, the same bins of the healthy case B ≤ 1.7× (tests/crack_sidebands.rs).
+pub const PRESENCE_FACTOR: f64 = 10.0;
+
+/// Fraction of the largest bin at which a line is visible on the paper's normalised (largest bin = 1), linear
+/// plots. Reported, never part of presence: the crack sidebands are physically present at 0.03–0.5 % of f_I.
+pub const VISIBLE_FRACTION: f64 = 0.01;
+
 /// How a line is declared present.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LineCriteria {
     /// Search half-width around the expected frequency [bins].
     pub half_width_bins: usize,
-    /// The line must exceed this fraction of the spectrum's largest amplitude.
-    pub min_relative_amplitude: f64,
-    /// The line must exceed this multiple of the local median (noise floor) over ±`floor_half_width_bins`.
+    /// The line must be at least this multiple of its local floor (the peak-to-floor ratio).
     pub min_prominence: f64,
-    /// Half-width of the noise-floor window [bins].
+    /// Half-width of the window whose median is the local floor [bins].
     pub floor_half_width_bins: usize,
+    /// Bins within this distance of the peak are its own leakage and are left out of the floor [bins].
+    pub leakage_half_width_bins: usize,
 }
 
 impl Default for LineCriteria {
+    /// ±1 bin search (an off-bin line peaks on one of the two bins next to it); floor over ±20 bins without the
+    /// peak's ±2 bins (the Hann main lobe is 4 bins wide); presence at [`PRESENCE_FACTOR`].
     fn default() -> Self {
         Self {
             half_width_bins: 1,
-            min_relative_amplitude: 0.01,
-            min_prominence: 3.0,
+            min_prominence: PRESENCE_FACTOR,
             floor_half_width_bins: 20,
+            leakage_half_width_bins: 2,
+        }
+    }
+}
+
+impl LineCriteria {
+    /// For a window in which every line sits exactly on a bin (whole revolutions of every gear involved): no search
+    /// width, so a line of the train one bin away cannot stand in for the one looked up.
+    pub fn on_bin() -> Self {
+        Self {
+            half_width_bins: 0,
+            ..Self::default()
         }
     }
 }
@@ -249,13 +306,26 @@ pub struct IdentifiedLine {
     pub expected_frequency: f64,
     /// Frequency of the largest bin within the search window.
     pub frequency: f64,
-    /// Amplitude of that bin.
+    /// Amplitude of that bin [unit of the signal].
     pub amplitude: f64,
-    /// Amplitude / local noise floor.
+    /// Local floor: the median of the bins within ±`floor_half_width_bins`, the peak's leakage bins excluded
+    /// [unit of the signal].
+    pub floor: f64,
+    /// Peak-to-floor ratio amplitude / floor [-] (infinite on an exactly zero floor).
     pub prominence: f64,
-    /// Whether the line passes [`LineCriteria`], is a local maximum of the spectrum and its bin lies nearer to this
-    /// line than to any other of the list.
+    /// Amplitude / the spectrum's largest bin [-]: how the line shows on a normalised plot. Reported only.
+    pub relative_amplitude: f64,
+    /// The line is a local maximum of the spectrum, its bin lies nearer to this line than to any other of the list,
+    /// and it stands at least `min_prominence` above its local floor. Independent of the largest line.
     pub present: bool,
+}
+
+impl IdentifiedLine {
+    /// Present and at least [`VISIBLE_FRACTION`] of the largest bin: what the eye sees on a normalised linear plot
+    /// (the paper's "only f_I" statements are of this kind).
+    pub fn visible(&self) -> bool {
+        self.present && self.relative_amplitude >= VISIBLE_FRACTION
+    }
 }
 
 /// Looks up each of `lines` (orders of `f_mesh_i`) in `spectrum`. Lines above Nyquist are skipped.
@@ -272,13 +342,17 @@ pub fn identify_lines(
         .filter_map(|line| {
             let expected = line.order * f_mesh_i;
             let (bin, amplitude) = spectrum.max_near(expected, criteria.half_width_bins)?;
-            let lo = bin.saturating_sub(criteria.floor_half_width_bins).max(1);
-            let hi = (bin + criteria.floor_half_width_bins).min(last);
-            let floor = spectrum.median_between(lo.min(hi), hi);
+            let floor = spectrum.floor_around(
+                bin,
+                criteria.floor_half_width_bins,
+                criteria.leakage_half_width_bins,
+            );
             let prominence = if floor > 0.0 {
                 amplitude / floor
-            } else {
+            } else if amplitude > 0.0 {
                 f64::INFINITY
+            } else {
+                0.0
             };
             // a bin on the skirt of a neighbouring stronger line is not a line of its own
             let local_max = bin > 0
@@ -295,17 +369,19 @@ pub fn identify_lines(
                         .total_cmp(&(b.order * f_mesh_i - f).abs())
                 })
                 .is_some_and(|l| l.label == line.label);
-            let present = global_max > 0.0
-                && local_max
-                && nearest
-                && amplitude >= criteria.min_relative_amplitude * global_max
-                && prominence >= criteria.min_prominence;
+            let present = local_max && nearest && prominence >= criteria.min_prominence;
             Some(IdentifiedLine {
                 label: line.label,
                 expected_frequency: expected,
                 frequency: spectrum.frequency[bin],
                 amplitude,
+                floor,
                 prominence,
+                relative_amplitude: if global_max > 0.0 {
+                    amplitude / global_max
+                } else {
+                    0.0
+                },
                 present,
             })
         })

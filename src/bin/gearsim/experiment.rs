@@ -1,6 +1,20 @@
 //! `gearsim experiment`: the paper's §4.2.1 comparison (Figs 9, 10) — a run in SI time at the motor speed,
 //! sampled at 3000 Hz, 2048 points, the normalised FFT of the stage-I (high-speed) mesh acceleration, and the
 //! lines f_I, f_II, 2f_II, f_I ± f_d, f_d looked up (DIR/peaks.json, DIR/lines.csv, DIR/spectrum.csv, PNG).
+//!
+//! The paper's window resolves f_d (1.465 Hz bins, f_d = 40 Hz = 27 bins) but is a poor detector of the crack:
+//! * no line of the train sits on a bin in its 27.3 revolutions, so every line leaks into its neighbours;
+//! * the acceleration is sampled without an anti-alias filter. The cracked tooth leaves the mesh at its deepest
+//!   stiffness loss, so k_sum and ẍ_I jump once per revolution and carry a comb at every multiple of f_d that
+//!   decays only like 1/f; 3000 Hz = 75 f_d folds that tail back onto the multiples of f_d. Measured at motor
+//!   40 Hz, q = 1 mm, flash M1: f_I − f_d reads 0.16 m/s² there against 0.038 m/s² alias-free, f_d 0.076 against
+//!   8.7e-4 m/s²; ẍ_I sampled at 16, 64, 256 points per mesh period still gives f_d = 1.0e-2, 3.6e-3, 1.3e-3.
+//!
+//! So a companion spectrum decides presence (rows `aligned` of lines.csv, DIR/spectrum_aligned.csv): 80 whole I1
+//! revolutions, 16 samples per mesh period, every checked line on a bin, and the acceleration spectrum taken as
+//! (2πf)² × the spectrum of the deflection x_I, which is smooth enough to be sampled without aliasing (the same
+//! three digits at 16, 64 and 256 points per mesh period). Presence is the library's peak-to-floor rule, never
+//! "≥ 1 % of the largest line": the crack sidebands are real at 0.03 % of f_I here.
 
 use crate::analysis_files::{CsvFile, prepare_dir, write_json};
 use crate::cli_error::{CliError, invalid};
@@ -9,8 +23,10 @@ use geartrain::analysis::cases::CASE_C_CRACK_ANGLE_DEG;
 use geartrain::analysis::gear_point::GearPoint;
 use geartrain::analysis::operating_point::LyapunovMode;
 use geartrain::analysis::spectrum::{
-    GEAR_TRAIN_LINES, IdentifiedLine, LineCriteria, Window, amplitude_spectrum, identify_lines,
+    GEAR_TRAIN_LINES, IdentifiedLine, LineCriteria, Spectrum, Window, amplitude_spectrum,
+    identify_lines,
 };
+use geartrain::dynamics::MeshOutput;
 use geartrain::params::{Crack, GearTrainParams, ThermalMode};
 use geartrain::plot::spectrum::{LineMarker, SpectrumChart, draw_spectrum};
 use serde::Serialize;
@@ -21,6 +37,11 @@ use std::path::{Path, PathBuf};
 /// Sampling of the paper's experiment (MODEL.md §6: 3000 Hz, 2048 points, 1.465 Hz resolution).
 pub const SAMPLE_RATE_HZ: f64 = 3000.0;
 pub const SAMPLES: usize = 2048;
+/// The companion window of the line check: 80 whole I1 revolutions (2 s at motor 40 Hz), as tests/crack_sidebands.rs,
+/// with f_I, f_I ± f_d, f_d and every harmonic of f_sp = (7/80) f_I exactly on a bin (resolution f_d/80).
+pub const ALIGNED_REVOLUTIONS: u64 = 80;
+/// Samples per stage-I mesh period in the companion window (Nyquist 8 f_I).
+pub const ALIGNED_SAMPLES_PER_MESH: u64 = 16;
 /// The lines written to peaks.json (other tools read these names).
 pub const PEAK_KEYS: [&str; 6] = ["f_I", "f_II", "2f_II", "f_I-f_d", "f_I+f_d", "f_d"];
 
@@ -50,13 +71,21 @@ pub struct ExperimentArgs {
     pub out: PathBuf,
 }
 
-/// One entry of peaks.json.
+/// One entry of peaks.json: the line in the paper's window, and the same line in the resolved companion window.
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct PeakEntry {
     /// Frequency of the spectrum's bin at the line [Hz].
     pub hz: f64,
     /// Normalised amplitude (largest bin = 1) [-].
     pub amplitude: f64,
+    /// Peak-to-floor ratio in the paper's window [-].
+    pub peak_to_floor: f64,
+    /// Present in the paper's window: a local peak ≥ `PRESENCE_FACTOR` × its local floor.
+    pub present: bool,
+    /// Peak-to-floor ratio in the 80-revolution, bin-aligned companion window [-].
+    pub aligned_peak_to_floor: f64,
+    /// Present in the companion window.
+    pub aligned_present: bool,
 }
 
 /// The parameter set of an experiment run.
@@ -101,21 +130,36 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
     );
     let result = experiment_to_dir(&params, &dir, "", &title)?;
     for (k, v) in &result.peaks {
-        eprintln!("  {k:>8}: {:8.1} Hz  amplitude {:.4}", v.hz, v.amplitude);
+        eprintln!(
+            "  {k:>8}: {:8.1} Hz  amplitude {:.2e}  peak/floor {:7.1} ({})  aligned {:7.1} ({})",
+            v.hz,
+            v.amplitude,
+            v.peak_to_floor,
+            if v.present { "present" } else { "absent" },
+            v.aligned_peak_to_floor,
+            if v.aligned_present {
+                "present"
+            } else {
+                "absent"
+            },
+        );
     }
     Ok(())
 }
 
 /// What an experiment run found.
 pub struct ExperimentResult {
-    /// peaks.json: normalised amplitudes.
+    /// peaks.json: normalised amplitudes and the evidence of presence.
     pub peaks: BTreeMap<String, PeakEntry>,
-    /// Every line of MODEL.md §5 step 5 with its raw amplitude [m/s²] and presence.
+    /// Every line of MODEL.md §5 step 5 in the paper's window (3000 Hz, 2048 points): raw amplitude [m/s²],
+    /// peak-to-floor ratio, presence.
     pub lines: Vec<IdentifiedLine>,
+    /// The same lines in the companion window of [`ALIGNED_REVOLUTIONS`] I1 revolutions.
+    pub aligned_lines: Vec<IdentifiedLine>,
 }
 
-/// Runs the experiment of `params` and writes `{prefix}peaks.json`, `{prefix}lines.csv`, `{prefix}spectrum.csv`
-/// and `{prefix}spectrum.png`.
+/// Runs the experiment of `params` and writes `{prefix}peaks.json`, `{prefix}lines.csv` (both windows),
+/// `{prefix}spectrum.csv`, `{prefix}spectrum_aligned.csv` and `{prefix}spectrum.png`.
 pub fn experiment_to_dir(
     params: &GearTrainParams,
     dir: &Path,
@@ -123,80 +167,91 @@ pub fn experiment_to_dir(
     title: &str,
 ) -> Result<ExperimentResult, CliError> {
     let point = GearPoint::new(params)?;
-    let omega_e = point.omega_e();
     let f_mesh_hz = params.operating.motor_frequency * params.gears.i1.teeth as f64;
-    let omega = 2.0 * PI * f_mesh_hz / omega_e;
-    let mut settings = GearPoint::paper_settings(omega);
-    let dt = omega_e / SAMPLE_RATE_HZ; // one sample interval in τ
-    settings.kept_periods = ((SAMPLES as f64 * dt) / settings.period).ceil() as u64 + 1;
-    settings.uniform_dt = Some(dt);
-    settings.lyapunov = LyapunovMode::Off;
-    let run = point.run_from_static(omega, &settings)?;
-    if let Some(d) = &run.divergence {
-        return Err(CliError::Diverged {
-            tau: d.t,
-            reason: d.reason.clone(),
-            samples: run.samples.len(),
-            path: dir.join(format!("{prefix}spectrum.csv")),
-        });
-    }
-    let model = point.model_at(omega)?;
-    // SI acceleration of the stage-I mesh, ẍ_I = p ω_e² ü_I [m/s²]
-    let accel: Vec<f64> = run
-        .samples
-        .iter()
-        .take(SAMPLES)
-        .map(|(tau, y)| model.outputs(*tau, y).meshes[0].x_ddot)
-        .collect();
+    let teeth_i1 = params.gears.i1.teeth as u64;
+    let spectrum_csv = dir.join(format!("{prefix}spectrum.csv"));
+    let accel = stage_i_samples(
+        &point,
+        f_mesh_hz,
+        1.0 / SAMPLE_RATE_HZ,
+        SAMPLES,
+        |m| m.x_ddot,
+        &spectrum_csv,
+    )?;
     let raw = amplitude_spectrum(&accel, 1.0 / SAMPLE_RATE_HZ, Window::Hann)
         .map_err(|e| CliError::Model(format!("spectrum: {e}")))?;
     let lines: Vec<IdentifiedLine> =
         identify_lines(&raw, f_mesh_hz, &GEAR_TRAIN_LINES, &LineCriteria::default());
-    let largest = raw.amplitude.iter().cloned().fold(0.0, f64::max);
-    let scale = if largest > 0.0 { 1.0 / largest } else { 1.0 };
-    let spectrum = raw.normalised();
-    let mut csv = CsvFile::create(
-        &dir.join(format!("{prefix}spectrum.csv")),
-        &["hz", "amplitude"],
+    // the companion: whole I1 revolutions at a whole number of samples per mesh period put f_I, f_I ± f_d, f_d and
+    // every harmonic of f_sp exactly on a bin; the acceleration spectrum comes from the displacement's (module doc)
+    let aligned_dt = 1.0 / (ALIGNED_SAMPLES_PER_MESH as f64 * f_mesh_hz);
+    let aligned_samples = (ALIGNED_REVOLUTIONS * teeth_i1 * ALIGNED_SAMPLES_PER_MESH) as usize;
+    let aligned_csv = dir.join(format!("{prefix}spectrum_aligned.csv"));
+    let deflection = stage_i_samples(
+        &point,
+        f_mesh_hz,
+        aligned_dt,
+        aligned_samples,
+        |m| m.x,
+        &aligned_csv,
     )?;
-    for (f, a) in spectrum.frequency.iter().zip(&spectrum.amplitude) {
-        csv.row(&[*f, *a])?;
-    }
-    csv.finish()?;
+    let aligned = amplitude_spectrum(&deflection, aligned_dt, Window::Hann)
+        .map_err(|e| CliError::Model(format!("aligned spectrum: {e}")))?
+        .derivative(2);
+    let aligned_lines = identify_lines(
+        &aligned,
+        f_mesh_hz,
+        &GEAR_TRAIN_LINES,
+        &LineCriteria::on_bin(),
+    );
+
+    let spectrum = raw.normalised();
+    write_spectrum_csv(&spectrum_csv, &spectrum)?;
+    write_spectrum_csv(&aligned_csv, &aligned.normalised())?;
     let mut table = CsvFile::create(
         &dir.join(format!("{prefix}lines.csv")),
         &[
+            "window",
             "label",
             "expected_hz",
             "hz",
             "amplitude_m_s2",
+            "floor_m_s2",
+            "peak_to_floor",
             "normalised_amplitude",
-            "prominence",
             "present",
         ],
     )?;
-    for l in &lines {
-        table.line(&format!(
-            "{},{},{},{},{},{},{}",
-            l.label,
-            l.expected_frequency,
-            l.frequency,
-            l.amplitude,
-            l.amplitude * scale,
-            l.prominence,
-            l.present
-        ))?;
+    for (window, set) in [("paper", &lines), ("aligned", &aligned_lines)] {
+        for l in set {
+            table.line(&format!(
+                "{window},{},{},{},{},{},{},{},{}",
+                l.label,
+                l.expected_frequency,
+                l.frequency,
+                l.amplitude,
+                l.floor,
+                l.prominence,
+                l.relative_amplitude,
+                l.present
+            ))?;
+        }
     }
     table.finish()?;
     let peaks: BTreeMap<String, PeakEntry> = PEAK_KEYS
         .iter()
         .filter_map(|key| {
             let l = lines.iter().find(|l| l.label == *key)?;
+            let a = aligned_lines.iter().find(|l| l.label == *key)?;
             Some((
                 key.to_string(),
                 PeakEntry {
                     hz: l.frequency,
-                    amplitude: l.amplitude * scale,
+                    amplitude: l.relative_amplitude,
+                    peak_to_floor: l.prominence,
+                    present: l.present,
+                    aligned_peak_to_floor: a.prominence,
+                    aligned_present: a.present,
                 },
             ))
         })
@@ -215,10 +270,59 @@ pub fn experiment_to_dir(
             .map(|l| LineMarker {
                 label: l.label.into(),
                 x: l.frequency,
-                amplitude: l.amplitude * scale,
+                amplitude: l.relative_amplitude,
             })
             .collect(),
     };
     draw_spectrum(&chart, &dir.join(format!("{prefix}spectrum.png")))?;
-    Ok(ExperimentResult { peaks, lines })
+    Ok(ExperimentResult {
+        peaks,
+        lines,
+        aligned_lines,
+    })
+}
+
+/// One output of the stage-I mesh (`pick`: e.g. the acceleration ẍ_I [m/s²] or the deflection x_I [m]) at stage-I
+/// mesh frequency `f_mesh_hz`: `samples` samples every `dt` [s] after the MODEL.md §5 transient of 400 mesh
+/// periods, from the static start. A diverged run is an error naming `path`, the file the spectrum would go to.
+fn stage_i_samples(
+    point: &GearPoint,
+    f_mesh_hz: f64,
+    dt: f64,
+    samples: usize,
+    pick: fn(&MeshOutput) -> f64,
+    path: &Path,
+) -> Result<Vec<f64>, CliError> {
+    let omega_e = point.omega_e();
+    let omega = 2.0 * PI * f_mesh_hz / omega_e;
+    let mut settings = GearPoint::paper_settings(omega);
+    let dt_tau = dt * omega_e; // one sample interval in τ
+    settings.kept_periods = ((samples as f64 * dt_tau) / settings.period).ceil() as u64 + 1;
+    settings.uniform_dt = Some(dt_tau);
+    settings.lyapunov = LyapunovMode::Off;
+    let run = point.run_from_static(omega, &settings)?;
+    if let Some(d) = &run.divergence {
+        return Err(CliError::Diverged {
+            tau: d.t,
+            reason: d.reason.clone(),
+            samples: run.samples.len(),
+            path: path.to_path_buf(),
+        });
+    }
+    let model = point.model_at(omega)?;
+    Ok(run
+        .samples
+        .iter()
+        .take(samples)
+        .map(|(tau, y)| pick(&model.outputs(*tau, y).meshes[0]))
+        .collect())
+}
+
+fn write_spectrum_csv(path: &Path, spectrum: &Spectrum) -> Result<(), CliError> {
+    let mut csv = CsvFile::create(path, &["hz", "amplitude"])?;
+    for (f, a) in spectrum.frequency.iter().zip(&spectrum.amplitude) {
+        csv.row(&[*f, *a])?;
+    }
+    csv.finish()?;
+    Ok(())
 }

@@ -7,15 +7,24 @@ use crate::analysis_files::{prepare_dir, write_text};
 use crate::bifurcation::{IntervalsFile, bifurcation_to_dir};
 use crate::case_arg::{CaseArg, load_case_params};
 use crate::cli_error::{CliError, invalid};
-use crate::experiment::{ExperimentResult, FlashArg, experiment_params, experiment_to_dir};
+use crate::experiment::{
+    ALIGNED_REVOLUTIONS, ALIGNED_SAMPLES_PER_MESH, ExperimentResult, FlashArg, experiment_params,
+    experiment_to_dir,
+};
 use crate::simulate::{RunWindow, SimulateSummary, simulate_to_dir};
 use clap::Args;
 use geartrain::analysis::classify::{Regime, RegimeFamily};
 use geartrain::analysis::gear_point::GearPoint;
 use geartrain::analysis::intervals::{RegimeInterval, reference_intervals};
+use geartrain::analysis::operating_point::LyapunovMode;
+use geartrain::analysis::spectrum::{
+    GEAR_TRAIN_LINES, IdentifiedLine, LineCriteria, VISIBLE_FRACTION, Window, amplitude_spectrum,
+    identify_lines,
+};
 use geartrain::analysis::sweep::{Direction, ParameterRange, SweepParams};
 use geartrain::params::GearTrainParams;
 use std::collections::BTreeMap;
+use std::f64::consts::TAU;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -129,6 +138,17 @@ const FIG12: [Observation; 6] = [
     },
 ];
 
+/// The fault sidebands, whose verdicts come from a resolved companion window (see [`aligned_u_lines`]).
+const SIDEBAND_LABELS: [&str; 2] = ["f_I-f_d", "f_I+f_d"];
+/// The Ω_I of the paper's sideband observation (MODEL.md §7, Fig. 12: case C at 0.6 shows f_I ± f_d).
+const SIDEBAND_OMEGA: f64 = 0.6;
+
+/// Companion spectra of u_I at [`SIDEBAND_OMEGA`] in the 80-revolution window: case B and case C.
+struct SidebandWindows {
+    healthy: Result<Vec<IdentifiedLine>, String>,
+    cracked: Result<Vec<IdentifiedLine>, String>,
+}
+
 pub fn run(args: &ReproduceArgs) -> Result<(), CliError> {
     if !(args.omega_step.is_finite() && args.omega_step > 0.0 && args.omega_step <= 0.5) {
         return Err(invalid("--omega-step", args.omega_step, "0 < step <= 0.5"));
@@ -221,6 +241,19 @@ pub fn run(args: &ReproduceArgs) -> Result<(), CliError> {
         }
         singles.insert(fig, results);
     }
+    // f_I ± f_d at the Fig. 12 point in the resolved companion window, case C and (for contrast) case B
+    eprintln!(
+        "gearsim reproduce: f_I ± f_d at Omega_I = {SIDEBAND_OMEGA}, {ALIGNED_REVOLUTIONS}-revolution window"
+    );
+    let aligned_of = |case: CaseArg| {
+        load_case_params(args.params.as_deref(), case)
+            .and_then(|p| aligned_u_lines(&p, SIDEBAND_OMEGA, args.periods))
+            .map_err(|e| e.to_string())
+    };
+    let sidebands = SidebandWindows {
+        healthy: aligned_of(CaseArg::B),
+        cracked: aligned_of(CaseArg::C),
+    };
 
     // Fig. 10: experiment-style spectra, healthy and cracked, without and with flash temperature
     let sub = prepare_dir(&dir.join("fig10"))?;
@@ -255,8 +288,21 @@ pub fn run(args: &ReproduceArgs) -> Result<(), CliError> {
     );
     write_interval_tables(&mut report, &sweeps);
     write_trends(&mut report, &sweeps);
-    write_observations(&mut report, "Fig. 7 (case B)", &FIG7, &singles["fig7"]);
-    write_observations(&mut report, "Fig. 12 (case C)", &FIG12, &singles["fig12"]);
+    write_observations(
+        &mut report,
+        "Fig. 7 (case B)",
+        &FIG7,
+        &singles["fig7"],
+        None,
+    );
+    write_observations(
+        &mut report,
+        "Fig. 12 (case C)",
+        &FIG12,
+        &singles["fig12"],
+        Some(&sidebands.cracked),
+    );
+    write_sidebands(&mut report, &sidebands);
     write_experiment(&mut report, &spectra);
     write_text(&dir.join("comparison.md"), &report)?;
     eprintln!(
@@ -423,11 +469,68 @@ fn write_trends(report: &mut String, sweeps: &BTreeMap<&str, IntervalsFile>) {
     let _ = writeln!(report);
 }
 
+/// The lines of u_I at Ω_I = `omega` in the resolved companion window: `transient` mesh periods from the static
+/// start, then [`ALIGNED_REVOLUTIONS`] whole I1 revolutions sampled [`ALIGNED_SAMPLES_PER_MESH`] times per mesh
+/// period. Why not the paper's 400-period window: there f_I ± f_d (bins 400 ± 13.8) fall between bins and the
+/// healthy train's 11 f_sp = 0.9625 f_I lies 1.2 bins from f_I − f_d, inside its ±1-bin search; here f_I ± f_d and
+/// every harmonic of f_sp sit on bins, 11 f_sp seven bins from f_I − f_d, and the lines are read on their own bin
+/// (tests/crack_sidebands.rs).
+fn aligned_u_lines(
+    params: &GearTrainParams,
+    omega: f64,
+    transient: u64,
+) -> Result<Vec<IdentifiedLine>, CliError> {
+    let point = GearPoint::new(params)?;
+    let periods = ALIGNED_REVOLUTIONS * params.gears.i1.teeth as u64;
+    let mut settings = GearPoint::paper_settings(omega);
+    settings.transient_periods = transient;
+    settings.kept_periods = periods;
+    settings.lyapunov = LyapunovMode::Off;
+    let dt = settings.period / ALIGNED_SAMPLES_PER_MESH as f64;
+    settings.uniform_dt = Some(dt);
+    let run = point.run_from_static(omega, &settings)?;
+    if let Some(d) = &run.divergence {
+        return Err(CliError::Model(format!(
+            "the {ALIGNED_REVOLUTIONS}-revolution window at Omega_I = {omega} diverged at tau = {:.6} ({})",
+            d.t, d.reason
+        )));
+    }
+    let n = (periods * ALIGNED_SAMPLES_PER_MESH) as usize;
+    let u: Vec<f64> = run.samples.iter().take(n).map(|(_, y)| y[0]).collect();
+    if u.len() < n {
+        return Err(CliError::Model(format!(
+            "the {ALIGNED_REVOLUTIONS}-revolution window at Omega_I = {omega} has {} of {n} samples",
+            u.len()
+        )));
+    }
+    let spectrum = amplitude_spectrum(&u, dt, Window::Hann)
+        .map_err(|e| CliError::Model(format!("aligned spectrum: {e}")))?;
+    Ok(identify_lines(
+        &spectrum,
+        omega / TAU,
+        &GEAR_TRAIN_LINES,
+        &LineCriteria::on_bin(),
+    ))
+}
+
+/// "present"/"absent" with the evidence cells `peak/floor | of largest`.
+fn verdict_cells(present: bool, peak_to_floor: f64, relative: f64) -> String {
+    format!(
+        "{} | {peak_to_floor:.1} | {relative:.1e}",
+        if present { "present" } else { "absent" }
+    )
+}
+
+fn find_line<'a>(lines: &'a [IdentifiedLine], label: &str) -> Option<&'a IdentifiedLine> {
+    lines.iter().find(|l| l.label == label)
+}
+
 fn write_observations(
     report: &mut String,
     title: &str,
     table: &[Observation],
     results: &[(f64, Result<SimulateSummary, String>)],
+    sidebands: Option<&Result<Vec<IdentifiedLine>, String>>,
 ) {
     let _ = writeln!(
         report,
@@ -435,55 +538,80 @@ fn write_observations(
     );
     let _ = writeln!(
         report,
-        "| Omega_I | paper state | our state | line | present |\n|---|---|---|---|---|"
+        "Spectrum of u_I over the kept window. A line is present when it is a local peak at least {:.0}× its local \
+         floor (the median of ±20 bins, its own ±2 leakage bins left out), however small against the largest line; \
+         `of largest` is its amplitude over the largest bin. \"Only\" in the paper is read as \"no other line \
+         visible at ≥ {:.0} % of the largest\" (its normalised linear plots).{}\n",
+        LineCriteria::default().min_prominence,
+        VISIBLE_FRACTION * 100.0,
+        if sidebands.is_some() {
+            format!(
+                " f_I ± f_d come from the {ALIGNED_REVOLUTIONS}-revolution companion window (next section)."
+            )
+        } else {
+            String::new()
+        }
+    );
+    let _ = writeln!(
+        report,
+        "| Omega_I | paper state | our state | line | ours | peak/floor | of largest |\n|---|---|---|---|---|---|---|"
     );
     for (obs, (_, result)) in table.iter().zip(results) {
         match result {
             Err(e) => {
                 let _ = writeln!(
                     report,
-                    "| {} | {} | run failed: {e} | | |",
+                    "| {} | {} | run failed: {e} | | | | |",
                     obs.omega, obs.regime
                 );
             }
             Ok(s) => {
                 let ours =
                     Regime::parse(&s.regime).map_or(s.regime.clone(), |r| r.family().to_string());
-                let mut first = true;
-                let mut checks: Vec<(String, bool)> = obs
-                    .lines
-                    .iter()
-                    .map(|l| {
-                        (
-                            l.to_string(),
-                            s.lines.iter().any(|x| x.label == *l && x.present),
-                        )
-                    })
-                    .collect();
+                let mut rows: Vec<(String, String)> = Vec::new();
+                for l in obs.lines {
+                    let companion = sidebands.filter(|_| {
+                        SIDEBAND_LABELS.contains(l) && (obs.omega - SIDEBAND_OMEGA).abs() < 1e-12
+                    });
+                    let cells = match companion {
+                        Some(Ok(lines)) => find_line(lines, l).map(|x| {
+                            (
+                                format!("{l} ({ALIGNED_REVOLUTIONS}-revolution window)"),
+                                verdict_cells(x.present, x.prominence, x.relative_amplitude),
+                            )
+                        }),
+                        Some(Err(e)) => Some((l.to_string(), format!("not measured: {e} | | "))),
+                        None => s.lines.iter().find(|x| x.label == *l).map(|x| {
+                            (
+                                l.to_string(),
+                                verdict_cells(x.present, x.peak_to_floor, x.relative_amplitude),
+                            )
+                        }),
+                    };
+                    rows.push(cells.unwrap_or((l.to_string(), "not in the spectrum | | ".into())));
+                }
                 if obs.only {
-                    for l in s
-                        .lines
-                        .iter()
-                        .filter(|x| x.present && !obs.lines.contains(&x.label.as_str()))
-                    {
-                        checks.push((
-                            format!("{} (paper: only {})", l.label, obs.lines.join(", ")),
-                            false,
+                    for x in s.lines.iter().filter(|x| {
+                        x.present
+                            && x.relative_amplitude >= VISIBLE_FRACTION
+                            && !obs.lines.contains(&x.label.as_str())
+                    }) {
+                        rows.push((
+                            format!("{} (paper: only {})", x.label, obs.lines.join(", ")),
+                            format!(
+                                "visible | {:.1} | {:.1e}",
+                                x.peak_to_floor, x.relative_amplitude
+                            ),
                         ));
                     }
                 }
-                for (label, present) in checks {
-                    let (o, p, r) = if first {
+                for (i, (label, cells)) in rows.iter().enumerate() {
+                    let (o, p, r) = if i == 0 {
                         (obs.omega.to_string(), obs.regime.to_string(), ours.clone())
                     } else {
                         (String::new(), String::new(), String::new())
                     };
-                    first = false;
-                    let _ = writeln!(
-                        report,
-                        "| {o} | {p} | {r} | {label} | {} |",
-                        if present { "present" } else { "absent" }
-                    );
+                    let _ = writeln!(report, "| {o} | {p} | {r} | {label} | {cells} |");
                 }
             }
         }
@@ -491,108 +619,171 @@ fn write_observations(
     let _ = writeln!(report);
 }
 
-fn write_experiment(report: &mut String, spectra: &BTreeMap<(bool, bool), ExperimentResult>) {
+/// f_I ± f_d at the Fig. 12 point in the companion window: case C beside case B (MODEL.md §7 pass criterion
+/// "f_I ± f_d present only in crack cases").
+fn write_sidebands(report: &mut String, windows: &SidebandWindows) {
     let _ = writeln!(
         report,
-        "## Fig. 10: spectra of the stage-I acceleration at motor 40 Hz (3000 Hz, 2048 points)\n"
+        "## Fault sidebands at Omega_I = {SIDEBAND_OMEGA} ({ALIGNED_REVOLUTIONS} whole I1 revolutions, \
+         {ALIGNED_SAMPLES_PER_MESH} samples per mesh period: f_I ± f_d on bins, resolution f_d/{ALIGNED_REVOLUTIONS})\n"
     );
     let _ = writeln!(
         report,
-        "Raw amplitudes [m/s²] at each line (* = passes the presence test):\n"
+        "| case | line | ours | peak/floor | of largest |\n|---|---|---|---|---|"
+    );
+    for (case, lines) in [("B", &windows.healthy), ("C", &windows.cracked)] {
+        for label in SIDEBAND_LABELS {
+            let cells = match lines {
+                Ok(lines) => find_line(lines, label)
+                    .map_or("not in the spectrum | | ".into(), |x| {
+                        verdict_cells(x.present, x.prominence, x.relative_amplitude)
+                    }),
+                Err(e) => format!("not measured: {e} | | "),
+            };
+            let _ = writeln!(report, "| {case} | {label} | {cells} |");
+        }
+    }
+    let present = |lines: &Result<Vec<IdentifiedLine>, String>| -> Option<Vec<bool>> {
+        let lines = lines.as_ref().ok()?;
+        SIDEBAND_LABELS
+            .iter()
+            .map(|l| find_line(lines, l).map(|x| x.present))
+            .collect()
+    };
+    let holds = present(&windows.cracked)
+        .zip(present(&windows.healthy))
+        .map(|(c, b)| c.iter().all(|p| *p) && b.iter().all(|p| !p));
+    let _ = writeln!(
+        report,
+        "\nf_I ± f_d present in case C and absent in case B: {}\n",
+        match holds {
+            Some(true) => "yes",
+            Some(false) => "no",
+            None => "not measured",
+        }
+    );
+}
+
+fn write_experiment(report: &mut String, spectra: &BTreeMap<(bool, bool), ExperimentResult>) {
+    let _ = writeln!(
+        report,
+        "## Fig. 10: spectra of the stage-I acceleration at motor 40 Hz\n"
+    );
+    let _ = writeln!(
+        report,
+        "Two runs of the same operating point. `paper`: ẍ_I sampled at 3000 Hz, 2048 points (§4.2.1), bins 1.465 Hz: f_d = \
+         40 Hz is resolved (27 bins) but no line sits on a bin, and without an anti-alias filter the once-per-revolution \
+         jump of ẍ_I (the cracked tooth leaves the mesh at its deepest stiffness loss) folds onto every multiple of \
+         f_d, so its f_d and f_I ± f_d read several times too high. `aligned`: {ALIGNED_REVOLUTIONS} whole I1 \
+         revolutions (2 s), {ALIGNED_SAMPLES_PER_MESH} samples per mesh period, bins f_d/{ALIGNED_REVOLUTIONS} = \
+         0.5 Hz with every checked line on a bin, the acceleration spectrum as (2πf)² × the spectrum of the \
+         deflection x_I (alias-free); the checks below use it. Cells: raw amplitude [m/s²], \
+         (peak/floor), * = present.\n"
     );
     let labels = ["f_I", "f_II", "2f_II", "f_I-f_d", "f_I+f_d", "f_d"];
     let _ = writeln!(
         report,
-        "| flash | crack | {} |\n|---|---|{}",
+        "| flash | crack | window | {} |\n|---|---|---|{}",
         labels.join(" | "),
         "---|".repeat(labels.len())
     );
-    let amplitude = |r: &ExperimentResult, label: &str| {
-        r.lines
-            .iter()
-            .find(|l| l.label == label)
-            .map(|l| (l.amplitude, l.present))
-    };
     for ((flash, cracked), result) in spectra {
-        let cells: Vec<String> = labels
-            .iter()
-            .map(|l| {
-                amplitude(result, l).map_or("–".into(), |(a, p)| {
-                    format!("{a:.3e}{}", if p { " *" } else { "" })
+        for (window, lines) in [("paper", &result.lines), ("aligned", &result.aligned_lines)] {
+            let cells: Vec<String> = labels
+                .iter()
+                .map(|l| {
+                    find_line(lines, l).map_or("–".into(), |x| {
+                        format!(
+                            "{:.3e} ({:.1}){}",
+                            x.amplitude,
+                            x.prominence,
+                            if x.present { " *" } else { "" }
+                        )
+                    })
                 })
-            })
-            .collect();
-        let _ = writeln!(
-            report,
-            "| {} | {} | {} |",
-            if *flash { "on" } else { "off" },
-            if *cracked { "q = 1 mm" } else { "healthy" },
-            cells.join(" | ")
-        );
+                .collect();
+            let _ = writeln!(
+                report,
+                "| {} | {} | {window} | {} |",
+                if *flash { "on" } else { "off" },
+                if *cracked { "q = 1 mm" } else { "healthy" },
+                cells.join(" | ")
+            );
+        }
     }
-    let _ = writeln!(report, "\n| observation (paper) | holds |\n|---|---|");
-    let check = |report: &mut String, text: &str, holds: Option<bool>| {
+    let _ = writeln!(
+        report,
+        "\n| observation (paper) | holds | evidence (aligned window: peak/floor, of largest) |\n|---|---|---|"
+    );
+    let check = |report: &mut String, text: &str, holds: Option<bool>, evidence: String| {
         let verdict = match holds {
             Some(true) => "yes",
             Some(false) => "no",
             None => "not measured",
         };
-        let _ = writeln!(report, "| {text} | {verdict} |");
+        let _ = writeln!(report, "| {text} | {verdict} | {evidence} |");
     };
-    let raised = |flash: bool, label: &str| -> Option<bool> {
-        let healthy = amplitude(spectra.get(&(flash, false))?, label)?.0;
-        let cracked = amplitude(spectra.get(&(flash, true))?, label)?.0;
-        Some(cracked > healthy)
+    let paper_line = |flash: bool, cracked: bool, label: &str| {
+        find_line(&spectra.get(&(flash, cracked))?.lines, label)
     };
-    let present = |flash: bool, cracked: bool, label: &str| -> Option<bool> {
-        Some(amplitude(spectra.get(&(flash, cracked))?, label)?.1)
+    let aligned_line = |flash: bool, cracked: bool, label: &str| {
+        find_line(&spectra.get(&(flash, cracked))?.aligned_lines, label)
     };
-    check(
-        report,
-        "no flash: the crack raises f_I",
-        raised(false, "f_I"),
-    );
-    check(
-        report,
-        "no flash: f_I ± f_d appear with the crack",
-        present(false, true, "f_I-f_d")
-            .zip(present(false, true, "f_I+f_d"))
-            .map(|(a, b)| a && b),
-    );
-    check(report, "flash: the crack raises f_I", raised(true, "f_I"));
-    check(report, "flash: the crack raises f_II", raised(true, "f_II"));
-    check(
-        report,
-        "flash: the crack raises 2f_II",
-        raised(true, "2f_II"),
-    );
-    check(
-        report,
-        "flash: f_I ± f_d appear with the crack",
-        present(true, true, "f_I-f_d")
-            .zip(present(true, true, "f_I+f_d"))
-            .map(|(a, b)| a && b),
-    );
-    check(
-        report,
-        "healthy (either flash setting): no f_I ± f_d",
-        [
-            (false, "f_I-f_d"),
-            (false, "f_I+f_d"),
-            (true, "f_I-f_d"),
-            (true, "f_I+f_d"),
-        ]
-        .iter()
-        .map(|(flash, label)| present(*flash, false, label))
-        .collect::<Option<Vec<bool>>>()
-        .map(|v| v.iter().all(|p| !p)),
-    );
-    check(
-        report,
-        "f_d itself does not appear (torsional model)",
-        present(false, true, "f_d")
-            .zip(present(true, true, "f_d"))
-            .map(|(a, b)| !a && !b),
-    );
+    // the alias-free aligned amplitudes decide; the paper window's are shown beside them (a line at its floor there,
+    // like 2f_II, has no meaningful amplitude)
+    let raised = |flash: bool, label: &str| -> (Option<bool>, String) {
+        let aligned = aligned_line(flash, false, label).zip(aligned_line(flash, true, label));
+        let paper = paper_line(flash, false, label).zip(paper_line(flash, true, label));
+        match (
+            aligned.map(|(h, c)| (h.amplitude, c.amplitude)),
+            paper.map(|(h, c)| (h.amplitude, c.amplitude)),
+        ) {
+            (Some((h, c)), Some((ph, pc))) => (
+                Some(c > h),
+                format!(
+                    "aligned {h:.4e} → {c:.4e} m/s² ({:+.2} %); paper window {ph:.3e} → {pc:.3e}",
+                    100.0 * (c / h - 1.0)
+                ),
+            ),
+            _ => (None, String::new()),
+        }
+    };
+    // all `labels` present (or, with `want` false, all absent) in the aligned window of (flash, cracked)
+    let all = |cases: &[(bool, bool)], labels: &[&str], want: bool| -> (Option<bool>, String) {
+        let mut holds = Some(true);
+        let mut evidence = Vec::new();
+        for &(flash, cracked) in cases {
+            for l in labels {
+                match aligned_line(flash, cracked, l) {
+                    Some(x) => {
+                        holds = holds.map(|h| h && x.present == want);
+                        evidence.push(format!(
+                            "{} {} {l}: {:.1}, {:.1e}",
+                            if flash { "flash" } else { "no flash" },
+                            if cracked { "q = 1 mm" } else { "healthy" },
+                            x.prominence,
+                            x.relative_amplitude
+                        ));
+                    }
+                    None => holds = None,
+                }
+            }
+        }
+        (holds, evidence.join("; "))
+    };
+    let (h, e) = raised(false, "f_I");
+    check(report, "no flash: the crack raises f_I", h, e);
+    let (h, e) = all(&[(false, true)], &SIDEBAND_LABELS, true);
+    check(report, "no flash: f_I ± f_d appear with the crack", h, e);
+    for label in ["f_I", "f_II", "2f_II"] {
+        let (h, e) = raised(true, label);
+        check(report, &format!("flash: the crack raises {label}"), h, e);
+    }
+    let (h, e) = all(&[(true, true)], &SIDEBAND_LABELS, true);
+    check(report, "flash: f_I ± f_d appear with the crack", h, e);
+    let (h, e) = all(&[(false, false), (true, false)], &SIDEBAND_LABELS, false);
+    check(report, "healthy (either flash setting): no f_I ± f_d", h, e);
+    let (h, e) = all(&[(false, true), (true, true)], &["f_d"], false);
+    check(report, "f_d itself does not appear (torsional model)", h, e);
     let _ = writeln!(report);
 }

@@ -100,6 +100,10 @@ pub struct LineSummary {
     pub label: String,
     pub order: f64,
     pub amplitude: f64,
+    /// Amplitude / local floor [-]: the evidence of `present`.
+    pub peak_to_floor: f64,
+    /// Amplitude / the spectrum's largest bin [-].
+    pub relative_amplitude: f64,
     pub present: bool,
 }
 
@@ -236,6 +240,8 @@ pub fn simulate_to_dir(
                 label: l.label.into(),
                 order: l.frequency / f_mesh,
                 amplitude: l.amplitude,
+                peak_to_floor: l.prominence,
+                relative_amplitude: l.relative_amplitude,
                 present: l.present,
             })
             .collect(),
