@@ -713,7 +713,7 @@ fn write_experiment(report: &mut String, spectra: &BTreeMap<(bool, bool), Experi
     }
     let _ = writeln!(
         report,
-        "\n| observation (paper) | holds | evidence (aligned window: peak/floor, of largest) |\n|---|---|---|"
+        "\n| observation (paper) | holds | evidence |\n|---|---|---|"
     );
     let check = |report: &mut String, text: &str, holds: Option<bool>, evidence: String| {
         let verdict = match holds {
@@ -758,7 +758,7 @@ fn write_experiment(report: &mut String, spectra: &BTreeMap<(bool, bool), Experi
                     Some(x) => {
                         holds = holds.map(|h| h && x.present == want);
                         evidence.push(format!(
-                            "{} {} {l}: {:.1}, {:.1e}",
+                            "{} {} {l}: aligned peak/floor {:.1}, {:.1e} of largest",
                             if flash { "flash" } else { "no flash" },
                             if cracked { "q = 1 mm" } else { "healthy" },
                             x.prominence,
