@@ -9,7 +9,9 @@
 
 use super::classify::{Classification, ClassifierParams, Regime, classify, locked_ratio};
 use super::lyapunov::{LyapunovError, LyapunovParams, Trajectory, largest_exponent};
-use crate::solver::{Advance, DenseStep, DormandPrince, SolverError, SolverParams, Stats, System};
+use crate::solver::{
+    Advance, DenseStep, DormandPrince, SolverError, SolverParams, Stats, StepObserver, System,
+};
 use nalgebra::SVector;
 use std::ops::ControlFlow;
 use thiserror::Error;
@@ -63,7 +65,9 @@ pub struct PointSettings {
     /// Periods kept (MODEL.md §5 step 4: 400, samples n = 401 … 800).
     pub kept_periods: u64,
     pub lyapunov: LyapunovMode,
-    /// Intervals (of one period) of the twin trajectory: alignment, then accumulation.
+    /// Intervals (of one period) of the twin trajectory: alignment, then accumulation. The twin runs beside the
+    /// last `lyapunov_transient + lyapunov_intervals` periods of the kept window (fewer if the window is shorter:
+    /// see [`PointSettings::twin_window`]).
     pub lyapunov_transient: usize,
     pub lyapunov_intervals: usize,
     /// Initial separation of the twin [units of the state].
@@ -91,6 +95,20 @@ impl PointSettings {
             uniform_dt: None,
             solver: SolverParams::default(),
             classifier: ClassifierParams::default(),
+        }
+    }
+}
+
+impl PointSettings {
+    /// (alignment, accumulation) periods of the twin inside the kept window: the settings' values, or, if the
+    /// window is shorter than their sum, at least one accumulated period and the rest for alignment.
+    pub fn twin_window(&self) -> (usize, usize) {
+        let kept = self.kept_periods as usize;
+        if self.lyapunov_transient + self.lyapunov_intervals <= kept {
+            (self.lyapunov_transient, self.lyapunov_intervals)
+        } else {
+            let intervals = kept.saturating_sub(self.lyapunov_transient).max(1);
+            (kept - intervals, intervals)
         }
     }
 }
@@ -177,12 +195,52 @@ impl<const N: usize> WindowObserver<'_, N> {
         self.guard(t1, y_end)
     }
 
+    /// A section time or a uniform sample falls inside (t0, t1]: the step's interpolant is needed.
+    fn sample_due(&self, t1: f64) -> bool {
+        let section_due = self.next_section <= self.last_section
+            && self.next_section as f64 * self.period <= t1 + 1e-12 * t1.abs().max(1.0);
+        let uniform_due = self
+            .uniform_dt
+            .is_some_and(|dt| self.t_start + self.next_uniform as f64 * dt <= t1);
+        section_due || uniform_due
+    }
+
     fn guard(&mut self, t: f64, y: &SVector<f64, N>) -> ControlFlow<()> {
         if y[self.layout.displacement].abs() > self.bound {
             self.diverged_at = Some(t);
             return ControlFlow::Break(());
         }
         ControlFlow::Continue(())
+    }
+}
+
+impl<const N: usize> StepObserver<N> for WindowObserver<'_, N> {
+    fn on_step(&mut self, step: &DenseStep<N>, y_end: &SVector<f64, N>) -> ControlFlow<()> {
+        self.record(step, y_end)
+    }
+
+    fn wants_dense(&self, _t0: f64, t1: f64) -> bool {
+        self.sample_due(t1)
+    }
+}
+
+/// The divergence guard of the transient: looks at the step's end state only.
+struct Guard<'a, const N: usize> {
+    layout: &'a StateLayout<N>,
+    bound: f64,
+}
+
+impl<const N: usize> StepObserver<N> for Guard<'_, N> {
+    fn on_step(&mut self, _: &DenseStep<N>, y_end: &SVector<f64, N>) -> ControlFlow<()> {
+        if y_end[self.layout.displacement].abs() > self.bound {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
+    }
+
+    fn wants_dense(&self, _: f64, _: f64) -> bool {
+        false
     }
 }
 
@@ -252,12 +310,9 @@ pub fn run_point<const N: usize, S: System<N> + ?Sized>(
             stats: solver.stats().clone(),
         };
     // transient: only the guard
-    let mut guard = |_: &DenseStep<N>, y: &SVector<f64, N>| {
-        if y[layout.displacement].abs() > settings.divergence_bound {
-            ControlFlow::Break(())
-        } else {
-            ControlFlow::Continue(())
-        }
+    let mut guard = Guard {
+        layout,
+        bound: settings.divergence_bound,
     };
     match solver.advance_to(system, t_transient, &mut guard) {
         Ok(Advance::Reached) => {}
@@ -276,18 +331,38 @@ pub fn run_point<const N: usize, S: System<N> + ?Sized>(
         obs.next_uniform = 1;
     }
     let y_transient = *solver.y();
-    let mut record = |step: &DenseStep<N>, y: &SVector<f64, N>| obs.record(step, y);
-    let outcome = solver.advance_to(system, t_end, &mut record);
-    match outcome {
-        Ok(Advance::Reached) => {}
-        Ok(Advance::Stopped { .. }) => {
-            let reason = format!(
-                "|u| exceeded the divergence bound {}",
-                settings.divergence_bound
-            );
-            return Ok(diverged(&obs, &solver, reason));
+    // The kept window runs to the start of the twin's window, then period by period, so that the twin's base
+    // states are exact step ends of the main trajectory (the twin itself starts from a copy of this solver).
+    let twin_periods = if settings.lyapunov == LyapunovMode::Off {
+        0
+    } else {
+        let (align, accumulate) = settings.twin_window();
+        (align + accumulate) as u64
+    };
+    let first_twin_period = settings.transient_periods + settings.kept_periods - twin_periods;
+    let mut stops = vec![first_twin_period as f64 * period];
+    stops.extend((first_twin_period + 1..=first_twin_period + twin_periods).map(|n| n as f64 * period));
+    let mut twin_start: Option<DormandPrince<N>> = None;
+    let mut base_states = Vec::with_capacity(twin_periods as usize + 1);
+    for (i, &stop) in stops.iter().enumerate() {
+        let stop = if i + 1 == stops.len() { t_end } else { stop };
+        match solver.advance_to(system, stop, &mut obs) {
+            Ok(Advance::Reached) => {}
+            Ok(Advance::Stopped { .. }) => {
+                let reason = format!(
+                    "|u| exceeded the divergence bound {}",
+                    settings.divergence_bound
+                );
+                return Ok(diverged(&obs, &solver, reason));
+            }
+            Err(e) => return Ok(diverged(&obs, &solver, e.to_string())),
         }
-        Err(e) => return Ok(diverged(&obs, &solver, e.to_string())),
+        if twin_periods > 0 {
+            if i == 0 {
+                twin_start = Some(solver.clone());
+            }
+            base_states.push((stop, *solver.y()));
+        }
     }
     let y_end = *solver.y();
     let ratio = locked_ratio(y_transient.as_slice(), y_end.as_slice(), &layout.weights);
@@ -297,17 +372,16 @@ pub fn run_point<const N: usize, S: System<N> + ?Sized>(
         LyapunovMode::Always => true,
         LyapunovMode::WhenUnlocked => ratio >= settings.classifier.locked_tolerance,
     };
-    let lyapunov = if want_twin {
-        match twin_exponent(system, &y_end, t_end, layout, settings) {
+    let lyapunov = match (want_twin, twin_start) {
+        (true, Some(start)) => match twin_exponent(system, start, &base_states, layout, settings) {
             Ok(l) => Some(l),
             Err(LyapunovError::Flow(e)) => {
                 return Ok(diverged(&obs, &solver, format!("twin trajectory: {e}")));
             }
             // a degenerate separation (e.g. the twin collapsed exactly onto the base) carries no exponent
             Err(_) => None,
-        }
-    } else {
-        None
+        },
+        _ => None,
     };
     let classification = classify(&obs.sections, Some(ratio), lyapunov, &settings.classifier).ok();
     let regime = classification
@@ -328,38 +402,38 @@ pub fn run_point<const N: usize, S: System<N> + ?Sized>(
     })
 }
 
-/// The largest Lyapunov exponent per period from `y_start` at `t_start`, by a twin trajectory.
+/// The largest Lyapunov exponent per period by a twin trajectory beside the main one: `base_states` are the main
+/// trajectory's (time, state) at the twin window's period ends (the first at its start, where `solver` was
+/// copied).
 fn twin_exponent<const N: usize, S: System<N> + ?Sized>(
     system: &S,
-    y_start: &SVector<f64, N>,
-    t_start: f64,
+    mut solver: DormandPrince<N>,
+    base_states: &[(f64, SVector<f64, N>)],
     layout: &StateLayout<N>,
     settings: &PointSettings,
 ) -> Result<f64, LyapunovError<SolverError>> {
-    let mut base_solver = DormandPrince::new(settings.solver.clone(), t_start, *y_start)
-        .map_err(LyapunovError::Flow)?;
-    let mut twin_solver = base_solver.clone();
+    let (n_transient, n_intervals) = settings.twin_window();
     let params = LyapunovParams {
         d0: settings.lyapunov_d0,
-        n_transient: settings.lyapunov_transient,
-        n_intervals: settings.lyapunov_intervals,
+        n_transient,
+        n_intervals,
         weights: Some(layout.weights.to_vec()),
     };
-    let mut base = y_start.as_slice().to_vec();
-    let period = settings.period;
+    let mut base = base_states[0].1.as_slice().to_vec();
     let estimate = largest_exponent(&mut base, &params, |which, k, state| {
-        let solver = match which {
-            Trajectory::Base => &mut base_solver,
-            Trajectory::Twin => &mut twin_solver,
-        };
-        let t0 = t_start + k as f64 * period;
-        let t1 = t_start + (k + 1) as f64 * period;
-        solver.reset_state(t0, SVector::from_column_slice(state));
-        match solver.advance_to(system, t1, &mut crate::solver::NoObserver)? {
-            Advance::Reached => {}
-            Advance::Stopped { t } => return Err(SolverError::NonFinite { t }),
+        match which {
+            // the main trajectory already went there
+            Trajectory::Base => state.copy_from_slice(base_states[k + 1].1.as_slice()),
+            Trajectory::Twin => {
+                let (t0, t1) = (base_states[k].0, base_states[k + 1].0);
+                solver.reset_state(t0, SVector::from_column_slice(state));
+                match solver.advance_to(system, t1, &mut crate::solver::NoObserver)? {
+                    Advance::Reached => {}
+                    Advance::Stopped { t } => return Err(SolverError::NonFinite { t }),
+                }
+                state.copy_from_slice(solver.y().as_slice());
+            }
         }
-        state.copy_from_slice(solver.y().as_slice());
         Ok(())
     })?;
     Ok(estimate.per_interval)

@@ -53,7 +53,9 @@ pub trait System<const N: usize> {
     }
 
     /// The next time strictly after `t` that a step must not cross (a known kink of f), or `None`.
-    /// The solver shortens a step to end exactly there.
+    /// The solver shortens a step to end exactly there. Boundaries are fixed times (they may depend on the
+    /// state at `t` only through quantities that evolve independently of the rest of it, like a phase driven
+    /// by a constant input): within one `advance_to` call the solver reuses the answer until it reaches it.
     fn next_boundary(&self, _t: f64, _y: &SVector<f64, N>) -> Option<f64> {
         None
     }
@@ -72,6 +74,13 @@ pub trait System<const N: usize> {
 pub trait StepObserver<const N: usize> {
     /// Called after each accepted step; `ControlFlow::Break(())` stops the integration after this step.
     fn on_step(&mut self, step: &DenseStep<N>, y_end: &SVector<f64, N>) -> ControlFlow<()>;
+
+    /// Whether `on_step` for the step from `t0` to `t1` will evaluate the interpolant (default: yes). When the
+    /// answer is no, the solver skips the dense-output coefficients: the step's `t0` and `h` are still set, but
+    /// evaluating it is meaningless.
+    fn wants_dense(&self, _t0: f64, _t1: f64) -> bool {
+        true
+    }
 }
 
 /// An observer that ignores every step.
@@ -80,6 +89,10 @@ pub struct NoObserver;
 impl<const N: usize> StepObserver<N> for NoObserver {
     fn on_step(&mut self, _: &DenseStep<N>, _: &SVector<f64, N>) -> ControlFlow<()> {
         ControlFlow::Continue(())
+    }
+
+    fn wants_dense(&self, _: f64, _: f64) -> bool {
+        false
     }
 }
 
@@ -336,6 +349,8 @@ impl<const N: usize> DormandPrince<N> {
         let mut precise_root = false;
         // The event being stepped onto and the sign of g beyond it.
         let mut fired: (usize, f64) = (0, 0.0);
+        // The system's next step boundary, valid until the integration reaches it (`None`: ask again).
+        let mut boundary: Option<Option<f64>> = None;
         loop {
             let remaining = t_end - self.t;
             if remaining <= 0.0 {
@@ -363,7 +378,13 @@ impl<const N: usize> DormandPrince<N> {
                     ends_at = Some(t_end);
                 }
                 if self.params.use_boundaries {
-                    if let Some(tb) = system.next_boundary(self.t, &self.y) {
+                    let next = match boundary {
+                        Some(Some(tb)) if tb > self.t => Some(tb),
+                        Some(None) => None,
+                        _ => system.next_boundary(self.t, &self.y),
+                    };
+                    boundary = Some(next);
+                    if let Some(tb) = next {
                         if tb > self.t && tb - self.t < h {
                             h = tb - self.t;
                             ends_at = Some(tb);
@@ -432,8 +453,17 @@ impl<const N: usize> DormandPrince<N> {
                 on_event = false;
                 continue;
             }
+            let t_new = match ends_at {
+                Some(te) => te,
+                None => self.t + h,
+            };
             if !dense_filled {
-                self.fill_dense(h);
+                if observer.wants_dense(self.t, t_new) {
+                    self.fill_dense(h);
+                } else {
+                    self.scratch.dense.t0 = self.t;
+                    self.scratch.dense.h = h;
+                }
             }
             // Accept.
             let h_next = self.controller.accept(h, err, self.last_rejected);
@@ -441,11 +471,8 @@ impl<const N: usize> DormandPrince<N> {
             self.stats.n_accepted += 1;
             if at_boundary {
                 self.stats.n_boundaries += 1;
+                boundary = None;
             }
-            let t_new = match ends_at {
-                Some(te) => te,
-                None => self.t + h,
-            };
             let sc = &mut self.scratch;
             self.y = sc.y_new;
             self.t = t_new;
