@@ -341,7 +341,9 @@ pub fn run_point<const N: usize, S: System<N> + ?Sized>(
     };
     let first_twin_period = settings.transient_periods + settings.kept_periods - twin_periods;
     let mut stops = vec![first_twin_period as f64 * period];
-    stops.extend((first_twin_period + 1..=first_twin_period + twin_periods).map(|n| n as f64 * period));
+    stops.extend(
+        (first_twin_period + 1..=first_twin_period + twin_periods).map(|n| n as f64 * period),
+    );
     let mut twin_start: Option<DormandPrince<N>> = None;
     let mut base_states = Vec::with_capacity(twin_periods as usize + 1);
     for (i, &stop) in stops.iter().enumerate() {

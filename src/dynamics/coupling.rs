@@ -44,7 +44,8 @@ pub struct Forcing {
 
 /// ü of all coordinates from the force groups `g` [kg] (length 2 + 2N), written into `out`.
 /// `consistent_carrier`: the carrier sum uses Γ^(tan α) in place of G (MODEL.md §12 item 1).
-#[inline]
+/// Always inlined: at the call in the right-hand side the length is a constant, so the planet loops unroll.
+#[inline(always)]
 pub fn accelerations(
     inv: &InverseMasses,
     fr: &FrictionProducts,

@@ -45,6 +45,8 @@ pub enum Limit {
 pub struct JumpTable {
     points_per_cycle: f64,
     rows: f64,
+    /// 1 / rows (a multiplication in the hot lookup instead of a division).
+    inv_rows: f64,
     /// The piece before any jump, one per grid interval.
     pieces: Vec<Piece>,
     /// Index into `splits` per interval, or `NO_SPLIT` (jumps are two or three per cycle: kept apart).
@@ -115,6 +117,7 @@ impl JumpTable {
         Self {
             points_per_cycle: ppc,
             rows: n as f64,
+            inv_rows: 1.0 / n as f64,
             pieces,
             split_index,
             splits,
@@ -125,7 +128,9 @@ impl JumpTable {
     #[inline]
     pub fn eval(&self, phase_cycles: f64, limit: Limit) -> [f64; COLUMNS] {
         let x = phase_cycles * self.points_per_cycle;
-        let x = x - self.rows * super::cycles::floor(x / self.rows);
+        let x = x - self.rows * super::cycles::floor(x * self.inv_rows);
+        // round-off of the reduction can leave x a hair below 0: that is the end of the last interval
+        let x = if x < 0.0 { x + self.rows } else { x };
         let mut i = x as usize;
         let mut t = x - i as f64;
         if i >= self.pieces.len() {

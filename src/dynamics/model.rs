@@ -369,7 +369,7 @@ impl<const S: usize> GearTrainModel<S> {
     }
 
     /// Force groups G(j) = (c_j/ω_e) u̇_j + (k_j/ω_e²) f(u_j) [kg] of every coordinate.
-    #[inline]
+    #[inline(always)]
     fn force_groups(&self, y: &SVector<f64, S>, k: &[f64; 4], g: &mut [f64]) {
         let c = &self.constants;
         let inv_we2 = c.inv_omega_e_sq;
