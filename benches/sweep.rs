@@ -2,7 +2,9 @@
 //! * one Ω point (800 T_I, case B) at Ω = 0.05, 0.62, 1.5: median wall time and RHS evaluations per second
 //!   inside the integrator;
 //! * the bare right-hand side (evaluations per second, for comparison);
-//! * the full case-B sweep Ω = 0.01:2.5:0.01 on all cores: wall time and peak memory (VmHWM).
+//! * the full case-B sweep Ω = 0.01:2.5:0.01 on all cores: wall time, the process's CPU time (which other
+//!   processes on a shared machine inflate far less than the wall time; CPU / threads is the wall time an idle
+//!   machine would give) and peak memory (VmHWM).
 //!
 //! `cargo bench --bench sweep`. Environment: `SWEEP_STEP` (default 0.01) changes the sweep's Ω step,
 //! `SWEEP_SKIP=1` skips the sweep, `POINT_REPEATS` (default 3) the repetitions of each single point.
@@ -31,6 +33,29 @@ fn peak_memory_mib() -> Option<f64> {
     Some(kib / 1024.0)
 }
 
+/// CPU time of this thread [s] (0 where /proc is missing: then only the wall times mean something).
+fn thread_cpu_seconds() -> f64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| {
+            s.split_whitespace()
+                .next()
+                .and_then(|v| v.parse::<f64>().ok())
+        })
+        .map_or(0.0, |ns| ns * 1e-9)
+}
+
+/// User + system CPU time of the whole process, all threads [s].
+fn process_cpu_seconds() -> f64 {
+    // SAFETY: getrusage only writes the struct it is given.
+    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+    if unsafe { libc::getrusage(libc::RUSAGE_SELF, &mut usage) } != 0 {
+        return 0.0;
+    }
+    let secs = |t: libc::timeval| t.tv_sec as f64 + t.tv_usec as f64 * 1e-6;
+    secs(usage.ru_utime) + secs(usage.ru_stime)
+}
+
 fn env_or<T: std::str::FromStr>(name: &str, default: T) -> T {
     std::env::var(name)
         .ok()
@@ -46,27 +71,30 @@ fn main() {
         "case B, 800 T_I per point (400 discarded + 400 sectioned), rtol 1e-6, atol 1e-9, events on"
     );
     println!(
-        "{:>8} {:>12} {:>12} {:>14} {:>10}",
-        "Omega_I", "median [s]", "RHS calls", "RHS/s (1 core)", "rejected"
+        "{:>8} {:>12} {:>13} {:>12} {:>14} {:>10}",
+        "Omega_I", "median [s]", "median CPU [s]", "RHS calls", "RHS/s (CPU)", "rejected"
     );
     for omega in [0.05, 0.62, 1.5] {
         let mut times = Vec::new();
+        let mut cpu_times = Vec::new();
         let mut last = None;
         for _ in 0..repeats {
             let mut settings = GearPoint::paper_settings(omega);
             settings.lyapunov = LyapunovMode::Off;
             let start = point.static_start(omega).expect("static");
-            let t0 = Instant::now();
+            let (t0, c0) = (Instant::now(), thread_cpu_seconds());
             let run = point.run(omega, &start, &settings).expect("point");
             times.push(t0.elapsed().as_secs_f64());
+            cpu_times.push(thread_cpu_seconds() - c0);
             last = Some(run.stats);
         }
         let stats = last.expect("one repeat");
         let t = median(times);
+        let cpu = median(cpu_times);
         println!(
-            "{omega:>8} {t:>12.3} {:>12} {:>14.3e} {:>9.1}%",
+            "{omega:>8} {t:>12.3} {cpu:>13.3} {:>12} {:>14.3e} {:>9.1}%",
             stats.n_function,
-            stats.n_function as f64 / t,
+            stats.n_function as f64 / cpu.max(1e-9),
             100.0 * stats.rejection_ratio()
         );
     }
@@ -104,12 +132,13 @@ fn main() {
         progress: false,
         ..SweepParams::default()
     };
-    let t0 = Instant::now();
+    let (t0, c0) = (Instant::now(), process_cpu_seconds());
     let mut samples = 0usize;
     let rows = sweep_gear_train(&point, &omegas, &sweep, GearPoint::paper_settings, |s| {
         samples += s.u.len()
     });
     let t = t0.elapsed().as_secs_f64();
+    let cpu = process_cpu_seconds() - c0;
     let rhs: u64 = rows.iter().map(|r| r.rhs_calls).sum();
     let diverged = rows
         .iter()
@@ -121,6 +150,13 @@ fn main() {
         rows.len(),
         rayon::current_num_threads(),
         rhs as f64
+    );
+    let threads = rayon::current_num_threads() as f64;
+    println!(
+        "sweep CPU time {cpu:.1} s on {threads} threads: CPU / threads = {:.1} s (the wall time of an idle machine); \
+         parallel efficiency {:.0} %",
+        cpu / threads,
+        100.0 * cpu / (threads * t)
     );
     match peak_memory_mib() {
         Some(m) => println!("peak memory (VmHWM): {m:.1} MiB"),

@@ -5,6 +5,7 @@
 use super::operating_point::{PointError, PointRun, PointSettings, StateLayout, run_point};
 use crate::dynamics::{DynamicsError, FourPlanetModel, Inputs};
 use crate::params::GearTrainParams;
+use crate::solver::stability::{jacobian, matrix_step_limit};
 use crate::tables::build_tables;
 use nalgebra::SVector;
 use std::f64::consts::PI;
@@ -36,19 +37,33 @@ pub fn gear_layout() -> StateLayout<STATE> {
     }
 }
 
+/// Stage-I mesh phases sampled for the stability limit, spread over the 400 mesh cycles after which the
+/// excitation of all four meshes repeats (MODEL.md §13).
+const STABILITY_PHASES: usize = 128;
+const EXCITATION_REPEAT_CYCLES: f64 = 400.0;
+
 /// The model of one parameter set, ready to run at any Ω_I.
 #[derive(Clone, Debug)]
 pub struct GearPoint {
     model: FourPlanetModel,
+    /// Dormand–Prince's linear stability limit of the train [τ] (see [`GearPoint::stable_step`]).
+    stable_step: Option<f64>,
 }
 
 impl GearPoint {
     /// Builds the tables (cached) and the model of `params`.
     pub fn new(params: &GearTrainParams) -> Result<Self, GearPointError> {
         let tables = build_tables(params).map_err(DynamicsError::from)?;
-        Ok(Self {
-            model: FourPlanetModel::new(params, tables)?,
-        })
+        let model = FourPlanetModel::new(params, tables)?;
+        let stable_step = stability_limit(&model)?;
+        Ok(Self { model, stable_step })
+    }
+
+    /// Dormand–Prince's linear stability limit [τ] for the train linearised about its static solution: the
+    /// smallest over the mesh phases (the stiffest instant), set by the planet modes near 61 ω_e (MODEL.md §11,
+    /// §12). [`GearPoint::run`] caps the step there unless the settings set `h_max`.
+    pub fn stable_step(&self) -> Option<f64> {
+        self.stable_step
     }
 
     /// The model with Ω_I = `omega`.
@@ -92,6 +107,11 @@ impl GearPoint {
         settings: &PointSettings,
     ) -> Result<PointRun<STATE>, GearPointError> {
         let model = self.model_at(omega)?;
+        if settings.solver.h_max.is_none() && self.stable_step.is_some() {
+            let mut capped = settings.clone();
+            capped.solver.h_max = self.stable_step;
+            return Ok(run_point(&model, *start, &gear_layout(), &capped)?);
+        }
         Ok(run_point(&model, *start, &gear_layout(), settings)?)
     }
 
@@ -104,4 +124,20 @@ impl GearPoint {
         let start = self.static_start(omega)?;
         self.run(omega, &start, settings)
     }
+}
+
+/// The stability limit of `model` about its static solution: the smallest over [`STABILITY_PHASES`] mesh phases.
+fn stability_limit(model: &FourPlanetModel) -> Result<Option<f64>, DynamicsError> {
+    let state = model.static_solution()?.state;
+    let limits = (0..STABILITY_PHASES).filter_map(|k| {
+        let mut y = state;
+        y[FourPlanetModel::PHASE] += EXCITATION_REPEAT_CYCLES * k as f64 / STABILITY_PHASES as f64;
+        let jac = jacobian(model, 0.0, &y);
+        matrix_step_limit(nalgebra::DMatrix::from_column_slice(
+            STATE,
+            STATE,
+            jac.as_slice(),
+        ))
+    });
+    Ok(limits.reduce(f64::min))
 }

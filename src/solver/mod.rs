@@ -13,6 +13,7 @@ pub mod controller;
 pub mod dense;
 pub mod error;
 pub mod events;
+pub mod stability;
 pub mod stats;
 pub mod tableau;
 
