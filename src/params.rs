@@ -12,8 +12,12 @@ use thiserror::Error;
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum ParamError {
     /// A number is NaN or infinite.
-    #[error("parameter `{name}` = {value} is not a finite number")]
-    NotFinite { name: String, value: f64 },
+    #[error("parameter `{name}` = {value} is not a finite number (allowed range {range})")]
+    NotFinite {
+        name: String,
+        value: f64,
+        range: String,
+    },
     /// A number lies outside its allowed range.
     #[error("parameter `{name}` = {value} is outside the allowed range {range}")]
     OutOfRange {
@@ -652,10 +656,20 @@ fn check_range(
     hi: f64,
     hi_open: bool,
 ) -> Result<(), ParamError> {
+    let range = || {
+        format!(
+            "{}{}, {}{}",
+            if lo_open { "(" } else { "[" },
+            lo,
+            hi,
+            if hi_open { ")" } else { "]" }
+        )
+    };
     if !value.is_finite() {
         return Err(ParamError::NotFinite {
             name: name.to_string(),
             value,
+            range: range(),
         });
     }
     let above = if lo_open { value > lo } else { value >= lo };
@@ -663,17 +677,10 @@ fn check_range(
     if above && below {
         Ok(())
     } else {
-        let range = format!(
-            "{}{}, {}{}",
-            if lo_open { "(" } else { "[" },
-            lo,
-            hi,
-            if hi_open { ")" } else { "]" }
-        );
         Err(ParamError::OutOfRange {
             name: name.to_string(),
             value,
-            range,
+            range: range(),
         })
     }
 }
@@ -981,21 +988,30 @@ impl GearTrainParams {
         })?;
         let parse_error = |message: String| ParamError::Parse {
             path: path.to_path_buf(),
-            message,
-        };
-        let given: serde_json::Value = match file_format(path)? {
-            FileFormat::Toml => toml::from_str(&text).map_err(|e| parse_error(e.to_string()))?,
-            FileFormat::Json => {
-                serde_json::from_str(&text).map_err(|e| parse_error(e.to_string()))?
-            }
+            message: message.trim_end().to_string(),
         };
         // Every field the file leaves out keeps its default, also inside a gear table (e.g. only
-        // `gears.i1.bore_radius`); unknown fields are still rejected by `deny_unknown_fields`.
-        let mut merged =
-            serde_json::to_value(Self::default()).map_err(|e| parse_error(e.to_string()))?;
-        merge_json(&mut merged, given);
-        let params: Self =
-            serde_json::from_value(merged).map_err(|e| parse_error(e.to_string()))?;
+        // `gears.i1.bore_radius`); unknown fields are still rejected by `deny_unknown_fields`. TOML is merged
+        // as TOML because its `nan` / `inf` literals have no JSON value: they reach validate(), which names
+        // the parameter, the value and the allowed range.
+        let params: Self = match file_format(path)? {
+            FileFormat::Toml => {
+                let given: toml::Value =
+                    toml::from_str(&text).map_err(|e| parse_error(e.to_string()))?;
+                let mut merged = toml::Value::try_from(Self::default())
+                    .map_err(|e| parse_error(e.to_string()))?;
+                merge_toml(&mut merged, given);
+                merged.try_into().map_err(|e| parse_error(e.to_string()))?
+            }
+            FileFormat::Json => {
+                let given: serde_json::Value =
+                    serde_json::from_str(&text).map_err(|e| parse_error(e.to_string()))?;
+                let mut merged = serde_json::to_value(Self::default())
+                    .map_err(|e| parse_error(e.to_string()))?;
+                merge_json(&mut merged, given);
+                serde_json::from_value(merged).map_err(|e| parse_error(e.to_string()))?
+            }
+        };
         params.validate()?;
         Ok(params)
     }
@@ -1065,6 +1081,23 @@ fn merge_json(base: &mut serde_json::Value, given: serde_json::Value) {
             for (key, value) in g {
                 match b.get_mut(&key) {
                     Some(slot) => merge_json(slot, value),
+                    None => {
+                        b.insert(key, value);
+                    }
+                }
+            }
+        }
+        (slot, value) => *slot = value,
+    }
+}
+
+/// [`merge_json`] for TOML values.
+fn merge_toml(base: &mut toml::Value, given: toml::Value) {
+    match (base, given) {
+        (toml::Value::Table(b), toml::Value::Table(g)) => {
+            for (key, value) in g {
+                match b.get_mut(&key) {
+                    Some(slot) => merge_toml(slot, value),
                     None => {
                         b.insert(key, value);
                     }

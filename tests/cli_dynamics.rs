@@ -1,6 +1,7 @@
-//! The analysis subcommands of `gearsim`: bad input exits with code 2 and a message naming the argument, a
-//! small simulate run writes its files, a short sweep writes points/regimes/intervals. Runs are kept short
-//! (few Ω points, short windows).
+//! The analysis subcommands of `gearsim`: bad input exits with code 2 and a message naming the argument, its
+//! value and the allowed range; a diverged run exits with code 2 after writing its samples so far; `--case`
+//! takes A|B|C in either case; a small simulate run writes its files, a short sweep writes
+//! points/regimes/intervals. Runs are kept short (few Ω points, short windows).
 
 use std::path::PathBuf;
 use std::process::{Command, Output};
@@ -22,44 +23,53 @@ fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
+/// Runs `gearsim args`: exit code 2 and a message containing every one of `words` (no panic).
+fn assert_bad_input(args: &[&str], words: &[&str]) {
+    let o = gearsim(args);
+    let message = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {message}");
+    for w in words {
+        assert!(message.contains(w), "{args:?}: `{message}` lacks `{w}`");
+    }
+    assert!(!message.contains("panicked"), "{message}");
+}
+
 #[test]
 fn negative_omega_is_rejected_with_exit_code_2() {
     let out = scratch("neg");
-    let o = gearsim(&[
-        "simulate",
-        "--omega",
-        "-0.5",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(
-        stderr(&o).contains("--omega") && stderr(&o).contains("-0.5"),
-        "{}",
-        stderr(&o)
+    let out = out.to_str().unwrap();
+    assert_bad_input(
+        &["simulate", "--omega", "-0.5", "--out", out],
+        &["--omega", "-0.5", "0 < Omega_I <= 100"],
+    );
+    // a sweep that starts at or below 0
+    for range in ["-0.5:1.0:0.1", "0:1.0:0.1"] {
+        assert_bad_input(
+            &["bifurcation", &format!("--omega={range}"), "--out", out],
+            &["--omega", range, "START > 0"],
+        );
+    }
+    let file = format!("{out}/export.json");
+    assert_bad_input(
+        &["export", "--omega=-1", "--out", &file],
+        &["--omega", "-1", "0 < Omega_I <= 100"],
     );
 }
 
 #[test]
 fn omega_range_with_nonpositive_step_is_rejected() {
     let out = scratch("step");
+    let out = out.to_str().unwrap();
     for range in ["0.1:1.0:0", "0.1:1.0:-0.1"] {
-        let o = gearsim(&[
-            "bifurcation",
-            "--case",
-            "a",
-            "--omega",
-            range,
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        assert_eq!(o.status.code(), Some(2), "{range}: {}", stderr(&o));
-        assert!(
-            stderr(&o).contains("step must be finite and > 0"),
-            "{}",
-            stderr(&o)
+        assert_bad_input(
+            &["bifurcation", "--case", "a", "--omega", range, "--out", out],
+            &["--omega", range, "step must be finite and > 0"],
         );
     }
+    assert_bad_input(
+        &["reproduce", "--omega-step", "0", "--out", out],
+        &["--omega-step", "0 < step <= 0.5"],
+    );
 }
 
 #[test]
@@ -68,63 +78,122 @@ fn non_finite_parameter_is_rejected() {
     std::fs::create_dir_all(&dir).unwrap();
     let file = dir.join("bad.toml");
     std::fs::write(&file, "[operating]\ninput_torque = nan\n").unwrap();
-    let o = gearsim(&[
-        "simulate",
-        "--omega",
-        "1.0",
-        "--params",
-        file.to_str().unwrap(),
-        "--out",
-        dir.join("out").to_str().unwrap(),
-    ]);
-    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(stderr(&o).contains("bad.toml"), "{}", stderr(&o));
-    // a non-finite value on the command line is named with its value
-    let o = gearsim(&[
-        "experiment",
-        "--motor-hz",
-        "nan",
-        "--out",
-        dir.join("out").to_str().unwrap(),
-    ]);
-    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(
-        stderr(&o).contains("--motor-hz") && stderr(&o).contains("NaN"),
-        "{}",
-        stderr(&o)
+    let out = dir.join("out");
+    let out = out.to_str().unwrap();
+    // the TOML `nan` literal reaches the parameter check: key, value and allowed range are named
+    assert_bad_input(
+        &[
+            "simulate",
+            "--omega",
+            "1.0",
+            "--params",
+            file.to_str().unwrap(),
+            "--out",
+            out,
+        ],
+        &["operating.input_torque", "NaN", "allowed range (0, 100000)"],
     );
-    let o = gearsim(&[
-        "simulate",
-        "--omega",
-        "inf",
-        "--out",
-        dir.join("out").to_str().unwrap(),
-    ]);
-    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(
-        stderr(&o).contains("--omega") && stderr(&o).contains("inf"),
-        "{}",
-        stderr(&o)
+    // a non-finite value on the command line is named with its value and range
+    assert_bad_input(
+        &["experiment", "--motor-hz", "nan", "--out", out],
+        &["--motor-hz", "NaN", "0 < motor frequency <= 1000 Hz"],
+    );
+    assert_bad_input(
+        &["simulate", "--omega", "inf", "--out", out],
+        &["--omega", "inf", "0 < Omega_I <= 100"],
     );
 }
 
 #[test]
-fn unwritable_output_folder_is_rejected() {
+fn unwritable_output_folder_is_rejected_by_every_analysis_subcommand() {
     let dir = scratch("unwritable");
     std::fs::create_dir_all(&dir).unwrap();
     // a folder below a regular file cannot be created
     let file = dir.join("a-file");
     std::fs::write(&file, "x").unwrap();
     let target = file.join("sub");
-    let o = gearsim(&[
-        "simulate",
-        "--omega",
-        "1.0",
-        "--out",
-        target.to_str().unwrap(),
-    ]);
-    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(stderr(&o).contains("--out"), "{}", stderr(&o));
+    let target = target.to_str().unwrap();
+    let export_file = format!("{target}/export.json");
+    let runs: [&[&str]; 6] = [
+        &["simulate", "--omega", "1.0", "--out", target],
+        &["bifurcation", "--omega", "1.4:1.6:0.1", "--out", target],
+        &["experiment", "--out", target],
+        &["modal", "--out", target],
+        &["export", "--out", &export_file],
+        &["reproduce", "--out", target],
+    ];
+    for args in runs {
+        assert_bad_input(args, &["--out", target]);
+    }
+}
+
+#[test]
+fn case_is_accepted_in_upper_and_lower_case() {
+    let out = scratch("case");
+    // the same run spelled `C` and `c` gives the same result
+    let mut summaries = Vec::new();
+    for case in ["C", "c"] {
+        let dir = out.join(case);
+        let o = gearsim(&[
+            "simulate",
+            "--omega",
+            "1.5",
+            "--case",
+            case,
+            "--transient-periods",
+            "5",
+            "--periods",
+            "8",
+            "--out",
+            dir.to_str().unwrap(),
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{case}: {}", stderr(&o));
+        summaries.push(std::fs::read_to_string(dir.join("summary.json")).unwrap());
+    }
+    assert_eq!(summaries[0], summaries[1]);
+    for case in ["A", "b", "C"] {
+        let o = gearsim(&[
+            "bifurcation",
+            "--case",
+            case,
+            "--omega",
+            "1.5:1.5:0.1",
+            "--transient-periods",
+            "5",
+            "--periods",
+            "8",
+            "--out",
+            out.join(format!("sweep-{case}")).to_str().unwrap(),
+        ]);
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "bifurcation {case}: {}",
+            stderr(&o)
+        );
+        let o = gearsim(&[
+            "modal",
+            "--case",
+            case,
+            "--out",
+            out.join(format!("modal-{case}")).to_str().unwrap(),
+        ]);
+        assert_eq!(o.status.code(), Some(0), "modal {case}: {}", stderr(&o));
+        let file = out.join(format!("export-{case}.json"));
+        let o = gearsim(&["export", "--case", case, "--out", file.to_str().unwrap()]);
+        assert_eq!(o.status.code(), Some(0), "export {case}: {}", stderr(&o));
+        let doc: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+        assert_eq!(doc["case"], case.to_uppercase());
+    }
+    // the help lists the cases as the docs spell them
+    let o = gearsim(&["simulate", "-h"]);
+    let help = String::from_utf8_lossy(&o.stdout);
+    assert!(help.contains("[possible values: A, B, C]"), "{help}");
+    assert_bad_input(
+        &["simulate", "--omega", "1", "--case", "D", "--out", "x"],
+        &["'D'", "possible values: A, B, C"],
+    );
 }
 
 #[test]
@@ -200,9 +269,52 @@ fn short_sweep_writes_points_regimes_and_intervals() {
     assert!(out.join("bifurcation.png").is_file());
 }
 
+/// The τ and the sample count a "diverged" message states.
+fn diverged_at(message: &str) -> (f64, usize) {
+    let tau = message
+        .split("diverged at tau = ")
+        .nth(1)
+        .and_then(|rest| rest.split_whitespace().next())
+        .and_then(|t| t.parse().ok())
+        .unwrap_or_else(|| panic!("no tau in `{message}`"));
+    let samples = message
+        .split("; the ")
+        .nth(1)
+        .and_then(|rest| rest.split_whitespace().next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("no sample count in `{message}`"));
+    (tau, samples)
+}
+
+/// The data rows of a CSV file whose first column is τ.
+fn csv_taus(path: &std::path::Path) -> Vec<f64> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap().parse().unwrap())
+        .collect()
+}
+
+/// A run that stopped early at `bound`: exit code 2, the τ and sample count stated, and exactly those
+/// samples (all before τ) in `csv`. Returns τ.
+fn assert_stopped_early(o: &Output, bound: &str, csv: &std::path::Path) -> f64 {
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(o));
+    let message = stderr(o);
+    assert!(
+        message.contains(&format!("exceeded the divergence bound {bound}")),
+        "{message}"
+    );
+    let (tau, samples) = diverged_at(&message);
+    let taus = csv_taus(csv);
+    assert!(samples >= 2 && taus.len() == samples, "{message}: {taus:?}");
+    assert!(taus.iter().all(|t| *t <= tau), "{tau}: {taus:?}");
+    tau
+}
+
 #[test]
 fn diverging_run_reports_tau_and_keeps_its_samples() {
-    // a bound below the static deflection u_I ≈ β + F/k ≈ 1.2 stops the run in the first transient step
+    // from the static deflection u_I ≈ 1.2 the response first passes |u_I| = 1.4 after a few samples
     let out = scratch("diverge");
     let o = gearsim(&[
         "simulate",
@@ -215,16 +327,108 @@ fn diverging_run_reports_tau_and_keeps_its_samples() {
         "--periods",
         "20",
         "--divergence-bound",
+        "1.4",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let tau = assert_stopped_early(&o, "1.4", &out.join("timeseries.csv"));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["regime"], "diverged");
+    let summary_tau = summary["diverged_at"].as_f64().unwrap();
+    assert!((summary_tau - tau).abs() < 1e-6, "{summary_tau} vs {tau}");
+}
+
+#[test]
+fn diverging_experiment_reports_tau_and_keeps_its_samples() {
+    let out = scratch("diverge-experiment");
+    let o = gearsim(&[
+        "experiment",
+        "--transient-periods",
+        "0",
+        "--divergence-bound",
+        "2.0",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_stopped_early(&o, "2", &out.join("acceleration.csv"));
+    // no spectrum of a run that stopped early
+    assert!(!out.join("peaks.json").exists());
+}
+
+#[test]
+fn diverged_sweep_points_are_results_counted_on_stderr() {
+    // a bound below the static deflection u_I ≈ 1.2: every point stops in its first step
+    let out = scratch("diverge-sweep");
+    let o = gearsim(&[
+        "bifurcation",
+        "--case",
+        "A",
+        "--omega",
+        "1.4:1.6:0.1",
+        "--transient-periods",
+        "5",
+        "--periods",
+        "8",
+        "--divergence-bound",
         "1.0",
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
-    let message = stderr(&o);
-    assert!(message.contains("diverged at tau ="), "{message}");
-    assert!(out.join("timeseries.csv").is_file() && out.join("summary.json").is_file());
-    let summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
-    assert_eq!(summary["regime"], "diverged");
-    assert!(summary["diverged_at"].as_f64().is_some());
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("3 of 3 points diverged, see"),
+        "{}",
+        stderr(&o)
+    );
+    let diagnostics = std::fs::read_to_string(out.join("diagnostics.csv")).unwrap();
+    let rows: Vec<&str> = diagnostics.lines().skip(1).collect();
+    assert_eq!(rows.len(), 3);
+    for row in rows {
+        let cols: Vec<&str> = row.split(',').collect();
+        assert_eq!(cols[1], "diverged", "{row}");
+        assert!(cols[4].parse::<f64>().is_ok_and(|t| t > 0.0), "{row}");
+    }
+    // a healthy sweep says nothing about divergence
+    let o = gearsim(&[
+        "bifurcation",
+        "--case",
+        "A",
+        "--omega",
+        "1.5:1.5:0.1",
+        "--transient-periods",
+        "5",
+        "--periods",
+        "8",
+        "--out",
+        out.join("healthy").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("diverged"), "{}", stderr(&o));
+    assert_bad_input(
+        &[
+            "bifurcation",
+            "--divergence-bound",
+            "0",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        &["--divergence-bound", "finite and > 0"],
+    );
+}
+
+#[test]
+fn help_states_the_exit_code_policy() {
+    let o = gearsim(&["--help"]);
+    assert_eq!(o.status.code(), Some(0));
+    let help = String::from_utf8_lossy(&o.stdout);
+    for line in [
+        "Exit codes:",
+        "0  success",
+        "2  bad input",
+        "a run that stopped early because it diverged",
+        "1  an internal or unexpected failure",
+    ] {
+        assert!(help.contains(line), "`{line}` missing from:\n{help}");
+    }
 }

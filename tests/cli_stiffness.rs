@@ -189,3 +189,28 @@ fn bad_input_gives_a_clear_message_and_exit_code_2() {
         assert!(!err.contains("panicked"), "{err}");
     }
 }
+
+#[test]
+fn unwritable_output_folder_gives_exit_code_2() {
+    let dir = scratch_dir("unwritable");
+    std::fs::create_dir_all(&dir).unwrap();
+    // a folder below a regular file cannot be created
+    let file = dir.join("a-file");
+    std::fs::write(&file, "x").unwrap();
+    let target = file.join("sub");
+    let target = target.to_str().unwrap();
+    let runs: [&[&str]; 2] = [
+        &["stiffness", "--mesh", "I", "--out", target],
+        &["figures", "--out", target],
+    ];
+    for args in runs {
+        let out = gearsim(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            err.contains("--out") && err.contains(target) && !err.contains("panicked"),
+            "{args:?}: {err}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

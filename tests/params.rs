@@ -149,6 +149,53 @@ fn partial_file_takes_defaults_and_unknown_fields_are_rejected() {
     assert!(matches!(err, ParamError::UnknownFormat { .. }), "{err}");
 }
 
+#[test]
+fn non_finite_toml_literals_name_the_parameter_value_and_range() {
+    // TOML has `nan` and `inf` literals: they must reach validate(), not fail as an anonymous type error
+    let cases: [(&str, &str, &[&str]); 4] = [
+        (
+            "[operating]\ninput_torque = nan\n",
+            "operating.input_torque",
+            &["= NaN", "(0, 100000)"],
+        ),
+        (
+            "[gears.i2]\nface_width = inf\n",
+            "gears.i2.face_width",
+            &["= inf", "(0, 1)"],
+        ),
+        (
+            "[operating]\nhalf_backlash = [5e-6, -inf, 2e-6, 2e-6]\n",
+            "operating.half_backlash[1] (II)",
+            &["= -inf", "(0, 0.001)"],
+        ),
+        (
+            "[lubricant]\nmu_max = -nan\n",
+            "lubricant.mu_max",
+            &["NaN", "[0, 1]"],
+        ),
+    ];
+    let path = temp_path("nonfinite.toml");
+    for (text, key, words) in cases {
+        std::fs::write(&path, text).unwrap();
+        let err = GearTrainParams::load(&path).unwrap_err();
+        assert!(
+            matches!(&err, ParamError::NotFinite { name, .. } if name == key),
+            "{text}: {err:?}"
+        );
+        let message = err.to_string();
+        assert!(message.contains(&format!("`{key}`")), "{message}");
+        for w in words {
+            assert!(message.contains(w), "{text}: `{message}` lacks `{w}`");
+        }
+    }
+    // a non-finite value where an integer belongs is a parse error that still names the key
+    std::fs::write(&path, "[gears.i1]\nteeth = nan\n").unwrap();
+    let err = GearTrainParams::load(&path).unwrap_err();
+    std::fs::remove_file(&path).ok();
+    assert!(matches!(err, ParamError::Parse { .. }), "{err}");
+    assert!(err.to_string().contains("gears.i1.teeth"), "{err}");
+}
+
 /// One invalid parameter set and the words its error message must contain.
 struct BadCase {
     what: &'static str,
@@ -177,7 +224,7 @@ fn invalid_parameter_sets_give_their_own_error() {
         BadCase {
             what: "NaN width",
             edit: |p| p.gears.i2.face_width = f64::NAN,
-            must_contain: &["gears.i2.face_width", "NaN", "not a finite"],
+            must_contain: &["gears.i2.face_width", "NaN", "not a finite", "(0, 1)"],
         },
         BadCase {
             what: "NaN elastic modulus",

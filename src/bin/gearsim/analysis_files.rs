@@ -11,7 +11,7 @@ pub fn prepare_dir(dir: &Path) -> Result<PathBuf, CliError> {
     let unwritable = |e: std::io::Error| CliError::Unwritable {
         what: "output folder (--out)",
         path: dir.to_path_buf(),
-        message: e.to_string(),
+        message: format!("{e}; --out must be a folder that can be created and written"),
     };
     std::fs::create_dir_all(dir).map_err(unwritable)?;
     let probe = dir.join(".gearsim-write-probe");

@@ -31,7 +31,7 @@ pub enum DirectionArg {
 #[derive(Args, Debug)]
 pub struct BifurcationArgs {
     /// Paper case: A healthy, B flash, C flash + crack.
-    #[arg(long, value_enum, default_value = "b")]
+    #[arg(long, value_enum, ignore_case = true, default_value = "B")]
     pub case: CaseArg,
     /// Omega_I range START:STOP:STEP (inclusive), e.g. 0.01:2.5:0.01.
     #[arg(long, default_value = "0.01:2.5:0.01", allow_hyphen_values = true)]
@@ -51,9 +51,31 @@ pub struct BifurcationArgs {
     /// Mesh periods sectioned per point (MODEL.md §5: 400).
     #[arg(long, default_value_t = 400)]
     pub periods: u64,
+    /// |u_I| beyond which a point counts as diverged (recorded in diagnostics.csv, the sweep goes on).
+    #[arg(long, default_value_t = 1e3, allow_negative_numbers = true)]
+    pub divergence_bound: f64,
     /// Output folder.
     #[arg(long)]
     pub out: PathBuf,
+}
+
+/// Transient, kept window and divergence bound of every point of a sweep.
+#[derive(Debug, Clone, Copy)]
+pub struct SweepWindow {
+    pub transient_periods: u64,
+    pub periods: u64,
+    pub divergence_bound: f64,
+}
+
+impl SweepWindow {
+    /// MODEL.md §5: `periods` transient + `periods` kept (400 in the paper); bound 1e3.
+    pub fn paper(periods: u64) -> Self {
+        Self {
+            transient_periods: periods,
+            periods,
+            divergence_bound: 1e3,
+        }
+    }
 }
 
 /// DIR/intervals.json.
@@ -90,6 +112,13 @@ pub fn run(args: &BifurcationArgs) -> Result<(), CliError> {
     if args.periods < 8 {
         return Err(invalid("--periods", args.periods, ">= 8 mesh periods"));
     }
+    if !(args.divergence_bound.is_finite() && args.divergence_bound > 0.0) {
+        return Err(invalid(
+            "--divergence-bound",
+            args.divergence_bound,
+            "finite and > 0",
+        ));
+    }
     let dir = prepare_dir(&args.out)?;
     let params = load_case_params(args.params.as_deref(), args.case)?;
     let point = GearPoint::new(&params)?;
@@ -111,7 +140,11 @@ pub fn run(args: &BifurcationArgs) -> Result<(), CliError> {
         &point,
         &omegas,
         &sweep,
-        (args.transient_periods, args.periods),
+        &SweepWindow {
+            transient_periods: args.transient_periods,
+            periods: args.periods,
+            divergence_bound: args.divergence_bound,
+        },
         args.case.reference(),
         &args.omega,
         &dir,
@@ -129,13 +162,14 @@ pub fn run(args: &BifurcationArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-/// Runs the sweep and writes every file of the subcommand into `dir`.
+/// Runs the sweep and writes every file of the subcommand into `dir`. Diverged points are results, not
+/// failures: they are recorded in diagnostics.csv and counted on stderr.
 #[allow(clippy::too_many_arguments)]
 pub fn bifurcation_to_dir(
     point: &GearPoint,
     omegas: &[f64],
     sweep: &SweepParams,
-    (transient, kept): (u64, u64),
+    window: &SweepWindow,
     case: ReferenceCase,
     omega_text: &str,
     dir: &Path,
@@ -151,8 +185,9 @@ pub fn bifurcation_to_dir(
         sweep,
         |omega| {
             let mut s = GearPoint::paper_settings(omega);
-            s.transient_periods = transient;
-            s.kept_periods = kept;
+            s.transient_periods = window.transient_periods;
+            s.kept_periods = window.periods;
+            s.divergence_bound = window.divergence_bound;
             s
         },
         |sample| {
@@ -169,6 +204,14 @@ pub fn bifurcation_to_dir(
     points.finish()?;
     let wall_seconds = started.elapsed().as_secs_f64();
     write_regimes(dir, &rows)?;
+    let diverged = rows.iter().filter(|r| r.diverged_at.is_some()).count();
+    if diverged > 0 {
+        eprintln!(
+            "gearsim bifurcation: {diverged} of {} points diverged, see {}",
+            rows.len(),
+            dir.join("diagnostics.csv").display()
+        );
+    }
     let classified: Vec<(f64, Regime)> = rows.iter().map(|r| (r.omega, r.regime)).collect();
     let intervals = merge_intervals(&classified, 1);
     let file = IntervalsFile {

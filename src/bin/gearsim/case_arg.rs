@@ -7,14 +7,18 @@ use geartrain::analysis::intervals::ReferenceCase;
 use geartrain::params::GearTrainParams;
 use std::path::Path;
 
-/// The paper cases of MODEL.md §7.
+/// The paper cases of MODEL.md §7, spelled `A|B|C` as in the docs; every `--case` argument sets
+/// `ignore_case = true`, so `a|b|c` are accepted too.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum CaseArg {
     /// Healthy, no flash temperature (Fig. 6a).
+    #[value(name = "A")]
     A,
     /// Healthy, flash temperature (Fig. 6b).
+    #[value(name = "B")]
     B,
     /// Flash temperature + crack q = 1.0 mm, ν = 70° (Fig. 11).
+    #[value(name = "C")]
     C,
 }
 

@@ -1,5 +1,8 @@
-//! Errors of the analysis subcommands and their exit codes: bad input → 2, a diverged run → 1.
+//! Errors of the analysis subcommands and their exit codes (the policy of `gearsim --help`): bad input and a run
+//! that stopped early (diverged, samples so far written) → 2; an internal or unexpected failure → 1.
 
+use geartrain::analysis::gear_point::GearPointError;
+use geartrain::dynamics::DynamicsError;
 use geartrain::params::ParamError;
 use geartrain::plot::PlotError;
 use std::path::PathBuf;
@@ -44,20 +47,27 @@ pub enum CliError {
 }
 
 impl CliError {
-    /// Exit code: 2 for bad input (arguments, parameters, output folder), 1 for a failed or diverged run.
+    /// Exit code: 2 for bad input (arguments, parameters, output folder) and for a run that stopped early
+    /// (diverged: its samples so far are written); 1 for an internal failure (figure, model or solver setup).
     pub fn exit_code(&self) -> u8 {
         match self {
             CliError::InvalidArgument { .. }
             | CliError::Params(_)
-            | CliError::Unwritable { .. } => 2,
-            CliError::Plot(_) | CliError::Model(_) | CliError::Diverged { .. } => 1,
+            | CliError::Unwritable { .. }
+            | CliError::Diverged { .. } => 2,
+            CliError::Plot(_) | CliError::Model(_) => 1,
         }
     }
 }
 
-impl From<geartrain::analysis::gear_point::GearPointError> for CliError {
-    fn from(e: geartrain::analysis::gear_point::GearPointError) -> Self {
-        CliError::Model(e.to_string())
+impl From<GearPointError> for CliError {
+    /// A rejected Ω_I or parameter set is bad input (exit 2); anything else is a model failure (exit 1).
+    fn from(e: GearPointError) -> Self {
+        match e {
+            GearPointError::BadOmega { omega } => invalid("Omega_I", omega, "finite and > 0"),
+            GearPointError::Dynamics(DynamicsError::Params(p)) => CliError::Params(p),
+            other => CliError::Model(other.to_string()),
+        }
     }
 }
 

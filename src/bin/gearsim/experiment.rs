@@ -45,9 +45,32 @@ pub struct ExperimentArgs {
     /// Parameter file (TOML or JSON).
     #[arg(long)]
     pub params: Option<PathBuf>,
+    /// Stage-I mesh periods discarded as transient before the 2048 samples (MODEL.md §5: 400).
+    #[arg(long, default_value_t = 400)]
+    pub transient_periods: u64,
+    /// |u_I| beyond which the run counts as diverged and stops.
+    #[arg(long, default_value_t = 1e3, allow_negative_numbers = true)]
+    pub divergence_bound: f64,
     /// Output folder.
     #[arg(long)]
     pub out: PathBuf,
+}
+
+/// Transient and divergence bound of an experiment run.
+#[derive(Debug, Clone, Copy)]
+pub struct ExperimentWindow {
+    pub transient_periods: u64,
+    pub divergence_bound: f64,
+}
+
+impl ExperimentWindow {
+    /// MODEL.md §5: 400 transient periods; bound 1e3.
+    pub fn paper() -> Self {
+        Self {
+            transient_periods: 400,
+            divergence_bound: 1e3,
+        }
+    }
 }
 
 /// One entry of peaks.json.
@@ -94,12 +117,23 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
         None => GearTrainParams::default(),
     };
     let params = experiment_params(&base, args.motor_hz, args.crack_q, args.flash)?;
+    if !(args.divergence_bound.is_finite() && args.divergence_bound > 0.0) {
+        return Err(invalid(
+            "--divergence-bound",
+            args.divergence_bound,
+            "finite and > 0",
+        ));
+    }
+    let window = ExperimentWindow {
+        transient_periods: args.transient_periods,
+        divergence_bound: args.divergence_bound,
+    };
     let dir = prepare_dir(&args.out)?;
     let title = format!(
         "motor {} Hz, crack q = {} mm, flash {:?}",
         args.motor_hz, args.crack_q, args.flash
     );
-    let result = experiment_to_dir(&params, &dir, "", &title)?;
+    let result = experiment_to_dir(&params, &window, &dir, "", &title)?;
     for (k, v) in &result.peaks {
         eprintln!("  {k:>8}: {:8.1} Hz  amplitude {:.4}", v.hz, v.amplitude);
     }
@@ -114,10 +148,12 @@ pub struct ExperimentResult {
     pub lines: Vec<IdentifiedLine>,
 }
 
-/// Runs the experiment of `params` and writes `{prefix}peaks.json`, `{prefix}lines.csv`, `{prefix}spectrum.csv`
-/// and `{prefix}spectrum.png`.
+/// Runs the experiment of `params` and writes `{prefix}acceleration.csv` (the sampled series),
+/// `{prefix}peaks.json`, `{prefix}lines.csv`, `{prefix}spectrum.csv` and `{prefix}spectrum.png`. A diverged run
+/// writes the samples it has to `{prefix}acceleration.csv` and returns [`CliError::Diverged`].
 pub fn experiment_to_dir(
     params: &GearTrainParams,
+    window: &ExperimentWindow,
     dir: &Path,
     prefix: &str,
     title: &str,
@@ -131,23 +167,28 @@ pub fn experiment_to_dir(
     settings.kept_periods = ((SAMPLES as f64 * dt) / settings.period).ceil() as u64 + 1;
     settings.uniform_dt = Some(dt);
     settings.lyapunov = LyapunovMode::Off;
+    settings.transient_periods = window.transient_periods;
+    settings.divergence_bound = window.divergence_bound;
     let run = point.run_from_static(omega, &settings)?;
+    let model = point.model_at(omega)?;
+    // SI acceleration of the stage-I mesh, ẍ_I = p ω_e² ü_I [m/s²]
+    let series_path = dir.join(format!("{prefix}acceleration.csv"));
+    let mut series = CsvFile::create(&series_path, &["tau", "time_s", "accel_I_m_s2"])?;
+    let mut accel: Vec<f64> = Vec::with_capacity(SAMPLES);
+    for (tau, y) in run.samples.iter().take(SAMPLES) {
+        let o = model.outputs(*tau, y);
+        series.row(&[*tau, o.time, o.meshes[0].x_ddot])?;
+        accel.push(o.meshes[0].x_ddot);
+    }
+    series.finish()?;
     if let Some(d) = &run.divergence {
         return Err(CliError::Diverged {
             tau: d.t,
             reason: d.reason.clone(),
-            samples: run.samples.len(),
-            path: dir.join(format!("{prefix}spectrum.csv")),
+            samples: accel.len(),
+            path: series_path,
         });
     }
-    let model = point.model_at(omega)?;
-    // SI acceleration of the stage-I mesh, ẍ_I = p ω_e² ü_I [m/s²]
-    let accel: Vec<f64> = run
-        .samples
-        .iter()
-        .take(SAMPLES)
-        .map(|(tau, y)| model.outputs(*tau, y).meshes[0].x_ddot)
-        .collect();
     let raw = amplitude_spectrum(&accel, 1.0 / SAMPLE_RATE_HZ, Window::Hann)
         .map_err(|e| CliError::Model(format!("spectrum: {e}")))?;
     let lines: Vec<IdentifiedLine> =

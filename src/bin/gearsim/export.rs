@@ -16,7 +16,7 @@ use std::time::Instant;
 #[derive(Args, Debug)]
 pub struct ExportArgs {
     /// Paper case.
-    #[arg(long, value_enum, default_value = "b")]
+    #[arg(long, value_enum, ignore_case = true, default_value = "B")]
     pub case: CaseArg,
     /// Parameter file (TOML or JSON); the case is applied on top of it.
     #[arg(long)]

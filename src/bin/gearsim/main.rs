@@ -1,7 +1,8 @@
 //! `gearsim`: the command-line front end of the GearTrain library. One file per subcommand; `output.rs` holds the
 //! file helpers and error type of the stiffness commands, `analysis_files.rs` and `cli_error.rs` those of the
-//! analysis commands. Bad input prints a message naming the offending value and exits with code 2 (clap's own
-//! usage errors use the same code); a run that diverges writes its samples so far and exits with code 1.
+//! analysis commands. Exit codes follow [`EXIT_CODES`]: bad input prints a message naming the offending value
+//! and exits with code 2 (clap's own usage errors use the same code), and so does a run that diverges, after
+//! writing its samples so far.
 
 mod analysis_files;
 mod bifurcation;
@@ -19,9 +20,20 @@ mod stiffness;
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
+/// The exit-code policy, shown by `gearsim --help`.
+const EXIT_CODES: &str = "\
+Exit codes:
+  0  success (a bifurcation sweep succeeds even if some points diverged: they are recorded in
+     diagnostics.csv and counted on stderr)
+  2  bad input: an argument or parameter outside its allowed range (the message names it, its value
+     and the range), a non-finite number, an Omega range with step <= 0, an output folder that cannot
+     be written; or a run that stopped early because it diverged: the samples so far are written and
+     the message gives the tau where it stopped and the reason
+  1  an internal or unexpected failure (a figure that cannot be drawn, a model or solver failure)";
+
 /// Multistage gear train with tooth crack and flash temperature: analysis tools.
 #[derive(Debug, Parser)]
-#[command(name = "gearsim", version, about)]
+#[command(name = "gearsim", version, about, after_help = EXIT_CODES)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -60,7 +72,7 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("gearsim: error: {e}");
-            ExitCode::from(2)
+            ExitCode::from(e.exit_code())
         }
     };
     match cli.command {

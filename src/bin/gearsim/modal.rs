@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 #[derive(Args, Debug)]
 pub struct ModalArgs {
     /// Paper case (sets ω_e and the mean stiffnesses).
-    #[arg(long, value_enum, default_value = "a")]
+    #[arg(long, value_enum, ignore_case = true, default_value = "A")]
     pub case: CaseArg,
     /// Parameter file (TOML or JSON).
     #[arg(long)]

@@ -27,6 +27,17 @@ pub enum CliError {
     Plot(#[from] PlotError),
 }
 
+impl CliError {
+    /// Exit code (the policy of `gearsim --help`): 2 for bad input (options, parameters, output folder), 1 for a
+    /// chart that could not be drawn.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            CliError::Params { .. } | CliError::Option { .. } | CliError::Write { .. } => 2,
+            CliError::Plot(_) => 1,
+        }
+    }
+}
+
 /// The parameter set: the paper's defaults, or the file given with `--params`.
 pub fn load_params(path: Option<&Path>) -> Result<GearTrainParams, CliError> {
     match path {
@@ -45,9 +56,15 @@ fn write_error(path: &Path, e: impl std::fmt::Display) -> CliError {
     }
 }
 
-/// Creates `dir` (and its parents) if needed.
+/// Creates the `--out` folder `dir` (and its parents) if needed.
 pub fn ensure_dir(dir: &Path) -> Result<(), CliError> {
-    std::fs::create_dir_all(dir).map_err(|e| write_error(dir, e))
+    std::fs::create_dir_all(dir).map_err(|e| CliError::Option {
+        option: "--out".into(),
+        value: dir.display().to_string(),
+        reason: format!(
+            "cannot create the output folder ({e}); give a folder that can be created and written"
+        ),
+    })
 }
 
 /// Writes a CSV file: one header line, then one line per row (values in shortest round-trip form).

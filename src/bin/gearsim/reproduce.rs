@@ -4,10 +4,12 @@
 //! intervals beside MODEL.md §7 with the boundary differences, and the §7 observations checked one by one.
 
 use crate::analysis_files::{prepare_dir, write_text};
-use crate::bifurcation::{IntervalsFile, bifurcation_to_dir};
+use crate::bifurcation::{IntervalsFile, SweepWindow, bifurcation_to_dir};
 use crate::case_arg::{CaseArg, load_case_params};
 use crate::cli_error::{CliError, invalid};
-use crate::experiment::{ExperimentResult, FlashArg, experiment_params, experiment_to_dir};
+use crate::experiment::{
+    ExperimentResult, ExperimentWindow, FlashArg, experiment_params, experiment_to_dir,
+};
 use crate::simulate::{RunWindow, SimulateSummary, simulate_to_dir};
 use clap::Args;
 use geartrain::analysis::classify::{Regime, RegimeFamily};
@@ -183,7 +185,7 @@ pub fn run(args: &ReproduceArgs) -> Result<(), CliError> {
             &point,
             &omegas,
             &sweep,
-            (args.periods, args.periods),
+            &SweepWindow::paper(args.periods),
             case.reference(),
             &omega_text,
             &sub,
@@ -236,7 +238,8 @@ pub fn run(args: &ReproduceArgs) -> Result<(), CliError> {
             );
             eprintln!("gearsim reproduce: fig10 {prefix}");
             let title = format!("fig10: {}", prefix.trim_end_matches('_'));
-            let result = experiment_to_dir(&params, &sub, &prefix, &title)?;
+            let result =
+                experiment_to_dir(&params, &ExperimentWindow::paper(), &sub, &prefix, &title)?;
             spectra.insert((flash, cracked), result);
         }
     }

@@ -23,7 +23,7 @@ pub struct SimulateArgs {
     #[arg(long, allow_negative_numbers = true)]
     pub omega: f64,
     /// Paper case: A healthy, B flash, C flash + crack.
-    #[arg(long, value_enum, default_value = "b")]
+    #[arg(long, value_enum, ignore_case = true, default_value = "B")]
     pub case: CaseArg,
     /// Parameter file (TOML or JSON); the case is applied on top of it.
     #[arg(long)]
