@@ -73,8 +73,8 @@ fn row<'a>(rows: &'a BTreeMap<(String, String), Row>, window: &str, label: &str)
 }
 
 // Measured (`cargo test --release --test cli_experiment -- --nocapture`), peak/floor in the aligned window:
-// q = 1 mm: f_I − f_d 214.5, f_I + f_d 135.5 (3.0e-4 and 2.8e-4 of f_I); healthy: 1.3 and 0.1. In the paper's
-// 2048-point window the same lines read 14.6 / 6.1 (crack) and 1.1 / 1.1 (healthy): leakage and aliasing raise its
+// q = 1 mm: f_I − f_d 210.8, f_I + f_d 136.5 (3.0e-4 and 2.8e-4 of f_I); healthy: 1.2 and 0.1. In the paper's
+// 2048-point window the same lines read 14.4 / 6.1 (crack) and 1.0 / 1.1 (healthy): leakage and aliasing raise its
 // floor (src/bin/gearsim/experiment.rs).
 #[test]
 fn experiment_reports_fault_sidebands_with_their_evidence() {

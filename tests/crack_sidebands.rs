@@ -127,8 +127,8 @@ fn assert_sidebands_only_with_crack(omega: f64) {
 }
 
 // Measured (`cargo test --release --test crack_sidebands -- --nocapture`): Ω = 0.6, f_I − f_d: C 8.9e-4
-// (×655 its floor, 4.8e-3 of f_I), B 7.5e-8 (×1.7 floor); f_I + f_d: C 8.9e-4 (×518), B 6.1e-8 (×1.35); case B
-// locked ratio 1.4e-5. With the Δk_crack term removed from the model, case C still shows 2.0e-6 (×38 floor) here:
+// (×662 its floor, 4.8e-3 of f_I), B 5.7e-8 (×0.78 floor); f_I + f_d: C 8.9e-4 (×521), B 7.0e-8 (×0.93); case B
+// locked ratio 2.3e-5. With the Δk_crack term removed from the model, case C still shows 2.0e-6 (×38 floor) here:
 // the crack also changes the load sharing and hence the friction columns; the Δk term is 450× stronger.
 #[test]
 fn fig_12_point_has_fault_sidebands_only_with_the_crack() {
@@ -136,8 +136,8 @@ fn fig_12_point_has_fault_sidebands_only_with_the_crack() {
     assert_sidebands_only_with_crack(0.6);
 }
 
-// Measured (same command): Ω = 1.95, f_I − f_d: C 1.6e-4 (×156 floor, 3.4e-4 of f_I), B 7.8e-8 (×1.3);
-// f_I + f_d: C 1.3e-4 (×99), B 3.2e-8 (×0.12); case B locked ratio 1.3e-5.
+// Measured (same command): Ω = 1.95, f_I − f_d: C 1.6e-4 (×156 floor, 3.4e-4 of f_I), B 8.6e-8 (×1.6);
+// f_I + f_d: C 1.3e-4 (×99), B 4.2e-8 (×0.15); case B locked ratio 1.8e-5.
 #[test]
 fn experiment_speed_has_fault_sidebands_only_with_the_crack() {
     // Ω = 1.95: motor 40 Hz, f_I = 1160 Hz (MODEL.md §6), the speed of the Figs 9–10 spectra.

@@ -21,7 +21,7 @@ use crate::cli_error::{CliError, invalid};
 use clap::{Args, ValueEnum};
 use geartrain::analysis::cases::CASE_C_CRACK_ANGLE_DEG;
 use geartrain::analysis::gear_point::GearPoint;
-use geartrain::analysis::operating_point::LyapunovMode;
+use geartrain::analysis::operating_point::{Divergence, LyapunovMode};
 use geartrain::analysis::spectrum::{
     GEAR_TRAIN_LINES, IdentifiedLine, LineCriteria, Spectrum, Window, amplitude_spectrum,
     identify_lines,
@@ -66,9 +66,32 @@ pub struct ExperimentArgs {
     /// Parameter file (TOML or JSON).
     #[arg(long)]
     pub params: Option<PathBuf>,
+    /// Stage-I mesh periods discarded as transient before the 2048 samples (MODEL.md §5: 400).
+    #[arg(long, default_value_t = 400)]
+    pub transient_periods: u64,
+    /// |u_I| beyond which the run counts as diverged and stops.
+    #[arg(long, default_value_t = 1e3, allow_negative_numbers = true)]
+    pub divergence_bound: f64,
     /// Output folder.
     #[arg(long)]
     pub out: PathBuf,
+}
+
+/// Transient and divergence bound of an experiment run.
+#[derive(Debug, Clone, Copy)]
+pub struct ExperimentWindow {
+    pub transient_periods: u64,
+    pub divergence_bound: f64,
+}
+
+impl ExperimentWindow {
+    /// MODEL.md §5: 400 transient periods; bound 1e3.
+    pub fn paper() -> Self {
+        Self {
+            transient_periods: 400,
+            divergence_bound: 1e3,
+        }
+    }
 }
 
 /// One entry of peaks.json: the line in the paper's window, and the same line in the resolved companion window.
@@ -123,12 +146,23 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
         None => GearTrainParams::default(),
     };
     let params = experiment_params(&base, args.motor_hz, args.crack_q, args.flash)?;
+    if !(args.divergence_bound.is_finite() && args.divergence_bound > 0.0) {
+        return Err(invalid(
+            "--divergence-bound",
+            args.divergence_bound,
+            "finite and > 0",
+        ));
+    }
+    let window = ExperimentWindow {
+        transient_periods: args.transient_periods,
+        divergence_bound: args.divergence_bound,
+    };
     let dir = prepare_dir(&args.out)?;
     let title = format!(
         "motor {} Hz, crack q = {} mm, flash {:?}",
         args.motor_hz, args.crack_q, args.flash
     );
-    let result = experiment_to_dir(&params, &dir, "", &title)?;
+    let result = experiment_to_dir(&params, &window, &dir, "", &title)?;
     for (k, v) in &result.peaks {
         eprintln!(
             "  {k:>8}: {:8.1} Hz  amplitude {:.2e}  peak/floor {:7.1} ({})  aligned {:7.1} ({})",
@@ -158,10 +192,14 @@ pub struct ExperimentResult {
     pub aligned_lines: Vec<IdentifiedLine>,
 }
 
-/// Runs the experiment of `params` and writes `{prefix}peaks.json`, `{prefix}lines.csv` (both windows),
-/// `{prefix}spectrum.csv`, `{prefix}spectrum_aligned.csv` and `{prefix}spectrum.png`.
+/// Runs the experiment of `params` and writes `{prefix}acceleration.csv` (the sampled series of the paper's
+/// window), `{prefix}peaks.json`, `{prefix}lines.csv` (both windows), `{prefix}spectrum.csv`,
+/// `{prefix}spectrum_aligned.csv` and `{prefix}spectrum.png`. A diverged run writes the samples it has to
+/// `{prefix}acceleration.csv` (or, for the companion, `{prefix}deflection_aligned.csv`) and returns
+/// [`CliError::Diverged`].
 pub fn experiment_to_dir(
     params: &GearTrainParams,
+    window: &ExperimentWindow,
     dir: &Path,
     prefix: &str,
     title: &str,
@@ -169,15 +207,23 @@ pub fn experiment_to_dir(
     let point = GearPoint::new(params)?;
     let f_mesh_hz = params.operating.motor_frequency * params.gears.i1.teeth as f64;
     let teeth_i1 = params.gears.i1.teeth as u64;
-    let spectrum_csv = dir.join(format!("{prefix}spectrum.csv"));
-    let accel = stage_i_samples(
-        &point,
-        f_mesh_hz,
-        1.0 / SAMPLE_RATE_HZ,
-        SAMPLES,
-        |m| m.x_ddot,
-        &spectrum_csv,
-    )?;
+    let paper = stage_i_run(&point, f_mesh_hz, window, 1.0 / SAMPLE_RATE_HZ, SAMPLES)?;
+    let series_path = dir.join(format!("{prefix}acceleration.csv"));
+    let mut series = CsvFile::create(&series_path, &["tau", "time_s", "accel_I_m_s2"])?;
+    let mut accel: Vec<f64> = Vec::with_capacity(SAMPLES);
+    for (tau, time, mesh) in &paper.samples {
+        series.row(&[*tau, *time, mesh.x_ddot])?;
+        accel.push(mesh.x_ddot);
+    }
+    series.finish()?;
+    if let Some(d) = &paper.divergence {
+        return Err(CliError::Diverged {
+            tau: d.t,
+            reason: d.reason.clone(),
+            samples: accel.len(),
+            path: series_path,
+        });
+    }
     let raw = amplitude_spectrum(&accel, 1.0 / SAMPLE_RATE_HZ, Window::Hann)
         .map_err(|e| CliError::Model(format!("spectrum: {e}")))?;
     let lines: Vec<IdentifiedLine> =
@@ -186,15 +232,26 @@ pub fn experiment_to_dir(
     // every harmonic of f_sp exactly on a bin; the acceleration spectrum comes from the displacement's (module doc)
     let aligned_dt = 1.0 / (ALIGNED_SAMPLES_PER_MESH as f64 * f_mesh_hz);
     let aligned_samples = (ALIGNED_REVOLUTIONS * teeth_i1 * ALIGNED_SAMPLES_PER_MESH) as usize;
-    let aligned_csv = dir.join(format!("{prefix}spectrum_aligned.csv"));
-    let deflection = stage_i_samples(
-        &point,
-        f_mesh_hz,
-        aligned_dt,
-        aligned_samples,
-        |m| m.x,
-        &aligned_csv,
-    )?;
+    let companion = stage_i_run(&point, f_mesh_hz, window, aligned_dt, aligned_samples)?;
+    if let Some(d) = &companion.divergence {
+        // keep what the companion has, as for the paper's window
+        let path = dir.join(format!("{prefix}deflection_aligned.csv"));
+        let mut series = CsvFile::create(&path, &["tau", "time_s", "x_I_m"])?;
+        for (tau, time, mesh) in &companion.samples {
+            series.row(&[*tau, *time, mesh.x])?;
+        }
+        series.finish()?;
+        return Err(CliError::Diverged {
+            tau: d.t,
+            reason: format!(
+                "{ALIGNED_REVOLUTIONS}-revolution companion window: {}",
+                d.reason
+            ),
+            samples: companion.samples.len(),
+            path,
+        });
+    }
+    let deflection: Vec<f64> = companion.samples.iter().map(|(_, _, m)| m.x).collect();
     let aligned = amplitude_spectrum(&deflection, aligned_dt, Window::Hann)
         .map_err(|e| CliError::Model(format!("aligned spectrum: {e}")))?
         .derivative(2);
@@ -206,8 +263,11 @@ pub fn experiment_to_dir(
     );
 
     let spectrum = raw.normalised();
-    write_spectrum_csv(&spectrum_csv, &spectrum)?;
-    write_spectrum_csv(&aligned_csv, &aligned.normalised())?;
+    write_spectrum_csv(&dir.join(format!("{prefix}spectrum.csv")), &spectrum)?;
+    write_spectrum_csv(
+        &dir.join(format!("{prefix}spectrum_aligned.csv")),
+        &aligned.normalised(),
+    )?;
     let mut table = CsvFile::create(
         &dir.join(format!("{prefix}lines.csv")),
         &[
@@ -282,17 +342,21 @@ pub fn experiment_to_dir(
     })
 }
 
-/// One output of the stage-I mesh (`pick`: e.g. the acceleration ẍ_I [m/s²] or the deflection x_I [m]) at stage-I
-/// mesh frequency `f_mesh_hz`: `samples` samples every `dt` [s] after the MODEL.md §5 transient of 400 mesh
-/// periods, from the static start. A diverged run is an error naming `path`, the file the spectrum would go to.
-fn stage_i_samples(
+/// Samples of the stage-I mesh outputs: (τ, time [s], outputs) every `dt` [s] after `window`'s transient, from the
+/// static start, and where the run diverged (the samples then stop there).
+struct StageIRun {
+    samples: Vec<(f64, f64, MeshOutput)>,
+    divergence: Option<Divergence>,
+}
+
+/// Runs `point` at stage-I mesh frequency `f_mesh_hz` and keeps `samples` samples every `dt` [s].
+fn stage_i_run(
     point: &GearPoint,
     f_mesh_hz: f64,
+    window: &ExperimentWindow,
     dt: f64,
     samples: usize,
-    pick: fn(&MeshOutput) -> f64,
-    path: &Path,
-) -> Result<Vec<f64>, CliError> {
+) -> Result<StageIRun, CliError> {
     let omega_e = point.omega_e();
     let omega = 2.0 * PI * f_mesh_hz / omega_e;
     let mut settings = GearPoint::paper_settings(omega);
@@ -300,22 +364,23 @@ fn stage_i_samples(
     settings.kept_periods = ((samples as f64 * dt_tau) / settings.period).ceil() as u64 + 1;
     settings.uniform_dt = Some(dt_tau);
     settings.lyapunov = LyapunovMode::Off;
+    settings.transient_periods = window.transient_periods;
+    settings.divergence_bound = window.divergence_bound;
     let run = point.run_from_static(omega, &settings)?;
-    if let Some(d) = &run.divergence {
-        return Err(CliError::Diverged {
-            tau: d.t,
-            reason: d.reason.clone(),
-            samples: run.samples.len(),
-            path: path.to_path_buf(),
-        });
-    }
     let model = point.model_at(omega)?;
-    Ok(run
+    let samples = run
         .samples
         .iter()
         .take(samples)
-        .map(|(tau, y)| pick(&model.outputs(*tau, y).meshes[0]))
-        .collect())
+        .map(|(tau, y)| {
+            let o = model.outputs(*tau, y);
+            (*tau, o.time, o.meshes[0])
+        })
+        .collect();
+    Ok(StageIRun {
+        samples,
+        divergence: run.divergence,
+    })
 }
 
 fn write_spectrum_csv(path: &Path, spectrum: &Spectrum) -> Result<(), CliError> {
