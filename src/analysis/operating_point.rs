@@ -70,7 +70,9 @@ pub struct PointSettings {
     /// see [`PointSettings::twin_window`]).
     pub lyapunov_transient: usize,
     pub lyapunov_intervals: usize,
-    /// Initial separation of the twin [units of the state].
+    /// Initial (and renormalised) separation of the twin [units of the state]. It must stand well above the
+    /// difference that integration error alone makes between two runs at the solver's tolerance, or the
+    /// estimate measures that error instead of the dynamics (see [`PointSettings::paper`]).
     pub lyapunov_d0: f64,
     /// |displacement| above this stops the run as diverged.
     pub divergence_bound: f64,
@@ -90,7 +92,10 @@ impl PointSettings {
             lyapunov: LyapunovMode::WhenUnlocked,
             lyapunov_transient: 10,
             lyapunov_intervals: 100,
-            lyapunov_d0: 1e-7,
+            // On the gear train at rtol 1e-6 a separation of 1e-7 gave exponents 0.3–1.5 per period too high
+            // (noise: single periods grew ×50–×200), while 1e-5…1e-4 agree within 0.02 with a reference at
+            // rtol 1e-9 (tests/lyapunov_accuracy.rs); the attractors span |u| ≈ 0.1–2, so 1e-4 is still linear.
+            lyapunov_d0: 1e-4,
             divergence_bound: 1e3,
             uniform_dt: None,
             solver: SolverParams::default(),
