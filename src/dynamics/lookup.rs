@@ -52,6 +52,10 @@ pub struct JumpTable {
     /// Index into `splits` per interval, or `NO_SPLIT` (jumps are two or three per cycle: kept apart).
     split_index: Vec<u32>,
     splits: Vec<Split>,
+    /// A jump sits on the interval's right node.
+    jump_at_end: Vec<bool>,
+    /// Phases within this distance [grid intervals] of a jump count as on it (see [`JumpTable::new`]).
+    snap: f64,
 }
 
 /// Phases closer than this [grid intervals] to a grid node count as on the node.
@@ -61,7 +65,17 @@ impl JumpTable {
     /// Builds the table from `values[i]` at φ_i = i / `points_per_cycle` (i < cycles·points_per_cycle) and the
     /// jump phases `jumps` inside one cycle (in [0, 1)). A value tabulated exactly on a jump belongs to the side
     /// after it. Each piece beside a jump needs two rows on its side: jumps must be ≥ 2 grid intervals apart.
-    pub fn new(values: &[[f64; COLUMNS]], points_per_cycle: usize, jumps: &[f64]) -> Self {
+    ///
+    /// For the one-sided limits a phase within `snap_cycles` of a jump counts as on it: the right-hand value is
+    /// the one after it, the left-hand value the one before. An integrator that ends a step on a jump reaches it
+    /// only up to the round-off of its accumulated phase, and the derivative it starts the next step with must be
+    /// the one beyond the jump even if it landed a hair short. Plain evaluations keep the exact jump position.
+    pub fn new(
+        values: &[[f64; COLUMNS]],
+        points_per_cycle: usize,
+        jumps: &[f64],
+        snap_cycles: f64,
+    ) -> Self {
         let n = values.len();
         let ppc = points_per_cycle as f64;
         let cycles = n / points_per_cycle.max(1);
@@ -86,6 +100,7 @@ impl JumpTable {
             (a, b)
         };
         let mut pieces = Vec::with_capacity(n);
+        let mut jump_at_end = Vec::with_capacity(n);
         let mut split_index = Vec::with_capacity(n);
         let mut splits = Vec::new();
         for i in 0..n as isize {
@@ -102,6 +117,7 @@ impl JumpTable {
                 Some(_) => line_from(i - 1, i, i),
             };
             pieces.push(Piece { a, b });
+            jump_at_end.push(inside.is_some_and(|d| d >= 1.0 - NODE_TOL));
             match inside {
                 Some(d) if d < 1.0 - NODE_TOL => {
                     let (a, b) = line_from(i + 1, i + 2, i);
@@ -121,6 +137,8 @@ impl JumpTable {
             pieces,
             split_index,
             splits,
+            jump_at_end,
+            snap: (snap_cycles * ppc).max(NODE_TOL),
         }
     }
 
@@ -137,18 +155,32 @@ impl JumpTable {
             i = 0;
             t = 0.0;
         }
-        // Exactly on a node that is a jump, the left limit is the previous interval's end.
-        if limit == Limit::Left && t < NODE_TOL {
-            i = if i == 0 { self.pieces.len() - 1 } else { i - 1 };
-            t = 1.0;
+        let last = self.pieces.len() - 1;
+        match limit {
+            // On (or within the snap just past) a jump at the interval's left node: the previous interval's end.
+            Limit::Left => {
+                let previous = if i == 0 { last } else { i - 1 };
+                if t <= self.snap && self.jump_at_end[previous] {
+                    i = previous;
+                    t = 1.0;
+                }
+            }
+            // Within the snap short of a jump at the right node: the next interval's start.
+            Limit::Right => {
+                if t >= 1.0 - self.snap && self.jump_at_end[i] {
+                    i = if i == last { 0 } else { i + 1 };
+                    t = 0.0;
+                }
+            }
+            Limit::Plain => {}
         }
         let mut piece = &self.pieces[i];
         let si = self.split_index[i];
         if si != NO_SPLIT {
             let sp = &self.splits[si as usize];
             let second = match limit {
-                Limit::Left => t > sp.split + NODE_TOL,
-                Limit::Right => t >= sp.split - NODE_TOL,
+                Limit::Left => t > sp.split + self.snap,
+                Limit::Right => t >= sp.split - self.snap,
                 Limit::Plain => t >= sp.split,
             };
             if second {
@@ -178,8 +210,8 @@ mod tests {
         let rows: Vec<[f64; COLUMNS]> = (0..2 * ppc)
             .map(|i| [f(i as f64 / ppc as f64); COLUMNS])
             .collect();
-        let table = JumpTable::new(&rows, ppc, &[0.0, 0.63]);
-        let table_06 = JumpTable::new(&rows, ppc, &[0.0, 0.6]);
+        let table = JumpTable::new(&rows, ppc, &[0.0, 0.63], 0.0);
+        let table_06 = JumpTable::new(&rows, ppc, &[0.0, 0.6], 0.0);
         for k in 0..1000 {
             let phi = -1.0 + k as f64 * 0.00371;
             let c = phi.rem_euclid(1.0);
@@ -199,5 +231,43 @@ mod tests {
         assert!((table_06.eval(1.0, Limit::Right)[0] - 0.37).abs() < 1e-9);
         // A jump declared off the true position still gives a table that matches away from both.
         assert!((table.eval(0.3, Limit::Plain)[0] - f(0.3)).abs() < 1e-12);
+    }
+
+    /// For the one-sided limits a phase within the snap of a jump (a node jump and a split jump) counts as on it,
+    /// on either side; a plain evaluation keeps the exact jump.
+    #[test]
+    fn phases_within_the_snap_sit_on_the_jump() {
+        let ppc = 10;
+        let f = |phi: f64| {
+            let c = phi.rem_euclid(1.0);
+            c + if c >= 0.63 { 1.0 } else { 0.0 } + 0.37
+        };
+        let rows: Vec<[f64; COLUMNS]> = (0..2 * ppc)
+            .map(|i| [f(i as f64 / ppc as f64); COLUMNS])
+            .collect();
+        let snap = 1e-9;
+        let table = JumpTable::new(&rows, ppc, &[0.0, 0.63], snap);
+        for jump in [1.0, 0.63, 1.63] {
+            let before = f(jump - 0.01) + 0.01;
+            let after = f(jump + 0.01) - 0.01;
+            for offset in [-0.5 * snap, 0.0, 0.5 * snap] {
+                let phi = jump + offset;
+                let got = table.eval(phi, Limit::Right)[0];
+                assert!(
+                    (got - after).abs() < 1e-6,
+                    "Right at {phi}: {got} vs {after}"
+                );
+                let got = table.eval(phi, Limit::Left)[0];
+                assert!(
+                    (got - before).abs() < 1e-6,
+                    "Left at {phi}: {got} vs {before}"
+                );
+            }
+            assert!((table.eval(jump - 0.5 * snap, Limit::Plain)[0] - before).abs() < 1e-6);
+            assert!((table.eval(jump + 0.5 * snap, Limit::Plain)[0] - after).abs() < 1e-6);
+            // beyond the snap each side keeps its own value
+            assert!((table.eval(jump - 3.0 * snap, Limit::Plain)[0] - before).abs() < 1e-6);
+            assert!((table.eval(jump + 3.0 * snap, Limit::Left)[0] - after).abs() < 1e-6);
+        }
     }
 }

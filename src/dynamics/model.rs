@@ -210,7 +210,7 @@ impl<const S: usize> GearTrainModel<S> {
             if rows.iter().any(|row| row.iter().any(|v| *v != 0.0)) {
                 kinks[j] = jumps.clone();
             }
-            JumpTable::new(&rows, t.points_per_cycle, &jumps)
+            JumpTable::new(&rows, t.points_per_cycle, &jumps, KINK_TOL)
         });
         let constants = ModelConstants {
             omega_e: d.omega_e,
