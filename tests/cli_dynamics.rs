@@ -1,9 +1,11 @@
 //! The analysis subcommands of `gearsim`: bad input exits with code 2 and a message naming the argument, its
 //! value and the allowed range; a diverged run exits with code 2 after writing its samples so far; `--case`
 //! takes A|B|C in either case; a small simulate run writes its files, a short sweep writes
-//! points/regimes/intervals. Runs are kept short (few Ω points, short windows).
+//! points/regimes/intervals; a coarse `reproduce` writes the model variants table (numbers that agree with each
+//! variant's intervals.json) and the variants' files. Runs are kept short (few Ω points, short windows).
 
-use std::path::PathBuf;
+use geartrain::analysis::cases::Variant;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 fn gearsim(args: &[&str]) -> Output {
@@ -431,4 +433,137 @@ fn help_states_the_exit_code_policy() {
     ] {
         assert!(help.contains(line), "`{line}` missing from:\n{help}");
     }
+}
+
+/// The cells of the variants table row of `name` (the table under "## Model variants").
+fn variant_row(report: &str, name: &str) -> Vec<String> {
+    let section = report
+        .split("## Model variants")
+        .nth(1)
+        .expect("comparison.md has a model variants section");
+    let table = section
+        .lines()
+        .skip_while(|l| !l.starts_with("| variant | change |"))
+        .take_while(|l| l.starts_with('|'));
+    let row = table
+        .into_iter()
+        .find(|l| l.starts_with(&format!("| {name} |")))
+        .unwrap_or_else(|| panic!("no variants table row for {name}:\n{section}"));
+    row.trim_matches('|')
+        .split('|')
+        .map(|c| c.trim().to_string())
+        .collect()
+}
+
+fn json(path: &Path) -> serde_json::Value {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    serde_json::from_str(&text).expect("valid JSON")
+}
+
+/// A mean boundary error cell: a number in [0, 2.5] (the swept Ω range) that equals `file`'s value, or `n/a`
+/// exactly when the file has none.
+fn check_error_cell(cell: &str, file: &serde_json::Value, name: &str) {
+    match file.as_f64() {
+        Some(e) => {
+            let shown: f64 = cell
+                .parse()
+                .unwrap_or_else(|_| panic!("{name}: `{cell}` is not a number"));
+            assert!((0.0..=2.5).contains(&shown), "{name}: error {shown}");
+            assert!((shown - e).abs() <= 5e-4, "{name}: table {shown}, file {e}");
+        }
+        None => assert_eq!(cell, "n/a", "{name}"),
+    }
+}
+
+#[test]
+fn reproduce_writes_the_model_variants_table_and_files() {
+    let out = scratch("coarse");
+    let o = gearsim(&[
+        "reproduce",
+        "--omega-step",
+        "0.5",
+        "--variant-step",
+        "0.5",
+        "--periods",
+        "8",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{stderr}");
+    let report = std::fs::read_to_string(out.join("comparison.md")).expect("comparison.md");
+    // the case sections are still there, before the variants
+    for heading in ["## fig6a: case A", "## fig6b: case B", "## fig11: case C"] {
+        assert!(report.contains(heading), "comparison.md lacks {heading}");
+    }
+    for variant in Variant::ALL {
+        let name = variant.name();
+        let dir = out.join("variants").join(name);
+        for file in ["regimes.csv", "intervals.json", "points.csv"] {
+            assert!(dir.join(file).is_file(), "{name}: no {file}");
+        }
+        // 0.01, 0.51, …, 2.01 and the regime of each
+        let regimes = std::fs::read_to_string(dir.join("regimes.csv")).unwrap();
+        assert_eq!(regimes.lines().count(), 1 + 5, "{name}:\n{regimes}");
+        let file = json(&dir.join("intervals.json"));
+        assert_eq!(file["case"], "B", "{name}");
+        let direction = if variant == Variant::SweepDown {
+            "down"
+        } else {
+            "up"
+        };
+        assert_eq!(file["direction"], direction, "{name}");
+        let cells = variant_row(&report, name);
+        // variant | change | mean error | with one-sided | intervals | jump | unmatched | wall time
+        assert_eq!(cells.len(), 8, "{name}: {cells:?}");
+        assert_eq!(cells[1], variant.description());
+        let comparison = &file["comparison_with_model_md"];
+        check_error_cell(&cells[2], &comparison["mean_abs_error"], name);
+        check_error_cell(
+            &cells[3],
+            &comparison["mean_abs_error_with_one_sided"],
+            name,
+        );
+        let intervals = file["intervals"].as_array().expect("intervals");
+        assert_eq!(cells[4], intervals.len().to_string(), "{name}");
+        // the jump is the end of a leading periodic interval, inside the swept range
+        match intervals.first() {
+            Some(first) if first["regime"] == "periodic" && intervals.len() > 1 => {
+                let jump: f64 = cells[5].parse().expect("jump is a number");
+                let end = first["end"].as_f64().unwrap();
+                assert!(
+                    (jump - end).abs() <= 5e-4,
+                    "{name}: jump {jump}, file {end}"
+                );
+                assert!(jump > 0.01 && jump < 2.01, "{name}: jump {jump}");
+            }
+            _ => assert_eq!(cells[5], "none", "{name}"),
+        }
+        let wall: f64 = cells[7].parse().expect("wall time is a number");
+        assert!(wall >= 0.0 && wall.is_finite(), "{name}: wall time {wall}");
+    }
+}
+
+#[test]
+fn bad_variant_step_is_rejected_with_exit_code_2() {
+    let out = scratch("variant-step");
+    let out = out.to_str().unwrap();
+    for (step, words) in [
+        ("-0.1", &["--variant-step", "-0.1", "0 < step <= 0.5"][..]),
+        ("nan", &["--variant-step", "NaN"]),
+        ("0.7", &["--variant-step", "0.7"]),
+    ] {
+        assert_bad_input(&["reproduce", "--variant-step", step, "--out", out], words);
+    }
+    assert_bad_input(
+        &[
+            "reproduce",
+            "--variant-step",
+            "0",
+            "--variants-only",
+            "--out",
+            out,
+        ],
+        &["--variant-step", "with --variants-only"],
+    );
 }

@@ -1,7 +1,12 @@
-//! The paper's three comparison cases (MODEL.md §7), as modifications of a parameter set.
+//! The paper's three comparison cases (MODEL.md §7), as modifications of a parameter set, and the model variants
+//! of the fidelity study: case B with one modelling switch changed (MODEL.md §12, §13).
 
 use crate::analysis::intervals::ReferenceCase;
-use crate::params::{Crack, GearTrainParams, ThermalMode};
+use crate::analysis::sweep::Direction;
+use crate::params::{
+    CarrierFriction, Crack, DampingMass, FoundationConvention, FrictionModel, GearTrainParams,
+    ThermalMode,
+};
 
 /// Crack of case C: q = 1.0 mm at ν = 70° (MODEL.md §7, Fig. 11).
 pub const CASE_C_CRACK_MM: f64 = 1.0;
@@ -41,5 +46,97 @@ pub fn parse_case(text: &str) -> Option<ReferenceCase> {
         "B" => Some(ReferenceCase::B),
         "C" => Some(ReferenceCase::C),
         _ => None,
+    }
+}
+
+/// The constant friction coefficient of the MODEL.md §13 reference simulation [-].
+pub const VARIANT_CONSTANT_MU: f64 = 0.06;
+
+/// A model variant of the fidelity study: case B (the paper's Fig. 6b) with one switch changed, swept over Ω_I
+/// and compared with MODEL.md §7 case B. [`Variant::Default`] is case B itself, the like-for-like baseline.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variant {
+    /// Case B as configured, swept up.
+    Default,
+    /// Flash thermal mode M2 (ΔT = T_C − T_0) instead of M1 (MODEL.md §4.5, §13).
+    ThermalM2,
+    /// Damping with the gear masses of Table 1, the paper's literal form (A11).
+    DampingGear,
+    /// Sainsot's own foundation lever arm (MODEL.md §10, §13: +6–12 % k_avg).
+    FoundationSainsot,
+    /// Constant μ = [`VARIANT_CONSTANT_MU`] in place of Benedict–Kelley (the MODEL.md §13 reference run).
+    ConstantMu,
+    /// Carrier friction torque of the complete derivation (MODEL.md §12 item 1).
+    CarrierConsistent,
+    /// The default model swept down in Ω_I (MODEL.md §13: hysteresis at the jump).
+    SweepDown,
+}
+
+impl Variant {
+    /// Every variant, the baseline first.
+    pub const ALL: [Variant; 7] = [
+        Variant::Default,
+        Variant::ThermalM2,
+        Variant::DampingGear,
+        Variant::FoundationSainsot,
+        Variant::ConstantMu,
+        Variant::CarrierConsistent,
+        Variant::SweepDown,
+    ];
+
+    /// Short name, used as a folder name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Variant::Default => "default",
+            Variant::ThermalM2 => "thermal_m2",
+            Variant::DampingGear => "damping_gear",
+            Variant::FoundationSainsot => "foundation_sainsot",
+            Variant::ConstantMu => "constant_mu",
+            Variant::CarrierConsistent => "carrier_consistent",
+            Variant::SweepDown => "sweep_down",
+        }
+    }
+
+    /// What differs from case B.
+    pub fn description(self) -> &'static str {
+        match self {
+            Variant::Default => {
+                "none: case B (defaults M1, equivalent, paper, Benedict–Kelley, paper; up)"
+            }
+            Variant::ThermalM2 => "thermal mode M2 (ΔT = T_C − T_0)",
+            Variant::DampingGear => "damping mass `gear` (Table 1 gear masses, paper literal)",
+            Variant::FoundationSainsot => "foundation convention `sainsot`",
+            Variant::ConstantMu => "constant friction μ = 0.06",
+            Variant::CarrierConsistent => "carrier friction `consistent`",
+            Variant::SweepDown => "sweep direction down",
+        }
+    }
+
+    /// Changes the variant's switch in `params` (case B already applied); the other switches are kept.
+    pub fn apply(self, params: &mut GearTrainParams) {
+        let o = &mut params.options;
+        match self {
+            Variant::Default | Variant::SweepDown => {}
+            Variant::ThermalM2 => o.thermal_mode = ThermalMode::M2,
+            Variant::DampingGear => o.damping_mass = DampingMass::Gear,
+            Variant::FoundationSainsot => o.foundation = FoundationConvention::Sainsot,
+            Variant::ConstantMu => o.friction = FrictionModel::Constant(VARIANT_CONSTANT_MU),
+            Variant::CarrierConsistent => o.carrier_friction = CarrierFriction::Consistent,
+        }
+    }
+
+    /// The continuation direction of the variant's sweep.
+    pub fn direction(self) -> Direction {
+        match self {
+            Variant::SweepDown => Direction::Down,
+            _ => Direction::Up,
+        }
+    }
+
+    /// `base` set up as case B with this variant applied.
+    pub fn params(self, base: &GearTrainParams) -> GearTrainParams {
+        let mut p = case_params(base, ReferenceCase::B);
+        self.apply(&mut p);
+        p
     }
 }

@@ -16,6 +16,7 @@ mod output;
 mod reproduce;
 mod simulate;
 mod stiffness;
+mod variants;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
