@@ -56,7 +56,9 @@ pub trait System<const N: usize> {
     /// The next time strictly after `t` that a step must not cross (a known kink of f), or `None`.
     /// The solver shortens a step to end exactly there. Boundaries are fixed times (they may depend on the
     /// state at `t` only through quantities that evolve independently of the rest of it, like a phase driven
-    /// by a constant input): within one `advance_to` call the solver reuses the answer until it reaches it.
+    /// by a constant input): within one `advance_to` call the solver reuses the answer for the steps that stay
+    /// short of it, and asks again from the current state before it ends a step on it (the round-off of the
+    /// integrated phase moves the boundary by a few 1e-9 over a few hundred steps).
     fn next_boundary(&self, _t: f64, _y: &SVector<f64, N>) -> Option<f64> {
         None
     }
@@ -379,8 +381,13 @@ impl<const N: usize> DormandPrince<N> {
                     ends_at = Some(t_end);
                 }
                 if self.params.use_boundaries {
+                    // The cached boundary only tells that this step stays short of it. Before a step ends on
+                    // it, ask again: a boundary that follows a phase in the state (the mesh kinks) drifts from
+                    // a time computed many steps ago by the round-off the phase and t gathered since (3e-9 in
+                    // the gear train at τ ≈ 2e4). A stale time lies past the kink, so the steps onto it fail,
+                    // or a hair ahead of t once the kink is passed (step-size underflow).
                     let next = match boundary {
-                        Some(Some(tb)) if tb > self.t => Some(tb),
+                        Some(Some(tb)) if tb - self.t >= h => Some(tb),
                         Some(None) => None,
                         _ => system.next_boundary(self.t, &self.y),
                     };
