@@ -117,7 +117,9 @@ const CASE_B_START_0_18: [f64; STATE] = [
 
 /// The sweep point that stopped with "step size underflow at t = 2.194128202271607e4: h = 1.455e-11": the
 /// cached s–p / r–p kink time lay 4 ulps ahead of t after the integrated phase had already passed the kink.
-/// Its neighbours are periodic-1, and so is this point now.
+/// Its neighbours are periodic-1, and so is this point now. (The jump tables' one-sided limits, which snap onto
+/// a jump within the kink tolerance, also keep this trajectory clear of the stale time; the test above is the
+/// one that needs the solver's fresh boundary.)
 #[test]
 fn case_b_point_0_18_runs_through() {
     let params = case_params(&GearTrainParams::default(), ReferenceCase::B);
