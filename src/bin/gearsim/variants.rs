@@ -112,7 +112,7 @@ pub fn write_variants(report: &mut String, step: f64, variants: &[(Variant, Inte
         report,
         "Each variant is case B (Fig. 6b) with the one change named, swept over Omega_I = 0.01 … 2.5 in steps of \
          {step} (the default row is case B itself at the same step, for a like-for-like comparison) and compared with \
-         MODEL.md §7 case B as above: regimes merged by family and aligned in order. `mean error` counts the \
+         MODEL.md §7 case B like the case sweeps: regimes merged by family and aligned in order. `mean error` counts the \
          boundaries with both neighbours aligned, `with one-sided` adds those with one; the jump is the end of the \
          first (periodic) interval (paper {paper_jump:.2}). Files: variants/<name>/ (regimes.csv, intervals.json, \
          points.csv, bifurcation.png).\n"
