@@ -142,8 +142,9 @@ impl JumpTable {
         }
     }
 
-    /// The columns at phase `phase_cycles` (any finite real, periodic). O(1).
-    #[inline]
+    /// The columns at phase `phase_cycles` (any finite real, periodic). O(1). Always inlined: the right-hand
+    /// side makes four independent lookups, which then overlap.
+    #[inline(always)]
     pub fn eval(&self, phase_cycles: f64, limit: Limit) -> [f64; COLUMNS] {
         let x = phase_cycles * self.points_per_cycle;
         let x = x - self.rows * super::cycles::floor(x * self.inv_rows);
