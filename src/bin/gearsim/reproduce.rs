@@ -480,7 +480,7 @@ fn write_trends(report: &mut String, sweeps: &BTreeMap<&str, IntervalsFile>) {
     row(
         report,
         "B→C: 2T-QP starts earlier (0.99 → 0.97)",
-        format!("{:?} → {:?}", ob, oc),
+        format!("{} → {}", onset_text(ob), onset_text(oc)),
         matches!((ob, oc), (Some(x), Some(y)) if y < x),
     );
     row(
@@ -815,4 +815,9 @@ fn write_experiment(report: &mut String, spectra: &BTreeMap<(bool, bool), Experi
     let (h, e) = all(&[(false, true), (true, true)], &["f_d"], false);
     check(report, "f_d itself does not appear (torsional model)", h, e);
     let _ = writeln!(report);
+}
+
+/// A 2T onset for the trend table: Ω_I to two decimals, or "none".
+fn onset_text(onset: Option<f64>) -> String {
+    onset.map_or_else(|| "none".to_string(), |o| format!("{o:.2}"))
 }
