@@ -14,17 +14,9 @@ use geartrain::solver::{SolverParams, Stats, System};
 use geartrain::tables::build_tables;
 use nalgebra::SVector;
 
-/// CPU time of this thread [s] (0 where /proc is missing: then only the wall times mean something).
-fn cpu_seconds() -> f64 {
-    std::fs::read_to_string("/proc/thread-self/schedstat")
-        .ok()
-        .and_then(|s| {
-            s.split_whitespace()
-                .next()
-                .and_then(|v| v.parse::<f64>().ok())
-        })
-        .map_or(0.0, |ns| ns * 1e-9)
-}
+#[path = "common/cpu_time.rs"]
+mod cpu_time;
+use cpu_time::thread_cpu_seconds as cpu_seconds;
 
 /// Wall and CPU time of `f` [s].
 fn timed(f: impl FnOnce()) -> (f64, f64) {

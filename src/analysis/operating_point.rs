@@ -102,9 +102,7 @@ impl PointSettings {
             classifier: ClassifierParams::default(),
         }
     }
-}
 
-impl PointSettings {
     /// (alignment, accumulation) periods of the twin inside the kept window: the settings' values, or, if the
     /// window is shorter than their sum, at least one accumulated period and the rest for alignment.
     pub fn twin_window(&self) -> (usize, usize) {
