@@ -5,7 +5,7 @@
 
 use crate::analysis_files::{CsvFile, prepare_dir, write_json};
 use crate::case_arg::{CaseArg, load_case_params};
-use crate::cli_error::{CliError, invalid};
+use crate::cli_error::{CliError, check_divergence_bound, invalid};
 use clap::{Args, ValueEnum};
 use geartrain::analysis::classify::Regime;
 use geartrain::analysis::gear_point::GearPoint;
@@ -112,13 +112,7 @@ pub fn run(args: &BifurcationArgs) -> Result<(), CliError> {
     if args.periods < 8 {
         return Err(invalid("--periods", args.periods, ">= 8 mesh periods"));
     }
-    if !(args.divergence_bound.is_finite() && args.divergence_bound > 0.0) {
-        return Err(invalid(
-            "--divergence-bound",
-            args.divergence_bound,
-            "finite and > 0",
-        ));
-    }
+    check_divergence_bound(args.divergence_bound)?;
     let dir = prepare_dir(&args.out)?;
     let params = load_case_params(args.params.as_deref(), args.case)?;
     let point = GearPoint::new(&params)?;

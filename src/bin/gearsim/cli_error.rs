@@ -72,6 +72,15 @@ impl From<GearPointError> for CliError {
 }
 
 /// An `InvalidArgument` for `name` = `value`.
+/// Checks `--divergence-bound` (the |u| that stops a run as diverged): finite and > 0.
+pub fn check_divergence_bound(bound: f64) -> Result<(), CliError> {
+    if bound.is_finite() && bound > 0.0 {
+        Ok(())
+    } else {
+        Err(invalid("--divergence-bound", bound, "finite and > 0"))
+    }
+}
+
 pub fn invalid(name: &str, value: impl ToString, allowed: &str) -> CliError {
     CliError::InvalidArgument {
         name: name.to_string(),

@@ -17,7 +17,7 @@
 //! "≥ 1 % of the largest line": the crack sidebands are real at 0.03 % of f_I here.
 
 use crate::analysis_files::{CsvFile, prepare_dir, write_json};
-use crate::cli_error::{CliError, invalid};
+use crate::cli_error::{CliError, check_divergence_bound, invalid};
 use clap::{Args, ValueEnum};
 use geartrain::analysis::cases::CASE_C_CRACK_ANGLE_DEG;
 use geartrain::analysis::gear_point::GearPoint;
@@ -146,13 +146,7 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
         None => GearTrainParams::default(),
     };
     let params = experiment_params(&base, args.motor_hz, args.crack_q, args.flash)?;
-    if !(args.divergence_bound.is_finite() && args.divergence_bound > 0.0) {
-        return Err(invalid(
-            "--divergence-bound",
-            args.divergence_bound,
-            "finite and > 0",
-        ));
-    }
+    check_divergence_bound(args.divergence_bound)?;
     let window = ExperimentWindow {
         transient_periods: args.transient_periods,
         divergence_bound: args.divergence_bound,

@@ -3,7 +3,7 @@
 
 use crate::analysis_files::{CsvFile, prepare_dir, write_json};
 use crate::case_arg::{CaseArg, check_omega, load_case_params};
-use crate::cli_error::{CliError, invalid};
+use crate::cli_error::{CliError, check_divergence_bound, invalid};
 use clap::Args;
 use geartrain::analysis::gear_point::{GearPoint, STATE};
 use geartrain::analysis::operating_point::PointRun;
@@ -119,13 +119,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
             "4 ..= 4096",
         ));
     }
-    if !(args.divergence_bound.is_finite() && args.divergence_bound > 0.0) {
-        return Err(invalid(
-            "--divergence-bound",
-            args.divergence_bound,
-            "finite and > 0",
-        ));
-    }
+    check_divergence_bound(args.divergence_bound)?;
     let dir = prepare_dir(&args.out)?;
     let params = load_case_params(args.params.as_deref(), args.case)?;
     let point = GearPoint::new(&params)?;
