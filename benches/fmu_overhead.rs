@@ -14,26 +14,18 @@
 //! `cargo bench --bench fmu_overhead` (harness = false: prints medians and the ratio).
 
 use geartrain::dynamics::{Inputs, Simulator, default_solver_params};
-use geartrain::fmi2::description::{
+use geartrain::params::GearTrainParams;
+use geartrain_fmu::fmi2::description::{
     Causality, GUID, Kind, VARIABLES, VR_CRACK_LENGTH, VR_OMEGA, VR_T_IN,
 };
-use geartrain::fmi2::exports::*;
-use geartrain::fmi2::sys::*;
-use geartrain::params::GearTrainParams;
+use geartrain_fmu::fmi2::exports::*;
+use geartrain_fmu::fmi2::sys::*;
 use std::ffi::CString;
 use std::hint::black_box;
 
-/// CPU time of the calling thread [s].
-fn cpu_seconds() -> f64 {
-    let mut ts = libc::timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
-    // SAFETY: a valid clock id and a valid out pointer.
-    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
-    assert_eq!(rc, 0);
-    ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
-}
+#[path = "../model/benches/common/cpu_time.rs"]
+mod cpu_time;
+use cpu_time::thread_cpu_seconds as cpu_seconds;
 
 const H: f64 = 1e-4;
 const STEPS: usize = 10_000;

@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-results}
 
-cargo build --release --bin gearsim
+cargo build --release -p gearsim
 target/release/gearsim reproduce --out "$out/paper"
 
 cargo xtask fmu

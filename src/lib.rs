@@ -1,21 +1,4 @@
-//! GearTrain: a lumped torsional model of a two-stage spur + 4-planet gear train with a cracked tooth and
-//! flash-temperature stiffness (Zhang, Li, Li, J. Comput. Nonlinear Dynam. 19(12) 121004, 2024).
-//!
-//! Data flows one way: [`params`] → geometry / stiffness / tribology → tables (built once, cached) →
-//! dynamics (right-hand side) → solver → analysis. Only `fmi2` touches the C ABI.
+//! The GearTrain FMU: the FMI 2.0 Co-Simulation C ABI over the co-simulation facade of the `geartrain` model
+//! crate (`geartrain::cosim`). Built as the `cdylib` that `cargo xtask fmu` packages into `GearTrain.fmu`.
 
-// Doc comments give units in brackets (`[N/m]`, `[s]`), which rustdoc would otherwise read as links.
-#![allow(rustdoc::broken_intra_doc_links)]
-
-pub mod analysis;
-pub mod cosim;
-pub mod dynamics;
 pub mod fmi2;
-pub mod geometry;
-pub mod params;
-pub mod plot;
-pub mod solver;
-pub mod stiffness;
-pub mod tables;
-pub mod thermal;
-pub mod tribology;

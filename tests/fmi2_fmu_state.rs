@@ -5,9 +5,9 @@
 mod fmi2_support;
 
 use fmi2_support::{Fmu, trajectory, vr};
-use geartrain::fmi2::exports::*;
-use geartrain::fmi2::state::{FORMAT_VERSION, MAGIC};
-use geartrain::fmi2::sys::*;
+use geartrain_fmu::fmi2::exports::*;
+use geartrain_fmu::fmi2::state::{FORMAT_VERSION, MAGIC};
+use geartrain_fmu::fmi2::sys::*;
 use std::ptr::null_mut;
 
 const H: f64 = 2e-4;

@@ -5,9 +5,9 @@
 mod fmi2_support;
 
 use fmi2_support::{Fmu, vr};
-use geartrain::fmi2::description::GUID;
-use geartrain::fmi2::exports::*;
-use geartrain::fmi2::sys::*;
+use geartrain_fmu::fmi2::description::GUID;
+use geartrain_fmu::fmi2::exports::*;
+use geartrain_fmu::fmi2::sys::*;
 use std::ffi::{CStr, CString};
 use std::ptr::{null, null_mut};
 

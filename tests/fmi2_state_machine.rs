@@ -5,8 +5,8 @@
 mod fmi2_support;
 
 use fmi2_support::{Fmu, vr};
-use geartrain::fmi2::exports::*;
-use geartrain::fmi2::sys::*;
+use geartrain_fmu::fmi2::exports::*;
+use geartrain_fmu::fmi2::sys::*;
 use std::ptr::{null, null_mut};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

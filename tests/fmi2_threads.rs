@@ -4,7 +4,7 @@
 mod fmi2_support;
 
 use fmi2_support::{Fmu, trajectory, vr};
-use geartrain::fmi2::sys::fmi2Status;
+use geartrain_fmu::fmi2::sys::fmi2Status;
 
 /// Case k: its own excitation frequency and load, so that a mix-up between instances would show.
 fn run_case(k: usize) -> Vec<Vec<u64>> {

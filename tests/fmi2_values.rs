@@ -5,8 +5,8 @@
 mod fmi2_support;
 
 use fmi2_support::{Fmu, vr};
-use geartrain::fmi2::description::{Causality, Kind, VARIABLES};
-use geartrain::fmi2::sys::*;
+use geartrain_fmu::fmi2::description::{Causality, Kind, VARIABLES};
+use geartrain_fmu::fmi2::sys::*;
 
 #[test]
 fn fixed_parameters_cannot_be_set_after_initialization() {

@@ -1,5 +1,5 @@
 //! The model description and the Rust side cannot drift apart:
-//! - the generated table (`geartrain::fmi2::description::VARIABLES`) equals the XML, variable by variable;
+//! - the generated table (`geartrain_fmu::fmi2::description::VARIABLES`) equals the XML, variable by variable;
 //! - every output of the XML has a value in the co-simulation facade and every facade output is in the XML;
 //! - every input and parameter of the XML reaches the co-simulation's plain values;
 //! - the checker of `build.rs` rejects broken variants of the XML with a message naming the variable;
@@ -13,8 +13,8 @@
 mod model_description;
 
 use geartrain::cosim;
-use geartrain::fmi2::description::{self as generated, Causality, Kind, Start, VARIABLES};
-use geartrain::fmi2::variables::{Value, VariableIndex, VariableStore};
+use geartrain_fmu::fmi2::description::{self as generated, Causality, Kind, Start, VARIABLES};
+use geartrain_fmu::fmi2::variables::{Value, VariableIndex, VariableStore};
 use std::collections::BTreeSet;
 
 const XML_PATH: &str = concat!(

@@ -9,7 +9,7 @@ use super::logger::Logger;
 use super::status::{Fmi2Error, Fmi2Res, Fmi2Result};
 use super::sys::fmi2Status;
 use super::variables::{Value, VariableIndex, VariableStore, check_value, output_value};
-use crate::cosim::{CoSimError, CoSimulation, InputChange, Snapshot};
+use geartrain::cosim::{CoSimError, CoSimulation, InputChange, Snapshot};
 use serde::{Deserialize, Serialize};
 use std::ffi::CString;
 use std::path::PathBuf;

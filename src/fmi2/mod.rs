@@ -1,5 +1,5 @@
 //! The FMI 2.0 Co-Simulation C ABI: the only module with `unsafe` and `extern "C"`. It calls only
-//! [`crate::cosim`]; no physics type appears here.
+//! [`geartrain::cosim`]; no physics type appears here.
 //!
 //! Call flow of every export:
 //!

@@ -18,7 +18,7 @@
 use super::description::GUID;
 use super::instance::{Experiment, ModelState, Pending, SavedState};
 use super::variables::VariableStore;
-use crate::cosim::Snapshot;
+use geartrain::cosim::Snapshot;
 use serde::{Deserialize, Serialize};
 
 /// The first bytes of every serialized state.

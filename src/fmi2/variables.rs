@@ -1,8 +1,8 @@
 //! The values of the inputs and parameters as the importer set them, the lookup from value references to variables,
-//! and the translation into the plain values of [`crate::cosim`] (and back for the outputs).
+//! and the translation into the plain values of [`geartrain::cosim`] (and back for the outputs).
 
 use super::description::*;
-use crate::cosim::{
+use geartrain::cosim::{
     self, Configuration, EffectiveParameters, Excitation, FrictionChoice, Inputs, Outputs,
     Overrides, SolverSettings, ThermalChoice,
 };

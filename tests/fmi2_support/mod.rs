@@ -2,9 +2,9 @@
 //! that calls the exported `extern "C"` functions exactly as an importer would.
 #![allow(dead_code)]
 
-use geartrain::fmi2::description::{GUID, VARIABLES};
-use geartrain::fmi2::exports::*;
-use geartrain::fmi2::sys::*;
+use geartrain_fmu::fmi2::description::{GUID, VARIABLES};
+use geartrain_fmu::fmi2::exports::*;
+use geartrain_fmu::fmi2::sys::*;
 use std::ffi::{CStr, CString, c_char, c_void};
 use std::sync::Mutex;
 
@@ -86,7 +86,7 @@ pub fn vr(name: &str) -> u32 {
 
 /// Every Real output's value reference, in XML order.
 pub fn real_outputs() -> Vec<u32> {
-    use geartrain::fmi2::description::{Causality, Kind};
+    use geartrain_fmu::fmi2::description::{Causality, Kind};
     VARIABLES
         .iter()
         .filter(|v| v.causality == Causality::Output && v.kind == Kind::Real)

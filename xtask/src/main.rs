@@ -58,7 +58,7 @@ fn build_cdylib(root: &Path) -> Result<PathBuf, String> {
             "--release",
             "--lib",
             "--package",
-            "geartrain",
+            "geartrain-fmu",
             "--message-format=json-render-diagnostics",
         ])
         .stdout(Stdio::piped())

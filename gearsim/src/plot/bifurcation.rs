@@ -3,7 +3,7 @@
 
 use super::axes::{AxesStyle, backend_error, draw_axes};
 use super::{PlotError, finite_range};
-use crate::analysis::classify::RegimeFamily;
+use geartrain::analysis::classify::RegimeFamily;
 use plotters::prelude::*;
 use std::path::Path;
 

@@ -5,14 +5,14 @@ use crate::analysis_files::{CsvFile, prepare_dir, write_json};
 use crate::case_arg::{CaseArg, check_omega, load_case_params};
 use crate::cli_error::{CliError, check_divergence_bound, invalid};
 use clap::Args;
+use gearsim::plot::response::{ResponsePanels, draw_response_panels};
+use gearsim::plot::spectrum::{LineMarker, SpectrumChart};
 use geartrain::analysis::gear_point::{GearPoint, STATE};
 use geartrain::analysis::operating_point::PointRun;
 use geartrain::analysis::spectrum::{
     GEAR_TRAIN_LINES, IdentifiedLine, LineCriteria, Window, amplitude_spectrum, identify_lines,
 };
 use geartrain::dynamics::FourPlanetModel;
-use geartrain::plot::response::{ResponsePanels, draw_response_panels};
-use geartrain::plot::spectrum::{LineMarker, SpectrumChart};
 use serde::Serialize;
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};

@@ -4,8 +4,8 @@
 
 use crate::output::{CliError, ensure_dir, load_params, write_csv};
 use crate::stiffness::{FlashArg, case_params, tables_for};
+use gearsim::plot::{LegendPosition, LineChart, Series, draw_line_chart};
 use geartrain::params::GearTrainParams;
-use geartrain::plot::{LegendPosition, LineChart, Series, draw_line_chart};
 use geartrain::tables::MeshId;
 use std::path::{Path, PathBuf};
 

@@ -19,6 +19,7 @@
 use crate::analysis_files::{CsvFile, prepare_dir, write_json};
 use crate::cli_error::{CliError, check_divergence_bound, invalid};
 use clap::{Args, ValueEnum};
+use gearsim::plot::spectrum::{LineMarker, SpectrumChart, draw_spectrum};
 use geartrain::analysis::cases::CASE_C_CRACK_ANGLE_DEG;
 use geartrain::analysis::gear_point::GearPoint;
 use geartrain::analysis::operating_point::{Divergence, LyapunovMode};
@@ -28,7 +29,6 @@ use geartrain::analysis::spectrum::{
 };
 use geartrain::dynamics::MeshOutput;
 use geartrain::params::{Crack, GearTrainParams, ThermalMode};
-use geartrain::plot::spectrum::{LineMarker, SpectrumChart, draw_spectrum};
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::f64::consts::PI;

@@ -1,10 +1,10 @@
 //! Errors of the analysis subcommands and their exit codes (the policy of `gearsim --help`): bad input and a run
 //! that stopped early (diverged, samples so far written) → 2; an internal or unexpected failure → 1.
 
+use gearsim::plot::PlotError;
 use geartrain::analysis::gear_point::GearPointError;
 use geartrain::dynamics::DynamicsError;
 use geartrain::params::ParamError;
-use geartrain::plot::PlotError;
 use std::path::PathBuf;
 use thiserror::Error;
 

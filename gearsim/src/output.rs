@@ -1,7 +1,7 @@
 //! Shared pieces of the subcommands: the error type, parameter loading and file writers.
 
+use gearsim::plot::PlotError;
 use geartrain::params::{GearTrainParams, ParamError};
-use geartrain::plot::PlotError;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use thiserror::Error;

@@ -2,8 +2,8 @@
 
 use crate::output::{CliError, ensure_dir, load_params, write_csv, write_json};
 use clap::ValueEnum;
+use gearsim::plot::{LineChart, Series, draw_line_chart};
 use geartrain::params::{Crack, GearTrainParams, ThermalMode};
-use geartrain::plot::{LineChart, Series, draw_line_chart};
 use geartrain::stiffness::TrainStiffness;
 use geartrain::stiffness::foundation::SAINSOT_P_RANGE;
 use geartrain::tables::{MeshId, MeshTable, TrainTables, build_tables};

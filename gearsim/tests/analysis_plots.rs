@@ -1,13 +1,13 @@
 //! The analysis plots draw PNGs from synthetic data and refuse empty data with a clear error.
 
+use gearsim::plot::bifurcation::{BifurcationDiagram, draw_bifurcation};
+use gearsim::plot::campbell::{CampbellDiagram, ExcitationOrder, crossings, draw_campbell};
+use gearsim::plot::response::{ResponsePanels, draw_response_panels};
+use gearsim::plot::spectrum::{LineMarker, SpectrumChart, draw_spectrum};
 use geartrain::analysis::classify::RegimeFamily;
 use geartrain::analysis::spectrum::{
     GEAR_TRAIN_LINES, LineCriteria, Window, amplitude_spectrum, identify_lines,
 };
-use geartrain::plot::bifurcation::{BifurcationDiagram, draw_bifurcation};
-use geartrain::plot::campbell::{CampbellDiagram, ExcitationOrder, crossings, draw_campbell};
-use geartrain::plot::response::{ResponsePanels, draw_response_panels};
-use geartrain::plot::spectrum::{LineMarker, SpectrumChart, draw_spectrum};
 use std::f64::consts::PI;
 use std::path::PathBuf;
 

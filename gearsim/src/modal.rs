@@ -5,10 +5,10 @@ use crate::analysis_files::{CsvFile, prepare_dir};
 use crate::case_arg::{CaseArg, load_case_params};
 use crate::cli_error::CliError;
 use clap::Args;
+use gearsim::plot::campbell::{CampbellDiagram, ExcitationOrder, crossings, draw_campbell};
 use geartrain::analysis::gear_point::GearPoint;
 use geartrain::analysis::spectrum::{ORDER_F_II, ORDER_F_SP};
 use geartrain::dynamics::modal::{ModalAnalysis, modal_analysis};
-use geartrain::plot::campbell::{CampbellDiagram, ExcitationOrder, crossings, draw_campbell};
 use std::path::{Path, PathBuf};
 
 #[derive(Args, Debug)]

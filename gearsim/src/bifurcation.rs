@@ -7,6 +7,7 @@ use crate::analysis_files::{CsvFile, prepare_dir, write_json};
 use crate::case_arg::{CaseArg, load_case_params};
 use crate::cli_error::{CliError, check_divergence_bound, invalid};
 use clap::{Args, ValueEnum};
+use gearsim::plot::bifurcation::{BifurcationDiagram, draw_bifurcation};
 use geartrain::analysis::classify::Regime;
 use geartrain::analysis::gear_point::GearPoint;
 use geartrain::analysis::gear_sweep::{RegimeRow, sweep_gear_train};
@@ -15,7 +16,6 @@ use geartrain::analysis::intervals::{
     reference_intervals,
 };
 use geartrain::analysis::sweep::{Direction, ParameterRange, SweepParams};
-use geartrain::plot::bifurcation::{BifurcationDiagram, draw_bifurcation};
 use serde::Serialize;
 use std::io::BufRead;
 use std::path::{Path, PathBuf};
