@@ -982,10 +982,7 @@ impl GearTrainParams {
     /// Loads a parameter set from a `.toml` or `.json` file and validates it.
     pub fn load(path: impl AsRef<Path>) -> Result<Self, ParamError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|e| ParamError::Io {
-            path: path.to_path_buf(),
-            message: e.to_string(),
-        })?;
+        let text = read_parameter_file(path)?;
         let parse_error = |message: String| ParamError::Parse {
             path: path.to_path_buf(),
             message: message.trim_end().to_string(),
@@ -1116,6 +1113,77 @@ pub fn roughness_in_unit(roughness: f64, unit: RoughnessUnit) -> f64 {
     match unit {
         RoughnessUnit::MicroInch => roughness / 25.4e-9,
         RoughnessUnit::Micrometre => roughness * 1e6,
+    }
+}
+
+/// The largest parameter file [bytes] that [`GearTrainParams::load`] reads. A full parameter set is a few KiB; the
+/// cap keeps a wrong path (a device, an endless file) from consuming the memory of the process that loads it.
+pub const MAX_PARAMETER_FILE_BYTES: u64 = 1 << 20;
+
+/// The contents of a parameter file: a regular file (after symbolic links) of at most
+/// [`MAX_PARAMETER_FILE_BYTES`], valid UTF-8. Devices, FIFOs, sockets and directories are refused before they are
+/// read; the file is opened non-blocking, so a FIFO put in place after the check cannot block the open either, and
+/// the read stops one byte past the cap whatever the file claims its size is.
+fn read_parameter_file(path: &Path) -> Result<String, ParamError> {
+    use std::io::Read;
+    let io_error = |message: String| ParamError::Io {
+        path: path.to_path_buf(),
+        message,
+    };
+    let check_kind = |metadata: &std::fs::Metadata| {
+        if metadata.is_file() {
+            Ok(())
+        } else {
+            Err(io_error(format!(
+                "is not a regular file (it is {}); a parameter file must be a regular .toml or .json file",
+                file_kind(&metadata.file_type())
+            )))
+        }
+    };
+    check_kind(&std::fs::metadata(path).map_err(|e| io_error(e.to_string()))?)?;
+    let mut options = std::fs::OpenOptions::new();
+    options.read(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        options.custom_flags(libc::O_NONBLOCK);
+    }
+    let file = options.open(path).map_err(|e| io_error(e.to_string()))?;
+    check_kind(&file.metadata().map_err(|e| io_error(e.to_string()))?)?;
+    let mut bytes = Vec::new();
+    file.take(MAX_PARAMETER_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| io_error(e.to_string()))?;
+    if bytes.len() as u64 > MAX_PARAMETER_FILE_BYTES {
+        return Err(io_error(format!(
+            "is larger than the limit of {MAX_PARAMETER_FILE_BYTES} bytes (1 MiB) for a parameter file"
+        )));
+    }
+    String::from_utf8(bytes).map_err(|e| io_error(format!("is not valid UTF-8 text: {e}")))
+}
+
+/// A readable name of a file type, for the error of [`read_parameter_file`].
+fn file_kind(kind: &std::fs::FileType) -> &'static str {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        if kind.is_char_device() {
+            return "a character device";
+        }
+        if kind.is_block_device() {
+            return "a block device";
+        }
+        if kind.is_fifo() {
+            return "a FIFO";
+        }
+        if kind.is_socket() {
+            return "a socket";
+        }
+    }
+    if kind.is_dir() {
+        "a directory"
+    } else {
+        "not a regular file"
     }
 }
 

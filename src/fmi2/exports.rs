@@ -5,7 +5,10 @@
 //! from an importer is rejected instead of being undefined behaviour.
 #![allow(clippy::missing_safety_doc)] // the safety contract of every export is the FMI 2.0 standard
 
-use super::boundary::{dispatch, ffi_boundary, try_slice, try_slice_mut};
+use super::boundary::{
+    ArgumentError, MAX_ARRAY_ELEMENTS, MAX_STATE_BYTES, copy_string, dispatch, ffi_boundary,
+    try_slice, try_slice_mut,
+};
 use super::description::{GUID, Kind, MODEL_IDENTIFIER};
 use super::instance::{Call, ModelInstance, SavedState};
 use super::logger::Logger;
@@ -14,17 +17,21 @@ use super::state::{deserialize, serialize};
 use super::status::{Fmi2Error, Fmi2Res, Fmi2Result};
 use super::sys::*;
 use super::variables::Value;
-use std::ffi::{CStr, c_char, c_int};
-
-/// A copy of an importer string (valid only during the call); NULL → `None`.
-unsafe fn copy_string(s: fmi2String) -> Option<String> {
-    // SAFETY: FMI strings are NUL-terminated and valid for the duration of the call.
-    (!s.is_null()).then(|| unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned())
-}
+use std::ffi::{c_char, c_int};
 
 /// Log a NULL-argument error and fail.
 fn null_argument(instance: &ModelInstance, call: Call, argument: &str) -> Fmi2Result {
-    instance.error(&format!("{}: {argument} is NULL", call.name()))
+    bad_argument(instance, call, argument, ArgumentError::Null)
+}
+
+/// Log why an array or string argument was refused (NULL, too long) and fail.
+fn bad_argument(
+    instance: &ModelInstance,
+    call: Call,
+    argument: &str,
+    error: ArgumentError,
+) -> Fmi2Result {
+    instance.error(&format!("{}: {argument} {error}", call.name()))
 }
 
 /// `fmi2GetTypesPlatform`: the static string "default".
@@ -49,14 +56,15 @@ pub unsafe extern "C" fn fmi2_set_debug_logging(
 ) -> fmi2Status {
     unsafe {
         dispatch(c, Call::SetDebugLogging, |inst| {
-            let Some(categories) = try_slice(categories, n_categories) else {
-                return null_argument(inst, Call::SetDebugLogging, "categories");
+            let categories = match try_slice(categories, n_categories, MAX_ARRAY_ELEMENTS) {
+                Ok(categories) => categories,
+                Err(e) => return bad_argument(inst, Call::SetDebugLogging, "categories", e),
             };
             let mut names = Vec::with_capacity(categories.len());
             for &category in categories {
                 match copy_string(category) {
-                    Some(name) => names.push(name),
-                    None => return null_argument(inst, Call::SetDebugLogging, "a category"),
+                    Ok(name) => names.push(name),
+                    Err(e) => return bad_argument(inst, Call::SetDebugLogging, "a category", e),
                 }
             }
             inst.set_debug_logging(logging_on != fmi2False, &names)
@@ -96,8 +104,9 @@ pub unsafe extern "C" fn fmi2_instantiate(
             );
             std::ptr::null_mut()
         };
-        let Some(name) = name else {
-            return fail("instanceName is NULL".into());
+        let name = match name {
+            Ok(name) => name,
+            Err(e) => return fail(format!("instanceName {e}")),
         };
         if fmu_type != fmi2Type::fmi2CoSimulation as c_int {
             return fail(format!(
@@ -105,15 +114,20 @@ pub unsafe extern "C" fn fmi2_instantiate(
             ));
         }
         match copy_string(fmu_guid) {
-            None => return fail("fmuGUID is NULL".into()),
-            Some(guid) if !ModelInstance::guid_matches(&guid) => {
+            Err(e) => return fail(format!("fmuGUID {e}")),
+            Ok(guid) if !ModelInstance::guid_matches(&guid) => {
                 return fail(format!(
                     "fmuGUID {guid} does not match this FMU's GUID {GUID}"
                 ));
             }
-            Some(_) => {}
+            Ok(_) => {}
         }
-        let resources = match resource_directory(copy_string(fmu_resource_location).as_deref()) {
+        let location = match copy_string(fmu_resource_location) {
+            Ok(location) => Some(location),
+            Err(ArgumentError::Null) => None,
+            Err(e) => return fail(format!("fmuResourceLocation {e}")),
+        };
+        let resources = match resource_directory(location.as_deref()) {
             Ok(dir) => dir,
             Err(message) => return fail(message),
         };
@@ -214,8 +228,9 @@ macro_rules! get_set {
         pub unsafe extern "C" fn $get_fn(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut $ty) -> fmi2Status {
             unsafe {
                 dispatch(c, $get_call, |inst| {
-                    let (Some(vrs), Some(out)) = (try_slice(vr, nvr), try_slice_mut(value, nvr)) else {
-                        return null_argument(inst, $get_call, "vr or value");
+                    let (vrs, out) = match (try_slice(vr, nvr, MAX_ARRAY_ELEMENTS), try_slice_mut(value, nvr, MAX_ARRAY_ELEMENTS)) {
+                        (Ok(vrs), Ok(out)) => (vrs, out),
+                        (Err(e), _) | (_, Err(e)) => return bad_argument(inst, $get_call, "vr or value", e),
                     };
                     inst.get($get_call, $kind, vrs, |k, $v| out[k] = $to_c)
                 })
@@ -227,8 +242,9 @@ macro_rules! get_set {
         pub unsafe extern "C" fn $set_fn(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const $ty) -> fmi2Status {
             unsafe {
                 dispatch(c, $set_call, |inst| {
-                    let (Some(vrs), Some(values)) = (try_slice(vr, nvr), try_slice(value, nvr)) else {
-                        return null_argument(inst, $set_call, "vr or value");
+                    let (vrs, values) = match (try_slice(vr, nvr, MAX_ARRAY_ELEMENTS), try_slice(value, nvr, MAX_ARRAY_ELEMENTS)) {
+                        (Ok(vrs), Ok(values)) => (vrs, values),
+                        (Err(e), _) | (_, Err(e)) => return bad_argument(inst, $set_call, "vr or value", e),
                     };
                     inst.set($set_call, $kind, vrs, |k| {
                         let $x = values[k];
@@ -296,8 +312,14 @@ pub unsafe extern "C" fn fmi2_get_string(
 ) -> fmi2Status {
     unsafe {
         dispatch(c, Call::GetString, |inst| {
-            let (Some(vrs), Some(out)) = (try_slice(vr, nvr), try_slice_mut(value, nvr)) else {
-                return null_argument(inst, Call::GetString, "vr or value");
+            let (vrs, out) = match (
+                try_slice(vr, nvr, MAX_ARRAY_ELEMENTS),
+                try_slice_mut(value, nvr, MAX_ARRAY_ELEMENTS),
+            ) {
+                (Ok(vrs), Ok(out)) => (vrs, out),
+                (Err(e), _) | (_, Err(e)) => {
+                    return bad_argument(inst, Call::GetString, "vr or value", e);
+                }
             };
             let pointers = inst.get_strings(vrs)?;
             out.copy_from_slice(&pointers);
@@ -316,14 +338,20 @@ pub unsafe extern "C" fn fmi2_set_string(
 ) -> fmi2Status {
     unsafe {
         dispatch(c, Call::SetString, |inst| {
-            let (Some(vrs), Some(values)) = (try_slice(vr, nvr), try_slice(value, nvr)) else {
-                return null_argument(inst, Call::SetString, "vr or value");
+            let (vrs, values) = match (
+                try_slice(vr, nvr, MAX_ARRAY_ELEMENTS),
+                try_slice(value, nvr, MAX_ARRAY_ELEMENTS),
+            ) {
+                (Ok(vrs), Ok(values)) => (vrs, values),
+                (Err(e), _) | (_, Err(e)) => {
+                    return bad_argument(inst, Call::SetString, "vr or value", e);
+                }
             };
             let mut strings = Vec::with_capacity(nvr);
             for &s in values {
                 match copy_string(s) {
-                    Some(s) => strings.push(s),
-                    None => return null_argument(inst, Call::SetString, "a string value"),
+                    Ok(s) => strings.push(s),
+                    Err(e) => return bad_argument(inst, Call::SetString, "a string value", e),
                 }
             }
             inst.set(Call::SetString, Kind::String, vrs, |k| {
@@ -426,8 +454,9 @@ pub unsafe extern "C" fn fmi2_serialize_fmu_state(
                     bytes.len()
                 ));
             }
-            let Some(out) = try_slice_mut(serialized_state as *mut u8, bytes.len()) else {
-                return null_argument(inst, Call::SerializeFMUstate, "serializedState");
+            let out = match try_slice_mut(serialized_state as *mut u8, bytes.len(), usize::MAX) {
+                Ok(out) => out,
+                Err(e) => return bad_argument(inst, Call::SerializeFMUstate, "serializedState", e),
             };
             out.copy_from_slice(&bytes);
             Ok(Fmi2Res::OK)
@@ -446,15 +475,14 @@ pub unsafe extern "C" fn fmi2_deserialize_fmu_state(
 ) -> fmi2Status {
     unsafe {
         dispatch(c, Call::DeSerializeFMUstate, |inst| {
-            let (Some(bytes), false) = (
-                try_slice(serialized_state as *const u8, size),
-                state.is_null(),
-            ) else {
-                return null_argument(
-                    inst,
-                    Call::DeSerializeFMUstate,
-                    "serializedState or FMUstate",
-                );
+            if state.is_null() {
+                return null_argument(inst, Call::DeSerializeFMUstate, "FMUstate");
+            }
+            let bytes = match try_slice(serialized_state as *const u8, size, MAX_STATE_BYTES) {
+                Ok(bytes) => bytes,
+                Err(e) => {
+                    return bad_argument(inst, Call::DeSerializeFMUstate, "serializedState", e);
+                }
             };
             match deserialize(bytes) {
                 Ok(saved) => {
