@@ -8,13 +8,12 @@
 //! When one of these fails: edit `modelDescription/modelDescription.xml` first, then `src/fmi2/variables.rs` /
 //! `src/cosim.rs` (see `modelDescription/README.md`).
 
-#[path = "../build/model_description.rs"]
-#[allow(dead_code)]
-mod model_description;
-
+use fmi_build as model_description;
 use geartrain::cosim;
 use geartrain_fmu::fmi2::description::{self as generated, Causality, Kind, Start, VARIABLES};
-use geartrain_fmu::fmi2::variables::{Value, VariableIndex, VariableStore};
+use geartrain_fmu::fmi2::variables::{
+    GearTrainValues, OutputSlots as VariableIndex, Value, VariableStore,
+};
 use std::collections::BTreeSet;
 
 const XML_PATH: &str = concat!(

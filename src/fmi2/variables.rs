@@ -1,13 +1,19 @@
-//! The values of the inputs and parameters as the importer set them, the lookup from value references to variables,
-//! and the translation into the plain values of [`geartrain::cosim`] (and back for the outputs).
+//! GearTrain's reading of the values the importer set (the generic store of the `fmi` layer): the lookup from
+//! output variables to the co-simulation's output slots, and the translation into the plain values of
+//! [`geartrain::cosim`] (and back for the parameters in use).
 
 use super::description::*;
+use super::slave::GearTrainSlave;
 use geartrain::cosim::{
     self, Configuration, EffectiveParameters, Excitation, FrictionChoice, Inputs, Outputs,
     Overrides, SolverSettings, ThermalChoice,
 };
-use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
+
+pub use fmi::variables::{Value, VariableIndex};
+
+/// The importer's values of the GearTrain variables.
+pub type VariableStore = fmi::variables::VariableStore<GearTrainSlave>;
 
 /// Where the value of an output variable comes from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -16,180 +22,58 @@ pub enum OutputSlot {
     Contact(usize),
 }
 
-/// The variable of a value reference, per access kind: a dense table `vr → index + 1` (0 = none), so that a lookup
-/// on the hot `fmi2GetReal` path costs one load.
+/// Per variable of [`VARIABLES`]: the co-simulation slot of each output.
 #[derive(Debug, Clone)]
-pub struct VariableIndex {
-    real: Vec<u32>,
-    integer: Vec<u32>,
-    boolean: Vec<u32>,
-    string: Vec<u32>,
-    /// Per variable: the output slot, for outputs.
-    outputs: Vec<Option<OutputSlot>>,
-}
+pub struct OutputSlots(Vec<Option<OutputSlot>>);
 
-impl VariableIndex {
-    /// Build the tables from [`VARIABLES`]. Fails (naming the variable) when an output has no co-simulation value,
-    /// which the drift test also checks.
+impl OutputSlots {
+    /// Fails (naming the variable) when an output has no co-simulation value, which the drift test also checks.
     pub fn new() -> Result<Self, String> {
-        let mut index = VariableIndex {
-            real: Vec::new(),
-            integer: Vec::new(),
-            boolean: Vec::new(),
-            string: Vec::new(),
-            outputs: vec![None; VARIABLES.len()],
-        };
+        let mut slots = vec![None; VARIABLES.len()];
         for (i, v) in VARIABLES.iter().enumerate() {
-            let table = match v.kind {
-                Kind::Real => &mut index.real,
-                Kind::Integer | Kind::Enumeration => &mut index.integer,
-                Kind::Boolean => &mut index.boolean,
-                Kind::String => &mut index.string,
-            };
-            let vr = v.value_reference as usize;
-            if table.len() <= vr {
-                table.resize(vr + 1, 0);
-            }
-            table[vr] = i as u32 + 1;
             if v.causality == Causality::Output {
                 let slot = match v.kind {
                     Kind::Real => cosim::real_output_slot(v.name).map(OutputSlot::Real),
                     _ => cosim::integer_output_slot(v.name).map(OutputSlot::Contact),
                 };
-                index.outputs[i] = Some(slot.ok_or_else(|| {
+                slots[i] = Some(slot.ok_or_else(|| {
                     format!("output variable \"{}\" has no value in the co-simulation facade (cosim.rs)", v.name)
                 })?);
             }
         }
-        Ok(index)
+        Ok(OutputSlots(slots))
     }
 
-    /// The index into [`VARIABLES`] of the variable with this value reference, read with `accessor`'s functions.
-    pub fn find(&self, accessor: Kind, vr: u32) -> Option<usize> {
-        let table = match accessor {
-            Kind::Real => &self.real,
-            Kind::Integer | Kind::Enumeration => &self.integer,
-            Kind::Boolean => &self.boolean,
-            Kind::String => &self.string,
-        };
-        match table.get(vr as usize) {
-            Some(&i) if i > 0 => Some(i as usize - 1),
-            _ => None,
-        }
+    /// No slot at all (only a stand-in: [`OutputSlots::new`] succeeds once `fmi2Instantiate` has checked it).
+    pub fn empty() -> Self {
+        OutputSlots(vec![None; VARIABLES.len()])
     }
 
     /// The output slot of variable `i`, if it is an output.
-    pub fn output_slot(&self, i: usize) -> Option<OutputSlot> {
-        self.outputs[i]
+    pub fn get(&self, i: usize) -> Option<OutputSlot> {
+        self.0.get(i).copied().flatten()
     }
 }
 
-/// One value of any FMI type.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub enum Value {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
-    String(String),
-}
-
-/// The current values of all inputs and parameters (entries of other variables are unused), and whether the
-/// importer set each parameter explicitly (an explicitly set parameter overrides the value of `params_file`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct VariableStore {
-    values: Vec<Value>,
-    set_explicitly: Vec<bool>,
-}
-
-fn start_value(v: &VariableInfo) -> Value {
-    match v.start {
-        Start::Real(x) => Value::Real(x),
-        Start::Integer(n) => Value::Integer(n),
-        Start::Boolean(b) => Value::Boolean(b),
-        Start::String(s) => Value::String(s.to_string()),
-        Start::None => match v.kind {
-            Kind::Real => Value::Real(0.0),
-            Kind::Integer | Kind::Enumeration => Value::Integer(0),
-            Kind::Boolean => Value::Boolean(false),
-            Kind::String => Value::String(String::new()),
-        },
-    }
-}
-
-/// Index of a variable by value reference within the table (for the fixed variables this module reads).
-fn position(vr: u32, kind: Kind) -> usize {
-    VARIABLES
-        .iter()
-        .position(|v| v.value_reference == vr && v.kind.accessed_as(kind))
-        .unwrap_or_else(|| {
-            panic!("value reference {vr} of kind {kind:?} is not in modelDescription.xml")
-        })
-}
-
-impl Default for VariableStore {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
-impl VariableStore {
-    /// All start values of the model description.
-    pub fn new() -> Self {
-        VariableStore {
-            values: VARIABLES.iter().map(start_value).collect(),
-            set_explicitly: vec![false; VARIABLES.len()],
-        }
-    }
-
-    /// The stored value of variable `i`.
-    pub fn get(&self, i: usize) -> &Value {
-        &self.values[i]
-    }
-
-    /// Store an importer-set value of variable `i`.
-    pub fn set(&mut self, i: usize, value: Value) {
-        self.values[i] = value;
-        self.set_explicitly[i] = true;
-    }
-
-    fn real(&self, vr: u32) -> f64 {
-        match self.values[position(vr, Kind::Real)] {
-            Value::Real(x) => x,
-            _ => unreachable!("value reference {vr} is a Real"),
-        }
-    }
-
-    fn integer(&self, vr: u32) -> i32 {
-        match self.values[position(vr, Kind::Integer)] {
-            Value::Integer(n) => n,
-            _ => unreachable!("value reference {vr} is an Integer"),
-        }
-    }
-
-    fn boolean(&self, vr: u32) -> bool {
-        match self.values[position(vr, Kind::Boolean)] {
-            Value::Boolean(b) => b,
-            _ => unreachable!("value reference {vr} is a Boolean"),
-        }
-    }
-
-    fn string(&self, vr: u32) -> &str {
-        match &self.values[position(vr, Kind::String)] {
-            Value::String(s) => s,
-            _ => unreachable!("value reference {vr} is a String"),
-        }
-    }
-
-    fn explicit(&self, vr: u32, kind: Kind) -> bool {
-        self.set_explicitly[position(vr, kind)]
-    }
-
-    fn real_override(&self, vr: u32) -> Option<f64> {
-        self.explicit(vr, Kind::Real).then(|| self.real(vr))
-    }
-
+/// GearTrain's view of the stored values.
+pub trait GearTrainValues {
     /// The co-simulation inputs.
-    pub fn inputs(&self) -> Inputs {
+    fn inputs(&self) -> Inputs;
+    /// The integrator settings.
+    fn solver(&self, experiment_tolerance: Option<f64>) -> SolverSettings;
+    /// The configuration of a new co-simulation.
+    fn configuration(
+        &self,
+        resources: Option<&Path>,
+        experiment_tolerance: Option<f64>,
+    ) -> Result<Configuration, String>;
+    /// Store the parameter values in use.
+    fn write_back(&mut self, effective: &EffectiveParameters);
+}
+
+impl GearTrainValues for VariableStore {
+    /// The co-simulation inputs.
+    fn inputs(&self) -> Inputs {
         Inputs {
             input_torque: self.real(VR_T_IN),
             output_torque: self.real(VR_T_OUT),
@@ -202,7 +86,7 @@ impl VariableStore {
 
     /// The integrator settings: `solver.rtol` = 0 means "the tolerance of `fmi2SetupExperiment`", and without
     /// one the `<DefaultExperiment>` tolerance.
-    pub fn solver(&self, experiment_tolerance: Option<f64>) -> SolverSettings {
+    fn solver(&self, experiment_tolerance: Option<f64>) -> SolverSettings {
         let rtol = match self.real(VR_SOLVER_RTOL) {
             x if x > 0.0 => x,
             _ => experiment_tolerance.or(DEFAULT_TOLERANCE).unwrap_or(1e-6),
@@ -216,7 +100,7 @@ impl VariableStore {
 
     /// The configuration of a new co-simulation. `params_file` is resolved against the FMU's resources
     /// directory when it is relative.
-    pub fn configuration(
+    fn configuration(
         &self,
         resources: Option<&Path>,
         experiment_tolerance: Option<f64>,
@@ -297,10 +181,9 @@ impl VariableStore {
 
     /// After the co-simulation is built, store the parameter values in use, so that the getters report what the
     /// model runs with (e.g. the values of `params_file`). The explicit-set marks are kept.
-    pub fn write_back(&mut self, effective: &EffectiveParameters) {
+    fn write_back(&mut self, effective: &EffectiveParameters) {
         let mut put = |vr: u32, kind: Kind, value: Value| {
-            let i = position(vr, kind);
-            self.values[i] = value;
+            self.replace(VariableStore::position(vr, kind), value);
         };
         put(VR_FLASH, Kind::Boolean, Value::Boolean(effective.flash));
         let thermal = match effective.thermal_mode {
@@ -356,58 +239,4 @@ pub fn output_value(outputs: &Outputs, slot: OutputSlot) -> Value {
         OutputSlot::Real(k) => Value::Real(outputs.real[k]),
         OutputSlot::Contact(m) => Value::Integer(outputs.contact[m] as i32),
     }
-}
-
-/// Check a value against the variable's type rules before it is stored: finite, inside [min, max], an
-/// enumeration item. The message names the variable, the value and the allowed range.
-pub fn check_value(v: &VariableInfo, value: &Value) -> Result<(), String> {
-    let range = || {
-        format!(
-            "[{}, {}]",
-            v.min.map_or("-inf".to_string(), |m| format!("{m}")),
-            v.max.map_or("inf".to_string(), |m| format!("{m}"))
-        )
-    };
-    let unit = if v.unit.is_empty() || v.unit == "1" {
-        String::new()
-    } else {
-        format!(" {}", v.unit)
-    };
-    match value {
-        Value::Real(x) => {
-            if !x.is_finite() {
-                return Err(format!(
-                    "{} = {x} is not a finite number (allowed range {}{unit})",
-                    v.name,
-                    range()
-                ));
-            }
-            if v.min.is_some_and(|m| *x < m) || v.max.is_some_and(|m| *x > m) {
-                return Err(format!(
-                    "{} = {x}{unit} is outside the allowed range {}{unit}",
-                    v.name,
-                    range()
-                ));
-            }
-        }
-        Value::Integer(n) => {
-            let x = f64::from(*n);
-            if v.kind == Kind::Enumeration {
-                if !v.items.contains(n) {
-                    return Err(format!(
-                        "{} = {n} is not an item of its enumeration (allowed: {:?})",
-                        v.name, v.items
-                    ));
-                }
-            } else if v.min.is_some_and(|m| x < m) || v.max.is_some_and(|m| x > m) {
-                return Err(format!(
-                    "{} = {n} is outside the allowed range {}",
-                    v.name,
-                    range()
-                ));
-            }
-        }
-        Value::Boolean(_) | Value::String(_) => {}
-    }
-    Ok(())
 }

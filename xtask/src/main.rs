@@ -11,9 +11,7 @@
 //! resources/README.txt                      (how params_file finds files here)
 //! ```
 
-#[path = "../../build/model_description.rs"]
-#[allow(dead_code)]
-mod model_description;
+use fmi_build as model_description;
 
 use std::io::{BufRead, BufReader, Write};
 use std::path::{Path, PathBuf};

@@ -3,8 +3,7 @@
 //! Categories come from `<LogCategories>`; `fmi2SetDebugLogging` switches them. Errors and fatal errors are
 //! logged even when debug logging is off, because they explain a failed call.
 
-use super::description::LOG_CATEGORIES;
-use super::sys::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
+use crate::sys::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
 use std::ffi::CString;
 
 /// Where the log messages of one instance go.
@@ -13,7 +12,9 @@ pub struct Logger {
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
     logging_on: bool,
-    /// Per entry of `LOG_CATEGORIES`: switched on by `fmi2SetDebugLogging`.
+    /// The model's `<LogCategories>`.
+    categories: &'static [&'static str],
+    /// Per entry of `categories`: switched on by `fmi2SetDebugLogging`.
     enabled: Vec<bool>,
 }
 
@@ -35,19 +36,21 @@ pub fn c_string(text: &str) -> CString {
 
 impl Logger {
     /// A logger over the importer's callback (`None` = messages are dropped). Debug logging starts as requested by
-    /// `fmi2Instantiate(..., loggingOn)`, with every category enabled.
+    /// `fmi2Instantiate(..., loggingOn)`, with every one of `categories` enabled.
     pub fn new(
         callback: fmi2CallbackLogger,
         environment: fmi2ComponentEnvironment,
         instance_name: &str,
         logging_on: bool,
+        categories: &'static [&'static str],
     ) -> Self {
         Logger {
             callback,
             environment,
             instance_name: c_string(instance_name),
             logging_on,
-            enabled: vec![true; LOG_CATEGORIES.len()],
+            categories,
+            enabled: vec![true; categories.len()],
         }
     }
 
@@ -60,12 +63,12 @@ impl Logger {
     ) -> Result<(), String> {
         let mut indices = Vec::with_capacity(categories.len());
         for name in categories {
-            match LOG_CATEGORIES.iter().position(|c| c == name) {
+            match self.categories.iter().position(|c| c == name) {
                 Some(i) => indices.push(i),
                 None => {
                     return Err(format!(
                         "fmi2SetDebugLogging: unknown log category \"{name}\" (known: {})",
-                        LOG_CATEGORIES.join(", ")
+                        self.categories.join(", ")
                     ));
                 }
             }
@@ -90,7 +93,8 @@ impl Logger {
             return true;
         }
         self.logging_on
-            && LOG_CATEGORIES
+            && self
+                .categories
                 .iter()
                 .position(|c| *c == category)
                 .is_some_and(|i| self.enabled[i])

@@ -3,11 +3,11 @@
 
 use std::ffi::{c_char, c_int, c_uint, c_void};
 
-/// Opaque pointer to one FMU instance (a `Box<ModelInstance>` here).
+/// Opaque pointer to one FMU instance (a `Box<ModelInstance<M>>` here).
 pub type fmi2Component = *mut c_void;
 /// Pointer to the importer's environment, passed back to the callbacks.
 pub type fmi2ComponentEnvironment = *mut c_void;
-/// Opaque pointer to a saved FMU state (a `Box<SavedState>` here).
+/// Opaque pointer to a saved FMU state (a `Box<SavedState<M>>` here).
 pub type fmi2FMUstate = *mut c_void;
 pub type fmi2ValueReference = c_uint;
 pub type fmi2Real = f64;

@@ -1,12 +1,48 @@
-//! The model description as data: parse `modelDescription/modelDescription.xml` (serde-xml-rs), check it against the
-//! FMI 2.0 rules that importers enforce, and generate the Rust variable table.
+//! The model description as data: parse an FMU crate's `modelDescription/modelDescription.xml` (serde-xml-rs),
+//! check it against the FMI 2.0 rules that importers enforce, and generate the Rust variable table that the `fmi`
+//! layer reads.
 //!
-//! Used by `build.rs` (a broken rule fails the build with a message naming the variable) and by
-//! `tests/model_description.rs` (which feeds it broken variants of the file and checks the messages).
+//! Used by every FMU crate's `build.rs` through [`build`] (a broken rule fails the build with a message naming the
+//! variable), by `xtask` (packaging and documentation) and by `tests/model_description.rs` (which feeds it broken
+//! variants of the file and checks the messages).
 
 use serde::Deserialize;
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// The whole job of an FMU crate's build script: read `xml` (relative to the crate), check it, and write
+/// `$OUT_DIR/model_description.rs`, which the crate includes after `use fmi::description::*;`. A broken rule
+/// ends the build with one line per rule and the file to edit.
+pub fn build(xml: &str) {
+    println!("cargo:rerun-if-changed={xml}");
+    let fail = |lines: Vec<String>| -> ! {
+        eprintln!("error: {xml} breaks {} FMI 2.0 rule(s):", lines.len());
+        for line in &lines {
+            eprintln!("  - {line}");
+        }
+        eprintln!(
+            "Edit {xml} (see {}).",
+            Path::new(xml).with_file_name("README.md").display()
+        );
+        std::process::exit(1);
+    };
+    let checked = read_and_check(Path::new(xml)).unwrap_or_else(|e| fail(e));
+    let code = generate(&checked);
+    let out_dir =
+        PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR for build scripts"));
+    let path = out_dir.join("model_description.rs");
+    std::fs::write(&path, code)
+        .unwrap_or_else(|e| fail(vec![format!("cannot write {}: {e}", path.display())]));
+}
+
+/// Read, parse and check one `modelDescription.xml`; `Err` lists every broken rule.
+pub fn read_and_check(path: &Path) -> Result<CheckedDescription, Vec<String>> {
+    let xml = std::fs::read_to_string(path)
+        .map_err(|e| vec![format!("cannot read {}: {e}", path.display())])?;
+    let md = parse(&xml).map_err(|e| vec![e])?;
+    check(&md)
+}
 
 /// `<fmiModelDescription>`: only the parts this FMU uses are mapped; unknown attributes are ignored here and left
 /// to the XSD validators (FMPy, fmutool).
@@ -347,9 +383,38 @@ fn parse_number(base: BaseType, text: &str) -> Result<f64, String> {
 }
 
 /// Check every rule; `Err` carries one line per broken rule, each naming the variable (or the element).
+///
+/// Each step below checks one part of the file and adds its broken rules to `errors`; a new rule is one more
+/// function called from here.
 pub fn check(md: &ModelDescription) -> Result<CheckedDescription, Vec<String>> {
     let mut errors = Vec::new();
+    check_header(md, &mut errors);
+    let model_identifier = check_co_simulation(md, &mut errors);
+    check_default_experiment(md, &mut errors);
+    let units = declared_units(md, &mut errors);
+    let enumerations = declared_enumerations(md, &mut errors);
+    let log_categories = declared_log_categories(md, &mut errors);
+    let variables = check_variables(md, &units, &enumerations, &mut errors);
+    check_model_structure(md, &variables, &mut errors);
 
+    if !errors.is_empty() {
+        return Err(errors);
+    }
+    let de = md.default_experiment.as_ref();
+    Ok(CheckedDescription {
+        guid: md.guid.clone(),
+        model_name: md.model_name.clone(),
+        model_identifier,
+        variables,
+        log_categories,
+        enumerations: enumerations.items,
+        default_tolerance: de.and_then(|d| d.tolerance),
+        default_step_size: de.and_then(|d| d.step_size),
+    })
+}
+
+/// `fmiVersion`, `guid`, `variableNamingConvention`, and no `<ModelExchange>`.
+fn check_header(md: &ModelDescription, errors: &mut Vec<String>) {
     if md.fmi_version != "2.0" {
         errors.push(format!(
             "fmiVersion is \"{}\", must be \"2.0\"",
@@ -367,61 +432,65 @@ pub fn check(md: &ModelDescription) -> Result<CheckedDescription, Vec<String>> {
             "<ModelExchange> is declared, but this FMU implements Co-Simulation only".to_string(),
         );
     }
-    let model_identifier = match &md.co_simulation {
-        None => {
-            errors.push("<CoSimulation> is missing".to_string());
-            String::new()
-        }
-        Some(cs) => {
-            if !is_c_identifier(&cs.model_identifier) {
-                errors.push(format!(
-                    "modelIdentifier \"{}\" is not a C identifier",
-                    cs.model_identifier
-                ));
-            }
-            for (flag, value) in [
-                ("canGetAndSetFMUstate", &cs.can_get_and_set_fmu_state),
-                ("canSerializeFMUstate", &cs.can_serialize_fmu_state),
-            ] {
-                if value.as_deref() != Some("true") {
-                    errors.push(format!(
-                        "<CoSimulation {flag}> must be \"true\": the FMU implements it"
-                    ));
-                }
-            }
-            if cs.can_interpolate_inputs.as_deref() == Some("true") {
-                errors.push(
-                    "canInterpolateInputs=\"true\": inputs are held over a step here".to_string(),
-                );
-            }
-            cs.model_identifier.clone()
-        }
-    };
+}
 
-    if let Some(de) = &md.default_experiment {
-        if let (Some(start), Some(stop)) = (de.start_time, de.stop_time)
-            && !(start < stop)
-        {
+/// `<CoSimulation>`: a C-identifier `modelIdentifier` (returned) and the capability flags the layer implements.
+fn check_co_simulation(md: &ModelDescription, errors: &mut Vec<String>) -> String {
+    let Some(cs) = &md.co_simulation else {
+        errors.push("<CoSimulation> is missing".to_string());
+        return String::new();
+    };
+    if !is_c_identifier(&cs.model_identifier) {
+        errors.push(format!(
+            "modelIdentifier \"{}\" is not a C identifier",
+            cs.model_identifier
+        ));
+    }
+    for (flag, value) in [
+        ("canGetAndSetFMUstate", &cs.can_get_and_set_fmu_state),
+        ("canSerializeFMUstate", &cs.can_serialize_fmu_state),
+    ] {
+        if value.as_deref() != Some("true") {
             errors.push(format!(
-                "<DefaultExperiment>: startTime {start} must be before stopTime {stop}"
+                "<CoSimulation {flag}> must be \"true\": the FMU implements it"
             ));
         }
-        if de.step_size.is_some_and(|h| !(h > 0.0))
-            || de.tolerance.is_some_and(|t| !(t > 0.0 && t < 1.0))
-        {
-            errors.push(
-                "<DefaultExperiment>: stepSize must be > 0 and tolerance in (0, 1)".to_string(),
-            );
-        }
-    } else {
+    }
+    if cs.can_interpolate_inputs.as_deref() == Some("true") {
+        errors.push("canInterpolateInputs=\"true\": inputs are held over a step here".to_string());
+    }
+    cs.model_identifier.clone()
+}
+
+/// `<DefaultExperiment>` is present (FMPy takes its step from it) and consistent.
+fn check_default_experiment(md: &ModelDescription, errors: &mut Vec<String>) {
+    let Some(de) = &md.default_experiment else {
         errors.push(
             "<DefaultExperiment> is missing (FMPy takes the communication step from it)"
                 .to_string(),
         );
+        return;
+    };
+    if let (Some(start), Some(stop)) = (de.start_time, de.stop_time)
+        && !(start < stop)
+    {
+        errors.push(format!(
+            "<DefaultExperiment>: startTime {start} must be before stopTime {stop}"
+        ));
     }
+    if de.step_size.is_some_and(|h| !(h > 0.0))
+        || de.tolerance.is_some_and(|t| !(t > 0.0 && t < 1.0))
+    {
+        errors
+            .push("<DefaultExperiment>: stepSize must be > 0 and tolerance in (0, 1)".to_string());
+    }
+}
 
-    // Units and display units.
-    let mut units: BTreeMap<&str, BTreeSet<&str>> = BTreeMap::new();
+/// Unit name → its display units, from `<UnitDefinitions>` (each unit once).
+type Units<'a> = BTreeMap<&'a str, BTreeSet<&'a str>>;
+
+fn declared_units<'a>(md: &'a ModelDescription, errors: &mut Vec<String>) -> Units<'a> {
+    let mut units = Units::new();
     for unit in md.unit_definitions.iter().flat_map(|u| &u.units) {
         let displays = unit.display_units.iter().map(|d| d.name.as_str()).collect();
         if units.insert(unit.name.as_str(), displays).is_some() {
@@ -431,47 +500,63 @@ pub fn check(md: &ModelDescription) -> Result<CheckedDescription, Vec<String>> {
             ));
         }
     }
+    units
+}
 
-    // Enumeration types.
-    let mut enumerations = Vec::new();
-    let mut enum_values: BTreeMap<&str, BTreeSet<i32>> = BTreeMap::new();
+/// The enumeration types of `<TypeDefinitions>`: their items for the generator, their values for the checks.
+struct Enumerations<'a> {
+    items: Vec<(String, Vec<(String, i32, String)>)>,
+    values: BTreeMap<&'a str, BTreeSet<i32>>,
+}
+
+fn declared_enumerations<'a>(
+    md: &'a ModelDescription,
+    errors: &mut Vec<String>,
+) -> Enumerations<'a> {
+    let mut enumerations = Enumerations {
+        items: Vec::new(),
+        values: BTreeMap::new(),
+    };
     for st in md.type_definitions.iter().flat_map(|t| &t.simple_types) {
-        match &st.enumeration {
-            Some(e) => {
-                let mut values = BTreeSet::new();
-                let mut items = Vec::new();
-                for item in &e.items {
-                    if !values.insert(item.value) {
-                        errors.push(format!(
-                            "enumeration \"{}\": value {} is used twice",
-                            st.name, item.value
-                        ));
-                    }
-                    if !is_c_identifier(&item.name) {
-                        errors.push(format!(
-                            "enumeration \"{}\": item \"{}\" is not an identifier",
-                            st.name, item.name
-                        ));
-                    }
-                    items.push((
-                        item.name.clone(),
-                        item.value,
-                        item.description.clone().unwrap_or_default(),
-                    ));
-                }
-                if items.is_empty() {
-                    errors.push(format!("enumeration \"{}\" has no items", st.name));
-                }
-                enum_values.insert(st.name.as_str(), values);
-                enumerations.push((st.name.clone(), items));
-            }
-            None => errors.push(format!(
+        let Some(e) = &st.enumeration else {
+            errors.push(format!(
                 "<SimpleType name=\"{}\">: only Enumeration types are supported by the generator",
                 st.name
-            )),
+            ));
+            continue;
+        };
+        let mut values = BTreeSet::new();
+        let mut items = Vec::new();
+        for item in &e.items {
+            if !values.insert(item.value) {
+                errors.push(format!(
+                    "enumeration \"{}\": value {} is used twice",
+                    st.name, item.value
+                ));
+            }
+            if !is_c_identifier(&item.name) {
+                errors.push(format!(
+                    "enumeration \"{}\": item \"{}\" is not an identifier",
+                    st.name, item.name
+                ));
+            }
+            items.push((
+                item.name.clone(),
+                item.value,
+                item.description.clone().unwrap_or_default(),
+            ));
         }
+        if items.is_empty() {
+            errors.push(format!("enumeration \"{}\" has no items", st.name));
+        }
+        enumerations.values.insert(st.name.as_str(), values);
+        enumerations.items.push((st.name.clone(), items));
     }
+    enumerations
+}
 
+/// The `<LogCategories>` names (at least one).
+fn declared_log_categories(md: &ModelDescription, errors: &mut Vec<String>) -> Vec<String> {
     let log_categories: Vec<String> = md
         .log_categories
         .iter()
@@ -481,207 +566,320 @@ pub fn check(md: &ModelDescription) -> Result<CheckedDescription, Vec<String>> {
     if log_categories.is_empty() {
         errors.push("<LogCategories> is missing or empty".to_string());
     }
+    log_categories
+}
 
-    // Variables.
-    let mut names = BTreeSet::new();
-    let mut const_names = BTreeMap::new();
-    let mut vrs: BTreeMap<(&str, u32), &str> = BTreeMap::new();
+/// What the variables seen so far have claimed: names, Rust constant names, value references per VR space.
+#[derive(Default)]
+struct Claimed<'a> {
+    names: BTreeSet<&'a str>,
+    const_names: BTreeMap<String, &'a str>,
+    vrs: BTreeMap<(&'static str, u32), &'a str>,
+}
+
+/// Every `<ScalarVariable>`, in order; a variable whose type or kind cannot be resolved is reported and skipped.
+fn check_variables(
+    md: &ModelDescription,
+    units: &Units<'_>,
+    enumerations: &Enumerations<'_>,
+    errors: &mut Vec<String>,
+) -> Vec<CheckedVariable> {
+    let mut claimed = Claimed::default();
     let mut variables = Vec::new();
     for (i, v) in md.model_variables.variables.iter().enumerate() {
         let index = i + 1;
         let name = v.name.as_str();
-        let err = |msg: String| format!("variable \"{name}\" (index {index}): {msg}");
-        if !is_structured_name(name) {
-            errors.push(err(
-                "the name is not a structured name (identifiers joined by '.')".into(),
-            ));
-        }
-        if !names.insert(name) {
-            errors.push(err("the name is used twice".into()));
-        }
-        if let Some(other) = const_names.insert(const_name(name), name) {
-            errors.push(err(format!(
-                "its Rust constant {} collides with variable \"{other}\"",
-                const_name(name)
-            )));
-        }
-        let typed: Vec<(BaseType, &TypeAttributes)> = [
-            (BaseType::Real, &v.real),
-            (BaseType::Integer, &v.integer),
-            (BaseType::Boolean, &v.boolean),
-            (BaseType::String, &v.string),
-            (BaseType::Enumeration, &v.enumeration),
-        ]
-        .into_iter()
-        .filter_map(|(b, a)| a.as_ref().map(|a| (b, a)))
-        .collect();
-        let (base_type, attributes) = match typed.as_slice() {
-            [one] => (one.0, one.1.clone()),
-            _ => {
-                errors.push(err(format!(
-                    "needs exactly one type element, found {}",
-                    typed.len()
-                )));
-                continue;
-            }
-        };
-        if let Some(other) = vrs.insert((base_type.vr_space(), v.value_reference), name) {
-            errors.push(err(format!(
-                "valueReference {} is already used by \"{other}\" among the {} variables",
-                v.value_reference,
-                base_type.vr_space()
-            )));
-        }
-        let causality = v.causality.clone().unwrap_or_else(|| "local".into());
-        let variability = v.variability.clone().unwrap_or_else(|| "continuous".into());
-        if ![
-            "parameter",
-            "calculatedParameter",
-            "input",
-            "output",
-            "local",
-            "independent",
-        ]
-        .contains(&causality.as_str())
-        {
-            errors.push(err(format!("unknown causality \"{causality}\"")));
-            continue;
-        }
-        if !["constant", "fixed", "tunable", "discrete", "continuous"]
-            .contains(&variability.as_str())
-        {
-            errors.push(err(format!("unknown variability \"{variability}\"")));
-            continue;
-        }
-        if variability == "continuous" && base_type != BaseType::Real {
-            errors.push(err(format!(
-                "a {base_type:?} variable cannot be continuous"
-            )));
-        }
-        let initial = match default_initial(&causality, &variability) {
-            Err(msg) => {
-                errors.push(err(msg));
-                continue;
-            }
-            Ok(default) => match (&v.initial, default) {
-                (None, d) => d.map(str::to_string),
-                (Some(given), None) => {
-                    errors.push(err(format!(
-                        "initial=\"{given}\" is not allowed for causality=\"{causality}\""
-                    )));
-                    None
-                }
-                (Some(given), Some(_)) => {
-                    if !allowed_initials(&causality, &variability).contains(&given.as_str()) {
-                        errors.push(err(format!(
-                            "initial=\"{given}\" is not allowed with causality=\"{causality}\", variability=\"{variability}\""
-                        )));
-                    }
-                    Some(given.clone())
-                }
-            },
-        };
-        let needs_start =
-            causality == "input" || matches!(initial.as_deref(), Some("exact" | "approx"));
-        let forbids_start = causality == "independent" || initial.as_deref() == Some("calculated");
-        match (&attributes.start, needs_start, forbids_start) {
-            (None, true, _) => errors.push(err("a start value is required".into())),
-            (Some(_), _, true) => errors.push(err(format!(
-                "a start value is not allowed with initial=\"{}\"",
-                initial.as_deref().unwrap_or("none")
-            ))),
-            _ => {}
-        }
-        if let Some(unit) = &attributes.unit {
-            match units.get(unit.as_str()) {
-                None => errors.push(err(format!(
-                    "unit \"{unit}\" is not declared in <UnitDefinitions>"
-                ))),
-                Some(displays) => {
-                    if let Some(d) = &attributes.display_unit
-                        && !displays.contains(d.as_str())
-                    {
-                        errors.push(err(format!(
-                            "displayUnit \"{d}\" is not declared under unit \"{unit}\""
-                        )));
-                    }
-                }
-            }
-        } else if attributes.display_unit.is_some() {
-            errors.push(err("displayUnit without unit".into()));
-        } else if base_type == BaseType::Real {
-            errors.push(err(
-                "a Real variable needs a unit (use \"1\" for dimensionless)".into(),
-            ));
-        }
-        if base_type == BaseType::Enumeration {
-            match attributes
-                .declared_type
-                .as_deref()
-                .and_then(|t| enum_values.get(t))
-            {
-                None => errors.push(err(
-                    "an Enumeration needs a declaredType naming an enumeration".into(),
-                )),
-                Some(values) => {
-                    if let Some(start) = &attributes.start
-                        && let Ok(value) = start.trim().parse::<i32>()
-                        && !values.contains(&value)
-                    {
-                        errors.push(err(format!(
-                            "start {value} is not an item of its enumeration"
-                        )));
-                    }
-                }
-            }
-        } else if let Some(t) = &attributes.declared_type {
-            errors.push(err(format!(
-                "declaredType \"{t}\" is only supported on Enumeration variables"
-            )));
-        }
-        let mut bounds = [None, None, None];
-        for (slot, (label, text)) in [
-            ("min", &attributes.min),
-            ("max", &attributes.max),
-            ("start", &attributes.start),
-        ]
-        .into_iter()
-        .enumerate()
-        {
-            if let Some(text) = text
-                && base_type != BaseType::String
-            {
-                match parse_number(base_type, text) {
-                    Ok(x) => bounds[slot] = Some(x),
-                    Err(msg) => errors.push(err(format!("{label}: {msg}"))),
-                }
-            }
-        }
-        if let (Some(min), Some(max)) = (bounds[0], bounds[1])
-            && min > max
-        {
-            errors.push(err(format!("min {min} > max {max}")));
-        }
-        if let Some(start) = bounds[2]
-            && (bounds[0].is_some_and(|min| start < min)
-                || bounds[1].is_some_and(|max| start > max))
-        {
-            errors.push(err(format!("start {start} lies outside [min, max]")));
-        }
-        variables.push(CheckedVariable {
-            name: v.name.clone(),
-            value_reference: v.value_reference,
-            index,
-            base_type,
-            causality,
-            variability,
-            initial,
-            attributes,
-            description: v.description.clone().unwrap_or_default(),
-        });
+        let mut problems = Vec::new();
+        let checked = check_variable(v, index, &mut claimed, units, enumerations, &mut problems);
+        errors.extend(
+            problems
+                .into_iter()
+                .map(|msg| format!("variable \"{name}\" (index {index}): {msg}")),
+        );
+        variables.extend(checked);
     }
+    variables
+}
 
-    // ModelStructure (FMI 2.0 §2.2.8): indices are 1-based positions in <ModelVariables>.
+/// One variable: its name, type element, value reference, kinds, initial, start, unit, enumeration and bounds.
+/// `problems` receives the broken rules without the variable's name (the caller prefixes it).
+fn check_variable<'a>(
+    v: &'a ScalarVariable,
+    index: usize,
+    claimed: &mut Claimed<'a>,
+    units: &Units<'_>,
+    enumerations: &Enumerations<'_>,
+    problems: &mut Vec<String>,
+) -> Option<CheckedVariable> {
+    check_name(&v.name, claimed, problems);
+    let (base_type, attributes) = type_element(v, problems)?;
+    check_value_reference(v, base_type, claimed, problems);
+    let (causality, variability) = causality_and_variability(v, base_type, problems)?;
+    let initial = resolve_initial(v, &causality, &variability, problems)?;
+    check_start_presence(&attributes, &causality, initial.as_deref(), problems);
+    check_unit(&attributes, base_type, units, problems);
+    check_enumeration_type(&attributes, base_type, enumerations, problems);
+    check_bounds(&attributes, base_type, problems);
+    Some(CheckedVariable {
+        name: v.name.clone(),
+        value_reference: v.value_reference,
+        index,
+        base_type,
+        causality,
+        variability,
+        initial,
+        attributes,
+        description: v.description.clone().unwrap_or_default(),
+    })
+}
+
+/// A structured name, used once, whose Rust constant is unique.
+fn check_name<'a>(name: &'a str, claimed: &mut Claimed<'a>, problems: &mut Vec<String>) {
+    if !is_structured_name(name) {
+        problems.push("the name is not a structured name (identifiers joined by '.')".into());
+    }
+    if !claimed.names.insert(name) {
+        problems.push("the name is used twice".into());
+    }
+    if let Some(other) = claimed.const_names.insert(const_name(name), name) {
+        problems.push(format!(
+            "its Rust constant {} collides with variable \"{other}\"",
+            const_name(name)
+        ));
+    }
+}
+
+/// Exactly one type element (`<Real>`, `<Integer>`, …) and its attributes.
+fn type_element(
+    v: &ScalarVariable,
+    problems: &mut Vec<String>,
+) -> Option<(BaseType, TypeAttributes)> {
+    let typed: Vec<(BaseType, &TypeAttributes)> = [
+        (BaseType::Real, &v.real),
+        (BaseType::Integer, &v.integer),
+        (BaseType::Boolean, &v.boolean),
+        (BaseType::String, &v.string),
+        (BaseType::Enumeration, &v.enumeration),
+    ]
+    .into_iter()
+    .filter_map(|(b, a)| a.as_ref().map(|a| (b, a)))
+    .collect();
+    match typed.as_slice() {
+        [one] => Some((one.0, one.1.clone())),
+        _ => {
+            problems.push(format!(
+                "needs exactly one type element, found {}",
+                typed.len()
+            ));
+            None
+        }
+    }
+}
+
+/// A value reference unique within its VR space.
+fn check_value_reference<'a>(
+    v: &'a ScalarVariable,
+    base_type: BaseType,
+    claimed: &mut Claimed<'a>,
+    problems: &mut Vec<String>,
+) {
+    if let Some(other) = claimed
+        .vrs
+        .insert((base_type.vr_space(), v.value_reference), &v.name)
+    {
+        problems.push(format!(
+            "valueReference {} is already used by \"{other}\" among the {} variables",
+            v.value_reference,
+            base_type.vr_space()
+        ));
+    }
+}
+
+/// Known causality and variability (with FMI's defaults), and only Real variables continuous.
+fn causality_and_variability(
+    v: &ScalarVariable,
+    base_type: BaseType,
+    problems: &mut Vec<String>,
+) -> Option<(String, String)> {
+    let causality = v.causality.clone().unwrap_or_else(|| "local".into());
+    let variability = v.variability.clone().unwrap_or_else(|| "continuous".into());
+    if ![
+        "parameter",
+        "calculatedParameter",
+        "input",
+        "output",
+        "local",
+        "independent",
+    ]
+    .contains(&causality.as_str())
+    {
+        problems.push(format!("unknown causality \"{causality}\""));
+        return None;
+    }
+    if !["constant", "fixed", "tunable", "discrete", "continuous"].contains(&variability.as_str()) {
+        problems.push(format!("unknown variability \"{variability}\""));
+        return None;
+    }
+    if variability == "continuous" && base_type != BaseType::Real {
+        problems.push(format!("a {base_type:?} variable cannot be continuous"));
+    }
+    Some((causality, variability))
+}
+
+/// The `initial` in force: the given one if the FMI 2.0 table allows it, else the default. `None` (outer) when
+/// the (causality, variability) pair itself is illegal.
+fn resolve_initial(
+    v: &ScalarVariable,
+    causality: &str,
+    variability: &str,
+    problems: &mut Vec<String>,
+) -> Option<Option<String>> {
+    let default = match default_initial(causality, variability) {
+        Err(msg) => {
+            problems.push(msg);
+            return None;
+        }
+        Ok(default) => default,
+    };
+    Some(match (&v.initial, default) {
+        (None, d) => d.map(str::to_string),
+        (Some(given), None) => {
+            problems.push(format!(
+                "initial=\"{given}\" is not allowed for causality=\"{causality}\""
+            ));
+            None
+        }
+        (Some(given), Some(_)) => {
+            if !allowed_initials(causality, variability).contains(&given.as_str()) {
+                problems.push(format!(
+                    "initial=\"{given}\" is not allowed with causality=\"{causality}\", variability=\"{variability}\""
+                ));
+            }
+            Some(given.clone())
+        }
+    })
+}
+
+/// A start value where FMI 2.0 requires one (inputs, initial exact/approx), none where it forbids one.
+fn check_start_presence(
+    attributes: &TypeAttributes,
+    causality: &str,
+    initial: Option<&str>,
+    problems: &mut Vec<String>,
+) {
+    let needs_start = causality == "input" || matches!(initial, Some("exact" | "approx"));
+    let forbids_start = causality == "independent" || initial == Some("calculated");
+    match (&attributes.start, needs_start, forbids_start) {
+        (None, true, _) => problems.push("a start value is required".into()),
+        (Some(_), _, true) => problems.push(format!(
+            "a start value is not allowed with initial=\"{}\"",
+            initial.unwrap_or("none")
+        )),
+        _ => {}
+    }
+}
+
+/// A declared unit (every Real has one) and a display unit declared under it.
+fn check_unit(
+    attributes: &TypeAttributes,
+    base_type: BaseType,
+    units: &Units<'_>,
+    problems: &mut Vec<String>,
+) {
+    if let Some(unit) = &attributes.unit {
+        match units.get(unit.as_str()) {
+            None => problems.push(format!(
+                "unit \"{unit}\" is not declared in <UnitDefinitions>"
+            )),
+            Some(displays) => {
+                if let Some(d) = &attributes.display_unit
+                    && !displays.contains(d.as_str())
+                {
+                    problems.push(format!(
+                        "displayUnit \"{d}\" is not declared under unit \"{unit}\""
+                    ));
+                }
+            }
+        }
+    } else if attributes.display_unit.is_some() {
+        problems.push("displayUnit without unit".into());
+    } else if base_type == BaseType::Real {
+        problems.push("a Real variable needs a unit (use \"1\" for dimensionless)".into());
+    }
+}
+
+/// An Enumeration names its enumeration type and starts at one of its items; no other variable has a
+/// declaredType.
+fn check_enumeration_type(
+    attributes: &TypeAttributes,
+    base_type: BaseType,
+    enumerations: &Enumerations<'_>,
+    problems: &mut Vec<String>,
+) {
+    if base_type == BaseType::Enumeration {
+        match attributes
+            .declared_type
+            .as_deref()
+            .and_then(|t| enumerations.values.get(t))
+        {
+            None => {
+                problems.push("an Enumeration needs a declaredType naming an enumeration".into())
+            }
+            Some(values) => {
+                if let Some(start) = &attributes.start
+                    && let Ok(value) = start.trim().parse::<i32>()
+                    && !values.contains(&value)
+                {
+                    problems.push(format!("start {value} is not an item of its enumeration"));
+                }
+            }
+        }
+    } else if let Some(t) = &attributes.declared_type {
+        problems.push(format!(
+            "declaredType \"{t}\" is only supported on Enumeration variables"
+        ));
+    }
+}
+
+/// `min`, `max` and `start` parse as the variable's type, and min ≤ start ≤ max.
+fn check_bounds(attributes: &TypeAttributes, base_type: BaseType, problems: &mut Vec<String>) {
+    let mut bounds = [None, None, None];
+    for (slot, (label, text)) in [
+        ("min", &attributes.min),
+        ("max", &attributes.max),
+        ("start", &attributes.start),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        if let Some(text) = text
+            && base_type != BaseType::String
+        {
+            match parse_number(base_type, text) {
+                Ok(x) => bounds[slot] = Some(x),
+                Err(msg) => problems.push(format!("{label}: {msg}")),
+            }
+        }
+    }
+    if let (Some(min), Some(max)) = (bounds[0], bounds[1])
+        && min > max
+    {
+        problems.push(format!("min {min} > max {max}"));
+    }
+    if let Some(start) = bounds[2]
+        && (bounds[0].is_some_and(|min| start < min) || bounds[1].is_some_and(|max| start > max))
+    {
+        problems.push(format!("start {start} lies outside [min, max]"));
+    }
+}
+
+/// `<ModelStructure>` (FMI 2.0 §2.2.8; indices are 1-based positions in `<ModelVariables>`): `<Outputs>` lists
+/// exactly the outputs, `<InitialUnknowns>` exactly FMPy's set, and there are no `<Derivatives>`.
+fn check_model_structure(
+    md: &ModelDescription,
+    variables: &[CheckedVariable],
+    errors: &mut Vec<String>,
+) {
     let by_index: BTreeMap<usize, &CheckedVariable> =
         variables.iter().map(|v| (v.index, v)).collect();
     let expected_outputs: BTreeSet<usize> = variables
@@ -698,46 +896,19 @@ pub fn check(md: &ModelDescription) -> Result<CheckedDescription, Vec<String>> {
         })
         .map(|v| v.index)
         .collect();
-    let listed = |list: &Option<UnknownList>| -> Vec<usize> {
-        list.iter()
-            .flat_map(|l| &l.unknowns)
-            .map(|u| u.index)
-            .collect()
-    };
-    let mut check_list = |what: &str, listed: Vec<usize>, expected: &BTreeSet<usize>| {
-        let mut seen = BTreeSet::new();
-        for &i in &listed {
-            if !seen.insert(i) {
-                errors.push(format!("<{what}>: index {i} is listed twice"));
-            }
-            match by_index.get(&i) {
-                None => errors.push(format!("<{what}>: index {i} is not a variable")),
-                Some(v) if !expected.contains(&i) => errors.push(format!(
-                    "<{what}>: variable \"{}\" (index {i}) must not be listed (causality=\"{}\")",
-                    v.name, v.causality
-                )),
-                _ => {}
-            }
-        }
-        if listed.windows(2).any(|w| w[0] >= w[1]) {
-            errors.push(format!("<{what}>: indices must be in ascending order"));
-        }
-        for i in expected.difference(&seen) {
-            errors.push(format!(
-                "<{what}>: variable \"{}\" (index {i}) is missing",
-                by_index[i].name
-            ));
-        }
-    };
-    check_list(
+    check_unknown_list(
         "Outputs",
         listed(&md.model_structure.outputs),
         &expected_outputs,
+        &by_index,
+        errors,
     );
-    check_list(
+    check_unknown_list(
         "InitialUnknowns",
         listed(&md.model_structure.initial_unknowns),
         &expected_initial,
+        &by_index,
+        errors,
     );
     if md
         .model_structure
@@ -748,21 +919,47 @@ pub fn check(md: &ModelDescription) -> Result<CheckedDescription, Vec<String>> {
         errors
             .push("<Derivatives>: this Co-Simulation FMU exposes no state derivatives".to_string());
     }
+}
 
-    if !errors.is_empty() {
-        return Err(errors);
+/// The indices of an `<Unknown>` list.
+fn listed(list: &Option<UnknownList>) -> Vec<usize> {
+    list.iter()
+        .flat_map(|l| &l.unknowns)
+        .map(|u| u.index)
+        .collect()
+}
+
+/// One `<Unknown>` list: each index once, a variable, expected, in ascending order; every expected index present.
+fn check_unknown_list(
+    what: &str,
+    listed: Vec<usize>,
+    expected: &BTreeSet<usize>,
+    by_index: &BTreeMap<usize, &CheckedVariable>,
+    errors: &mut Vec<String>,
+) {
+    let mut seen = BTreeSet::new();
+    for &i in &listed {
+        if !seen.insert(i) {
+            errors.push(format!("<{what}>: index {i} is listed twice"));
+        }
+        match by_index.get(&i) {
+            None => errors.push(format!("<{what}>: index {i} is not a variable")),
+            Some(v) if !expected.contains(&i) => errors.push(format!(
+                "<{what}>: variable \"{}\" (index {i}) must not be listed (causality=\"{}\")",
+                v.name, v.causality
+            )),
+            _ => {}
+        }
     }
-    let de = md.default_experiment.as_ref();
-    Ok(CheckedDescription {
-        guid: md.guid.clone(),
-        model_name: md.model_name.clone(),
-        model_identifier,
-        variables,
-        log_categories,
-        enumerations,
-        default_tolerance: de.and_then(|d| d.tolerance),
-        default_step_size: de.and_then(|d| d.step_size),
-    })
+    if listed.windows(2).any(|w| w[0] >= w[1]) {
+        errors.push(format!("<{what}>: indices must be in ascending order"));
+    }
+    for i in expected.difference(&seen) {
+        errors.push(format!(
+            "<{what}>: variable \"{}\" (index {i}) is missing",
+            by_index[i].name
+        ));
+    }
 }
 
 fn rust_string(s: &str) -> String {
@@ -787,7 +984,7 @@ pub fn set_rules(v: &CheckedVariable) -> (bool, bool, bool) {
     (instantiated, initialization, step_complete)
 }
 
-/// Generate the Rust source included by `src/fmi2/description.rs`.
+/// Generate the Rust source an FMU crate includes (after `use fmi::description::*;`).
 pub fn generate(d: &CheckedDescription) -> String {
     let mut out = String::new();
     let w = &mut out;
@@ -941,5 +1138,15 @@ pub fn generate(d: &CheckedDescription) -> String {
         );
     }
     let _ = writeln!(w, "];");
+    let _ = writeln!(
+        w,
+        "/// The whole table, as the `fmi` layer reads it (`Model::DESCRIPTION`)."
+    );
+    let _ = writeln!(
+        w,
+        "pub const DESCRIPTION: Description = Description {{ guid: GUID, model_identifier: MODEL_IDENTIFIER, \
+         model_name: MODEL_NAME, default_tolerance: DEFAULT_TOLERANCE, default_step_size: DEFAULT_STEP_SIZE, \
+         log_categories: LOG_CATEGORIES, variables: VARIABLES }};"
+    );
     out
 }

@@ -1,15 +1,15 @@
 //! One FMU instance: the FMI 2.0 Co-Simulation state machine (FMI 2.0 §4.2.4) with the allowed-state mask of every
-//! function, the time bookkeeping of `fmi2DoStep`, and the owner of the co-simulation facade.
+//! function, the time bookkeeping of `fmi2DoStep`, the importer's values, and the owner of the model.
 //!
 //! Every method returns `Fmi2Result`; a rejected call logs why (naming the variable, the value and the rule) and
 //! changes nothing, so the instance stays in its state.
 
-use super::description::{Causality, GUID, Kind, VARIABLES, Variability};
-use super::logger::Logger;
-use super::status::{Fmi2Error, Fmi2Res, Fmi2Result};
-use super::sys::fmi2Status;
-use super::variables::{Value, VariableIndex, VariableStore, check_value, output_value};
-use geartrain::cosim::{CoSimError, CoSimulation, InputChange, Snapshot};
+use crate::description::{Causality, Kind, Variability};
+use crate::logger::Logger;
+use crate::model::{Context, Model, StepFailure};
+use crate::status::{Fmi2Error, Fmi2Res, Fmi2Result};
+use crate::sys::fmi2Status;
+use crate::variables::{Value, VariableIndex, VariableStore, check_value};
 use serde::{Deserialize, Serialize};
 use std::ffi::CString;
 use std::path::PathBuf;
@@ -184,56 +184,82 @@ pub fn is_close(a: f64, b: f64) -> bool {
 }
 
 /// The whole evolving state of an instance: what `fmi2GetFMUstate` saves.
-#[derive(Debug, Clone)]
-pub struct SavedState {
+pub struct SavedState<M: Model> {
     pub state: ModelState,
     pub time: f64,
     pub last_successful_time: f64,
     pub experiment: Experiment,
-    pub store: VariableStore,
+    pub store: VariableStore<M>,
     pub pending: Pending,
-    pub cosim: Option<Snapshot>,
+    pub model: Option<M::Snapshot>,
 }
 
-/// Changes set by the importer that the co-simulation has not taken up yet.
+impl<M: Model> Clone for SavedState<M> {
+    fn clone(&self) -> Self {
+        SavedState {
+            state: self.state,
+            time: self.time,
+            last_successful_time: self.last_successful_time,
+            experiment: self.experiment,
+            store: self.store.clone(),
+            pending: self.pending,
+            model: self.model.clone(),
+        }
+    }
+}
+
+/// Changes set by the importer that the model has not taken up yet.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Pending {
-    /// A parameter or input changed before/in initialisation: the co-simulation is rebuilt before it is used.
+    /// A parameter or input changed before/in initialisation: the model is rebuilt before it is used.
     pub rebuild: bool,
     /// An input changed at a communication point: handed over at the next `fmi2DoStep`.
     pub inputs: bool,
-    /// A tunable solver parameter changed at a communication point.
-    pub solver: bool,
+    /// A tunable parameter changed at a communication point: handed over at the next `fmi2DoStep`.
+    pub tunables: bool,
 }
 
-/// One FMU instance (`fmi2Component` points to a `Box<ModelInstance>`).
-pub struct ModelInstance {
+/// What the model sees of an instance, borrowed field by field so that the model itself can be borrowed mutably.
+macro_rules! context {
+    ($instance:ident) => {
+        Context {
+            resources: $instance.resources.as_deref(),
+            experiment: &$instance.experiment,
+            time: $instance.time,
+            logger: &$instance.logger,
+        }
+    };
+}
+
+/// One FMU instance of model `M` (`fmi2Component` points to a `Box<ModelInstance<M>>`).
+pub struct ModelInstance<M: Model> {
     name: String,
     resources: Option<PathBuf>,
     pub(crate) logger: Logger,
     state: ModelState,
     index: VariableIndex,
-    store: VariableStore,
+    store: VariableStore<M>,
     experiment: Experiment,
     /// The FMU time [s]: the end of the last completed step.
     time: f64,
     last_successful_time: f64,
     pending: Pending,
-    cosim: Option<CoSimulation>,
+    model: Option<M>,
     /// Strings handed out by `fmi2GetString`, valid until the next call on this instance.
     returned_strings: Vec<CString>,
 }
 
-impl ModelInstance {
+impl<M: Model> ModelInstance<M> {
     /// A new instance in state Instantiated with all start values. Fails (with a message for the logger) only if
-    /// the model description and the co-simulation facade disagree.
+    /// the model description and the model disagree ([`Model::check_description`]).
     pub fn new(name: &str, resources: Option<PathBuf>, logger: Logger) -> Result<Self, String> {
+        M::check_description()?;
         Ok(ModelInstance {
             name: name.to_string(),
             resources,
             logger,
             state: ModelState::Instantiated,
-            index: VariableIndex::new()?,
+            index: VariableIndex::new(M::DESCRIPTION.variables),
             store: VariableStore::new(),
             experiment: Experiment::default(),
             time: 0.0,
@@ -242,7 +268,7 @@ impl ModelInstance {
                 rebuild: true,
                 ..Pending::default()
             },
-            cosim: None,
+            model: None,
             returned_strings: Vec::new(),
         })
     }
@@ -261,10 +287,6 @@ impl ModelInstance {
     pub fn error<T>(&self, message: &str) -> Result<T, Fmi2Error> {
         self.logger.log(fmi2Status::fmi2Error, message);
         Err(Fmi2Error::Error)
-    }
-
-    fn event(&self, message: &str) {
-        self.logger.log(fmi2Status::fmi2OK, message);
     }
 
     /// Log one line in `logCalls` (formatted only when that category is on).
@@ -345,38 +367,19 @@ impl ModelInstance {
         Ok(Fmi2Res::OK)
     }
 
-    /// Build (or rebuild) the co-simulation from the current values when something changed.
+    /// Build (or rebuild) the model from the current values when something changed.
     fn ensure_model(&mut self) -> Fmi2Result {
-        if self.cosim.is_some() && !self.pending.rebuild {
+        if self.model.is_some() && !self.pending.rebuild {
             return Ok(Fmi2Res::OK);
         }
-        let configuration = match self
-            .store
-            .configuration(self.resources.as_deref(), self.experiment.tolerance)
-        {
-            Ok(c) => c,
-            Err(message) => return self.error(&message),
-        };
-        if let Some(file) = &configuration.params_file {
-            self.event(&format!("loading the parameter set {}", file.display()));
-        }
-        match CoSimulation::new(
-            &configuration,
-            &self.store.inputs(),
-            self.experiment.start_time,
-        ) {
-            Ok(mut cosim) => {
-                self.store.write_back(&cosim.effective_parameters());
-                self.event(&format!(
-                    "mesh tables built; static solution at t = {} s, omega_e = {} rad/s",
-                    self.experiment.start_time,
-                    cosim.outputs().real[0]
-                ));
-                self.cosim = Some(cosim);
+        let context = context!(self);
+        match M::build(&context, &mut self.store) {
+            Ok(model) => {
+                self.model = Some(model);
                 self.pending = Pending::default();
                 Ok(Fmi2Res::OK)
             }
-            Err(e) => self.error(&format!("cannot set up the model: {e}")),
+            Err(message) => self.error(&message),
         }
     }
 
@@ -404,7 +407,7 @@ impl ModelInstance {
             rebuild: true,
             ..Pending::default()
         };
-        self.cosim = None;
+        self.model = None;
         self.returned_strings.clear();
         Ok(Fmi2Res::OK)
     }
@@ -432,30 +435,28 @@ impl ModelInstance {
     ) -> Fmi2Result {
         self.resolve(call, accessor, vrs)?;
         // First make sure every requested value exists, so that the importer's array is written only on success.
-        let wants_outputs = vrs.iter().any(|&vr| {
-            self.index
-                .find(accessor, vr)
-                .and_then(|i| self.index.output_slot(i))
-                .is_some()
-        });
+        let variables = M::DESCRIPTION.variables;
+        let is_output = |i: usize| variables[i].causality == Causality::Output;
+        let wants_outputs = vrs
+            .iter()
+            .any(|&vr| self.index.find(accessor, vr).is_some_and(is_output));
         if wants_outputs {
             if self.state == ModelState::InitializationMode {
                 self.ensure_model()?;
             }
-            if self.cosim.is_none() {
+            if self.model.is_none() {
                 return self.error(&format!(
                     "{}: the outputs have no value: the model was not set up",
                     call.name()
                 ));
             }
         }
-        let outputs = self.cosim.as_mut().map(|c| &*c.outputs());
         for (k, &vr) in vrs.iter().enumerate() {
             let Some(i) = self.index.find(accessor, vr) else {
                 continue;
             };
-            match (self.index.output_slot(i), outputs) {
-                (Some(slot), Some(outputs)) => write(k, output_value(outputs, slot)),
+            match self.model.as_mut() {
+                Some(model) if is_output(i) => write(k, model.output(i, &self.store)),
                 _ => write(k, self.store.get(i).clone()),
             }
         }
@@ -467,7 +468,7 @@ impl ModelInstance {
         let mut strings = Vec::with_capacity(vrs.len());
         self.get(Call::GetString, Kind::String, vrs, |_, value| {
             if let Value::String(s) = value {
-                strings.push(super::logger::c_string(&s));
+                strings.push(crate::logger::c_string(&s));
             }
         })?;
         self.returned_strings = strings;
@@ -486,7 +487,7 @@ impl ModelInstance {
         self.resolve(call, accessor, vrs)?;
         for (k, &vr) in vrs.iter().enumerate() {
             let i = self.index.find(accessor, vr).ok_or(Fmi2Error::Error)?;
-            let v = &VARIABLES[i];
+            let v = &M::DESCRIPTION.variables[i];
             let allowed = match self.state {
                 ModelState::Instantiated => v.settable.instantiated,
                 ModelState::InitializationMode => v.settable.initialization,
@@ -518,57 +519,28 @@ impl ModelInstance {
         for (k, &vr) in vrs.iter().enumerate() {
             let i = self.index.find(accessor, vr).ok_or(Fmi2Error::Error)?;
             self.store.set(i, value(k));
-            match (self.state, VARIABLES[i].causality) {
+            match (self.state, M::DESCRIPTION.variables[i].causality) {
                 (ModelState::StepComplete, Causality::Input) => self.pending.inputs = true,
-                (ModelState::StepComplete, _) => self.pending.solver = true,
+                (ModelState::StepComplete, _) => self.pending.tunables = true,
                 _ => self.pending.rebuild = true,
             }
         }
         Ok(Fmi2Res::OK)
     }
 
-    /// Hand the inputs and tunable parameters set since the last step to the co-simulation.
+    /// Hand the inputs and tunable parameters set since the last step to the model.
     fn apply_pending(&mut self) -> Fmi2Result {
-        let Some(cosim) = self.cosim.as_mut() else {
+        if !(self.pending.inputs || self.pending.tunables) {
+            return Ok(Fmi2Res::OK);
+        }
+        let context = context!(self);
+        let Some(model) = self.model.as_mut() else {
             return self.error("fmi2DoStep: the model was not set up");
         };
-        if self.pending.solver {
-            let solver = self.store.solver(self.experiment.tolerance);
-            if let Err(e) = cosim.set_solver(solver) {
-                return self.error(&format!("fmi2DoStep: solver parameters rejected: {e}"));
-            }
-            self.pending.solver = false;
+        match model.apply_changes(&context, &self.store, &mut self.pending) {
+            Ok(()) => Ok(Fmi2Res::OK),
+            Err(message) => self.error(&format!("fmi2DoStep: {message}")),
         }
-        if self.pending.inputs {
-            let inputs = self.store.inputs();
-            // Inputs set again to the values they have change nothing (and keep the integrator's derivative).
-            let change = if inputs == *cosim.inputs() {
-                Ok(InputChange {
-                    tables_rebuilt: false,
-                })
-            } else {
-                cosim.set_inputs(&inputs)
-            };
-            match change {
-                Ok(change) => {
-                    if change.tables_rebuilt {
-                        let message = format!(
-                            "t = {} s: crack input changed to length = {} m, angle = {} rad; mesh tables rebuilt",
-                            self.time, inputs.crack_length, inputs.crack_angle
-                        );
-                        self.event(&message);
-                    }
-                }
-                Err(e) => {
-                    return self.error(&format!(
-                        "fmi2DoStep: inputs rejected at t = {} s: {e}",
-                        self.time
-                    ));
-                }
-            }
-            self.pending.inputs = false;
-        }
-        Ok(Fmi2Res::OK)
     }
 
     /// `fmi2DoStep`: integrate from the current communication point to exactly `t + h` with the inputs held.
@@ -599,17 +571,17 @@ impl ModelInstance {
             ));
         }
         self.apply_pending()?;
-        let Some(cosim) = self.cosim.as_mut() else {
+        let Some(model) = self.model.as_mut() else {
             return self.error("fmi2DoStep: the model was not set up");
         };
-        match cosim.advance_to(target) {
+        match model.advance_to(target) {
             Ok(()) => {
                 self.time = target;
                 self.last_successful_time = target;
                 Ok(Fmi2Res::OK)
             }
-            Err(CoSimError::StepFailed { time, reason }) => {
-                // The co-simulation keeps its last accepted state, at `time`.
+            Err(StepFailure::Discard { time, reason }) => {
+                // The model keeps its last accepted state, at `time`.
                 self.time = time;
                 self.last_successful_time = time;
                 self.state = ModelState::StepFailed;
@@ -621,7 +593,7 @@ impl ModelInstance {
                 );
                 Err(Fmi2Error::Discard)
             }
-            Err(e) => self.error(&format!("fmi2DoStep: {e}")),
+            Err(StepFailure::Error(message)) => self.error(&format!("fmi2DoStep: {message}")),
         }
     }
 
@@ -637,7 +609,7 @@ impl ModelInstance {
     }
 
     /// `fmi2GetFMUstate`.
-    pub fn save(&self) -> SavedState {
+    pub fn save(&self) -> SavedState<M> {
         SavedState {
             state: self.state,
             time: self.time,
@@ -645,24 +617,24 @@ impl ModelInstance {
             experiment: self.experiment,
             store: self.store.clone(),
             pending: self.pending,
-            cosim: self.cosim.as_ref().map(CoSimulation::snapshot),
+            model: self.model.as_ref().map(M::snapshot),
         }
     }
 
     /// `fmi2SetFMUstate`.
-    pub fn restore(&mut self, saved: &SavedState) -> Fmi2Result {
+    pub fn restore(&mut self, saved: &SavedState<M>) -> Fmi2Result {
         self.state = saved.state;
         self.time = saved.time;
         self.last_successful_time = saved.last_successful_time;
         self.experiment = saved.experiment;
         self.store = saved.store.clone();
         self.pending = saved.pending;
-        self.cosim = saved.cosim.as_ref().map(CoSimulation::from_snapshot);
+        self.model = saved.model.as_ref().map(M::from_snapshot);
         Ok(Fmi2Res::OK)
     }
 
     /// Is this GUID ours?
     pub fn guid_matches(guid: &str) -> bool {
-        guid == GUID
+        guid == M::DESCRIPTION.guid
     }
 }

@@ -5,26 +5,26 @@
 //!
 //! | bytes | content |
 //! |---|---|
-//! | 8 | magic `GTFMUST\0` |
+//! | 8 | magic `FMI2STAT` |
 //! | 4 | format version ([`FORMAT_VERSION`]) |
 //! | 4 + n | GUID length and the GUID of the model description |
 //! | 4 + m | length and JSON of the instance part (state machine, time, input/parameter values) |
-//! | 4 + k | length and bytes of the co-simulation snapshot (`k = 0`: no model yet) |
+//! | 4 + k | length and bytes of the model's snapshot ([`Model::snapshot_to_bytes`]; `k = 0`: no model yet) |
 //! | 4 | CRC-32 of everything before it |
 //!
 //! Reading checks the magic, the version, every length against the bytes present, the checksum and the GUID, and
 //! says which one failed; it never trusts a length before checking it.
 
-use super::description::GUID;
-use super::instance::{Experiment, ModelState, Pending, SavedState};
-use super::variables::VariableStore;
-use geartrain::cosim::Snapshot;
+use crate::instance::{Experiment, ModelState, Pending, SavedState};
+use crate::model::Model;
+use crate::variables::VariableStore;
 use serde::{Deserialize, Serialize};
 
 /// The first bytes of every serialized state.
-pub const MAGIC: &[u8; 8] = b"GTFMUST\0";
-/// Incremented whenever the layout or the meaning of a field changes.
-pub const FORMAT_VERSION: u32 = 1;
+pub const MAGIC: &[u8; 8] = b"FMI2STAT";
+/// Incremented whenever the layout or the meaning of a field changes (2: the generic layer's framing, the
+/// `tunables` flag of the pending changes).
+pub const FORMAT_VERSION: u32 = 2;
 
 /// Why a blob was rejected.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -38,7 +38,7 @@ pub enum StateFormatError {
         needed: usize,
         available: usize,
     },
-    #[error("serialized FMU state has a wrong magic number (not a GearTrain FMU state)")]
+    #[error("serialized FMU state has a wrong magic number (not an FMU state of this FMI layer)")]
     BadMagic,
     #[error("serialized FMU state has format version {found}; this FMU reads version {expected}")]
     Version { found: u32, expected: u32 },
@@ -54,12 +54,13 @@ pub enum StateFormatError {
 
 /// The instance part of the blob.
 #[derive(Serialize, Deserialize)]
-struct InstancePart {
+#[serde(bound = "")]
+struct InstancePart<M: Model> {
     state: ModelState,
     time: f64,
     last_successful_time: f64,
     experiment: Experiment,
-    store: VariableStore,
+    store: VariableStore<M>,
     pending: Pending,
 }
 
@@ -69,8 +70,9 @@ fn put_block(out: &mut Vec<u8>, bytes: &[u8]) {
 }
 
 /// Serialize a saved state.
-pub fn serialize(saved: &SavedState) -> Vec<u8> {
-    let instance = InstancePart {
+pub fn serialize<M: Model>(saved: &SavedState<M>) -> Vec<u8> {
+    let guid = M::DESCRIPTION.guid;
+    let instance = InstancePart::<M> {
         state: saved.state,
         time: saved.time,
         last_successful_time: saved.last_successful_time,
@@ -80,17 +82,17 @@ pub fn serialize(saved: &SavedState) -> Vec<u8> {
     };
     // Serializing plain data (numbers, strings, enums) into JSON cannot fail.
     let instance = serde_json::to_vec(&instance).unwrap_or_default();
-    let cosim = saved
-        .cosim
+    let model = saved
+        .model
         .as_ref()
-        .map(Snapshot::to_bytes)
+        .map(M::snapshot_to_bytes)
         .unwrap_or_default();
-    let mut out = Vec::with_capacity(32 + GUID.len() + instance.len() + cosim.len());
+    let mut out = Vec::with_capacity(32 + guid.len() + instance.len() + model.len());
     out.extend_from_slice(MAGIC);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-    put_block(&mut out, GUID.as_bytes());
+    put_block(&mut out, guid.as_bytes());
     put_block(&mut out, &instance);
-    put_block(&mut out, &cosim);
+    put_block(&mut out, &model);
     let crc = crc32fast::hash(&out);
     out.extend_from_slice(&crc.to_le_bytes());
     out
@@ -130,7 +132,8 @@ impl<'a> Reader<'a> {
 }
 
 /// Read a blob written by [`serialize`].
-pub fn deserialize(bytes: &[u8]) -> Result<SavedState, StateFormatError> {
+pub fn deserialize<M: Model>(bytes: &[u8]) -> Result<SavedState<M>, StateFormatError> {
+    let expected_guid = M::DESCRIPTION.guid;
     let mut r = Reader { bytes, offset: 0 };
     if r.take("the magic number", MAGIC.len())? != MAGIC {
         return Err(StateFormatError::BadMagic);
@@ -144,7 +147,7 @@ pub fn deserialize(bytes: &[u8]) -> Result<SavedState, StateFormatError> {
     }
     let guid = r.block("the GUID")?;
     let instance = r.block("the instance part")?;
-    let cosim = r.block("the model part")?;
+    let model = r.block("the model part")?;
     let body_end = r.offset;
     let found = r.u32("the checksum")?;
     if r.offset != bytes.len() {
@@ -156,18 +159,18 @@ pub fn deserialize(bytes: &[u8]) -> Result<SavedState, StateFormatError> {
     if found != computed {
         return Err(StateFormatError::Checksum { found, computed });
     }
-    if guid != GUID.as_bytes() {
+    if guid != expected_guid.as_bytes() {
         return Err(StateFormatError::Guid {
             found: String::from_utf8_lossy(guid).into_owned(),
-            expected: GUID.to_string(),
+            expected: expected_guid.to_string(),
         });
     }
-    let instance: InstancePart = serde_json::from_slice(instance)
+    let instance: InstancePart<M> = serde_json::from_slice(instance)
         .map_err(|e| StateFormatError::Content(format!("instance part: {e}")))?;
-    let cosim = if cosim.is_empty() {
+    let model = if model.is_empty() {
         None
     } else {
-        Some(Snapshot::from_bytes(cosim).map_err(|e| StateFormatError::Content(e.to_string()))?)
+        Some(M::snapshot_from_bytes(model).map_err(StateFormatError::Content)?)
     };
     Ok(SavedState {
         state: instance.state,
@@ -176,6 +179,6 @@ pub fn deserialize(bytes: &[u8]) -> Result<SavedState, StateFormatError> {
         experiment: instance.experiment,
         store: instance.store,
         pending: instance.pending,
-        cosim,
+        model,
     })
 }

@@ -1,7 +1,7 @@
 //! Status plumbing: inside the instance every call returns `Result<Fmi2Res, Fmi2Error>`; the conversion to
 //! `fmi2Status` happens once, at the boundary. The order of the variants is "worst status wins".
 
-use super::sys::fmi2Status;
+use crate::sys::fmi2Status;
 
 /// The successful outcomes of a call.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]

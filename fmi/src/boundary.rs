@@ -4,9 +4,10 @@
 //! export runs its body inside [`ffi_boundary`] (`catch_unwind`), and a caught panic becomes the fallback value of
 //! [`ReturnOnPanic`]: `fmi2Error` for a status, NULL for a component, nothing for `fmi2FreeInstance`.
 
-use super::instance::{Call, ModelInstance};
-use super::status::{Fmi2Error, Fmi2Result, to_status};
-use super::sys::{fmi2Component, fmi2Status};
+use crate::instance::{Call, ModelInstance};
+use crate::model::Model;
+use crate::status::{Fmi2Error, Fmi2Result, to_status};
+use crate::sys::{fmi2Component, fmi2Status};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 /// The value an export returns when its body panicked.
@@ -52,17 +53,17 @@ pub fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
 ///
 /// # Safety
 /// `c` must be NULL or a pointer returned by `fmi2Instantiate` and not yet freed, used by one thread at a time.
-pub unsafe fn dispatch(
+pub unsafe fn dispatch<M: Model>(
     c: fmi2Component,
     call: Call,
-    body: impl FnOnce(&mut ModelInstance) -> Fmi2Result,
+    body: impl FnOnce(&mut ModelInstance<M>) -> Fmi2Result,
 ) -> fmi2Status {
     if c.is_null() {
         return fmi2Status::fmi2Error;
     }
-    // SAFETY: the importer passes back the pointer it got from fmi2Instantiate (a Box<ModelInstance>), and FMI
+    // SAFETY: the importer passes back the pointer it got from fmi2Instantiate (a Box<ModelInstance<M>>), and FMI
     // forbids concurrent calls on one instance.
-    let instance = unsafe { &mut *(c as *mut ModelInstance) };
+    let instance = unsafe { &mut *(c as *mut ModelInstance<M>) };
     ffi_boundary(|| {
         if let Err(e) = instance.check_call(call) {
             return to_status(Err(e));

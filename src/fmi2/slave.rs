@@ -1,0 +1,119 @@
+//! GearTrain as a model of the generic FMI layer: builds the co-simulation facade from the importer's values, hands
+//! it inputs and tunable parameters at communication points, and reads its outputs.
+
+use super::description::{DESCRIPTION, Description};
+use super::variables::{GearTrainValues, OutputSlots, VariableStore, output_value};
+use fmi::instance::Pending;
+use fmi::model::{Context, Model, StepFailure};
+use fmi::variables::Value;
+use geartrain::cosim::{CoSimError, CoSimulation, InputChange, Snapshot};
+
+/// One running GearTrain model: the co-simulation and where each output variable reads its value.
+pub struct GearTrainSlave {
+    cosim: CoSimulation,
+    slots: OutputSlots,
+}
+
+impl Model for GearTrainSlave {
+    const DESCRIPTION: &'static Description = &DESCRIPTION;
+    type Snapshot = Snapshot;
+
+    fn check_description() -> Result<(), String> {
+        OutputSlots::new().map(|_| ())
+    }
+
+    fn build(context: &Context<'_>, store: &mut VariableStore) -> Result<Self, String> {
+        let experiment = context.experiment;
+        let configuration = store.configuration(context.resources, experiment.tolerance)?;
+        if let Some(file) = &configuration.params_file {
+            context.event(&format!("loading the parameter set {}", file.display()));
+        }
+        let mut cosim = CoSimulation::new(&configuration, &store.inputs(), experiment.start_time)
+            .map_err(|e| format!("cannot set up the model: {e}"))?;
+        store.write_back(&cosim.effective_parameters());
+        context.event(&format!(
+            "mesh tables built; static solution at t = {} s, omega_e = {} rad/s",
+            experiment.start_time,
+            cosim.outputs().real[0]
+        ));
+        Ok(GearTrainSlave {
+            cosim,
+            slots: OutputSlots::new()?,
+        })
+    }
+
+    fn apply_changes(
+        &mut self,
+        context: &Context<'_>,
+        store: &VariableStore,
+        pending: &mut Pending,
+    ) -> Result<(), String> {
+        let cosim = &mut self.cosim;
+        if pending.tunables {
+            let solver = store.solver(context.experiment.tolerance);
+            cosim
+                .set_solver(solver)
+                .map_err(|e| format!("solver parameters rejected: {e}"))?;
+            pending.tunables = false;
+        }
+        if pending.inputs {
+            let inputs = store.inputs();
+            // Inputs set again to the values they have change nothing (and keep the integrator's derivative).
+            let change = if inputs == *cosim.inputs() {
+                InputChange {
+                    tables_rebuilt: false,
+                }
+            } else {
+                cosim
+                    .set_inputs(&inputs)
+                    .map_err(|e| format!("inputs rejected at t = {} s: {e}", context.time))?
+            };
+            if change.tables_rebuilt {
+                context.event(&format!(
+                    "t = {} s: crack input changed to length = {} m, angle = {} rad; mesh tables rebuilt",
+                    context.time, inputs.crack_length, inputs.crack_angle
+                ));
+            }
+            pending.inputs = false;
+        }
+        Ok(())
+    }
+
+    fn output(&mut self, variable: usize, _store: &VariableStore) -> Value {
+        match self.slots.get(variable) {
+            Some(slot) => output_value(self.cosim.outputs(), slot),
+            // Not reached: the layer asks only for outputs, and every output has a slot.
+            None => Value::Real(f64::NAN),
+        }
+    }
+
+    fn advance_to(&mut self, target: f64) -> Result<(), StepFailure> {
+        match self.cosim.advance_to(target) {
+            Ok(()) => Ok(()),
+            Err(CoSimError::StepFailed { time, reason }) => {
+                Err(StepFailure::Discard { time, reason })
+            }
+            Err(e) => Err(StepFailure::Error(e.to_string())),
+        }
+    }
+
+    fn snapshot(&self) -> Snapshot {
+        self.cosim.snapshot()
+    }
+
+    fn from_snapshot(snapshot: &Snapshot) -> Self {
+        GearTrainSlave {
+            cosim: CoSimulation::from_snapshot(snapshot),
+            // Checked at fmi2Instantiate, so it cannot fail here.
+            slots: OutputSlots::new().unwrap_or(OutputSlots::empty()),
+        }
+    }
+
+    fn snapshot_to_bytes(snapshot: &Snapshot) -> Vec<u8> {
+        snapshot.to_bytes()
+    }
+
+    fn snapshot_from_bytes(bytes: &[u8]) -> Result<Snapshot, String> {
+        Snapshot::from_bytes(bytes).map_err(|e| e.to_string())
+    }
+}
