@@ -182,3 +182,25 @@ pub fn deserialize<M: Model>(bytes: &[u8]) -> Result<SavedState<M>, StateFormatE
         model,
     })
 }
+
+/// The model part of a blob as versioned JSON (floats round-trip exactly), for models whose state is plain data.
+pub fn json_snapshot_to_bytes<T: Serialize>(format: u32, snapshot: &T) -> Vec<u8> {
+    // Plain data with finite numbers serializes; a non-finite state (never kept after a failure) would give an
+    // empty blob, which the reader rejects.
+    serde_json::to_vec(&(format, snapshot)).unwrap_or_default()
+}
+
+/// Read [`json_snapshot_to_bytes`] back, checking the format number.
+pub fn json_snapshot_from_bytes<T: serde::de::DeserializeOwned>(
+    format: u32,
+    bytes: &[u8],
+) -> Result<T, String> {
+    let (found, snapshot): (u32, T) =
+        serde_json::from_slice(bytes).map_err(|e| format!("cannot read the model state: {e}"))?;
+    if found != format {
+        return Err(format!(
+            "model state format {found} is not the supported format {format}"
+        ));
+    }
+    Ok(snapshot)
+}

@@ -1,0 +1,7 @@
+//! Load.fmu: the driven machine of [`drive::load`] (T = T0 + c ω² behind a compliant coupling) as an FMI 2.0
+//! Co-Simulation FMU on the generic `fmi` layer. See `fmus/README.md` for the equations, the defaults and the sign
+//! conventions.
+
+pub mod description;
+pub mod exports;
+pub mod slave;

@@ -1,0 +1,109 @@
+//! The load as a model of the generic FMI layer: parameters and the flange speed from the importer's values, the
+//! outputs from the load's state. `flange.tau` reads the flange speed as set now (direct feedthrough through the
+//! coupling damper, declared in the model description's `dependencies`).
+
+use crate::description::*;
+use drive::load::{Load, LoadParams};
+use fmi::instance::Pending;
+use fmi::model::{Context, Model, StepFailure};
+use fmi::state::{json_snapshot_from_bytes, json_snapshot_to_bytes};
+use fmi::variables::{Value, VariableStore};
+
+/// Incremented when the serialized load state changes its meaning.
+const SNAPSHOT_FORMAT: u32 = 1;
+
+/// One running load.
+pub struct LoadSlave {
+    load: Load,
+}
+
+/// The load's parameters as the importer set them.
+fn params(store: &VariableStore<LoadSlave>) -> LoadParams {
+    LoadParams {
+        inertia: store.real(VR_LOAD_J),
+        torque_constant_part: store.real(VR_LOAD_T0),
+        quadratic_coefficient: store.real(VR_LOAD_C),
+        smoothing_speed: store.real(VR_LOAD_SMOOTHING_SPEED),
+        coupling_stiffness: store.real(VR_COUPLING_STIFFNESS),
+        coupling_damping: store.real(VR_COUPLING_DAMPING),
+        max_step: store.real(VR_SOLVER_MAX_STEP),
+    }
+}
+
+impl Model for LoadSlave {
+    const DESCRIPTION: &'static Description = &DESCRIPTION;
+    type Snapshot = Load;
+
+    fn build(context: &Context<'_>, store: &mut VariableStore<Self>) -> Result<Self, String> {
+        let start = context.experiment.start_time;
+        let load = Load::new(
+            params(store),
+            start,
+            store.real(VR_LOAD_W_START),
+            store.real(VR_FLANGE_W),
+        )?;
+        let p = load.params();
+        context.event(&format!(
+            "load set up at t = {start} s: T = {} + {} w^2 N.m on J = {} kg.m2",
+            p.torque_constant_part, p.quadratic_coefficient, p.inertia
+        ));
+        Ok(LoadSlave { load })
+    }
+
+    fn apply_changes(
+        &mut self,
+        _context: &Context<'_>,
+        store: &VariableStore<Self>,
+        pending: &mut Pending,
+    ) -> Result<(), String> {
+        if pending.tunables {
+            self.load.set_params(params(store))?;
+            pending.tunables = false;
+        }
+        if pending.inputs {
+            self.load.set_flange_speed(store.real(VR_FLANGE_W))?;
+            pending.inputs = false;
+        }
+        Ok(())
+    }
+
+    fn output(&mut self, variable: usize, store: &VariableStore<Self>) -> Value {
+        let l = &self.load;
+        Value::Real(match VARIABLES[variable].value_reference {
+            VR_FLANGE_TAU => l.flange_torque(store.real(VR_FLANGE_W)),
+            VR_FLANGE_PHI => l.state().flange_angle,
+            VR_LOAD_W => l.state().speed,
+            VR_LOAD_PHI => l.state().angle,
+            VR_LOAD_TAU => l.load_torque(),
+            // Not reached: the layer asks only for outputs (the drift test checks that each has a value).
+            _ => f64::NAN,
+        })
+    }
+
+    fn advance_to(&mut self, target: f64) -> Result<(), StepFailure> {
+        self.load
+            .advance_to(target)
+            .map_err(|reason| StepFailure::Discard {
+                time: self.load.state().time,
+                reason,
+            })
+    }
+
+    fn snapshot(&self) -> Load {
+        self.load.clone()
+    }
+
+    fn from_snapshot(snapshot: &Load) -> Self {
+        LoadSlave {
+            load: snapshot.clone(),
+        }
+    }
+
+    fn snapshot_to_bytes(snapshot: &Load) -> Vec<u8> {
+        json_snapshot_to_bytes(SNAPSHOT_FORMAT, snapshot)
+    }
+
+    fn snapshot_from_bytes(bytes: &[u8]) -> Result<Load, String> {
+        json_snapshot_from_bytes(SNAPSHOT_FORMAT, bytes)
+    }
+}
