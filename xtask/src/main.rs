@@ -1,34 +1,40 @@
-//! `cargo xtask fmu`: build the release cdylib and package `target/fmu/GearTrain.fmu`.
+//! `cargo xtask fmu`: build the release cdylibs and package every FMU of [`fmus::FMUS`] into `target/fmu/`
+//! (`GearTrain.fmu`, `Motor.fmu`, `Load.fmu`).
 //!
 //! A build script runs before the crate is linked, so it cannot zip the finished library; this post-build step
-//! does. It runs `cargo build --release --lib --message-format=json`, takes the cdylib's path from the
-//! `compiler-artifact` message, and writes the archive:
+//! does. It runs `cargo build --release --lib --message-format=json` for all FMU packages at once, takes each
+//! cdylib's path from its `compiler-artifact` message, and writes each archive:
 //!
 //! ```text
 //! modelDescription.xml
+//! <modelIdentifier>_OspModelDescription.xml  (when the crate has one; also copied beside the .fmu for libcosim)
 //! binaries/linux64/<modelIdentifier>.so     (no "lib" prefix)
 //! documentation/index.html                  (every variable, generated from the XML)
-//! resources/README.txt                      (how params_file finds files here)
+//! resources/README.txt                      (GearTrain: how params_file finds files here)
 //! ```
 
+mod fmus;
+
 use fmi_build as model_description;
+use fmus::{FMUS, Fmu};
+use std::collections::BTreeMap;
 
 use std::io::{BufRead, BufReader, Write};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, Stdio};
 use zip::write::SimpleFileOptions;
 
-const XML: &str = "modelDescription/modelDescription.xml";
-
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
-        Some("fmu") => package_fmu(),
-        _ => Err("usage: cargo xtask fmu    (build the release cdylib and write target/fmu/GearTrain.fmu)".into()),
+        Some("fmu") => package_fmus(),
+        _ => Err("usage: cargo xtask fmu    (build the release cdylibs and write target/fmu/<Model>.fmu for GearTrain, Motor, Load)".into()),
     };
     match result {
-        Ok(path) => {
-            println!("{}", path.display());
+        Ok(paths) => {
+            for path in paths {
+                println!("{}", path.display());
+            }
             ExitCode::SUCCESS
         }
         Err(message) => {
@@ -46,25 +52,23 @@ fn workspace_root() -> PathBuf {
         .unwrap_or_else(|| PathBuf::from("."))
 }
 
-/// Build the cdylib and return the path cargo reports for it.
-fn build_cdylib(root: &Path) -> Result<PathBuf, String> {
+/// Build the cdylibs of all `fmus` in one cargo run and return the path cargo reports for each, by package.
+fn build_cdylibs(root: &Path, fmus: &[Fmu]) -> Result<BTreeMap<String, PathBuf>, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut args = vec!["build", "--release", "--lib"];
+    for fmu in fmus {
+        args.extend(["--package", fmu.package]);
+    }
+    args.push("--message-format=json-render-diagnostics");
     let mut child = Command::new(cargo)
         .current_dir(root)
-        .args([
-            "build",
-            "--release",
-            "--lib",
-            "--package",
-            "geartrain-fmu",
-            "--message-format=json-render-diagnostics",
-        ])
+        .args(&args)
         .stdout(Stdio::piped())
         .stderr(Stdio::inherit())
         .spawn()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
     let stdout = child.stdout.take().ok_or("cargo has no stdout")?;
-    let mut cdylib = None;
+    let mut cdylibs = BTreeMap::new();
     for line in BufReader::new(stdout).lines() {
         let line = line.map_err(|e| format!("reading cargo's output: {e}"))?;
         let Ok(message) = serde_json::from_str::<serde_json::Value>(&line) else {
@@ -80,11 +84,14 @@ fn build_cdylib(root: &Path) -> Result<PathBuf, String> {
             continue;
         }
         let files = message["filenames"].as_array().cloned().unwrap_or_default();
-        cdylib = files
+        let so = files
             .iter()
             .filter_map(|f| f.as_str())
-            .find(|f| f.ends_with(".so"))
-            .map(PathBuf::from);
+            .find(|f| f.ends_with(".so"));
+        // The library target of a package is named after it, with '_' for '-'.
+        if let (Some(so), Some(name)) = (so, message["target"]["name"].as_str()) {
+            cdylibs.insert(name.replace('_', "-"), PathBuf::from(so));
+        }
     }
     let status = child
         .wait()
@@ -92,7 +99,15 @@ fn build_cdylib(root: &Path) -> Result<PathBuf, String> {
     if !status.success() {
         return Err(format!("cargo build failed ({status})"));
     }
-    cdylib.ok_or_else(|| "cargo reported no cdylib artifact (.so) for package geartrain".into())
+    for fmu in fmus {
+        if !cdylibs.contains_key(fmu.package) {
+            return Err(format!(
+                "cargo reported no cdylib artifact (.so) for package {}",
+                fmu.package
+            ));
+        }
+    }
+    Ok(cdylibs)
 }
 
 fn html_escape(s: &str) -> String {
@@ -103,9 +118,12 @@ fn html_escape(s: &str) -> String {
 }
 
 /// `documentation/index.html`: one table row per variable, straight from the checked model description.
-fn documentation(d: &model_description::CheckedDescription) -> String {
+fn documentation(d: &model_description::CheckedDescription, fmu: &Fmu) -> String {
     let mut html = String::new();
-    html.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>GearTrain FMU</title>\n");
+    html.push_str(&format!(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>{} FMU</title>\n",
+        html_escape(&d.model_name)
+    ));
     html.push_str(
         "<style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}td,th{border:1px solid #999;\
          padding:2px 6px;text-align:left;vertical-align:top}th{background:#eee}</style></head>\n<body>\n",
@@ -115,20 +133,11 @@ fn documentation(d: &model_description::CheckedDescription) -> String {
         html_escape(&d.model_name)
     ));
     html.push_str(&format!(
-        "<p>GUID <code>{}</code>, model identifier <code>{}</code>. Torsional model of a two-stage spur + \
-         4-planet gear train with a cracked tooth on I1 and flash-temperature mesh stiffness. The FMU time is in \
-         seconds; internally the dimensionless time is &tau; = &omega;<sub>e</sub> t. Inputs are held over each \
-         communication step; the internal Dormand&ndash;Prince integrator reaches exactly t + h. A change of a \
-         crack input rebuilds the mesh tables. An integrator failure returns fmi2Discard with the last good state \
-         kept (fmi2GetRealStatus(fmi2LastSuccessfulTime)).</p>\n",
+        "<p>GUID <code>{}</code>, model identifier <code>{}</code>.</p>\n",
         html_escape(&d.guid),
         html_escape(&d.model_identifier)
     ));
-    html.push_str(
-        "<p><code>params_file</code> loads a full parameter set (TOML or JSON); a relative path is taken from the \
-         FMU's <code>resources/</code> directory. Parameters set explicitly override the file; the loads, the \
-         excitation and the crack always come from the inputs.</p>\n",
-    );
+    html.push_str(fmu.about);
     html.push_str(&format!(
         "<h2>Variables ({})</h2>\n<table>\n",
         d.variables.len()
@@ -184,39 +193,85 @@ fn documentation(d: &model_description::CheckedDescription) -> String {
     html
 }
 
-const RESOURCES_README: &str = "Files placed here can be named in the params_file parameter by a relative path.\n\
-A parameter file is the TOML or JSON form of GearTrainParams (MODEL.md section 2); missing fields take the paper's values.\n";
-
-fn package_fmu() -> Result<PathBuf, String> {
+/// Build every FMU of the table and write its archive; returns the archives' paths.
+fn package_fmus() -> Result<Vec<PathBuf>, String> {
     let root = workspace_root();
-    let xml =
-        std::fs::read_to_string(root.join(XML)).map_err(|e| format!("cannot read {XML}: {e}"))?;
-    let md = model_description::parse(&xml)?;
-    let checked = model_description::check(&md).map_err(|errors| errors.join("\n"))?;
-    let so = build_cdylib(&root)?;
-    let binary = std::fs::read(&so).map_err(|e| format!("cannot read {}: {e}", so.display()))?;
-
+    // Check every model description before the (long) build.
+    let mut checked = Vec::new();
+    for fmu in FMUS {
+        let xml = root
+            .join(fmu.model_description_dir)
+            .join("modelDescription.xml");
+        let d = model_description::read_and_check(&xml).map_err(|errors| errors.join("\n"))?;
+        if d.model_identifier != fmu.model_identifier {
+            return Err(format!(
+                "{}: modelIdentifier is \"{}\", the FMU table (xtask/src/fmus.rs) says \"{}\"",
+                xml.display(),
+                d.model_identifier,
+                fmu.model_identifier
+            ));
+        }
+        checked.push(d);
+    }
+    let cdylibs = build_cdylibs(&root, FMUS)?;
     let target_dir = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
     let out_dir = target_dir.join("fmu");
     std::fs::create_dir_all(&out_dir)
         .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
-    let fmu = out_dir.join(format!("{}.fmu", checked.model_identifier));
-    let file =
-        std::fs::File::create(&fmu).map_err(|e| format!("cannot create {}: {e}", fmu.display()))?;
+    FMUS.iter()
+        .zip(&checked)
+        .map(|(fmu, d)| package_fmu(&root, &out_dir, fmu, d, &cdylibs[fmu.package]))
+        .collect()
+}
+
+/// Read a file of the workspace.
+fn read(path: &Path) -> Result<Vec<u8>, String> {
+    std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))
+}
+
+/// Write `<out_dir>/<modelIdentifier>.fmu` (and the OSP description beside it, where libcosim looks for it).
+fn package_fmu(
+    root: &Path,
+    out_dir: &Path,
+    fmu: &Fmu,
+    checked: &model_description::CheckedDescription,
+    so: &Path,
+) -> Result<PathBuf, String> {
+    let id = fmu.model_identifier;
+    let md_dir = root.join(fmu.model_description_dir);
+    let xml = read(&md_dir.join("modelDescription.xml"))?;
+    let binary = read(so)?;
+    let osp_name = format!("{id}_OspModelDescription.xml");
+    let osp = md_dir.join(&osp_name);
+    let osp = if osp.exists() {
+        Some(read(&osp)?)
+    } else {
+        None
+    };
+    let docs = documentation(checked, fmu);
+
+    let mut entries: Vec<(String, &[u8])> = vec![
+        ("modelDescription.xml".into(), &xml),
+        (format!("binaries/linux64/{id}.so"), &binary),
+        ("documentation/index.html".into(), docs.as_bytes()),
+    ];
+    if let Some(osp) = &osp {
+        entries.push((osp_name.clone(), osp));
+        let beside = out_dir.join(&osp_name);
+        std::fs::write(&beside, osp)
+            .map_err(|e| format!("cannot write {}: {e}", beside.display()))?;
+    }
+    if let Some(readme) = fmu.resources_readme {
+        entries.push(("resources/README.txt".into(), readme.as_bytes()));
+    }
+
+    let path = out_dir.join(format!("{id}.fmu"));
+    let file = std::fs::File::create(&path)
+        .map_err(|e| format!("cannot create {}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let options = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-    let docs = documentation(&checked);
-    let entries: [(String, &[u8]); 4] = [
-        ("modelDescription.xml".into(), xml.as_bytes()),
-        (
-            format!("binaries/linux64/{}.so", checked.model_identifier),
-            &binary,
-        ),
-        ("documentation/index.html".into(), docs.as_bytes()),
-        ("resources/README.txt".into(), RESOURCES_README.as_bytes()),
-    ];
     for (name, bytes) in entries {
         zip.start_file(name.as_str(), options)
             .map_err(|e| format!("zip {name}: {e}"))?;
@@ -224,5 +279,5 @@ fn package_fmu() -> Result<PathBuf, String> {
             .map_err(|e| format!("zip {name}: {e}"))?;
     }
     zip.finish().map_err(|e| format!("zip: {e}"))?;
-    Ok(fmu)
+    Ok(path)
 }
