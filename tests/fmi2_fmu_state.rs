@@ -2,7 +2,9 @@
 //! controller is part of the state), a state serialized and read back into a fresh instance continues bit for bit,
 //! and every damaged blob (truncated, other GUID, other format version, flipped byte) is rejected with a message.
 
+#[path = "../fmi/testing/abi.rs"]
 mod fmi2_support;
+use geartrain_fmu::fmi2 as fmu_under_test;
 
 use fmi2_support::{Fmu, trajectory, vr};
 use geartrain_fmu::fmi2::exports::*;

@@ -2,7 +2,9 @@
 //! failures (wrong GUID, Model Exchange, NULLs), NULL instances and arrays, `nvr = 0`, unknown value references,
 //! reset, logging.
 
+#[path = "../fmi/testing/abi.rs"]
 mod fmi2_support;
+use geartrain_fmu::fmi2 as fmu_under_test;
 
 use fmi2_support::{Fmu, vr};
 use geartrain_fmu::fmi2::description::GUID;

@@ -2,7 +2,9 @@
 //! nothing. The allowed states are the table of FMI.md §6 (the Reference-FMUs masks), written out here
 //! independently of the implementation's masks.
 
+#[path = "../fmi/testing/abi.rs"]
 mod fmi2_support;
+use geartrain_fmu::fmi2 as fmu_under_test;
 
 use fmi2_support::{Fmu, vr};
 use geartrain_fmu::fmi2::exports::*;

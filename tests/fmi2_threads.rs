@@ -1,7 +1,9 @@
 //! No global state: 8 instances stepping at the same time on 8 threads give exactly the trajectories of the same 8
 //! cases run one after the other.
 
+#[path = "../fmi/testing/abi.rs"]
 mod fmi2_support;
+use geartrain_fmu::fmi2 as fmu_under_test;
 
 use fmi2_support::{Fmu, trajectory, vr};
 use geartrain_fmu::fmi2::sys::fmi2Status;

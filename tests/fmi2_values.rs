@@ -2,7 +2,9 @@
 //! (NaN/Inf on every input, out-of-range values, a crack past the tooth centre line), each rejected with a message
 //! that names the variable and the allowed range, and leaving the instance usable.
 
+#[path = "../fmi/testing/abi.rs"]
 mod fmi2_support;
+use geartrain_fmu::fmi2 as fmu_under_test;
 
 use fmi2_support::{Fmu, vr};
 use geartrain_fmu::fmi2::description::{Causality, Kind, VARIABLES};

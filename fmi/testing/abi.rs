@@ -1,10 +1,14 @@
-//! Helpers for the in-process ABI tests: a logger callback that records every message, and a small `Fmu` wrapper
-//! that calls the exported `extern "C"` functions exactly as an importer would.
+//! Helpers for the in-process ABI tests of every FMU crate on the `fmi` layer: a logger callback that records every
+//! message, and a small `Fmu` wrapper that calls the exported `extern "C"` functions exactly as an importer would.
+//!
+//! Not part of the `fmi` library: a test includes it with `#[path = ".../fmi/testing/abi.rs"] mod fmi2_support;`
+//! after naming the crate under test at its root, e.g. `use motor_fmu as fmu_under_test;` (a module with
+//! `description` and `exports`).
 #![allow(dead_code)]
 
-use geartrain_fmu::fmi2::description::{GUID, VARIABLES};
-use geartrain_fmu::fmi2::exports::*;
-use geartrain_fmu::fmi2::sys::*;
+use crate::fmu_under_test::description::{GUID, VARIABLES};
+use crate::fmu_under_test::exports::*;
+use fmi::sys::*;
 use std::ffi::{CStr, CString, c_char, c_void};
 use std::sync::Mutex;
 
@@ -86,7 +90,7 @@ pub fn vr(name: &str) -> u32 {
 
 /// Every Real output's value reference, in XML order.
 pub fn real_outputs() -> Vec<u32> {
-    use geartrain_fmu::fmi2::description::{Causality, Kind};
+    use crate::fmu_under_test::description::{Causality, Kind};
     VARIABLES
         .iter()
         .filter(|v| v.causality == Causality::Output && v.kind == Kind::Real)
