@@ -12,14 +12,23 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 
 REPO = Path(__file__).resolve().parents[2]
-FMU = REPO / "target" / "fmu" / "GearTrain.fmu"
+FMU_DIR = REPO / "target" / "fmu"
+FMU = FMU_DIR / "GearTrain.fmu"
+# Every FMU `cargo xtask fmu` writes (xtask/src/fmus.rs).
+MODELS = ["GearTrain", "Motor", "Load"]
+
+
+def packaged_fmu(model: str) -> Path:
+    """target/fmu/<model>.fmu, built with `cargo xtask fmu` (all FMUs at once) when it is missing."""
+    path = FMU_DIR / f"{model}.fmu"
+    if not path.exists():
+        subprocess.run(["cargo", "xtask", "fmu"], cwd=REPO, check=True)
+    return path
 
 
 @pytest.fixture(scope="session")
 def fmu_path() -> Path:
-    if not FMU.exists():
-        subprocess.run(["cargo", "xtask", "fmu"], cwd=REPO, check=True)
-    return FMU
+    return packaged_fmu("GearTrain")
 
 
 @pytest.fixture(scope="session")

@@ -1,12 +1,17 @@
-"""fmu-manipulation-toolbox's checker: the XSD and the semantic FMI 2.0 rules."""
+"""fmu-manipulation-toolbox's checker: the XSD and the semantic FMI 2.0 rules, for every packaged FMU."""
 
 import shutil
 import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+from conftest import MODELS, packaged_fmu
 
-def test_fmutool_check_reports_no_error(fmu_path):
+
+@pytest.mark.parametrize("model", MODELS)
+def test_fmutool_check_reports_no_error(model):
+    fmu_path = packaged_fmu(model)
     fmutool = shutil.which("fmutool") or str(Path(sys.executable).parent / "fmutool")
     done = subprocess.run([fmutool, "-input", str(fmu_path), "-check"], capture_output=True, text=True)
     output = done.stdout + done.stderr
