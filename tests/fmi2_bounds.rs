@@ -2,7 +2,9 @@
 //! (`boundary::MAX_*`, `params::MAX_PARAMETER_FILE_BYTES`): the call returns fmi2Error, logs the argument and the
 //! limit, reads nothing past the limit, and the instance keeps working.
 
+#[path = "../fmi/testing/abi.rs"]
 mod fmi2_support;
+use geartrain_fmu::fmi2 as fmu_under_test;
 
 use fmi2_support::{Fmu, vr};
 use geartrain_fmu::fmi2::boundary::{MAX_ARRAY_ELEMENTS, MAX_STATE_BYTES, MAX_STRING_BYTES};

@@ -10,7 +10,9 @@
 //! Re-record only for an intended change of numerics, and say so in the commit:
 //! `RECORD_GOLDEN=1 cargo test --release --test golden_default_run`.
 
+#[path = "../fmi/testing/abi.rs"]
 mod fmi2_support;
+use geartrain_fmu::fmi2 as fmu_under_test;
 
 use fmi2_support::Fmu;
 use geartrain_fmu::fmi2::description::{Causality, Kind, VARIABLES};
