@@ -663,7 +663,10 @@ impl CoSimulation {
                 Ok(())
             }
             Err(e) => {
-                self.time = self.t_origin + (self.sim.tau() - self.tau_origin) / self.omega_e();
+                // τ → t rounds: without an accepted internal step it can land an ulp before the start of the
+                // step, which the importer would then be told is the last successful time.
+                let reached = self.t_origin + (self.sim.tau() - self.tau_origin) / self.omega_e();
+                self.time = reached.clamp(self.time, t);
                 Err(step_error(e, self.time))
             }
         }

@@ -1,0 +1,190 @@
+"""Extreme but legal scenarios through FMPy's low-level FMU2Slave, stepped as a master steps: an Omega ramp over the
+whole input range, a reversal of the input torque, a crack growing to its largest admissible length during the run,
+integrator tolerances from 1e-12 to 1e-2 and communication steps from 1e-7 s to 1 s.
+
+Each scenario must run without a crash; a step may return fmi2Discard only with a reason in the log and the last
+good state kept (finite outputs at fmi2LastSuccessfulTime), and the positions and velocities must be continuous
+across every input change: a step of 1e-9 s after the change moves them by no more than the motion of such a step.
+`pytest -s` prints the scenario → outcome table."""
+
+import math
+import re
+
+import numpy as np
+import pytest
+from fmpy.fmi2 import FMU2Slave, fmi2LastSuccessfulTime
+
+STATES = ["x_I", "x_II", "x_sp1", "x_rp1", "xdot_I", "xdot_II", "xdot_sp1", "xdot_rp1"]
+OUTPUTS = STATES + ["F_I", "F_sp1", "k_I", "tau"]
+OUTCOMES = []
+
+
+class Run:
+    """One instance stepped at fixed communication steps; records the outputs after every step."""
+
+    def __init__(self, model_description, unzipdir, messages, start_values=None, tolerance=None, stop=None):
+        self.vr = {v.name: v.valueReference for v in model_description.modelVariables}
+        self.messages = messages
+        self.fmu = FMU2Slave(
+            guid=model_description.guid,
+            unzipDirectory=str(unzipdir),
+            modelIdentifier=model_description.coSimulation.modelIdentifier,
+            instanceName="extreme",
+        )
+        self.fmu.instantiate(callbacks=messages.callbacks, loggingOn=True)
+        self.fmu.setupExperiment(tolerance=tolerance, startTime=0.0, stopTime=stop)
+        self.fmu.enterInitializationMode()
+        for name, value in (start_values or {}).items():
+            self.fmu.setReal([self.vr[name]], [value])
+        self.fmu.exitInitializationMode()
+        self.t = 0.0
+        self.rows = [self.outputs()]
+        self.discard = None
+
+    def outputs(self):
+        return np.array(self.fmu.getReal([self.vr[n] for n in OUTPUTS]))
+
+    def set(self, **inputs):
+        for name, value in inputs.items():
+            self.fmu.setReal([self.vr[name.replace("__", ".")]], [value])
+
+    def step(self, h):
+        """One communication step; False after a discard (the reason and the last good state are checked)."""
+        status = self.fmu.fmi2DoStep(self.fmu.component, self.t, h, 1)
+        if status == 0:
+            self.t += h
+            self.rows.append(self.outputs())
+            return True
+        assert status == 2, f"fmi2DoStep({self.t}, {h}) returned {status}: {self.messages.last_error()}"
+        last = self.fmu.getRealStatus(fmi2LastSuccessfulTime)
+        reasons = [m for s, _, m in self.messages.lines if s == 2 and "discarded" in m]
+        assert reasons, "a discard is explained in the log"
+        assert self.t <= last <= self.t + h
+        state = self.outputs()
+        assert np.all(np.isfinite(state)), "the last good state is kept"
+        self.discard = (last, reasons[-1])
+        return False
+
+    def continuous_change(self, **inputs):
+        """Set inputs at the current communication point; the states 1e-9 s later equal those before within the
+        motion of 1e-9 s (velocity × 1e-9 plus a round-off floor)."""
+        before = self.outputs()
+        self.set(**inputs)
+        dt = 1e-9
+        assert self.step(dt), self.messages.last_error()
+        after = self.rows[-1]
+        n = len(STATES) // 2
+        for i, name in enumerate(STATES):
+            scale = max(abs(before[i]), 1e-12)
+            allowed = 1e-6 * scale + (abs(before[i + n]) * dt * 10 if i < n else 1e-3 * scale)
+            assert abs(after[i] - before[i]) <= allowed, (
+                f"{name} jumps from {before[i]!r} to {after[i]!r} across the change {inputs}"
+            )
+
+    def finish(self, scenario):
+        assert np.all(np.isfinite(np.array(self.rows)))
+        outcome = (
+            f"fmi2Discard at t = {self.discard[0]:.6g} s: {self.discard[1]}"
+            if self.discard
+            else f"OK: {len(self.rows) - 1} steps to t = {self.t:.6g} s, outputs finite"
+        )
+        OUTCOMES.append((scenario, outcome))
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+        return outcome
+
+
+@pytest.fixture
+def run(model_description, unzipdir, messages):
+    return lambda **kw: Run(model_description, unzipdir, messages, **kw)
+
+
+def test_omega_ramp_over_the_whole_range(run, model_description):
+    omega_max = next(v.max for v in model_description.modelVariables if v.name == "Omega")
+    r = run(start_values={"Omega": 0.0})
+    n, h = 400, 5e-5
+    for k in range(1, n + 1):
+        omega = float(omega_max) * k / n
+        if k % 100 == 0:
+            r.continuous_change(Omega=omega)
+        else:
+            r.set(Omega=omega)
+        if not r.step(h):
+            break
+    outcome = r.finish(f"Omega ramp 0 -> {omega_max} over {n} steps of {h} s")
+    assert outcome.startswith("OK"), outcome
+
+
+def test_input_torque_sign_reversal(run):
+    r = run(start_values={"Omega": 1.0, "T_in": 6.5})
+    h = 1e-4
+    for k in range(100):
+        assert r.step(h)
+    r.continuous_change(T_in=-6.5)
+    for k in range(100):
+        assert r.step(h), r.messages.last_error()
+    # A ramp back through zero.
+    for k in range(1, 101):
+        r.set(T_in=-6.5 + 13.0 * k / 100)
+        assert r.step(h), r.messages.last_error()
+    r.finish("T_in step 6.5 -> -6.5 N m, then ramp -6.5 -> 6.5 N m")
+
+
+def largest_crack(model_description, unzipdir, messages):
+    """q_max of the crack angle in use, from the FMU's own message for a crack past the centre line."""
+    r = Run(model_description, unzipdir, messages)
+    r.set(crack__length=0.01)
+    status = r.fmu.fmi2DoStep(r.fmu.component, 0.0, 1e-5, 1)
+    assert status == 3
+    message = r.messages.last_error()
+    r.fmu.freeInstance()
+    return float(re.search(r"q_max = .* = ([0-9.eE+-]+) m", message).group(1))
+
+
+def test_crack_grows_to_its_largest_length_during_the_run(run, model_description, unzipdir, messages):
+    q_max = largest_crack(model_description, unzipdir, messages)
+    messages.lines.clear()
+    r = run(start_values={"Omega": 1.0})
+    h = 1e-4
+    for k in range(1, 11):
+        for _ in range(10):
+            assert r.step(h), r.messages.last_error()
+        r.continuous_change(crack__length=q_max * k / 10)
+    for _ in range(20):
+        assert r.step(h), r.messages.last_error()
+    rebuilt = [m for _, _, m in messages.lines if "mesh tables rebuilt" in m]
+    assert len(rebuilt) == 10, rebuilt
+    r.finish(f"crack 0 -> q_max = {q_max:.6g} m in 10 stages")
+
+
+def test_tolerances_from_1e_12_to_1e_2(run):
+    results = {}
+    for rtol in [1e-12, 1e-9, 1e-6, 1e-4, 1e-2]:
+        r = run(start_values={"Omega": 1.2}, tolerance=rtol)
+        ok = all(r.step(1e-4) for _ in range(50))
+        results[rtol] = r.rows[-1]
+        r.finish(f"rtol = {rtol:g}, 50 steps of 1e-4 s")
+        assert ok, r.discard
+    reference = results[1e-12]
+    errors = {rtol: abs(results[rtol][0] - reference[0]) / abs(reference[0]) for rtol in results}
+    # Tighter tolerances land closer to the 1e-12 run.
+    assert errors[1e-9] <= errors[1e-6] <= errors[1e-2] and errors[1e-6] < 1e-4, errors
+    OUTCOMES.append(("rtol: relative error of x_I at 5 ms vs rtol 1e-12", ", ".join(f"{k:g}: {v:.2e}" for k, v in errors.items())))
+
+
+@pytest.mark.parametrize("h,steps", [(1e-7, 200), (1e-5, 100), (1e-3, 10), (1.0, 1)])
+def test_communication_steps_from_1e_7_to_1_s(run, h, steps):
+    r = run(start_values={"Omega": 1.0})
+    for _ in range(steps):
+        if not r.step(h):
+            break
+    outcome = r.finish(f"communication step {h:g} s x {steps}")
+    assert r.discard is None, outcome
+
+
+def test_zz_print_outcomes():
+    """The scenario → outcome table (runs last in this module)."""
+    print("\n| scenario | outcome |\n|---|---|")
+    for scenario, outcome in OUTCOMES:
+        print(f"| {scenario} | {outcome} |")
+    assert OUTCOMES
