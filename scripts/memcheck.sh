@@ -27,7 +27,7 @@ status=0
 valgrind --tool=memcheck --leak-check=full --show-leak-kinds=definite --errors-for-leak-kinds=definite \
     --error-exitcode=99 "$bin" lifecycles "$lifecycles" >"$log" 2>&1 || status=$?
 echo "valgrind memcheck, $lifecycles lifecycles, $(( $(date +%s) - start )) s:"
-grep -E "lifecycles completed|ERROR SUMMARY|definitely lost|indirectly lost|still reachable|All heap blocks" "$log" \
+grep -E "lifecycles completed|ERROR SUMMARY|definitely lost|indirectly lost|possibly lost|still reachable|All heap blocks" "$log" \
     | sed 's/^==[0-9]*== */  /'
 if [ "$status" -ne 0 ] || ! grep -q "ERROR SUMMARY: 0 errors" "$log"; then
     echo "memcheck failed (exit $status):" >&2

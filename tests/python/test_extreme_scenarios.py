@@ -12,6 +12,7 @@ import re
 
 import numpy as np
 import pytest
+from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave, fmi2LastSuccessfulTime
 
 STATES = ["x_I", "x_II", "x_sp1", "x_rp1", "xdot_I", "xdot_II", "xdot_sp1", "xdot_rp1"]
@@ -50,7 +51,10 @@ class Run:
 
     def step(self, h):
         """One communication step; False after a discard (the reason and the last good state are checked)."""
-        status = self.fmu.fmi2DoStep(self.fmu.component, self.t, h, 1)
+        try:
+            status = self.fmu.fmi2DoStep(self.fmu.component, self.t, h, 1)
+        except FMICallException as e:  # FMPy raises for every status above fmi2Warning
+            status = e.status
         if status == 0:
             self.t += h
             self.rows.append(self.outputs())
@@ -66,17 +70,19 @@ class Run:
         return False
 
     def continuous_change(self, **inputs):
-        """Set inputs at the current communication point; the states 1e-9 s later equal those before within the
-        motion of 1e-9 s (velocity × 1e-9 plus a round-off floor)."""
+        """Set inputs at the current communication point; the states 1e-12 s later equal those before within the
+        motion of such a step: positions within velocity × 1e-12 s (×10) and velocities within 1e-4 relative (an
+        acceleration of 10^8 relative per second; a wrong rescaling of the velocities at a table rebuild would be
+        off by the ratio of the two ω_e), plus a round-off floor."""
         before = self.outputs()
         self.set(**inputs)
-        dt = 1e-9
+        dt = 1e-12
         assert self.step(dt), self.messages.last_error()
         after = self.rows[-1]
         n = len(STATES) // 2
         for i, name in enumerate(STATES):
             scale = max(abs(before[i]), 1e-12)
-            allowed = 1e-6 * scale + (abs(before[i + n]) * dt * 10 if i < n else 1e-3 * scale)
+            allowed = 1e-6 * scale + (abs(before[i + n]) * dt * 10 if i < n else 1e-4 * scale)
             assert abs(after[i] - before[i]) <= allowed, (
                 f"{name} jumps from {before[i]!r} to {after[i]!r} across the change {inputs}"
             )
@@ -134,8 +140,9 @@ def largest_crack(model_description, unzipdir, messages):
     """q_max of the crack angle in use, from the FMU's own message for a crack past the centre line."""
     r = Run(model_description, unzipdir, messages)
     r.set(crack__length=0.01)
-    status = r.fmu.fmi2DoStep(r.fmu.component, 0.0, 1e-5, 1)
-    assert status == 3
+    with pytest.raises(FMICallException) as error:
+        r.fmu.doStep(0.0, 1e-5)
+    assert error.value.status == 3
     message = r.messages.last_error()
     r.fmu.freeInstance()
     return float(re.search(r"q_max = .* = ([0-9.eE+-]+) m", message).group(1))
