@@ -86,7 +86,7 @@ pub const MAX_ARRAY_ELEMENTS: usize = 1 << 16;
 /// GUID, resource location, log categories). A path (`params_file`) is at most 4 KiB on Linux.
 pub const MAX_STRING_BYTES: usize = 1 << 16;
 
-/// The largest serialized FMU state [bytes] `fmi2DeSerializeFMUstate` reads; a real one is about 20 KiB.
+/// The largest serialized FMU state [bytes] `fmi2DeSerializeFMUstate` reads; a real one is about 7 KiB.
 pub const MAX_STATE_BYTES: usize = 1 << 24;
 
 /// Why an importer array or string argument was refused.
