@@ -194,20 +194,6 @@ pub struct SavedState<M: Model> {
     pub model: Option<M::Snapshot>,
 }
 
-impl<M: Model> Clone for SavedState<M> {
-    fn clone(&self) -> Self {
-        SavedState {
-            state: self.state,
-            time: self.time,
-            last_successful_time: self.last_successful_time,
-            experiment: self.experiment,
-            store: self.store.clone(),
-            pending: self.pending,
-            model: self.model.clone(),
-        }
-    }
-}
-
 /// Changes set by the importer that the model has not taken up yet.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Pending {

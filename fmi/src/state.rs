@@ -204,3 +204,26 @@ pub fn json_snapshot_from_bytes<T: serde::de::DeserializeOwned>(
     }
     Ok(snapshot)
 }
+
+/// The four snapshot methods of a [`Model`] whose whole evolving state is the model value itself (`type Snapshot =
+/// Self`, `Clone` and serde), kept as format-versioned JSON. Invoke it inside the `impl Model for …` block.
+#[macro_export]
+macro_rules! plain_data_snapshots {
+    ($format:expr) => {
+        fn snapshot(&self) -> Self {
+            self.clone()
+        }
+
+        fn from_snapshot(snapshot: &Self) -> Self {
+            snapshot.clone()
+        }
+
+        fn snapshot_to_bytes(snapshot: &Self) -> Vec<u8> {
+            $crate::state::json_snapshot_to_bytes($format, snapshot)
+        }
+
+        fn snapshot_from_bytes(bytes: &[u8]) -> Result<Self, String> {
+            $crate::state::json_snapshot_from_bytes($format, bytes)
+        }
+    };
+}

@@ -6,13 +6,14 @@ use crate::description::*;
 use drive::load::{Load, LoadParams};
 use fmi::instance::Pending;
 use fmi::model::{Context, Model, StepFailure};
-use fmi::state::{json_snapshot_from_bytes, json_snapshot_to_bytes};
 use fmi::variables::{Value, VariableStore};
+use serde::{Deserialize, Serialize};
 
 /// Incremented when the serialized load state changes its meaning.
 const SNAPSHOT_FORMAT: u32 = 1;
 
-/// One running load.
+/// One running load (its own FMU-state snapshot: plain data).
+#[derive(Clone, Serialize, Deserialize)]
 pub struct LoadSlave {
     load: Load,
 }
@@ -32,7 +33,7 @@ fn params(store: &VariableStore<LoadSlave>) -> LoadParams {
 
 impl Model for LoadSlave {
     const DESCRIPTION: &'static Description = &DESCRIPTION;
-    type Snapshot = Load;
+    type Snapshot = Self;
 
     fn build(context: &Context<'_>, store: &mut VariableStore<Self>) -> Result<Self, String> {
         let start = context.experiment.start_time;
@@ -89,21 +90,5 @@ impl Model for LoadSlave {
             })
     }
 
-    fn snapshot(&self) -> Load {
-        self.load.clone()
-    }
-
-    fn from_snapshot(snapshot: &Load) -> Self {
-        LoadSlave {
-            load: snapshot.clone(),
-        }
-    }
-
-    fn snapshot_to_bytes(snapshot: &Load) -> Vec<u8> {
-        json_snapshot_to_bytes(SNAPSHOT_FORMAT, snapshot)
-    }
-
-    fn snapshot_from_bytes(bytes: &[u8]) -> Result<Load, String> {
-        json_snapshot_from_bytes(SNAPSHOT_FORMAT, bytes)
-    }
+    fmi::plain_data_snapshots!(SNAPSHOT_FORMAT);
 }

@@ -5,13 +5,14 @@ use crate::description::*;
 use drive::motor::{Motor, MotorParams, SpeedRamp};
 use fmi::instance::Pending;
 use fmi::model::{Context, Model, StepFailure};
-use fmi::state::{json_snapshot_from_bytes, json_snapshot_to_bytes};
 use fmi::variables::{Value, VariableStore};
+use serde::{Deserialize, Serialize};
 
 /// Incremented when the serialized motor state changes its meaning.
 const SNAPSHOT_FORMAT: u32 = 1;
 
-/// One running motor.
+/// One running motor (its own FMU-state snapshot: plain data).
+#[derive(Clone, Serialize, Deserialize)]
 pub struct MotorSlave {
     motor: Motor,
 }
@@ -38,7 +39,7 @@ fn params(store: &VariableStore<MotorSlave>) -> MotorParams {
 
 impl Model for MotorSlave {
     const DESCRIPTION: &'static Description = &DESCRIPTION;
-    type Snapshot = Motor;
+    type Snapshot = Self;
 
     fn build(context: &Context<'_>, store: &mut VariableStore<Self>) -> Result<Self, String> {
         let start = context.experiment.start_time;
@@ -95,21 +96,5 @@ impl Model for MotorSlave {
             })
     }
 
-    fn snapshot(&self) -> Motor {
-        self.motor.clone()
-    }
-
-    fn from_snapshot(snapshot: &Motor) -> Self {
-        MotorSlave {
-            motor: snapshot.clone(),
-        }
-    }
-
-    fn snapshot_to_bytes(snapshot: &Motor) -> Vec<u8> {
-        json_snapshot_to_bytes(SNAPSHOT_FORMAT, snapshot)
-    }
-
-    fn snapshot_from_bytes(bytes: &[u8]) -> Result<Motor, String> {
-        json_snapshot_from_bytes(SNAPSHOT_FORMAT, bytes)
-    }
+    fmi::plain_data_snapshots!(SNAPSHOT_FORMAT);
 }
