@@ -267,6 +267,9 @@ pub struct CheckedVariable {
     pub description: String,
 }
 
+/// An enumeration type: its name and its items as (name, value, description).
+pub type Enumeration = (String, Vec<(String, i32, String)>);
+
 /// The result of a successful check.
 #[derive(Debug)]
 pub struct CheckedDescription {
@@ -275,7 +278,7 @@ pub struct CheckedDescription {
     pub model_identifier: String,
     pub variables: Vec<CheckedVariable>,
     pub log_categories: Vec<String>,
-    pub enumerations: Vec<(String, Vec<(String, i32, String)>)>,
+    pub enumerations: Vec<Enumeration>,
     pub default_tolerance: Option<f64>,
     pub default_step_size: Option<f64>,
 }
@@ -505,7 +508,7 @@ fn declared_units<'a>(md: &'a ModelDescription, errors: &mut Vec<String>) -> Uni
 
 /// The enumeration types of `<TypeDefinitions>`: their items for the generator, their values for the checks.
 struct Enumerations<'a> {
-    items: Vec<(String, Vec<(String, i32, String)>)>,
+    items: Vec<Enumeration>,
     values: BTreeMap<&'a str, BTreeSet<i32>>,
 }
 
