@@ -437,6 +437,12 @@ impl<M: Model> ModelInstance<M> {
                 ));
             }
         }
+        if wants_outputs
+            && self.pending.inputs
+            && let Some(model) = self.model.as_mut()
+        {
+            model.stage_inputs(&self.store);
+        }
         for (k, &vr) in vrs.iter().enumerate() {
             let Some(i) = self.index.find(accessor, vr) else {
                 continue;

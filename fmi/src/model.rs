@@ -64,6 +64,11 @@ pub trait Model: Sized + 'static {
         pending: &mut Pending,
     ) -> Result<(), String>;
 
+    /// Inputs set since the last step, handed over before outputs are read, for a model whose outputs depend on an
+    /// input directly (declared in `dependencies`); the dynamics still takes them at the next step
+    /// ([`Model::apply_changes`]). Called only when an input changed at a communication point. Default: nothing.
+    fn stage_inputs(&mut self, _store: &VariableStore<Self>) {}
+
     /// The current value of output variable `variable` (an index into the table). `store` holds the inputs as the
     /// importer set them, for outputs that depend directly on an input (declared in `dependencies`).
     fn output(&mut self, variable: usize, store: &VariableStore<Self>) -> Value;
