@@ -233,6 +233,8 @@ fn write_regimes(dir: &Path, rows: &[RegimeRow]) -> Result<(), CliError> {
             "locked_ratio",
             "diverged_at_tau",
             "rhs_calls",
+            "method",
+            "transient_periods",
             "diverged_reason",
         ],
     )?;
@@ -240,13 +242,15 @@ fn write_regimes(dir: &Path, rows: &[RegimeRow]) -> Result<(), CliError> {
     for r in rows {
         regimes.line(&format!("{},{},{}", r.omega, r.regime, opt(r.lyapunov)))?;
         diagnostics.line(&format!(
-            "{},{},{},{},{},{},\"{}\"",
+            "{},{},{},{},{},{},{},{},\"{}\"",
             r.omega,
             r.regime,
             opt(r.lyapunov),
             opt(r.locked_ratio),
             opt(r.diverged_at),
             r.rhs_calls,
+            r.method,
+            r.transient_periods,
             r.diverged_reason.as_deref().unwrap_or("").replace('"', "'")
         ))?;
     }

@@ -14,7 +14,6 @@ use geartrain::analysis::gear_point::GearPoint;
 use geartrain::analysis::gear_sweep::sweep_gear_train;
 use geartrain::analysis::intervals::ReferenceCase;
 use geartrain::analysis::operating_point::LyapunovMode;
-use geartrain::analysis::sweep::{ParameterRange, SweepParams};
 use geartrain::params::GearTrainParams;
 use geartrain::solver::System;
 use nalgebra::SVector;
@@ -35,14 +34,10 @@ fn peak_memory_mib() -> Option<f64> {
 
 #[path = "common/cpu_time.rs"]
 mod cpu_time;
+#[path = "common/paper_sweep.rs"]
+mod paper_sweep;
 use cpu_time::{process_cpu_seconds, thread_cpu_seconds};
-
-fn env_or<T: std::str::FromStr>(name: &str, default: T) -> T {
-    std::env::var(name)
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default)
-}
+use paper_sweep::{env_or, paper_sweep};
 
 fn main() {
     let params = case_params(&GearTrainParams::default(), ReferenceCase::B);
@@ -101,18 +96,7 @@ fn main() {
     if env_or("SWEEP_SKIP", 0) == 1 {
         return;
     }
-    let step: f64 = env_or("SWEEP_STEP", 0.01);
-    let omegas = ParameterRange {
-        start: 0.01,
-        stop: 2.5,
-        step,
-    }
-    .values("SWEEP_STEP")
-    .expect("range");
-    let sweep = SweepParams {
-        progress: false,
-        ..SweepParams::default()
-    };
+    let (step, omegas, sweep) = paper_sweep();
     let (t0, c0) = (Instant::now(), process_cpu_seconds());
     let mut samples = 0usize;
     let rows = sweep_gear_train(&point, &omegas, &sweep, GearPoint::paper_settings, |s| {

@@ -577,7 +577,7 @@ fn intervals_merge_and_compare_with_model_md() {
 mod operating_point {
     use super::*;
     use geartrain::analysis::operating_point::{
-        LyapunovMode, PointSettings, StateLayout, run_point,
+        LyapunovMode, Method, PointSettings, StateLayout, TransientMode, run_point,
     };
     use geartrain::solver::System;
     use nalgebra::SVector;
@@ -601,6 +601,22 @@ mod operating_point {
         }
     }
 
+    /// A periodic-1 point and Ueda's chaotic one.
+    const PERIODIC: Duffing = Duffing {
+        c: 0.2,
+        a: 1.0,
+        b: 1.0,
+        force: 0.3,
+        w: 1.2,
+    };
+    const UEDA: Duffing = Duffing {
+        c: 0.05,
+        a: 0.0,
+        b: 1.0,
+        force: 7.5,
+        w: 1.0,
+    };
+
     const LAYOUT: StateLayout<2> = StateLayout {
         displacement: 0,
         velocity: 1,
@@ -618,13 +634,7 @@ mod operating_point {
 
     #[test]
     fn operating_point_labels_periodic_and_chaotic_duffing() {
-        let periodic = Duffing {
-            c: 0.2,
-            a: 1.0,
-            b: 1.0,
-            force: 0.3,
-            w: 1.2,
-        };
+        let periodic = PERIODIC;
         let run = run_point(
             &periodic,
             SVector::from([0.1, 0.0]),
@@ -643,13 +653,7 @@ mod operating_point {
         // the section times are exact multiples of T
         assert_eq!(run.section_times[0], 101.0 * 2.0 * PI / 1.2);
 
-        let ueda = Duffing {
-            c: 0.05,
-            a: 0.0,
-            b: 1.0,
-            force: 7.5,
-            w: 1.0,
-        };
+        let ueda = UEDA;
         let mut s = settings(1.0);
         s.lyapunov = LyapunovMode::Always;
         let run = run_point(&ueda, SVector::from([0.1, 0.0]), &LAYOUT, &s).expect("run");
@@ -657,6 +661,72 @@ mod operating_point {
         assert!(lyapunov > 0.1, "Ueda λ per period = {lyapunov}");
         assert_eq!(run.regime, Regime::Chaotic);
         assert!(run.final_state.is_some());
+    }
+
+    /// A short transient tried first is kept for a locked point (its kept window stays full length and its
+    /// sections agree with the full run's: same attractor), and a point that is not locked is run again with
+    /// the full transient, so its result is exactly the full run's.
+    #[test]
+    fn short_transient_only_for_locked_points() {
+        let periodic = PERIODIC;
+        let full = run_point(
+            &periodic,
+            SVector::from([0.1, 0.0]),
+            &LAYOUT,
+            &settings(1.2),
+        )
+        .expect("full");
+        let mut s = settings(1.2);
+        s.transient = TransientMode::TryShort(30);
+        let short = run_point(&periodic, SVector::from([0.1, 0.0]), &LAYOUT, &s).expect("short");
+        assert_eq!(short.transient_periods, 30);
+        assert_eq!(short.sections.len(), 200);
+        assert_eq!(short.regime, full.regime);
+        assert!(short.stats.n_function < full.stats.n_function);
+        // both windows sample the same periodic orbit
+        let spread = (short.sections[0][0] - full.sections[0][0]).abs();
+        assert!(spread < 1e-6, "first sections differ by {spread:e}");
+
+        let ueda = UEDA;
+        let mut s = settings(1.0);
+        s.lyapunov = LyapunovMode::Always;
+        let full = run_point(&ueda, SVector::from([0.1, 0.0]), &LAYOUT, &s).expect("full");
+        s.transient = TransientMode::TryShort(30);
+        let tried = run_point(&ueda, SVector::from([0.1, 0.0]), &LAYOUT, &s).expect("tried");
+        assert_eq!(
+            tried.transient_periods, 100,
+            "not locked: the full transient"
+        );
+        assert_eq!(tried.sections, full.sections);
+        assert_eq!(tried.regime, Regime::Chaotic);
+        // the work of both runs is counted
+        assert!(tried.stats.n_function > full.stats.n_function);
+    }
+
+    /// The Rosenbrock method labels the periodic Duffing point as Dormand–Prince does, with sections that agree
+    /// to the tolerance.
+    #[test]
+    fn rosenbrock_point_agrees_with_dormand_prince() {
+        let periodic = PERIODIC;
+        let dp = run_point(
+            &periodic,
+            SVector::from([0.1, 0.0]),
+            &LAYOUT,
+            &settings(1.2),
+        )
+        .expect("dopri5");
+        let mut s = settings(1.2);
+        s.method = Method::Rosenbrock;
+        let ros = run_point(&periodic, SVector::from([0.1, 0.0]), &LAYOUT, &s).expect("ros");
+        assert_eq!(ros.method, Method::Rosenbrock);
+        assert_eq!(ros.regime, Regime::Periodic(1));
+        let worst = dp
+            .sections
+            .iter()
+            .zip(&ros.sections)
+            .map(|(a, b)| (a[0] - b[0]).abs().max((a[1] - b[1]).abs()))
+            .fold(0.0, f64::max);
+        assert!(worst < 1e-6, "sections differ by {worst:e}");
     }
 
     /// x'' = x: grows like e^t and must trip the divergence guard.

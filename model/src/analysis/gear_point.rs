@@ -2,10 +2,12 @@
 //! state, sectioned at τ = n·T_I on (u_I, du_I/dτ), with the mesh phase excluded from the distances (a phase
 //! shift is a neutral time shift, not a separation of trajectories).
 
-use super::operating_point::{PointError, PointRun, PointSettings, StateLayout, run_point};
+use super::operating_point::{
+    Method, PointError, PointRun, PointSettings, StateLayout, TransientMode, run_point,
+};
 use crate::dynamics::{DynamicsError, FourPlanetModel, Inputs};
 use crate::params::GearTrainParams;
-use crate::solver::stability::{jacobian, matrix_step_limit};
+use crate::solver::stability::{jacobian, step_limit};
 use crate::tables::build_tables;
 use nalgebra::SVector;
 use std::f64::consts::PI;
@@ -42,12 +44,28 @@ pub fn gear_layout() -> StateLayout<STATE> {
 const STABILITY_PHASES: usize = 128;
 const EXCITATION_REPEAT_CYCLES: f64 = 400.0;
 
+/// [`Method::Auto`] takes the Rosenbrock method where a mesh period T_I holds more than this many steps at
+/// Dormand–Prince's stability limit (the stiffness ratio T_I / h_stable). Measured on case B
+/// (`cargo bench --bench methods`): the Rosenbrock steps stay accuracy-bound at about the explicit limit even
+/// at Ω_I = 0.01 (ratio 15 500), because the planet modes carry content at the tolerance's level throughout, so
+/// its costlier steps lose at every point of the paper's sweeps and the automatic choice keeps Dormand–Prince.
+/// A system whose stiff modes are quiet can lower it.
+pub const ROSENBROCK_STIFFNESS_RATIO: f64 = f64::INFINITY;
+
+/// [`TransientMode::Auto`] first tries the transient over which the slowest linear mode decays by this factor
+/// (then the classifier's locked test over the kept window decides, see [`TransientMode::TryShort`]) …
+const SHORT_TRANSIENT_DECAY: f64 = 1e-5;
+/// … and never fewer periods than this.
+const MIN_SHORT_TRANSIENT: u64 = 10;
+
 /// The model of one parameter set, ready to run at any Ω_I.
 #[derive(Clone, Debug)]
 pub struct GearPoint {
     model: FourPlanetModel,
     /// Dormand–Prince's linear stability limit of the train [τ] (see [`GearPoint::stable_step`]).
     stable_step: Option<f64>,
+    /// The decay rate of the least damped linear mode [1/τ] (see [`GearPoint::slowest_decay`]).
+    slowest_decay: Option<f64>,
 }
 
 impl GearPoint {
@@ -55,8 +73,12 @@ impl GearPoint {
     pub fn new(params: &GearTrainParams) -> Result<Self, GearPointError> {
         let tables = build_tables(params).map_err(DynamicsError::from)?;
         let model = FourPlanetModel::new(params, tables)?;
-        let stable_step = stability_limit(&model)?;
-        Ok(Self { model, stable_step })
+        let linear = linearised(&model)?;
+        Ok(Self {
+            model,
+            stable_step: linear.stable_step,
+            slowest_decay: linear.slowest_decay,
+        })
     }
 
     /// Dormand–Prince's linear stability limit [τ] for the train linearised about its static solution: the
@@ -64,6 +86,33 @@ impl GearPoint {
     /// §12). [`GearPoint::run`] caps the step there unless the settings set `h_max`.
     pub fn stable_step(&self) -> Option<f64> {
         self.stable_step
+    }
+
+    /// The smallest −Re λ over the eigenvalues λ of the train linearised about its static solution at the same
+    /// mesh phases [1/τ]: how fast the slowest free vibration dies out.
+    pub fn slowest_decay(&self) -> Option<f64> {
+        self.slowest_decay
+    }
+
+    /// The stiffness ratio at Ω_I = `omega`: steps of Dormand–Prince's stability limit in one mesh period T_I.
+    pub fn stiffness_ratio(&self, omega: f64) -> Option<f64> {
+        self.stable_step.map(|h| 2.0 * PI / omega / h)
+    }
+
+    /// The method [`Method::Auto`] runs at Ω_I = `omega`: Rosenbrock above [`ROSENBROCK_STIFFNESS_RATIO`].
+    pub fn method_for(&self, omega: f64) -> Method {
+        match self.stiffness_ratio(omega) {
+            Some(r) if r > ROSENBROCK_STIFFNESS_RATIO => Method::Rosenbrock,
+            _ => Method::DormandPrince,
+        }
+    }
+
+    /// The short transient [`TransientMode::Auto`] tries first at Ω_I = `omega` [periods]: the slowest mode
+    /// decays by [`SHORT_TRANSIENT_DECAY`], at least [`MIN_SHORT_TRANSIENT`] periods.
+    pub fn short_transient(&self, omega: f64) -> Option<u64> {
+        let sigma = self.slowest_decay?;
+        let tau = (1.0 / SHORT_TRANSIENT_DECAY).ln() / sigma;
+        Some(((tau * omega / (2.0 * PI)).ceil() as u64).max(MIN_SHORT_TRANSIENT))
     }
 
     /// The model with Ω_I = `omega`.
@@ -99,7 +148,9 @@ impl GearPoint {
         PointSettings::paper(2.0 * PI / omega)
     }
 
-    /// Runs Ω_I = `omega` from `start` at τ = 0 with `settings`.
+    /// Runs Ω_I = `omega` from `start` at τ = 0 with `settings`: [`Method::Auto`] and [`TransientMode::Auto`]
+    /// are resolved here ([`GearPoint::method_for`], [`GearPoint::short_transient`]); Dormand–Prince steps are
+    /// capped at [`GearPoint::stable_step`] unless the settings set `h_max`.
     pub fn run(
         &self,
         omega: f64,
@@ -107,12 +158,19 @@ impl GearPoint {
         settings: &PointSettings,
     ) -> Result<PointRun<STATE>, GearPointError> {
         let model = self.model_at(omega)?;
-        if settings.solver.h_max.is_none() && self.stable_step.is_some() {
-            let mut capped = settings.clone();
-            capped.solver.h_max = self.stable_step;
-            return Ok(run_point(&model, *start, &gear_layout(), &capped)?);
+        let mut resolved = settings.clone();
+        if resolved.method == Method::Auto {
+            resolved.method = self.method_for(omega);
         }
-        Ok(run_point(&model, *start, &gear_layout(), settings)?)
+        if resolved.transient == TransientMode::Auto {
+            resolved.transient = self
+                .short_transient(omega)
+                .map_or(TransientMode::Full, TransientMode::TryShort);
+        }
+        if resolved.method == Method::DormandPrince && resolved.solver.h_max.is_none() {
+            resolved.solver.h_max = self.stable_step;
+        }
+        Ok(run_point(&model, *start, &gear_layout(), &resolved)?)
     }
 
     /// Runs Ω_I = `omega` from its static solution (a cold start).
@@ -126,18 +184,38 @@ impl GearPoint {
     }
 }
 
-/// The stability limit of `model` about its static solution: the smallest over [`STABILITY_PHASES`] mesh phases.
-fn stability_limit(model: &FourPlanetModel) -> Result<Option<f64>, DynamicsError> {
+/// What the linearisation about the static solution tells.
+struct Linearised {
+    stable_step: Option<f64>,
+    slowest_decay: Option<f64>,
+}
+
+/// Dormand–Prince's stability limit and the slowest decay of `model` linearised about its static solution: the
+/// smallest of each over [`STABILITY_PHASES`] mesh phases.
+fn linearised(model: &FourPlanetModel) -> Result<Linearised, DynamicsError> {
     let state = model.static_solution()?.state;
-    let limits = (0..STABILITY_PHASES).filter_map(|k| {
+    let mut stable_step: Option<f64> = None;
+    let mut slowest_decay: Option<f64> = None;
+    for k in 0..STABILITY_PHASES {
         let mut y = state;
         y[FourPlanetModel::PHASE] += EXCITATION_REPEAT_CYCLES * k as f64 / STABILITY_PHASES as f64;
         let jac = jacobian(model, 0.0, &y);
-        matrix_step_limit(nalgebra::DMatrix::from_column_slice(
-            STATE,
-            STATE,
-            jac.as_slice(),
-        ))
-    });
-    Ok(limits.reduce(f64::min))
+        let eigenvalues = nalgebra::DMatrix::from_column_slice(STATE, STATE, jac.as_slice())
+            .complex_eigenvalues();
+        for l in eigenvalues.iter() {
+            if let Some(h) = step_limit(*l) {
+                stable_step = Some(stable_step.map_or(h, |s| s.min(h)));
+            }
+            // no vibration: the phase's zero eigenvalue and the three neutral directions of the ten relative
+            // coordinates (seven elastic modes for four planets, MODEL.md §12), zero up to round-off
+            if l.norm() > 1e-3 && l.re < 0.0 {
+                let decay = -l.re;
+                slowest_decay = Some(slowest_decay.map_or(decay, |s| s.min(decay)));
+            }
+        }
+    }
+    Ok(Linearised {
+        stable_step,
+        slowest_decay,
+    })
 }

@@ -3,7 +3,7 @@
 
 use super::classify::Regime;
 use super::gear_point::{GearPoint, STATE};
-use super::operating_point::PointSettings;
+use super::operating_point::{Method, PointSettings, TransientMode};
 use super::sweep::{PointOutcome, SweepParams, run_sweep};
 use nalgebra::SVector;
 use serde::Serialize;
@@ -22,6 +22,11 @@ pub struct RegimeRow {
     pub diverged_reason: Option<String>,
     /// RHS evaluations of the main trajectory.
     pub rhs_calls: u64,
+    /// The integration method (the automatic choice resolved).
+    pub method: Method,
+    /// The transient periods discarded (shorter than the settings' for a locked point when the transient was
+    /// allowed to end early).
+    pub transient_periods: u64,
 }
 
 /// One finished point as the sink sees it: its row and its section samples u_I(nT).
@@ -32,7 +37,9 @@ pub struct SweepSample<'a> {
 }
 
 /// Sweeps Ω_I over `omegas` (ascending) in `params.direction`; `settings(omega)` gives each point's settings.
-/// Every finished point goes to `sink` at once; the rows are returned sorted by Ω_I.
+/// Every finished point goes to `sink` at once; the rows are returned sorted by Ω_I. A [`TransientMode::Auto`]
+/// point tries a short transient only if the point it continues from was excitation-locked (a point that is not
+/// locked would pay for the short try and then the full run).
 pub fn sweep_gear_train(
     point: &GearPoint,
     omegas: &[f64],
@@ -42,12 +49,13 @@ pub fn sweep_gear_train(
 ) -> Vec<RegimeRow> {
     // a point that cannot even start has no state to continue from: the zero state is never used because
     // `next_start = None` sends the next point back to its own static solution
-    let cold = |omega: f64| point.static_start(omega).ok();
+    // the start state and whether the point it came from was excitation-locked
+    let cold = |omega: f64| point.static_start(omega).ok().map(|s| (s, true));
     // cost model of MODEL.md §13: stability-bound below Ω ≈ 0.2 (∝ 1/Ω), accuracy-bound above (∝ periods)
     let cost = |omega: f64| 1.0 / omega.max(1e-3) + 1.6;
     let compute = |omega: f64,
-                   start: &Option<SVector<f64, STATE>>|
-     -> PointOutcome<(RegimeRow, Vec<f64>), Option<SVector<f64, STATE>>> {
+                   start: &Option<(SVector<f64, STATE>, bool)>|
+     -> PointOutcome<(RegimeRow, Vec<f64>), Option<(SVector<f64, STATE>, bool)>> {
         let failed = |reason: Option<f64>| PointOutcome {
             result: (
                 RegimeRow {
@@ -58,16 +66,25 @@ pub fn sweep_gear_train(
                     diverged_at: reason,
                     diverged_reason: Some("no start state (static solution failed)".into()),
                     rhs_calls: 0,
+                    method: Method::Auto,
+                    transient_periods: 0,
                 },
                 Vec::new(),
             ),
             next_start: None,
         };
-        let Some(start) = start.or_else(|| cold(omega)) else {
+        let Some((start, after_locked)) = start.or_else(|| cold(omega)) else {
             return failed(None);
         };
-        match point.run(omega, &start, &settings(omega)) {
+        let mut point_settings = settings(omega);
+        if point_settings.transient == TransientMode::Auto && !after_locked {
+            point_settings.transient = TransientMode::Full;
+        }
+        match point.run(omega, &start, &point_settings) {
             Ok(run) => {
+                let locked = run
+                    .locked_ratio
+                    .is_some_and(|r| r < point_settings.classifier.locked_tolerance);
                 let row = RegimeRow {
                     omega,
                     regime: run.regime,
@@ -76,11 +93,13 @@ pub fn sweep_gear_train(
                     diverged_at: run.divergence.as_ref().map(|d| d.t),
                     diverged_reason: run.divergence.as_ref().map(|d| d.reason.clone()),
                     rhs_calls: run.stats.n_function,
+                    method: run.method,
+                    transient_periods: run.transient_periods,
                 };
                 let u = run.sections.iter().map(|p| p[0]).collect();
                 PointOutcome {
                     result: (row, u),
-                    next_start: run.final_state.map(Some),
+                    next_start: run.final_state.map(|s| Some((s, locked))),
                 }
             }
             Err(_) => failed(None),

@@ -10,7 +10,8 @@
 use super::classify::{Classification, ClassifierParams, Regime, classify, locked_ratio};
 use super::lyapunov::{LyapunovError, LyapunovParams, Trajectory, largest_exponent};
 use crate::solver::{
-    Advance, DenseStep, DormandPrince, SolverError, SolverParams, Stats, StepObserver, System,
+    Advance, DenseStep, Dopri5, Integrator, Ros34Pw2, Scheme, SolverError, SolverParams, Stats,
+    StepObserver, System,
 };
 use nalgebra::SVector;
 use std::ops::ControlFlow;
@@ -42,6 +43,43 @@ pub enum LyapunovMode {
     WhenUnlocked,
     /// Always.
     Always,
+}
+
+/// The integration method of a point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Method {
+    /// Dormand–Prince 5(4) (explicit).
+    DormandPrince,
+    /// ROS34PW2 (linearly implicit, L-stable): for stiff, stability-bound points.
+    Rosenbrock,
+    /// Chosen per point by the caller that knows the system's stiffness (`GearPoint::run`: from the stiffness
+    /// ratio); [`run_point`] itself takes Dormand–Prince.
+    Auto,
+}
+
+impl std::fmt::Display for Method {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Method::DormandPrince => "dopri5",
+            Method::Rosenbrock => "ros34pw2",
+            Method::Auto => "auto",
+        })
+    }
+}
+
+/// How long the discarded transient is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TransientMode {
+    /// Always `transient_periods`.
+    Full,
+    /// Try this many periods first. The kept window keeps its full length and the classifier's own locked test
+    /// over it decides: a point that comes out excitation-locked has converged (its state repeats over the whole
+    /// kept window); any other point is run again with the full transient, so only locked points ever end their
+    /// transient early.
+    TryShort(u64),
+    /// The caller that knows the system's slowest decay chooses (`GearPoint::run`); [`run_point`] runs `Full`.
+    Auto,
 }
 
 /// Which state components the section and the distances use.
@@ -79,6 +117,8 @@ pub struct PointSettings {
     /// Record the state every this many time units over the kept window (`None`: no time series).
     pub uniform_dt: Option<f64>,
     pub solver: SolverParams,
+    pub method: Method,
+    pub transient: TransientMode,
     pub classifier: ClassifierParams,
 }
 
@@ -99,6 +139,8 @@ impl PointSettings {
             divergence_bound: 1e3,
             uniform_dt: None,
             solver: SolverParams::default(),
+            method: Method::DormandPrince,
+            transient: TransientMode::Full,
             classifier: ClassifierParams::default(),
         }
     }
@@ -143,8 +185,12 @@ pub struct PointRun<const N: usize> {
     /// State at the end (the warm start of the next point), `None` if diverged.
     pub final_state: Option<SVector<f64, N>>,
     pub divergence: Option<Divergence>,
-    /// Solver counters of the main trajectory.
+    /// Solver counters of the main trajectory (of both runs when a short transient was tried first).
     pub stats: Stats,
+    /// The method that integrated it.
+    pub method: Method,
+    /// The transient periods that were discarded.
+    pub transient_periods: u64,
 }
 
 /// Observer of the kept window: section points at exact n·T from the dense output, uniform samples, and the
@@ -279,14 +325,69 @@ pub fn run_point<const N: usize, S: System<N> + ?Sized>(
             return Err(PointError::BadSampleInterval { dt });
         }
     }
-    let mut solver = DormandPrince::new(settings.solver.clone(), 0.0, y0)?;
-    let t_transient = settings.transient_periods as f64 * period;
-    let t_end = (settings.transient_periods + settings.kept_periods) as f64 * period;
+    let run = |transient_periods: u64| match settings.method {
+        Method::Rosenbrock => {
+            run_with::<N, S, Ros34Pw2<N>>(system, y0, layout, settings, transient_periods)
+        }
+        Method::DormandPrince | Method::Auto => {
+            run_with::<N, S, Dopri5<N>>(system, y0, layout, settings, transient_periods)
+        }
+    };
+    let full = settings.transient_periods;
+    let short = match settings.transient {
+        TransientMode::TryShort(n) if n < full => Some(n),
+        _ => None,
+    };
+    match short {
+        Some(short) => {
+            let first = run(short)?;
+            if first.regime != Regime::Diverged
+                && first
+                    .locked_ratio
+                    .is_some_and(|r| r < settings.classifier.locked_tolerance)
+            {
+                return Ok(first);
+            }
+            let mut again = run(full)?;
+            again.stats = add_stats(&first.stats, &again.stats);
+            Ok(again)
+        }
+        None => run(full),
+    }
+}
+
+fn add_stats(a: &Stats, b: &Stats) -> Stats {
+    Stats {
+        n_function: a.n_function + b.n_function,
+        n_accepted: a.n_accepted + b.n_accepted,
+        n_rejected: a.n_rejected + b.n_rejected,
+        n_steps: a.n_steps + b.n_steps,
+        n_events: a.n_events + b.n_events,
+        n_boundaries: a.n_boundaries + b.n_boundaries,
+    }
+}
+
+/// One run of the point with method `M` and `transient_periods` discarded periods.
+fn run_with<const N: usize, S: System<N> + ?Sized, M: Scheme<N>>(
+    system: &S,
+    y0: SVector<f64, N>,
+    layout: &StateLayout<N>,
+    settings: &PointSettings,
+    transient_periods: u64,
+) -> Result<PointRun<N>, PointError> {
+    let period = settings.period;
+    let method = match settings.method {
+        Method::Rosenbrock => Method::Rosenbrock,
+        _ => Method::DormandPrince,
+    };
+    let mut solver = Integrator::<N, M>::new(settings.solver.clone(), 0.0, y0)?;
+    let t_transient = transient_periods as f64 * period;
+    let t_end = (transient_periods + settings.kept_periods) as f64 * period;
     let mut obs = WindowObserver {
         layout,
         period,
-        next_section: settings.transient_periods + 1,
-        last_section: settings.transient_periods + settings.kept_periods,
+        next_section: transient_periods + 1,
+        last_section: transient_periods + settings.kept_periods,
         uniform_dt: settings.uniform_dt,
         next_uniform: 0,
         t_start: t_transient,
@@ -297,7 +398,7 @@ pub fn run_point<const N: usize, S: System<N> + ?Sized>(
         diverged_at: None,
     };
     let diverged =
-        |obs: &WindowObserver<'_, N>, solver: &DormandPrince<N>, reason: String| PointRun {
+        |obs: &WindowObserver<'_, N>, solver: &Integrator<N, M>, reason: String| PointRun {
             section_times: obs.section_times.clone(),
             sections: obs.sections.clone(),
             samples: obs.samples.clone(),
@@ -311,6 +412,8 @@ pub fn run_point<const N: usize, S: System<N> + ?Sized>(
                 reason,
             }),
             stats: solver.stats().clone(),
+            method,
+            transient_periods,
         };
     // transient: only the guard
     let mut guard = Guard {
@@ -342,12 +445,12 @@ pub fn run_point<const N: usize, S: System<N> + ?Sized>(
         let (align, accumulate) = settings.twin_window();
         (align + accumulate) as u64
     };
-    let first_twin_period = settings.transient_periods + settings.kept_periods - twin_periods;
+    let first_twin_period = transient_periods + settings.kept_periods - twin_periods;
     let mut stops = vec![first_twin_period as f64 * period];
     stops.extend(
         (first_twin_period + 1..=first_twin_period + twin_periods).map(|n| n as f64 * period),
     );
-    let mut twin_start: Option<DormandPrince<N>> = None;
+    let mut twin_start: Option<Integrator<N, M>> = None;
     let mut base_states = Vec::with_capacity(twin_periods as usize + 1);
     for (i, &stop) in stops.iter().enumerate() {
         let stop = if i + 1 == stops.len() { t_end } else { stop };
@@ -404,15 +507,17 @@ pub fn run_point<const N: usize, S: System<N> + ?Sized>(
         final_state: Some(y_end),
         divergence: None,
         stats,
+        method,
+        transient_periods,
     })
 }
 
 /// The largest Lyapunov exponent per period by a twin trajectory beside the main one: `base_states` are the main
 /// trajectory's (time, state) at the twin window's period ends (the first at its start, where `solver` was
 /// copied).
-fn twin_exponent<const N: usize, S: System<N> + ?Sized>(
+fn twin_exponent<const N: usize, S: System<N> + ?Sized, M: Scheme<N>>(
     system: &S,
-    mut solver: DormandPrince<N>,
+    mut solver: Integrator<N, M>,
     base_states: &[(f64, SVector<f64, N>)],
     layout: &StateLayout<N>,
     settings: &PointSettings,

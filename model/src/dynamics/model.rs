@@ -8,7 +8,7 @@
 use std::f64::consts::TAU;
 use std::sync::Arc;
 
-use nalgebra::SVector;
+use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
 use super::coupling::{Forcing, FrictionProducts, InverseMasses, accelerations};
@@ -40,6 +40,19 @@ pub fn dead_zone(u: f64, beta: f64) -> f64 {
     } else {
         0.0
     }
+}
+
+/// The slope f'(u) of the dead zone: 1 in contact, 0 in the gap. Exactly on an edge (where a backlash event
+/// ends a step) the side the motion goes to: into contact when |u| grows.
+#[inline]
+pub fn dead_zone_slope(u: f64, u_dot: f64, beta: f64) -> f64 {
+    let edge = (u.abs() - beta).abs() <= 1e-12 * beta.max(1e-300);
+    let in_contact = if edge {
+        u * u_dot > 0.0
+    } else {
+        u.abs() > beta
+    };
+    if in_contact { 1.0 } else { 0.0 }
 }
 
 /// Constants of the dimensionless equations, computed once per parameter set.
@@ -473,6 +486,41 @@ impl<const S: usize> System<S> for GearTrainModel<S> {
             best_dphi = best_dphi.min((next - frac) / self.constants.ratio[j]);
         }
         best_dphi.is_finite().then(|| t + best_dphi * TAU / omega)
+    }
+
+    /// ∂f/∂y without the column of the phase φ_I: the accelerations are linear in the force groups G(j), which
+    /// are c_j u̇_j + k_j f(u_j) at the stiffness and friction of the current phase. The phase column (how the
+    /// forcing, stiffness and friction move with φ_I) is not stiff and is left out: the W-method the Jacobian
+    /// is for keeps its order with it missing.
+    fn jacobian(&self, _t: f64, y: &SVector<f64, S>, jac: &mut SMatrix<f64, S, S>) {
+        let m = Self::COORDS;
+        let c = &self.constants;
+        let (k, fr, _) = self.mesh_state(y[Self::PHASE], Limit::Plain);
+        let unforced = Forcing::default();
+        jac.fill(0.0);
+        let mut unit = [0.0; S];
+        let mut column = [0.0; S];
+        for j in 0..m {
+            // ∂ü/∂G(j): the accelerations of a unit force group j, no forcing
+            unit[j] = 1.0;
+            accelerations(
+                &c.inv,
+                &fr,
+                &unforced,
+                c.consistent_carrier,
+                &unit[..m],
+                &mut column[..m],
+            );
+            unit[j] = 0.0;
+            let mesh = Self::mesh_of(j);
+            let dg_du = c.inv_omega_e_sq * k[mesh] * dead_zone_slope(y[j], y[m + j], c.beta[mesh]);
+            let dg_dv = c.damping[mesh];
+            for i in 0..m {
+                jac[(m + i, j)] = column[i] * dg_du;
+                jac[(m + i, m + j)] = column[i] * dg_dv;
+            }
+            jac[(j, m + j)] = 1.0;
+        }
     }
 
     /// Backlash kinks: u_j − β_j and u_j + β_j of every coordinate.

@@ -1,7 +1,7 @@
 //! PI step-size control of Hairer's `dopri5.f` (Gustafsson's PI controller with β = 0.04).
 //!
 //! With the scaled error norm `err` of the step just taken and `err_old` of the last accepted step, the factor
-//! `fac = err^(1/5 − 0.75 β) / err_old^β`, bounded to `[1/fac_max, 1/fac_min]` after division by the safety
+//! `fac = err^(1/k − 0.75 β) / err_old^β` (k = embedded order + 1: 5 for Dormand–Prince), bounded to `[1/fac_max, 1/fac_min]` after division by the safety
 //! factor, divides h. A rejected step uses the I part only and never grows the step.
 
 use serde::{Deserialize, Serialize};
@@ -34,14 +34,25 @@ impl Default for PiController {
 }
 
 impl PiController {
-    fn expo1(&self) -> f64 {
-        1.0 / 5.0 - 0.75 * self.beta
+    fn expo1(&self, error_exponent: f64) -> f64 {
+        error_exponent - 0.75 * self.beta
     }
 
-    /// New step size after an accepted step of size `h` with scaled error `err` (≤ 1). Updates the memory.
-    /// `after_reject`: the previous attempt was rejected, so the step must not grow.
+    /// New step size after an accepted step of size `h` with scaled error `err` (≤ 1) of a 5(4) pair. Updates
+    /// the memory. `after_reject`: the previous attempt was rejected, so the step must not grow.
     pub fn accept(&mut self, h: f64, err: f64, after_reject: bool) -> f64 {
-        let fac11 = err.powf(self.expo1());
+        self.accept_with(h, err, after_reject, 1.0 / 5.0)
+    }
+
+    /// As [`PiController::accept`] for an error estimate of order `1 / error_exponent` in h.
+    pub fn accept_with(
+        &mut self,
+        h: f64,
+        err: f64,
+        after_reject: bool,
+        error_exponent: f64,
+    ) -> f64 {
+        let fac11 = err.powf(self.expo1(error_exponent));
         let fac = fac11 / self.err_old.powf(self.beta);
         let fac = (fac / self.safety).clamp(1.0 / self.fac_max, 1.0 / self.fac_min);
         self.err_old = err.max(1e-4);
@@ -49,9 +60,14 @@ impl PiController {
         if after_reject { h_new.min(h) } else { h_new }
     }
 
-    /// New (smaller) step size after a rejected step of size `h` with scaled error `err` (> 1).
+    /// New (smaller) step size after a rejected step of size `h` with scaled error `err` (> 1) of a 5(4) pair.
     pub fn reject(&self, h: f64, err: f64) -> f64 {
-        let fac11 = err.powf(self.expo1());
+        self.reject_with(h, err, 1.0 / 5.0)
+    }
+
+    /// As [`PiController::reject`] for an error estimate of order `1 / error_exponent` in h.
+    pub fn reject_with(&self, h: f64, err: f64, error_exponent: f64) -> f64 {
+        let fac11 = err.powf(self.expo1(error_exponent));
         h / (1.0 / self.fac_min).min(fac11 / self.safety)
     }
 }

@@ -1,0 +1,80 @@
+//! What a one-step method supplies to the common step loop of [`super::Integrator`]: a trial step with its error
+//! estimate, the interpolant of that trial, and the derivative at its end. The loop itself (end time, step
+//! boundaries, events, step control, observers) is the same for every method.
+
+use nalgebra::SVector;
+
+use super::dense::DenseStep;
+use super::{Stats, System};
+
+/// One trial step: from (t, y) with f = f(t, y) over h.
+pub struct Trial<'a, const N: usize> {
+    pub t: f64,
+    pub y: &'a SVector<f64, N>,
+    /// f(t, y) (after a step boundary: the limit from after it).
+    pub f: &'a SVector<f64, N>,
+    pub h: f64,
+    /// The trial ends on a step boundary: stages at its end take the limit from before it.
+    pub on_boundary: bool,
+    pub rtol: f64,
+    pub atol: f64,
+}
+
+impl<const N: usize> Trial<'_, N> {
+    /// The scaled RMS norm of the error estimate `err` against atol + rtol·max(|y|, |y_new|).
+    pub fn error_norm(&self, err: &SVector<f64, N>, y_new: &SVector<f64, N>) -> f64 {
+        let mut sum = 0.0;
+        for i in 0..N {
+            let scale = self.atol + self.rtol * self.y[i].abs().max(y_new[i].abs());
+            let r = err[i] / scale;
+            sum += r * r;
+        }
+        (sum / N as f64).sqrt()
+    }
+}
+
+/// A one-step method with an embedded error estimate and a continuous extension.
+pub trait Scheme<const N: usize>: Clone + std::fmt::Debug + Default {
+    /// Order of the propagated solution (for the first-step guess).
+    const ORDER: usize;
+    /// Order of the embedded solution: the error estimate is O(h^(EMBEDDED_ORDER + 1)).
+    const EMBEDDED_ORDER: usize;
+    /// Name for reports.
+    const NAME: &'static str;
+    /// Take the derivative from beyond a step boundary that a step ending on the end time stopped a round-off
+    /// short of (the system already counts it as passed, see [`super::Integrator`]). Dormand–Prince tolerates
+    /// the stale derivative from before it (its first stage weighs 1.2e-3 in the error estimate: one rejection
+    /// at most) and keeps its established steps; a Rosenbrock method, whose first stage weighs O(1), would
+    /// reject its steps down to underflow.
+    const REFRESH_AT_PASSED_BOUNDARY: bool;
+
+    /// Takes the trial step: leaves the new state in [`Scheme::y_new`] and returns the scaled error norm
+    /// ([`Trial::error_norm`]; not finite if the step failed). Counts its evaluations in `stats`.
+    fn try_step<S: System<N> + ?Sized>(
+        &mut self,
+        system: &S,
+        trial: &Trial<'_, N>,
+        stats: &mut Stats,
+    ) -> f64;
+
+    /// The state at the end of the last trial.
+    fn y_new(&self) -> &SVector<f64, N>;
+
+    /// The interpolant of the last trial into `dense`.
+    fn fill_dense<S: System<N> + ?Sized>(
+        &mut self,
+        system: &S,
+        trial: &Trial<'_, N>,
+        dense: &mut DenseStep<N>,
+        stats: &mut Stats,
+    );
+
+    /// f at the end (t_new, y_new) of the last trial, accepted and not on a step boundary.
+    fn end_derivative<S: System<N> + ?Sized>(
+        &mut self,
+        system: &S,
+        t_new: f64,
+        f: &mut SVector<f64, N>,
+        stats: &mut Stats,
+    );
+}
