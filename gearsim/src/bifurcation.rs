@@ -3,9 +3,10 @@
 //! (`omega,regime,lyapunov`), DIR/diagnostics.csv, DIR/intervals.json (merged regime intervals and their
 //! comparison with MODEL.md §7) and DIR/bifurcation.png coloured by regime.
 
-use crate::analysis_files::{CsvFile, prepare_dir, write_json};
-use crate::case_arg::{CaseArg, load_case_params};
+use crate::case_arg::{CaseArg, CrackArgs, load_case_params};
 use crate::cli_error::{CliError, check_divergence_bound, invalid};
+use crate::files::{CsvFile, format_number, prepare_dir, write_json};
+use crate::units::Scales;
 use clap::{Args, ValueEnum};
 use gearsim::plot::bifurcation::{BifurcationDiagram, draw_bifurcation};
 use geartrain::analysis::classify::Regime;
@@ -42,6 +43,8 @@ pub struct BifurcationArgs {
     /// Parameter file (TOML or JSON); the case is applied on top of it.
     #[arg(long)]
     pub params: Option<PathBuf>,
+    #[command(flatten)]
+    pub crack: CrackArgs,
     /// Contiguous segments run in parallel (default: one per core). 1 = one unbroken continuation.
     #[arg(long)]
     pub segments: Option<usize>,
@@ -57,6 +60,14 @@ pub struct BifurcationArgs {
     /// Output folder.
     #[arg(long)]
     pub out: PathBuf,
+}
+
+/// The direction as the command line spells it.
+pub fn direction_name(direction: Direction) -> &'static str {
+    match direction {
+        Direction::Up => "up",
+        Direction::Down => "down",
+    }
 }
 
 /// Transient, kept window and divergence bound of every point of a sweep.
@@ -114,8 +125,9 @@ pub fn run(args: &BifurcationArgs) -> Result<(), CliError> {
     }
     check_divergence_bound(args.divergence_bound)?;
     let dir = prepare_dir(&args.out)?;
-    let params = load_case_params(args.params.as_deref(), args.case)?;
+    let params = load_case_params(args.params.as_deref(), args.case, &args.crack)?;
     let point = GearPoint::new(&params)?;
+    let scales = Scales::of(&point, params.gears.i1.teeth);
     let direction = match args.direction {
         DirectionArg::Up => Direction::Up,
         DirectionArg::Down => Direction::Down,
@@ -127,8 +139,10 @@ pub fn run(args: &BifurcationArgs) -> Result<(), CliError> {
         ..SweepParams::default()
     };
     let title = format!(
-        "case {:?}: u_I at tau = nT, sweep {:?}",
-        args.case, direction
+        "case {}{}: u_I at tau = nT, sweep {}",
+        args.case,
+        args.crack.describe(),
+        direction_name(direction)
     );
     let file = bifurcation_to_dir(
         &point,
@@ -143,6 +157,7 @@ pub fn run(args: &BifurcationArgs) -> Result<(), CliError> {
         &args.omega,
         &dir,
         &title,
+        &scales,
     )?;
     eprintln!(
         "gearsim bifurcation: {} points in {:.1} s; {} intervals; mean boundary error vs MODEL.md §7: {}",
@@ -168,6 +183,7 @@ pub fn bifurcation_to_dir(
     omega_text: &str,
     dir: &Path,
     title: &str,
+    scales: &Scales,
 ) -> Result<IntervalsFile, CliError> {
     let started = Instant::now();
     let points_path = dir.join("points.csv");
@@ -218,7 +234,13 @@ pub fn bifurcation_to_dir(
         intervals,
     };
     write_json(&dir.join("intervals.json"), &file)?;
-    draw_from_points(&points_path, &rows, title, &dir.join("bifurcation.png"))?;
+    draw_from_points(
+        &points_path,
+        &rows,
+        title,
+        scales,
+        &dir.join("bifurcation.png"),
+    )?;
     Ok(file)
 }
 
@@ -236,19 +258,19 @@ fn write_regimes(dir: &Path, rows: &[RegimeRow]) -> Result<(), CliError> {
             "diverged_reason",
         ],
     )?;
-    let opt = |v: Option<f64>| v.map_or(String::new(), |x| format!("{x}"));
+    let opt = |v: Option<f64>| v.map_or(String::new(), format_number);
     for r in rows {
-        regimes.line(&format!("{},{},{}", r.omega, r.regime, opt(r.lyapunov)))?;
-        diagnostics.line(&format!(
-            "{},{},{},{},{},{},\"{}\"",
-            r.omega,
-            r.regime,
+        let (omega, regime) = (format_number(r.omega), r.regime.to_string());
+        regimes.record([omega.clone(), regime.clone(), opt(r.lyapunov)])?;
+        diagnostics.record([
+            omega,
+            regime,
             opt(r.lyapunov),
             opt(r.locked_ratio),
             opt(r.diverged_at),
-            r.rhs_calls,
-            r.diverged_reason.as_deref().unwrap_or("").replace('"', "'")
-        ))?;
+            r.rhs_calls.to_string(),
+            r.diverged_reason.clone().unwrap_or_default(),
+        ])?;
     }
     regimes.finish()?;
     diagnostics.finish()?;
@@ -260,6 +282,7 @@ fn draw_from_points(
     points_path: &Path,
     rows: &[RegimeRow],
     title: &str,
+    scales: &Scales,
     png: &Path,
 ) -> Result<(), CliError> {
     let file = std::fs::File::open(points_path).map_err(|e| CliError::Unwritable {
@@ -291,8 +314,8 @@ fn draw_from_points(
     }
     let diagram = BifurcationDiagram {
         title: title.to_string(),
-        x_label: "Omega_I".into(),
-        y_label: "u_I(nT)".into(),
+        x_label: scales.omega_axis(),
+        y_label: scales.deflection_axis("u_I(nT)"),
         points: pts,
     };
     draw_bifurcation(&diagram, png)?;

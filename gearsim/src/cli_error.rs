@@ -1,5 +1,5 @@
-//! Errors of the analysis subcommands and their exit codes (the policy of `gearsim --help`): bad input and a run
-//! that stopped early (diverged, samples so far written) → 2; an internal or unexpected failure → 1.
+//! The one error type of every subcommand and its exit codes (the policy of `gearsim --help`): bad input and a
+//! run that stopped early (diverged, samples so far written) → 2; an internal or unexpected failure → 1.
 
 use gearsim::plot::PlotError;
 use geartrain::analysis::gear_point::GearPointError;
@@ -8,19 +8,23 @@ use geartrain::params::ParamError;
 use std::path::PathBuf;
 use thiserror::Error;
 
-/// Why an analysis subcommand failed.
+/// Why a subcommand failed; every variant names the input or file at fault.
 #[derive(Debug, Error)]
 pub enum CliError {
-    /// A command-line value is outside its allowed range.
+    /// A command-line value is outside its allowed range or combination.
     #[error("invalid value for {name}: {value} (allowed: {allowed})")]
     InvalidArgument {
         name: String,
         value: String,
         allowed: String,
     },
-    /// The parameter set is invalid (names the parameter, the value and the range).
-    #[error("{0}")]
-    Params(#[from] ParamError),
+    /// The parameter set is invalid (names the parameter, the value and the range); `context` names the
+    /// command-line options or the figure case that built it.
+    #[error("{}{source}", context.as_ref().map_or(String::new(), |c| format!("invalid parameters ({c}): ")))]
+    Params {
+        context: Option<String>,
+        source: ParamError,
+    },
     /// An output folder or file cannot be written.
     #[error("cannot write {what} `{path}`: {message}")]
     Unwritable {
@@ -52,10 +56,27 @@ impl CliError {
     pub fn exit_code(&self) -> u8 {
         match self {
             CliError::InvalidArgument { .. }
-            | CliError::Params(_)
+            | CliError::Params { .. }
             | CliError::Unwritable { .. }
             | CliError::Diverged { .. } => 2,
             CliError::Plot(_) | CliError::Model(_) => 1,
+        }
+    }
+
+    /// A [`CliError::Params`] that names the options which built the parameter set.
+    pub fn params_in(context: impl Into<String>, source: ParamError) -> Self {
+        CliError::Params {
+            context: Some(context.into()),
+            source,
+        }
+    }
+}
+
+impl From<ParamError> for CliError {
+    fn from(source: ParamError) -> Self {
+        CliError::Params {
+            context: None,
+            source,
         }
     }
 }
@@ -65,13 +86,12 @@ impl From<GearPointError> for CliError {
     fn from(e: GearPointError) -> Self {
         match e {
             GearPointError::BadOmega { omega } => invalid("Omega_I", omega, "finite and > 0"),
-            GearPointError::Dynamics(DynamicsError::Params(p)) => CliError::Params(p),
+            GearPointError::Dynamics(DynamicsError::Params(p)) => p.into(),
             other => CliError::Model(other.to_string()),
         }
     }
 }
 
-/// An `InvalidArgument` for `name` = `value`.
 /// Checks `--divergence-bound` (the |u| that stops a run as diverged): finite and > 0.
 pub fn check_divergence_bound(bound: f64) -> Result<(), CliError> {
     if bound.is_finite() && bound > 0.0 {
@@ -81,6 +101,7 @@ pub fn check_divergence_bound(bound: f64) -> Result<(), CliError> {
     }
 }
 
+/// An [`CliError::InvalidArgument`] for `name` = `value`.
 pub fn invalid(name: &str, value: impl ToString, allowed: &str) -> CliError {
     CliError::InvalidArgument {
         name: name.to_string(),

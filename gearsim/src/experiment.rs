@@ -16,10 +16,11 @@
 //! three digits at 16, 64 and 256 points per mesh period). Presence is the library's peak-to-floor rule, never
 //! "≥ 1 % of the largest line": the crack sidebands are real at 0.03 % of f_I here.
 
-use crate::analysis_files::{CsvFile, prepare_dir, write_json};
+use crate::case_arg::load_params;
 use crate::cli_error::{CliError, check_divergence_bound, invalid};
+use crate::files::{CsvFile, format_number, prepare_dir, write_json};
 use clap::{Args, ValueEnum};
-use gearsim::plot::spectrum::{LineMarker, SpectrumChart, draw_spectrum};
+use gearsim::plot::spectrum::{SpectrumChart, draw_spectrum, present_line_markers};
 use geartrain::analysis::cases::CASE_C_CRACK_ANGLE_DEG;
 use geartrain::analysis::gear_point::GearPoint;
 use geartrain::analysis::operating_point::{Divergence, LyapunovMode};
@@ -52,6 +53,16 @@ pub enum FlashArg {
     Off,
 }
 
+impl FlashArg {
+    /// The name as the command line spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            FlashArg::On => "on",
+            FlashArg::Off => "off",
+        }
+    }
+}
+
 #[derive(Args, Debug)]
 pub struct ExperimentArgs {
     /// Motor (input shaft) frequency [Hz]; f_I = motor · z_I1.
@@ -66,6 +77,9 @@ pub struct ExperimentArgs {
     /// Parameter file (TOML or JSON).
     #[arg(long)]
     pub params: Option<PathBuf>,
+    /// Spectrum on a logarithmic amplitude axis (shows the crack sidebands f_I ± f_d).
+    #[arg(long)]
+    pub log_spectrum: bool,
     /// Stage-I mesh periods discarded as transient before the 2048 samples (MODEL.md §5: 400).
     #[arg(long, default_value_t = 400)]
     pub transient_periods: u64,
@@ -141,10 +155,7 @@ pub fn experiment_params(
 }
 
 pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
-    let base = match &args.params {
-        Some(path) => GearTrainParams::load(path)?,
-        None => GearTrainParams::default(),
-    };
+    let base = load_params(args.params.as_deref())?;
     let params = experiment_params(&base, args.motor_hz, args.crack_q, args.flash)?;
     check_divergence_bound(args.divergence_bound)?;
     let window = ExperimentWindow {
@@ -153,10 +164,13 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
     };
     let dir = prepare_dir(&args.out)?;
     let title = format!(
-        "motor {} Hz, crack q = {} mm, flash {:?}",
-        args.motor_hz, args.crack_q, args.flash
+        "motor {} Hz, crack q = {} mm, flash {}",
+        args.motor_hz,
+        args.crack_q,
+        args.flash.name()
     );
-    let result = experiment_to_dir(&params, &window, &dir, "", &title)?;
+    let experiment = run_experiment(&params, &window)?;
+    let result = write_experiment(&experiment, &dir, "", &title, args.log_spectrum)?;
     for (k, v) in &result.peaks {
         eprintln!(
             "  {k:>8}: {:8.1} Hz  amplitude {:.2e}  peak/floor {:7.1} ({})  aligned {:7.1} ({})",
@@ -176,6 +190,7 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
 }
 
 /// What an experiment run found.
+#[derive(Debug, Clone)]
 pub struct ExperimentResult {
     /// peaks.json: normalised amplitudes and the evidence of presence.
     pub peaks: BTreeMap<String, PeakEntry>,
@@ -186,65 +201,56 @@ pub struct ExperimentResult {
     pub aligned_lines: Vec<IdentifiedLine>,
 }
 
-/// Runs the experiment of `params` and writes `{prefix}acceleration.csv` (the sampled series of the paper's
-/// window), `{prefix}peaks.json`, `{prefix}lines.csv` (both windows), `{prefix}spectrum.csv`,
-/// `{prefix}spectrum_aligned.csv` and `{prefix}spectrum.png`. A diverged run writes the samples it has to
-/// `{prefix}acceleration.csv` (or, for the companion, `{prefix}deflection_aligned.csv`) and returns
-/// [`CliError::Diverged`].
-pub fn experiment_to_dir(
+/// The two windows of one experiment: the paper's, and (unless the paper's diverged) the companion; their
+/// spectra and lines when neither diverged.
+pub struct Experiment {
+    f_mesh_hz: f64,
+    paper: StageIRun,
+    companion: Option<StageIRun>,
+    spectra: Option<Spectra>,
+}
+
+/// The spectra of a finished experiment: the paper window's raw one and the companion's acceleration spectrum.
+struct Spectra {
+    raw: Spectrum,
+    aligned: Spectrum,
+    result: ExperimentResult,
+}
+
+/// Runs the experiment of `params` (both windows) and identifies the lines; no file is written.
+pub fn run_experiment(
     params: &GearTrainParams,
     window: &ExperimentWindow,
-    dir: &Path,
-    prefix: &str,
-    title: &str,
-) -> Result<ExperimentResult, CliError> {
+) -> Result<Experiment, CliError> {
     let point = GearPoint::new(params)?;
     let f_mesh_hz = params.operating.motor_frequency * params.gears.i1.teeth as f64;
     let teeth_i1 = params.gears.i1.teeth as u64;
     let paper = stage_i_run(&point, f_mesh_hz, window, 1.0 / SAMPLE_RATE_HZ, SAMPLES)?;
-    let series_path = dir.join(format!("{prefix}acceleration.csv"));
-    let mut series = CsvFile::create(&series_path, &["tau", "time_s", "accel_I_m_s2"])?;
-    let mut accel: Vec<f64> = Vec::with_capacity(SAMPLES);
-    for (tau, time, mesh) in &paper.samples {
-        series.row(&[*tau, *time, mesh.x_ddot])?;
-        accel.push(mesh.x_ddot);
-    }
-    series.finish()?;
-    if let Some(d) = &paper.divergence {
-        return Err(CliError::Diverged {
-            tau: d.t,
-            reason: d.reason.clone(),
-            samples: accel.len(),
-            path: series_path,
+    if paper.divergence.is_some() {
+        return Ok(Experiment {
+            f_mesh_hz,
+            paper,
+            companion: None,
+            spectra: None,
         });
     }
-    let raw = amplitude_spectrum(&accel, 1.0 / SAMPLE_RATE_HZ, Window::Hann)
-        .map_err(|e| CliError::Model(format!("spectrum: {e}")))?;
-    let lines: Vec<IdentifiedLine> =
-        identify_lines(&raw, f_mesh_hz, &GEAR_TRAIN_LINES, &LineCriteria::default());
     // the companion: whole I1 revolutions at a whole number of samples per mesh period put f_I, f_I ± f_d, f_d and
     // every harmonic of f_sp exactly on a bin; the acceleration spectrum comes from the displacement's (module doc)
     let aligned_dt = 1.0 / (ALIGNED_SAMPLES_PER_MESH as f64 * f_mesh_hz);
     let aligned_samples = (ALIGNED_REVOLUTIONS * teeth_i1 * ALIGNED_SAMPLES_PER_MESH) as usize;
     let companion = stage_i_run(&point, f_mesh_hz, window, aligned_dt, aligned_samples)?;
-    if let Some(d) = &companion.divergence {
-        // keep what the companion has, as for the paper's window
-        let path = dir.join(format!("{prefix}deflection_aligned.csv"));
-        let mut series = CsvFile::create(&path, &["tau", "time_s", "x_I_m"])?;
-        for (tau, time, mesh) in &companion.samples {
-            series.row(&[*tau, *time, mesh.x])?;
-        }
-        series.finish()?;
-        return Err(CliError::Diverged {
-            tau: d.t,
-            reason: format!(
-                "{ALIGNED_REVOLUTIONS}-revolution companion window: {}",
-                d.reason
-            ),
-            samples: companion.samples.len(),
-            path,
+    if companion.divergence.is_some() {
+        return Ok(Experiment {
+            f_mesh_hz,
+            paper,
+            companion: Some(companion),
+            spectra: None,
         });
     }
+    let accel: Vec<f64> = paper.samples.iter().map(|(_, _, m)| m.x_ddot).collect();
+    let raw = amplitude_spectrum(&accel, 1.0 / SAMPLE_RATE_HZ, Window::Hann)
+        .map_err(|e| CliError::Model(format!("spectrum: {e}")))?;
+    let lines = identify_lines(&raw, f_mesh_hz, &GEAR_TRAIN_LINES, &LineCriteria::default());
     let deflection: Vec<f64> = companion.samples.iter().map(|(_, _, m)| m.x).collect();
     let aligned = amplitude_spectrum(&deflection, aligned_dt, Window::Hann)
         .map_err(|e| CliError::Model(format!("aligned spectrum: {e}")))?
@@ -255,44 +261,7 @@ pub fn experiment_to_dir(
         &GEAR_TRAIN_LINES,
         &LineCriteria::on_bin(),
     );
-
-    let spectrum = raw.normalised();
-    write_spectrum_csv(&dir.join(format!("{prefix}spectrum.csv")), &spectrum)?;
-    write_spectrum_csv(
-        &dir.join(format!("{prefix}spectrum_aligned.csv")),
-        &aligned.normalised(),
-    )?;
-    let mut table = CsvFile::create(
-        &dir.join(format!("{prefix}lines.csv")),
-        &[
-            "window",
-            "label",
-            "expected_hz",
-            "hz",
-            "amplitude_m_s2",
-            "floor_m_s2",
-            "peak_to_floor",
-            "normalised_amplitude",
-            "present",
-        ],
-    )?;
-    for (window, set) in [("paper", &lines), ("aligned", &aligned_lines)] {
-        for l in set {
-            table.line(&format!(
-                "{window},{},{},{},{},{},{},{},{}",
-                l.label,
-                l.expected_frequency,
-                l.frequency,
-                l.amplitude,
-                l.floor,
-                l.prominence,
-                l.relative_amplitude,
-                l.present
-            ))?;
-        }
-    }
-    table.finish()?;
-    let peaks: BTreeMap<String, PeakEntry> = PEAK_KEYS
+    let peaks = PEAK_KEYS
         .iter()
         .filter_map(|key| {
             let l = lines.iter().find(|l| l.label == *key)?;
@@ -310,35 +279,145 @@ pub fn experiment_to_dir(
             ))
         })
         .collect();
-    write_json(&dir.join(format!("{prefix}peaks.json")), &peaks)?;
+    Ok(Experiment {
+        f_mesh_hz,
+        paper,
+        companion: Some(companion),
+        spectra: Some(Spectra {
+            raw,
+            aligned,
+            result: ExperimentResult {
+                peaks,
+                lines,
+                aligned_lines,
+            },
+        }),
+    })
+}
+
+/// Writes `{prefix}acceleration.csv` (the sampled series of the paper's window), `{prefix}peaks.json`,
+/// `{prefix}lines.csv` (both windows), `{prefix}spectrum.csv`, `{prefix}spectrum_aligned.csv` and
+/// `{prefix}spectrum.png` of `experiment` into `dir`. A diverged run writes the samples it has to
+/// `{prefix}acceleration.csv` (or, for the companion, `{prefix}deflection_aligned.csv`) and returns
+/// [`CliError::Diverged`].
+pub fn write_experiment(
+    experiment: &Experiment,
+    dir: &Path,
+    prefix: &str,
+    title: &str,
+    log_spectrum: bool,
+) -> Result<ExperimentResult, CliError> {
+    let series_path = dir.join(format!("{prefix}acceleration.csv"));
+    let mut series = CsvFile::create(&series_path, &["tau", "time_s", "accel_I_m_s2"])?;
+    for (tau, time, mesh) in &experiment.paper.samples {
+        series.row(&[*tau, *time, mesh.x_ddot])?;
+    }
+    series.finish()?;
+    if let Some(d) = &experiment.paper.divergence {
+        return Err(CliError::Diverged {
+            tau: d.t,
+            reason: d.reason.clone(),
+            samples: experiment.paper.samples.len(),
+            path: series_path,
+        });
+    }
+    if let Some((companion, d)) = experiment
+        .companion
+        .as_ref()
+        .and_then(|c| c.divergence.as_ref().map(|d| (c, d)))
+    {
+        // keep what the companion has, as for the paper's window
+        let path = dir.join(format!("{prefix}deflection_aligned.csv"));
+        let mut series = CsvFile::create(&path, &["tau", "time_s", "x_I_m"])?;
+        for (tau, time, mesh) in &companion.samples {
+            series.row(&[*tau, *time, mesh.x])?;
+        }
+        series.finish()?;
+        return Err(CliError::Diverged {
+            tau: d.t,
+            reason: format!(
+                "{ALIGNED_REVOLUTIONS}-revolution companion window: {}",
+                d.reason
+            ),
+            samples: companion.samples.len(),
+            path,
+        });
+    }
+    let Some(spectra) = &experiment.spectra else {
+        return Err(CliError::Model(
+            "the experiment has no spectra although neither window diverged".into(),
+        ));
+    };
+    let result = &spectra.result;
+    let spectrum = spectra.raw.normalised();
+    write_spectrum_csv(&dir.join(format!("{prefix}spectrum.csv")), &spectrum)?;
+    write_spectrum_csv(
+        &dir.join(format!("{prefix}spectrum_aligned.csv")),
+        &spectra.aligned.normalised(),
+    )?;
+    write_lines_csv(&dir.join(format!("{prefix}lines.csv")), result)?;
+    write_json(&dir.join(format!("{prefix}peaks.json")), &result.peaks)?;
     let chart = SpectrumChart {
         title: format!("{title}: normalised FFT of the stage-I acceleration"),
-        x_label: "frequency [Hz]".into(),
+        x_label: format!(
+            "frequency [Hz]  (f_I = {:.1} Hz = Omega_I {:.3})",
+            experiment.f_mesh_hz, experiment.paper.omega
+        ),
         y_label: "normalised amplitude".into(),
         x: spectrum.frequency.clone(),
         amplitude: spectrum.amplitude.clone(),
         x_max: None,
-        markers: lines
-            .iter()
-            .filter(|l| l.present)
-            .map(|l| LineMarker {
-                label: l.label.into(),
-                x: l.frequency,
-                amplitude: l.relative_amplitude,
-            })
-            .collect(),
+        markers: present_line_markers(&result.lines, 1.0, true),
+        log_amplitude: log_spectrum,
     };
     draw_spectrum(&chart, &dir.join(format!("{prefix}spectrum.png")))?;
-    Ok(ExperimentResult {
-        peaks,
-        lines,
-        aligned_lines,
-    })
+    Ok(result.clone())
+}
+
+/// lines.csv: every identified line of both windows with its evidence.
+fn write_lines_csv(path: &Path, result: &ExperimentResult) -> Result<(), CliError> {
+    let mut table = CsvFile::create(
+        path,
+        &[
+            "window",
+            "label",
+            "expected_hz",
+            "hz",
+            "amplitude_m_s2",
+            "floor_m_s2",
+            "peak_to_floor",
+            "normalised_amplitude",
+            "present",
+        ],
+    )?;
+    for (window, set) in [("paper", &result.lines), ("aligned", &result.aligned_lines)] {
+        for l in set {
+            let numbers = [
+                l.expected_frequency,
+                l.frequency,
+                l.amplitude,
+                l.floor,
+                l.prominence,
+                l.relative_amplitude,
+            ]
+            .map(format_number);
+            table.record(
+                [window.to_string(), l.label.to_string()]
+                    .into_iter()
+                    .chain(numbers)
+                    .chain([l.present.to_string()]),
+            )?;
+        }
+    }
+    table.finish()?;
+    Ok(())
 }
 
 /// Samples of the stage-I mesh outputs: (τ, time [s], outputs) every `dt` [s] after `window`'s transient, from the
 /// static start, and where the run diverged (the samples then stop there).
 struct StageIRun {
+    /// Ω_I of the run.
+    omega: f64,
     samples: Vec<(f64, f64, MeshOutput)>,
     divergence: Option<Divergence>,
 }
@@ -372,6 +451,7 @@ fn stage_i_run(
         })
         .collect();
     Ok(StageIRun {
+        omega,
         samples,
         divergence: run.divergence,
     })

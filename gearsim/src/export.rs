@@ -2,9 +2,9 @@
 //! independent implementation (benches/scipy_peer.py) integrates the identical dimensionless equations. With
 //! `--omega` the Rust run of that point is included (wall time and Poincaré samples) for the comparison.
 
-use crate::analysis_files::write_json;
-use crate::case_arg::{CaseArg, check_omega, load_case_params};
+use crate::case_arg::{CaseArg, CrackArgs, check_omega, load_case_params};
 use crate::cli_error::CliError;
+use crate::files::{prepare_dir, write_json};
 use clap::Args;
 use geartrain::analysis::gear_point::GearPoint;
 use geartrain::analysis::operating_point::LyapunovMode;
@@ -56,16 +56,16 @@ fn table_json(t: &MeshTable) -> Value {
 pub fn run(args: &ExportArgs) -> Result<(), CliError> {
     let omega = args.omega.map(|w| check_omega("--omega", w)).transpose()?;
     if let Some(parent) = args.out.parent().filter(|p| !p.as_os_str().is_empty()) {
-        crate::analysis_files::prepare_dir(parent)?;
+        prepare_dir(parent)?;
     }
-    let params = load_case_params(args.params.as_deref(), args.case)?;
+    let params = load_case_params(args.params.as_deref(), args.case, &CrackArgs::default())?;
     let point = GearPoint::new(&params)?;
     let model = point.model();
     let tables = model.tables();
     let d = &tables.derived;
     let mut doc = json!({
         "format": "geartrain-export-1",
-        "case": format!("{:?}", args.case),
+        "case": args.case.to_string(),
         "params": params,
         "constants": model.constants(),
         "inputs": model.inputs(),

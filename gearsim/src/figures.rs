@@ -2,9 +2,12 @@
 //! q = 0.5, 1.0, 1.5 mm at ν = 70°. Fig. 4: stage-I resultant stiffness with and without flash temperature,
 //! healthy and cracked (q = 1.0 mm). Each PNG comes with the CSV of the plotted curves.
 
-use crate::output::{CliError, ensure_dir, load_params, write_csv};
+use crate::case_arg::{CrackArgs, load_params};
+use crate::cli_error::{CliError, invalid};
+use crate::files::{CsvFile, prepare_dir};
 use crate::stiffness::{FlashArg, case_params, tables_for};
 use gearsim::plot::{LegendPosition, LineChart, Series, draw_line_chart};
+use geartrain::analysis::cases::{CASE_C_CRACK_ANGLE_DEG, CASE_C_CRACK_MM};
 use geartrain::params::GearTrainParams;
 use geartrain::tables::MeshId;
 use std::path::{Path, PathBuf};
@@ -24,12 +27,16 @@ pub struct FiguresArgs {
     /// Parameter file (TOML or JSON); missing fields take the paper's defaults.
     #[arg(long, value_name = "FILE")]
     pub params: Option<PathBuf>,
+    /// The crack of Fig. 4's cracked curves (default q = 1.0 mm, ν = 70°); Fig. 3 draws the paper's lengths 0.5,
+    /// 1.0, 1.5 mm at this angle, and this length beside them.
+    #[command(flatten)]
+    pub crack: CrackArgs,
 }
 
-/// One curve of a figure: legend label and case (crack length [mm], flash mode).
+/// One curve of a figure: legend label and case (crack length [mm] and angle [deg], flash mode).
 struct Case {
     label: String,
-    crack_q_mm: Option<f64>,
+    crack: Option<(f64, f64)>,
     flash: FlashArg,
 }
 
@@ -42,7 +49,11 @@ fn stage_i_curves(
     let mut phase = Vec::new();
     let (mut k_t, mut k_sum) = (Vec::new(), Vec::new());
     for case in cases {
-        let params = case_params(base, case.crack_q_mm, None, case.flash)?;
+        let crack = CrackArgs {
+            crack_q: Some(case.crack.map_or(0.0, |c| c.0)),
+            crack_nu: case.crack.map(|c| c.1),
+        };
+        let params = case_params(base, &crack, case.flash)?;
         let tables = tables_for(&params, &format!("figure case `{}`", case.label))?;
         let table = tables.mesh(MeshId::I);
         let n = table.points_per_cycle * cycles;
@@ -82,12 +93,13 @@ fn figure(
     let mut header = vec!["phase".to_string()];
     header.extend(curves.iter().map(|(label, _)| column_name(label)));
     let header_refs: Vec<&str> = header.iter().map(String::as_str).collect();
-    let rows = (0..phase.len()).map(|i| {
-        let mut row = vec![phase[i]];
+    let mut csv = CsvFile::create(&dir.join(format!("{name}.csv")), &header_refs)?;
+    for (i, p) in phase.iter().enumerate() {
+        let mut row = vec![*p];
         row.extend(curves.iter().map(|(_, y)| y[i]));
-        row
-    });
-    write_csv(&dir.join(format!("{name}.csv")), &header_refs, rows)?;
+        csv.row(&row)?;
+    }
+    csv.finish()?;
     let mut chart = LineChart::new(
         title,
         "mesh phase φ_I [cycles] (cracked tooth enters at 0)",
@@ -104,27 +116,44 @@ fn figure(
 /// Runs `gearsim figures`.
 pub fn run(args: &FiguresArgs) -> Result<(), CliError> {
     if !(1..=29).contains(&args.cycles) {
-        return Err(CliError::Option {
-            option: "--cycles".into(),
-            value: args.cycles.to_string(),
-            reason: "allowed range 1 ..= 29 (one I1 revolution)".into(),
-        });
+        return Err(invalid(
+            "--cycles",
+            args.cycles,
+            "1 ..= 29 (one I1 revolution)",
+        ));
     }
     if args.flash == FlashArg::Off {
-        return Err(CliError::Option {
-            option: "--flash".into(),
-            value: "off".into(),
-            reason: "Fig. 4 compares with and without flash: choose m1, m2 or m3".into(),
-        });
+        return Err(invalid(
+            "--flash",
+            "off",
+            "m1, m2 or m3 (Fig. 4 compares without and with flash)",
+        ));
     }
     let base = load_params(args.params.as_deref())?;
-    ensure_dir(&args.out)?;
+    prepare_dir(&args.out)?;
+    let nu = args.crack.crack_nu.unwrap_or(CASE_C_CRACK_ANGLE_DEG);
+    let q_fig4 = args.crack.crack_q.unwrap_or(CASE_C_CRACK_MM);
+    let crack_label = |q: f64| {
+        if nu == CASE_C_CRACK_ANGLE_DEG {
+            format!("crack q = {q:.1} mm")
+        } else {
+            format!("crack q = {q:.1} mm, ν = {nu}°")
+        }
+    };
 
-    let fig3: Vec<Case> = [None, Some(0.5), Some(1.0), Some(1.5)]
+    let mut lengths = vec![0.0, 0.5, 1.0, 1.5];
+    if !lengths.contains(&q_fig4) {
+        lengths.push(q_fig4);
+    }
+    let fig3: Vec<Case> = lengths
         .into_iter()
         .map(|q| Case {
-            label: q.map_or("healthy".to_string(), |q| format!("crack q = {q} mm")),
-            crack_q_mm: q,
+            label: if q == 0.0 {
+                "healthy".to_string()
+            } else {
+                crack_label(q)
+            },
+            crack: (q > 0.0).then_some((q, nu)),
             flash: FlashArg::Off,
         })
         .collect();
@@ -133,20 +162,22 @@ pub fn run(args: &FiguresArgs) -> Result<(), CliError> {
     figure(
         &args.out,
         "fig3_tvms_crack",
-        "Fig. 3: stage I time-varying mesh stiffness k_t, crack angle ν = 70°",
+        &format!("Fig. 3: stage I time-varying mesh stiffness k_t, crack angle ν = {nu}°"),
         "k_t [N/m]",
         &phase,
         curves,
     )?;
 
-    let mode = format!("{:?}", args.flash);
+    let mode = crate::stiffness::thermal_mode_name(args.flash.into()).to_uppercase();
+    let cracked = (q_fig4 > 0.0).then_some((q_fig4, nu));
+    let cracked_label = crack_label(q_fig4);
     let fig4 = [
-        ("healthy, no flash", None, FlashArg::Off),
-        ("healthy, flash", None, args.flash),
-        ("crack q = 1.0 mm, no flash", Some(1.0), FlashArg::Off),
-        ("crack q = 1.0 mm, flash", Some(1.0), args.flash),
+        ("healthy, no flash".to_string(), None, FlashArg::Off),
+        ("healthy, flash".to_string(), None, args.flash),
+        (format!("{cracked_label}, no flash"), cracked, FlashArg::Off),
+        (format!("{cracked_label}, flash"), cracked, args.flash),
     ]
-    .map(|(label, q, flash)| Case {
+    .map(|(label, crack, flash)| Case {
         label: format!(
             "{label}{}",
             if flash == FlashArg::Off {
@@ -155,7 +186,7 @@ pub fn run(args: &FiguresArgs) -> Result<(), CliError> {
                 format!(" {mode}")
             }
         ),
-        crack_q_mm: q,
+        crack,
         flash,
     });
     let (phase, _, k_sum) = stage_i_curves(&base, &fig4, args.cycles)?;

@@ -1,21 +1,21 @@
-//! `gearsim`: the command-line front end of the GearTrain library. One file per subcommand; `output.rs` holds the
-//! file helpers and error type of the stiffness commands, `analysis_files.rs` and `cli_error.rs` those of the
-//! analysis commands. Exit codes follow [`EXIT_CODES`]: bad input prints a message naming the offending value
+//! `gearsim`: the command-line front end of the GearTrain library. One file per subcommand; `cli_error.rs` holds
+//! the error type of them all, `files.rs` the output folder and the CSV / JSON writers, `case_arg.rs` the shared
+//! arguments and `units.rs` the physical scales of the figures. Exit codes follow [`EXIT_CODES`]: bad input prints a message naming the offending value
 //! and exits with code 2 (clap's own usage errors use the same code), and so does a run that diverges, after
 //! writing its samples so far.
 
-mod analysis_files;
 mod bifurcation;
 mod case_arg;
 mod cli_error;
 mod experiment;
 mod export;
 mod figures;
+mod files;
 mod modal;
-mod output;
 mod reproduce;
 mod simulate;
 mod stiffness;
+mod units;
 mod variants;
 
 use clap::{Parser, Subcommand};
@@ -56,34 +56,27 @@ enum Command {
     Modal(modal::ModalArgs),
     /// Parameters, model constants and mesh tables as JSON (for the SciPy peer in benches/).
     Export(export::ExportArgs),
-    /// Every figure the model can make, and comparison.md against MODEL.md §7.
+    /// Every figure the model can make, and comparison.md against MODEL.md §7 (quick grid; --full for the study).
     Reproduce(reproduce::ReproduceArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let analysis = |result: Result<(), cli_error::CliError>| match result {
+    let result = match cli.command {
+        Command::Stiffness(args) => stiffness::run(&args),
+        Command::Figures(args) => figures::run(&args),
+        Command::Simulate(args) => simulate::run(&args),
+        Command::Bifurcation(args) => bifurcation::run(&args),
+        Command::Experiment(args) => experiment::run(&args),
+        Command::Modal(args) => modal::run(&args),
+        Command::Export(args) => export::run(&args),
+        Command::Reproduce(args) => reproduce::run(&args),
+    };
+    match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("gearsim: error: {e}");
             ExitCode::from(e.exit_code())
         }
-    };
-    let tables = |result: Result<(), output::CliError>| match result {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("gearsim: error: {e}");
-            ExitCode::from(e.exit_code())
-        }
-    };
-    match cli.command {
-        Command::Stiffness(args) => tables(stiffness::run(&args)),
-        Command::Figures(args) => tables(figures::run(&args)),
-        Command::Simulate(args) => analysis(simulate::run(&args)),
-        Command::Bifurcation(args) => analysis(bifurcation::run(&args)),
-        Command::Experiment(args) => analysis(experiment::run(&args)),
-        Command::Modal(args) => analysis(modal::run(&args)),
-        Command::Export(args) => analysis(export::run(&args)),
-        Command::Reproduce(args) => analysis(reproduce::run(&args)),
     }
 }

@@ -1,9 +1,10 @@
 //! `gearsim modal`: the linearised natural frequencies of the train at the mean mesh stiffnesses (MODEL.md §12),
 //! DIR/modes.csv, DIR/crossings.csv (Ω_I where an excitation order meets a mode) and DIR/campbell.png.
 
-use crate::analysis_files::{CsvFile, prepare_dir};
-use crate::case_arg::{CaseArg, load_case_params};
+use crate::case_arg::{CaseArg, CrackArgs, load_case_params};
 use crate::cli_error::CliError;
+use crate::files::{CsvFile, format_number, prepare_dir};
+use crate::units::Scales;
 use clap::Args;
 use gearsim::plot::campbell::{CampbellDiagram, ExcitationOrder, crossings, draw_campbell};
 use geartrain::analysis::gear_point::GearPoint;
@@ -19,6 +20,8 @@ pub struct ModalArgs {
     /// Parameter file (TOML or JSON).
     #[arg(long)]
     pub params: Option<PathBuf>,
+    #[command(flatten)]
+    pub crack: CrackArgs,
     /// Output folder.
     #[arg(long)]
     pub out: PathBuf,
@@ -26,8 +29,9 @@ pub struct ModalArgs {
 
 pub fn run(args: &ModalArgs) -> Result<(), CliError> {
     let dir = prepare_dir(&args.out)?;
-    let params = load_case_params(args.params.as_deref(), args.case)?;
-    let analysis = modal_to_dir(&params, &dir, &format!("case {:?}", args.case))?;
+    let params = load_case_params(args.params.as_deref(), args.case, &args.crack)?;
+    let title = format!("case {}{}", args.case, args.crack.describe());
+    let analysis = modal_to_dir(&params, &dir, &title)?;
     for (i, m) in analysis.modes.iter().enumerate() {
         eprintln!(
             "  mode {}: {:10.2} Hz  {:8.4} ω_e",
@@ -66,6 +70,7 @@ pub fn modal_to_dir(
     let point = GearPoint::new(params)?;
     let model = point.model();
     let analysis = modal_analysis(&model.tables().derived, model.constants().k_mean);
+    let scales = Scales::of(&point, params.gears.i1.teeth);
     let mut csv = CsvFile::create(
         &dir.join("modes.csv"),
         &[
@@ -78,14 +83,13 @@ pub fn modal_to_dir(
     )?;
     for (i, m) in analysis.modes.iter().enumerate() {
         let shape: Vec<String> = m.deflections.iter().map(|d| format!("{d:.4}")).collect();
-        csv.line(&format!(
-            "{},{},{},{},{}",
-            i + 1,
-            m.omega,
-            m.hz,
-            m.omega_over_omega_e,
-            shape.join(" ")
-        ))?;
+        csv.record([
+            (i + 1).to_string(),
+            format_number(m.omega),
+            format_number(m.hz),
+            format_number(m.omega_over_omega_e),
+            shape.join(" "),
+        ])?;
     }
     csv.finish()?;
     let diagram = CampbellDiagram {
@@ -93,8 +97,8 @@ pub fn modal_to_dir(
             "Campbell diagram, {title} (omega_e = {:.1} rad/s)",
             analysis.omega_e
         ),
-        x_label: "Omega_I".into(),
-        y_label: "frequency / omega_e".into(),
+        x_label: scales.omega_axis(),
+        y_label: scales.frequency_axis(),
         omega_max: 2.5,
         modes: analysis
             .modes
@@ -110,13 +114,12 @@ pub fn modal_to_dir(
         &["mode", "order_label", "order", "omega_I"],
     )?;
     for (m, o, omega) in crossings(&diagram) {
-        cross.line(&format!(
-            "{},{},{},{}",
-            m + 1,
-            diagram.orders[o].label,
-            diagram.orders[o].order,
-            omega
-        ))?;
+        cross.record([
+            (m + 1).to_string(),
+            diagram.orders[o].label.clone(),
+            format_number(diagram.orders[o].order),
+            format_number(omega),
+        ])?;
     }
     cross.finish()?;
     draw_campbell(&diagram, &dir.join("campbell.png"))?;

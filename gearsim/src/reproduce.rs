@@ -4,17 +4,21 @@
 //! intervals beside MODEL.md §7 with the boundary differences, the §7 observations checked one by one, and the
 //! model variants of the fidelity study (case B with one switch changed, `variants.rs`).
 
-use crate::analysis_files::{prepare_dir, write_text};
 use crate::bifurcation::IntervalsFile;
-use crate::case_arg::{CaseArg, load_case_params};
+use crate::case_arg::{CaseArg, CrackArgs, load_case_params, load_params, reference_name};
 use crate::cli_error::{CliError, invalid};
 use crate::experiment::{
-    ALIGNED_REVOLUTIONS, ALIGNED_SAMPLES_PER_MESH, ExperimentResult, ExperimentWindow, FlashArg,
-    experiment_params, experiment_to_dir,
+    ALIGNED_REVOLUTIONS, ALIGNED_SAMPLES_PER_MESH, Experiment, ExperimentResult, ExperimentWindow,
+    FlashArg, experiment_params, run_experiment, write_experiment as write_experiment_files,
 };
-use crate::simulate::{RunWindow, SimulateSummary, simulate_to_dir};
+use crate::files::{prepare_dir, write_text};
+use crate::simulate::{
+    Figure, RunWindow, SimulateSummary, Simulation, simulate_point, write_simulation,
+};
+use crate::units::Scales;
 use crate::variants::{omega_grid, sweep_to_dir, sweep_variants, write_variants};
 use clap::Args;
+use geartrain::analysis::cases::Variant;
 use geartrain::analysis::classify::{Regime, RegimeFamily};
 use geartrain::analysis::gear_point::GearPoint;
 use geartrain::analysis::intervals::{RegimeInterval, reference_intervals};
@@ -25,6 +29,7 @@ use geartrain::analysis::spectrum::{
 };
 use geartrain::analysis::sweep::Direction;
 use geartrain::params::GearTrainParams;
+use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::f64::consts::TAU;
 use std::fmt::Write as _;
@@ -36,21 +41,158 @@ pub struct ReproduceArgs {
     /// Output folder.
     #[arg(long)]
     pub out: PathBuf,
-    /// Omega_I step of the three bifurcation sweeps over 0.01 … 2.5.
-    #[arg(long, default_value_t = 0.01, allow_negative_numbers = true)]
-    pub omega_step: f64,
+    /// The full fidelity study: case sweeps over Omega_I = 0.01 … 2.5 in steps of 0.01 (250 points each) and the
+    /// seven model variants at 0.02 (125 points each), about 15 min on 2 cores. Without it the quick run: case
+    /// sweeps over 0.05 … 2.5 in steps of 0.05 (50 points each) and no variants.
+    #[arg(long)]
+    pub full: bool,
+    /// Omega_I step of the three case sweeps over 0.01 … 2.5 (default: the quick grid, or 0.01 with --full).
+    #[arg(long, allow_negative_numbers = true)]
+    pub omega_step: Option<f64>,
     /// Mesh periods discarded and kept per point (MODEL.md §5: 400 each).
     #[arg(long, default_value_t = 400)]
     pub periods: u64,
     /// Parameter file (TOML or JSON) the cases are applied to.
     #[arg(long)]
     pub params: Option<PathBuf>,
-    /// Omega_I step of the model-variant sweeps (case B with one switch changed) over 0.01 … 2.5; 0 skips them.
-    #[arg(long, default_value_t = 0.02, allow_negative_numbers = true)]
-    pub variant_step: f64,
+    /// Omega_I step of the model-variant sweeps (case B with one switch changed) over 0.01 … 2.5; 0 skips them
+    /// (default: 0 in the quick run, 0.02 with --full or --variants-only).
+    #[arg(long, allow_negative_numbers = true)]
+    pub variant_step: Option<f64>,
     /// Only the model-variant sweeps and their section of comparison.md (no figures, no case sweeps).
     #[arg(long)]
     pub variants_only: bool,
+    /// Spectrum panels of Figs 7 and 12 and the Fig. 10 spectra on a logarithmic amplitude axis.
+    #[arg(long)]
+    pub log_spectrum: bool,
+}
+
+/// The Ω_I grid of the quick run's case sweeps: 0.05 … 2.5 in steps of 0.05. It leaves out the costliest points
+/// (a point costs about 1/Ω_I below 0.2) and resolves a boundary to ±0.025.
+pub const QUICK_GRID: Grid = Grid {
+    start: 0.05,
+    step: 0.05,
+};
+/// The full study's grids: the case sweeps, and the variant sweeps.
+pub const FULL_GRID: Grid = Grid {
+    start: 0.01,
+    step: 0.01,
+};
+pub const FULL_VARIANT_STEP: f64 = 0.02;
+
+/// An Ω_I grid START … 2.5 in steps of STEP.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Grid {
+    pub start: f64,
+    pub step: f64,
+}
+
+impl Grid {
+    /// The grid of an explicit `--omega-step` / `--variant-step`: from 0.01.
+    fn from_step(step: f64) -> Self {
+        Self { start: 0.01, step }
+    }
+
+    /// "START:2.5:STEP".
+    pub fn text(&self) -> String {
+        format!("{}:2.5:{}", self.start, self.step)
+    }
+}
+
+/// What a reproduce run sweeps, resolved from the flags.
+#[derive(Debug, Clone, Copy)]
+struct Plan {
+    cases: Grid,
+    variants: Option<Grid>,
+    /// "quick", "full" or "custom": the name comparison.md and the summary give the run.
+    name: &'static str,
+}
+
+impl Plan {
+    fn of(args: &ReproduceArgs) -> Result<Self, CliError> {
+        if let Some(step) = args.omega_step {
+            if !(step.is_finite() && step > 0.0 && step <= 0.5) {
+                return Err(invalid("--omega-step", step, "0 < step <= 0.5"));
+            }
+        }
+        if let Some(step) = args.variant_step {
+            if !(step.is_finite() && (0.0..=0.5).contains(&step)) {
+                return Err(invalid(
+                    "--variant-step",
+                    step,
+                    "0 (skip the variants) or 0 < step <= 0.5",
+                ));
+            }
+            if args.variants_only && step == 0.0 {
+                return Err(invalid(
+                    "--variant-step",
+                    step,
+                    "0 < step <= 0.5 with --variants-only",
+                ));
+            }
+        }
+        let cases = match (args.omega_step, args.full) {
+            (Some(step), _) => Grid::from_step(step),
+            (None, true) => FULL_GRID,
+            (None, false) => QUICK_GRID,
+        };
+        let variant_step = match (args.variant_step, args.full || args.variants_only) {
+            (Some(step), _) => step,
+            (None, true) => FULL_VARIANT_STEP,
+            (None, false) => 0.0,
+        };
+        let custom = args.omega_step.is_some() || args.variant_step.is_some();
+        Ok(Self {
+            cases,
+            variants: (variant_step > 0.0).then(|| Grid::from_step(variant_step)),
+            name: match (custom, args.full) {
+                (true, _) => "custom",
+                (false, true) => "full",
+                (false, false) => "quick",
+            },
+        })
+    }
+
+    /// The flags that reproduce this plan, for the header of comparison.md.
+    fn flags(&self, args: &ReproduceArgs) -> String {
+        let mut flags = String::new();
+        if args.full {
+            flags.push_str(" --full");
+        }
+        if let Some(step) = args.omega_step {
+            flags.push_str(&format!(" --omega-step {step}"));
+        }
+        if let Some(step) = args.variant_step {
+            flags.push_str(&format!(" --variant-step {step}"));
+        }
+        if args.variants_only {
+            flags.push_str(" --variants-only");
+        }
+        flags
+    }
+}
+
+/// Plain progress lines with the time since the start (readable in a log file, unlike a progress bar).
+pub struct Progress {
+    started: Instant,
+}
+
+impl Progress {
+    pub fn start() -> Self {
+        Self {
+            started: Instant::now(),
+        }
+    }
+
+    /// Seconds since the start.
+    pub fn seconds(&self) -> f64 {
+        self.started.elapsed().as_secs_f64()
+    }
+
+    /// Prints "gearsim reproduce [  12 s]: message" to stderr.
+    pub fn note(&self, message: &str) {
+        eprintln!("gearsim reproduce [{:5.0} s]: {message}", self.seconds());
+    }
 }
 
 /// A row of the MODEL.md §7 tables for Figs 7 and 12: Ω, the paper's state, the lines it shows, and whether the
@@ -158,100 +300,185 @@ struct SidebandWindows {
 }
 
 pub fn run(args: &ReproduceArgs) -> Result<(), CliError> {
-    if !(args.omega_step.is_finite() && args.omega_step > 0.0 && args.omega_step <= 0.5) {
-        return Err(invalid("--omega-step", args.omega_step, "0 < step <= 0.5"));
-    }
-    if !(args.variant_step.is_finite() && args.variant_step >= 0.0 && args.variant_step <= 0.5) {
-        return Err(invalid(
-            "--variant-step",
-            args.variant_step,
-            "0 (skip the variants) or 0 < step <= 0.5",
-        ));
-    }
-    if args.variants_only && args.variant_step == 0.0 {
-        return Err(invalid(
-            "--variant-step",
-            args.variant_step,
-            "0 < step <= 0.5 with --variants-only",
-        ));
-    }
+    let plan = Plan::of(args)?;
     if args.periods < 8 {
         return Err(invalid("--periods", args.periods, ">= 8 mesh periods"));
     }
     let dir = prepare_dir(&args.out)?;
-    let started = Instant::now();
-    let base = match &args.params {
-        Some(path) => GearTrainParams::load(path)?,
-        None => GearTrainParams::default(),
-    };
+    let progress = Progress::start();
+    let base = load_params(args.params.as_deref())?;
+    progress.note(&format!(
+        "{} run: case sweeps over Omega_I = {}{}",
+        plan.name,
+        plan.cases.text(),
+        plan.variants
+            .map_or(" (no model variants; --full adds them)".to_string(), |g| {
+                format!(", model variants over {}", g.text())
+            })
+    ));
     let mut body = String::new();
+    let mut sweeps = BTreeMap::new();
     if !args.variants_only {
-        paper_sections(args, &dir, &base, &mut body)?;
+        sweeps = paper_sections(args, &plan, &dir, &base, &progress, &mut body)?;
     }
-    if args.variant_step > 0.0 {
-        let (omegas, omega_text) = omega_grid("--variant-step", args.variant_step)?;
-        let variants = sweep_variants(&base, &omegas, &omega_text, args.periods, &dir)?;
-        write_variants(&mut body, args.variant_step, &variants);
+    let mut variants = Vec::new();
+    if let Some(grid) = plan.variants {
+        let (omegas, omega_text) = omega_grid("--variant-step", grid)?;
+        variants = sweep_variants(&base, &omegas, &omega_text, args.periods, &dir, &progress)?;
+        write_variants(&mut body, grid.step, &variants);
     }
     let mut report = String::new();
-    let _ = writeln!(report, "# Comparison with MODEL.md §7\n");
     let _ = writeln!(
         report,
-        "Generated by `gearsim reproduce --out {}{} --variant-step {} --periods {}` in {:.0} s. \
-         Regimes are computed by the classifier (excitation-locked test, Poincaré geometry, Lyapunov exponent from a \
-         twin trajectory), not by eye; sweeps go up in Omega_I (unless a variant says otherwise) with warm-start \
-         continuation in {} parallel segments.\n",
+        "# Comparison with MODEL.md §7
+"
+    );
+    let _ = writeln!(
+        report,
+        "Generated by `gearsim reproduce --out {}{} --periods {}` in {:.0} s: the **{}** run, case sweeps over          Omega_I = {} ({} points each){}. Regimes are computed by the classifier (excitation-locked test, Poincaré          geometry, Lyapunov exponent from a twin trajectory), not by eye; sweeps go up in Omega_I (unless a variant          says otherwise) with warm-start continuation in {} parallel segments.{}\n",
         args.out.display(),
-        if args.variants_only {
-            " --variants-only".to_string()
-        } else {
-            format!(" --omega-step {}", args.omega_step)
-        },
-        args.variant_step,
+        plan.flags(args),
         args.periods,
-        started.elapsed().as_secs_f64(),
-        rayon::current_num_threads()
+        progress.seconds(),
+        plan.name,
+        plan.cases.text(),
+        omega_grid("--omega-step", plan.cases)?.0.len(),
+        plan.variants
+            .map_or(", no model variants".to_string(), |g| format!(
+                ", model variants over {}",
+                g.text()
+            )),
+        rayon::current_num_threads(),
+        if plan.name == "quick" {
+            " The quick grid resolves a boundary only to ±0.025 in Omega_I (half its step) and skips the model \
+             variants: `gearsim reproduce --full` runs the fidelity study (steps 0.01 and 0.02)."
+        } else {
+            ""
+        }
     );
     report.push_str(&body);
-    write_text(&dir.join("comparison.md"), &report)?;
-    eprintln!(
-        "gearsim reproduce: done in {:.0} s; see {}",
-        started.elapsed().as_secs_f64(),
-        dir.join("comparison.md").display()
+    let comparison = dir.join("comparison.md");
+    write_text(&comparison, &report)?;
+    progress.note(&format!("done; see {}", comparison.display()));
+    println!(
+        "{}",
+        summary(&plan, &dir, &sweeps, &variants, progress.seconds())
     );
     Ok(())
 }
 
-/// Figs 3, 4, 6a, 6b, 7, 10, 11, 12 into `dir`, and their sections of comparison.md into `report`.
+/// The case sweeps in the paper's order (Figs 6a, 6b, 11).
+fn in_paper_order<'a>(
+    sweeps: &'a BTreeMap<&'static str, IntervalsFile>,
+) -> impl Iterator<Item = (&'static str, &'a IntervalsFile)> {
+    ["fig6a", "fig6b", "fig11"]
+        .into_iter()
+        .filter_map(|fig| sweeps.get(fig).map(|file| (fig, file)))
+}
+
+/// The closing summary on stdout: what was written, and the fidelity figures of comparison.md.
+fn summary(
+    plan: &Plan,
+    dir: &Path,
+    sweeps: &BTreeMap<&'static str, IntervalsFile>,
+    variants: &[(Variant, IntervalsFile)],
+    seconds: f64,
+) -> String {
+    let mut text = String::new();
+    let _ = writeln!(
+        text,
+        "gearsim reproduce: {} run in {seconds:.0} s; case sweeps over Omega_I = {}{}",
+        plan.name,
+        plan.cases.text(),
+        if plan.name == "quick" {
+            " (boundaries to ±0.025; --full for the fidelity study)"
+        } else {
+            ""
+        }
+    );
+    let _ = writeln!(
+        text,
+        "  wrote {}: comparison.md{}",
+        dir.display(),
+        if sweeps.is_empty() {
+            ""
+        } else {
+            ", fig3_fig4/, fig6a/, fig6b/, fig7/, fig10/, fig11/, fig12/ (PNG + CSV)"
+        }
+    );
+    if !variants.is_empty() {
+        let _ = writeln!(
+            text,
+            "  and variants/<name>/ for {} model variants",
+            variants.len()
+        );
+    }
+    let error = |e: Option<f64>| e.map_or("n/a".to_string(), |e| format!("{e:.3}"));
+    for (fig, file) in in_paper_order(sweeps) {
+        let c = &file.comparison_with_model_md;
+        let boundaries: Vec<String> = c
+            .boundaries
+            .iter()
+            .map(|b| {
+                b.simulated.map_or_else(
+                    || format!("{:.2} –", b.reference),
+                    |s| format!("{:.2} {:+.3}", b.reference, s - b.reference),
+                )
+            })
+            .collect();
+        let _ = writeln!(
+            text,
+            "  {fig} (case {}): mean boundary error {} (with one-sided {}); paper boundary and ours − paper: {}",
+            reference_name(file.case),
+            error(c.mean_abs_error),
+            error(c.mean_abs_error_with_one_sided),
+            boundaries.join(", ")
+        );
+    }
+    for (variant, file) in variants {
+        let _ = writeln!(
+            text,
+            "  variant {}: mean boundary error {}",
+            variant.name(),
+            error(file.comparison_with_model_md.mean_abs_error)
+        );
+    }
+    text.trim_end().to_string()
+}
+
+/// Figs 3, 4, 6a, 6b, 7, 10, 11, 12 into `dir`, and their sections of comparison.md into `report`; returns the
+/// case sweeps.
 fn paper_sections(
     args: &ReproduceArgs,
+    plan: &Plan,
     dir: &Path,
     base: &GearTrainParams,
+    progress: &Progress,
     report: &mut String,
-) -> Result<(), CliError> {
-    let (omegas, omega_text) = omega_grid("--omega-step", args.omega_step)?;
+) -> Result<BTreeMap<&'static str, IntervalsFile>, CliError> {
+    let (omegas, omega_text) = omega_grid("--omega-step", plan.cases)?;
 
-    // Figs 3 and 4: the stiffness figures (the `figures` subcommand)
-    eprintln!("gearsim reproduce: figs 3 and 4");
+    // Figs 3 and 4: the stiffness figures (the `figures` subcommand); its bad input is ours (exit 2)
+    progress.note("figs 3 and 4");
     let figures_args = crate::figures::FiguresArgs {
         out: prepare_dir(&dir.join("fig3_fig4"))?,
         flash: crate::stiffness::FlashArg::M1,
         cycles: 3,
         params: args.params.clone(),
+        crack: CrackArgs::default(),
     };
-    crate::figures::run(&figures_args)
-        .map_err(|e| CliError::Model(format!("figures 3 and 4: {e}")))?;
+    crate::figures::run(&figures_args)?;
 
     // Figs 6a, 6b, 11: the three sweeps
-    let mut sweeps: BTreeMap<&str, IntervalsFile> = BTreeMap::new();
+    let mut sweeps: BTreeMap<&'static str, IntervalsFile> = BTreeMap::new();
     for (case, fig) in [
         (CaseArg::A, "fig6a"),
         (CaseArg::B, "fig6b"),
         (CaseArg::C, "fig11"),
     ] {
         let sub = prepare_dir(&dir.join(fig))?;
-        let params = load_case_params(args.params.as_deref(), case)?;
-        let title = format!("{fig}: case {case:?}, u_I at tau = nT");
+        let params = load_case_params(args.params.as_deref(), case, &CrackArgs::default())?;
+        let title = format!("{fig}: case {case}, u_I at tau = nT");
         let file = sweep_to_dir(
             &params,
             Direction::Up,
@@ -261,71 +488,23 @@ fn paper_sections(
             case.reference(),
             &sub,
             &title,
+            progress,
         )?;
         sweeps.insert(fig, file);
     }
-    // Figs 7 and 12: single points of cases B and C
-    let mut singles: BTreeMap<&str, Vec<(f64, Result<SimulateSummary, String>)>> = BTreeMap::new();
-    for (case, fig, table) in [
-        (CaseArg::B, "fig7", &FIG7[..]),
-        (CaseArg::C, "fig12", &FIG12[..]),
-    ] {
-        let sub = prepare_dir(&dir.join(fig))?;
-        let params = load_case_params(args.params.as_deref(), case)?;
-        let point = GearPoint::new(&params)?;
-        let mut results = Vec::new();
-        for obs in table {
-            eprintln!(
-                "gearsim reproduce: {fig} (case {case:?}) at Omega_I = {}",
-                obs.omega
-            );
-            let prefix = format!("omega_{}_", obs.omega);
-            let title = format!("{fig}: case {case:?}, Omega_I = {}", obs.omega);
-            let summary = simulate_to_dir(
-                &point,
-                obs.omega,
-                &RunWindow::paper(args.periods),
-                &sub,
-                &prefix,
-                &title,
-            );
-            results.push((obs.omega, summary.map_err(|e| e.to_string())));
-        }
-        singles.insert(fig, results);
-    }
+    let singles = single_points(args, dir, progress)?;
     // f_I ± f_d at the Fig. 12 point in the resolved companion window, case C and (for contrast) case B
-    eprintln!(
-        "gearsim reproduce: f_I ± f_d at Omega_I = {SIDEBAND_OMEGA}, {ALIGNED_REVOLUTIONS}-revolution window"
-    );
+    progress.note(&format!(
+        "f_I ± f_d at Omega_I = {SIDEBAND_OMEGA}, {ALIGNED_REVOLUTIONS}-revolution window, cases B and C"
+    ));
     let aligned_of = |case: CaseArg| {
-        load_case_params(args.params.as_deref(), case)
+        load_case_params(args.params.as_deref(), case, &CrackArgs::default())
             .and_then(|p| aligned_u_lines(&p, SIDEBAND_OMEGA, args.periods))
             .map_err(|e| e.to_string())
     };
-    let sidebands = SidebandWindows {
-        healthy: aligned_of(CaseArg::B),
-        cracked: aligned_of(CaseArg::C),
-    };
-
-    // Fig. 10: experiment-style spectra, healthy and cracked, without and with flash temperature
-    let sub = prepare_dir(&dir.join("fig10"))?;
-    let mut spectra: BTreeMap<(bool, bool), ExperimentResult> = BTreeMap::new();
-    for flash in [false, true] {
-        for cracked in [false, true] {
-            let f = if flash { FlashArg::On } else { FlashArg::Off };
-            let params = experiment_params(base, 40.0, if cracked { 1.0 } else { 0.0 }, f)?;
-            let prefix = format!(
-                "{}_{}_",
-                if flash { "flash" } else { "noflash" },
-                if cracked { "crack1mm" } else { "healthy" }
-            );
-            eprintln!("gearsim reproduce: fig10 {prefix}");
-            let title = format!("fig10: {}", prefix.trim_end_matches('_'));
-            let result =
-                experiment_to_dir(&params, &ExperimentWindow::paper(), &sub, &prefix, &title)?;
-            spectra.insert((flash, cracked), result);
-        }
-    }
+    let (healthy, cracked) = rayon::join(|| aligned_of(CaseArg::B), || aligned_of(CaseArg::C));
+    let sidebands = SidebandWindows { healthy, cracked };
+    let spectra = experiment_spectra(base, dir, args.log_spectrum, progress)?;
 
     write_interval_tables(report, &sweeps);
     write_trends(report, &sweeps);
@@ -339,19 +518,99 @@ fn paper_sections(
     );
     write_sidebands(report, &sidebands);
     write_experiment(report, &spectra);
-    Ok(())
+    Ok(sweeps)
+}
+
+/// The results of the single points of Figs 7 and 12, by figure.
+type SinglePoints = BTreeMap<&'static str, Vec<(f64, Result<SimulateSummary, String>)>>;
+
+/// Figs 7 and 12: the single points of cases B and C at the paper's Ω_I, computed in parallel, written in order.
+fn single_points(
+    args: &ReproduceArgs,
+    dir: &Path,
+    progress: &Progress,
+) -> Result<SinglePoints, CliError> {
+    let mut singles = SinglePoints::new();
+    for (case, fig, table) in [
+        (CaseArg::B, "fig7", &FIG7[..]),
+        (CaseArg::C, "fig12", &FIG12[..]),
+    ] {
+        let sub = prepare_dir(&dir.join(fig))?;
+        let params = load_case_params(args.params.as_deref(), case, &CrackArgs::default())?;
+        let point = GearPoint::new(&params)?;
+        let scales = Scales::of(&point, params.gears.i1.teeth);
+        progress.note(&format!(
+            "{fig} (case {case}) at Omega_I = {}",
+            table
+                .iter()
+                .map(|o| o.omega.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+        let window = RunWindow::paper(args.periods);
+        let runs: Vec<Result<Simulation, CliError>> = table
+            .par_iter()
+            .map(|obs| simulate_point(&point, obs.omega, &window))
+            .collect();
+        let mut results = Vec::new();
+        for (obs, run) in table.iter().zip(runs) {
+            let figure = Figure {
+                title: format!("{fig}: case {case}, {}", scales.omega_text(obs.omega)),
+                scales,
+                log_spectrum: args.log_spectrum,
+            };
+            let prefix = format!("omega_{}_", obs.omega);
+            let summary = run.and_then(|sim| write_simulation(&sim, &sub, &prefix, &figure));
+            results.push((obs.omega, summary.map_err(|e| e.to_string())));
+        }
+        singles.insert(fig, results);
+    }
+    Ok(singles)
+}
+
+/// Fig. 10: experiment-style spectra at motor 40 Hz, healthy and cracked, without and with flash temperature;
+/// the four runs in parallel.
+fn experiment_spectra(
+    base: &GearTrainParams,
+    dir: &Path,
+    log_spectrum: bool,
+    progress: &Progress,
+) -> Result<BTreeMap<(bool, bool), ExperimentResult>, CliError> {
+    let sub = prepare_dir(&dir.join("fig10"))?;
+    progress.note("fig10: motor 40 Hz, no flash / flash, healthy / q = 1 mm");
+    let cases = [(false, false), (false, true), (true, false), (true, true)];
+    let runs: Vec<Result<Experiment, CliError>> = cases
+        .par_iter()
+        .map(|&(flash, cracked)| {
+            let f = if flash { FlashArg::On } else { FlashArg::Off };
+            let params = experiment_params(base, 40.0, if cracked { 1.0 } else { 0.0 }, f)?;
+            run_experiment(&params, &ExperimentWindow::paper())
+        })
+        .collect();
+    let mut spectra = BTreeMap::new();
+    for (&(flash, cracked), run) in cases.iter().zip(runs) {
+        let prefix = format!(
+            "{}_{}_",
+            if flash { "flash" } else { "noflash" },
+            if cracked { "crack1mm" } else { "healthy" }
+        );
+        let title = format!("fig10: {}", prefix.trim_end_matches('_'));
+        let result = write_experiment_files(&run?, &sub, &prefix, &title, log_spectrum)?;
+        spectra.insert((flash, cracked), result);
+    }
+    Ok(spectra)
 }
 
 fn family_name(f: RegimeFamily) -> String {
     f.to_string()
 }
 
-fn write_interval_tables(report: &mut String, sweeps: &BTreeMap<&str, IntervalsFile>) {
-    for (fig, file) in sweeps {
+fn write_interval_tables(report: &mut String, sweeps: &BTreeMap<&'static str, IntervalsFile>) {
+    for (fig, file) in in_paper_order(sweeps) {
         let _ = writeln!(
             report,
-            "## {fig}: case {:?} — regime intervals in Omega_I\n",
-            file.case
+            "## {fig}: case {} — regime intervals in Omega_I\n",
+            reference_name(file.case)
         );
         let _ = writeln!(report, "| MODEL.md §7 (paper) | ours |\n|---|---|");
         let reference = reference_intervals(file.case);

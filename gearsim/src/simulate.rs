@@ -1,16 +1,18 @@
 //! `gearsim simulate`: one operating point — the time series (CSV), the Poincaré section, the spectrum of u_I
 //! with the MODEL.md §5 lines identified, and the paper's Fig. 7 four-panel PNG.
 
-use crate::analysis_files::{CsvFile, prepare_dir, write_json};
-use crate::case_arg::{CaseArg, check_omega, load_case_params};
+use crate::case_arg::{CaseArg, CrackArgs, check_omega, load_case_params};
 use crate::cli_error::{CliError, check_divergence_bound, invalid};
+use crate::files::{CsvFile, prepare_dir, write_json};
+use crate::units::Scales;
 use clap::Args;
 use gearsim::plot::response::{ResponsePanels, draw_response_panels};
-use gearsim::plot::spectrum::{LineMarker, SpectrumChart};
+use gearsim::plot::spectrum::{SpectrumChart, present_line_markers};
 use geartrain::analysis::gear_point::{GearPoint, STATE};
 use geartrain::analysis::operating_point::PointRun;
 use geartrain::analysis::spectrum::{
-    GEAR_TRAIN_LINES, IdentifiedLine, LineCriteria, Window, amplitude_spectrum, identify_lines,
+    GEAR_TRAIN_LINES, IdentifiedLine, LineCriteria, Spectrum, Window, amplitude_spectrum,
+    identify_lines,
 };
 use geartrain::dynamics::FourPlanetModel;
 use serde::Serialize;
@@ -28,6 +30,11 @@ pub struct SimulateArgs {
     /// Parameter file (TOML or JSON); the case is applied on top of it.
     #[arg(long)]
     pub params: Option<PathBuf>,
+    #[command(flatten)]
+    pub crack: CrackArgs,
+    /// Spectrum panel on a logarithmic amplitude axis (shows the crack sidebands f_I ± f_d).
+    #[arg(long)]
+    pub log_spectrum: bool,
     /// Stage-I mesh periods discarded as transient.
     #[arg(long, default_value_t = 400)]
     pub transient_periods: u64,
@@ -121,95 +128,78 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     }
     check_divergence_bound(args.divergence_bound)?;
     let dir = prepare_dir(&args.out)?;
-    let params = load_case_params(args.params.as_deref(), args.case)?;
+    let params = load_case_params(args.params.as_deref(), args.case, &args.crack)?;
     let point = GearPoint::new(&params)?;
-    let title = format!("case {:?}, Omega_I = {omega}", args.case);
+    let scales = Scales::of(&point, params.gears.i1.teeth);
+    let title = format!("case {}, {}", args.case, scales.omega_text(omega));
     let window = RunWindow {
         transient_periods: args.transient_periods,
         periods: args.periods,
         samples_per_period: args.samples_per_period,
         divergence_bound: args.divergence_bound,
     };
-    let summary = simulate_to_dir(&point, omega, &window, &dir, "", &title)?;
+    let simulation = simulate_point(&point, omega, &window)?;
+    let figure = Figure {
+        title,
+        scales,
+        log_spectrum: args.log_spectrum,
+    };
+    let summary = write_simulation(&simulation, &dir, "", &figure)?;
     eprintln!(
-        "gearsim simulate: Omega_I = {omega}: {} (locked ratio {:?}, Lyapunov {:?}); files in {}",
+        "gearsim simulate: Omega_I = {omega}: {} (locked ratio {}, Lyapunov {}); files in {}",
         summary.regime,
-        summary.locked_ratio,
-        summary.lyapunov,
+        optional(summary.locked_ratio),
+        optional(summary.lyapunov),
         dir.display()
     );
     Ok(())
 }
 
-/// Runs one point and writes `{prefix}timeseries.csv`, `{prefix}poincare.csv`, `{prefix}spectrum.csv`,
-/// `{prefix}summary.json` and `{prefix}fig7.png` into `dir`. A diverged run writes what it has and returns
-/// [`CliError::Diverged`].
-pub fn simulate_to_dir(
+/// A measured value, or "not measured".
+pub fn optional(value: Option<f64>) -> String {
+    value.map_or_else(|| "not measured".to_string(), |v| format!("{v:.3e}"))
+}
+
+/// How the figure of a run is drawn: its title, the physical scales of its axes, the spectrum's axis.
+pub struct Figure {
+    pub title: String,
+    pub scales: Scales,
+    pub log_spectrum: bool,
+}
+
+/// One computed operating point: the run, the spectrum of u_I with its identified lines, and the summary.
+pub struct Simulation {
+    pub run: PointRun<STATE>,
+    pub model: FourPlanetModel,
+    /// Stage-I mesh frequency in cycles per unit τ.
+    pub f_mesh: f64,
+    pub spectrum: Option<Spectrum>,
+    pub lines: Vec<IdentifiedLine>,
+    pub summary: SimulateSummary,
+    /// The index n of the first Poincaré section τ = nT (the transient is n < this).
+    pub first_section: u64,
+}
+
+/// Runs Ω_I = `omega` of `point` from its static solution over `window` and analyses it (no file is written).
+pub fn simulate_point(
     point: &GearPoint,
     omega: f64,
     window: &RunWindow,
-    dir: &Path,
-    prefix: &str,
-    title: &str,
-) -> Result<SimulateSummary, CliError> {
-    let transient_periods = window.transient_periods;
+) -> Result<Simulation, CliError> {
     let mut settings = GearPoint::paper_settings(omega);
-    settings.transient_periods = transient_periods;
+    settings.transient_periods = window.transient_periods;
     settings.kept_periods = window.periods;
     settings.divergence_bound = window.divergence_bound;
     let dt = settings.period / window.samples_per_period as f64;
     settings.uniform_dt = Some(dt);
     let run = point.run_from_static(omega, &settings)?;
     let model = point.model_at(omega)?;
-
-    let series_path = dir.join(format!("{prefix}timeseries.csv"));
-    write_time_series(&series_path, &model, &run)?;
-    let mut section = CsvFile::create(
-        &dir.join(format!("{prefix}poincare.csv")),
-        &["n", "tau", "u_I", "du_I"],
-    )?;
-    for (k, (t, p)) in run.section_times.iter().zip(&run.sections).enumerate() {
-        section.row(&[(transient_periods + 1 + k as u64) as f64, *t, p[0], p[1]])?;
-    }
-    section.finish()?;
-
     let u: Vec<f64> = run.samples.iter().map(|(_, y)| y[0]).collect();
-    let f_mesh = omega / (2.0 * PI); // stage-I mesh frequency in cycles per unit τ
-    let mut lines: Vec<IdentifiedLine> = Vec::new();
-    let mut chart = None;
-    if let Ok(spectrum) = amplitude_spectrum(&u, dt, Window::Hann) {
-        lines = identify_lines(
-            &spectrum,
-            f_mesh,
-            &GEAR_TRAIN_LINES,
-            &LineCriteria::default(),
-        );
-        let mut csv = CsvFile::create(
-            &dir.join(format!("{prefix}spectrum.csv")),
-            &["order", "amplitude"],
-        )?;
-        for (o, a) in spectrum.orders(f_mesh).iter().zip(&spectrum.amplitude) {
-            csv.row(&[*o, *a])?;
-        }
-        csv.finish()?;
-        chart = Some(SpectrumChart {
-            title: "(d) spectrum of u_I".into(),
-            x_label: "frequency / f_I".into(),
-            y_label: "amplitude of u_I".into(),
-            x: spectrum.orders(f_mesh),
-            amplitude: spectrum.amplitude.clone(),
-            x_max: Some(2.2),
-            markers: lines
-                .iter()
-                .filter(|l| l.present)
-                .map(|l| LineMarker {
-                    label: l.label.into(),
-                    x: l.frequency / f_mesh,
-                    amplitude: l.amplitude,
-                })
-                .collect(),
-        });
-    }
+    let f_mesh = omega / (2.0 * PI);
+    let spectrum = amplitude_spectrum(&u, dt, Window::Hann).ok();
+    let lines = spectrum.as_ref().map_or_else(Vec::new, |s| {
+        identify_lines(s, f_mesh, &GEAR_TRAIN_LINES, &LineCriteria::default())
+    });
     let summary = SimulateSummary {
         omega,
         omega_e: point.omega_e(),
@@ -240,22 +230,54 @@ pub fn simulate_to_dir(
             })
             .collect(),
     };
-    write_json(&dir.join(format!("{prefix}summary.json")), &summary)?;
-    if let (Some(chart), true) = (chart, run.sections.len() >= 2) {
-        let panels = ResponsePanels {
-            title: format!("{title}: {}", run.regime),
-            time: run.samples.iter().map(|(t, _)| *t).collect(),
-            displacement: u,
-            velocity: run
-                .samples
-                .iter()
-                .map(|(_, y)| y[FourPlanetModel::COORDS])
-                .collect(),
-            poincare: run.sections.clone(),
-            labels: ["tau".into(), "u_I".into(), "du_I/dtau".into()],
-            spectrum: chart,
-        };
-        draw_response_panels(&panels, &dir.join(format!("{prefix}fig7.png")))?;
+    Ok(Simulation {
+        run,
+        model,
+        f_mesh,
+        spectrum,
+        lines,
+        summary,
+        first_section: window.transient_periods + 1,
+    })
+}
+
+/// Writes `{prefix}timeseries.csv`, `{prefix}poincare.csv`, `{prefix}spectrum.csv`, `{prefix}summary.json` and
+/// `{prefix}fig7.png` of `sim` into `dir`. A diverged run writes what it has and returns [`CliError::Diverged`].
+pub fn write_simulation(
+    sim: &Simulation,
+    dir: &Path,
+    prefix: &str,
+    figure: &Figure,
+) -> Result<SimulateSummary, CliError> {
+    let run = &sim.run;
+    let series_path = dir.join(format!("{prefix}timeseries.csv"));
+    write_time_series(&series_path, &sim.model, run)?;
+    let mut section = CsvFile::create(
+        &dir.join(format!("{prefix}poincare.csv")),
+        &["n", "tau", "u_I", "du_I"],
+    )?;
+    for (k, (t, p)) in run.section_times.iter().zip(&run.sections).enumerate() {
+        section.row(&[(sim.first_section + k as u64) as f64, *t, p[0], p[1]])?;
+    }
+    section.finish()?;
+    if let Some(spectrum) = &sim.spectrum {
+        let mut csv = CsvFile::create(
+            &dir.join(format!("{prefix}spectrum.csv")),
+            &["order", "amplitude"],
+        )?;
+        for (o, a) in spectrum.orders(sim.f_mesh).iter().zip(&spectrum.amplitude) {
+            csv.row(&[*o, *a])?;
+        }
+        csv.finish()?;
+    }
+    write_json(&dir.join(format!("{prefix}summary.json")), &sim.summary)?;
+    if let (Some(spectrum), true) = (&sim.spectrum, run.sections.len() >= 2) {
+        draw_fig7(
+            sim,
+            spectrum,
+            figure,
+            &dir.join(format!("{prefix}fig7.png")),
+        )?;
     }
     if let Some(d) = &run.divergence {
         return Err(CliError::Diverged {
@@ -265,7 +287,49 @@ pub fn simulate_to_dir(
             path: series_path,
         });
     }
-    Ok(summary)
+    Ok(sim.summary.clone())
+}
+
+/// The Fig. 7 panels of `sim`: time history, phase portrait, Poincaré map, spectrum.
+fn draw_fig7(
+    sim: &Simulation,
+    spectrum: &Spectrum,
+    figure: &Figure,
+    path: &Path,
+) -> Result<(), CliError> {
+    let run = &sim.run;
+    let chart = SpectrumChart {
+        title: "(d) spectrum of u_I".into(),
+        x_label: format!(
+            "frequency / f_I  (f_I = {:.1} Hz)",
+            figure.scales.mesh_hz(sim.summary.omega)
+        ),
+        y_label: "amplitude of u_I".into(),
+        x: spectrum.orders(sim.f_mesh),
+        amplitude: spectrum.amplitude.clone(),
+        x_max: Some(2.2),
+        markers: present_line_markers(&sim.lines, sim.f_mesh, false),
+        log_amplitude: figure.log_spectrum,
+    };
+    let panels = ResponsePanels {
+        title: format!("{}: {}", figure.title, run.regime),
+        time: run.samples.iter().map(|(t, _)| *t).collect(),
+        displacement: run.samples.iter().map(|(_, y)| y[0]).collect(),
+        velocity: run
+            .samples
+            .iter()
+            .map(|(_, y)| y[FourPlanetModel::COORDS])
+            .collect(),
+        poincare: run.sections.clone(),
+        labels: [
+            figure.scales.time_axis(),
+            figure.scales.deflection_axis("u_I"),
+            "du_I/dtau".into(),
+        ],
+        spectrum: chart,
+    };
+    draw_response_panels(&panels, path)?;
+    Ok(())
 }
 
 /// The kept window's uniform samples with the model's outputs of the stage-I and stage-II meshes.

@@ -1,9 +1,11 @@
 //! `gearsim stiffness`: the table of one mesh over its period (CSV), its summary (JSON) and a PNG of the curve.
 
-use crate::output::{CliError, ensure_dir, load_params, write_csv, write_json};
+use crate::case_arg::{CrackArgs, load_params};
+use crate::cli_error::{CliError, invalid};
+use crate::files::{CsvFile, prepare_dir, write_json};
 use clap::ValueEnum;
 use gearsim::plot::{LineChart, Series, draw_line_chart};
-use geartrain::params::{Crack, GearTrainParams, ThermalMode};
+use geartrain::params::{GearTrainParams, ThermalMode};
 use geartrain::stiffness::TrainStiffness;
 use geartrain::stiffness::foundation::SAINSOT_P_RANGE;
 use geartrain::tables::{MeshId, MeshTable, TrainTables, build_tables};
@@ -68,12 +70,8 @@ pub struct StiffnessArgs {
     /// Mesh: I, II, sp (sun–planet) or rp (ring–planet).
     #[arg(long, value_enum, ignore_case = true)]
     pub mesh: MeshArg,
-    /// Crack length q on one I1 tooth [mm] (affects stage I only).
-    #[arg(long, value_name = "MM", allow_negative_numbers = true)]
-    pub crack_q: Option<f64>,
-    /// Crack angle ν to the tooth centre line [deg], in (0, 90); 70 when only --crack-q is given.
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
-    pub crack_nu: Option<f64>,
+    #[command(flatten)]
+    pub crack: CrackArgs,
     /// Flash-temperature mode; overrides the parameter file's `options.thermal_mode`.
     #[arg(long, value_enum, ignore_case = true, default_value = "off")]
     pub flash: FlashArg,
@@ -88,32 +86,26 @@ pub struct StiffnessArgs {
     pub summary: bool,
 }
 
-/// Crack angle used when only the length is given [deg] (the paper's ν, MODEL.md §2.2).
-pub const DEFAULT_CRACK_ANGLE_DEG: f64 = 70.0;
-
 /// The parameter set of one case: `base` with the crack and flash mode of the command line.
 pub fn case_params(
     base: &GearTrainParams,
-    crack_q_mm: Option<f64>,
-    crack_nu_deg: Option<f64>,
+    crack: &CrackArgs,
     flash: FlashArg,
 ) -> Result<GearTrainParams, CliError> {
     let mut params = base.clone();
     params.options.thermal_mode = flash.into();
-    match (crack_q_mm, crack_nu_deg) {
-        (Some(q), nu) => {
-            params.crack = Some(Crack::from_mm_deg(q, nu.unwrap_or(DEFAULT_CRACK_ANGLE_DEG)))
-        }
-        (None, Some(nu)) => {
-            return Err(CliError::Option {
-                option: "--crack-nu".into(),
-                value: format!("{nu}"),
-                reason: "needs --crack-q (the crack length in mm)".into(),
-            });
-        }
-        (None, None) => {}
-    }
+    crack.apply(&mut params)?;
     Ok(params)
+}
+
+/// The name of a thermal mode as the command line spells it (`off`, `m1`, …).
+pub fn thermal_mode_name(mode: ThermalMode) -> &'static str {
+    match mode {
+        ThermalMode::Off => "off",
+        ThermalMode::M1 => "m1",
+        ThermalMode::M2 => "m2",
+        ThermalMode::M3 => "m3",
+    }
 }
 
 /// Builds the tables of `params`, naming the command-line options in the error.
@@ -121,10 +113,7 @@ pub fn tables_for(
     params: &GearTrainParams,
     context: &str,
 ) -> Result<std::sync::Arc<TrainTables>, CliError> {
-    build_tables(params).map_err(|source| CliError::Params {
-        context: context.to_string(),
-        source,
-    })
+    build_tables(params).map_err(|source| CliError::params_in(context, source))
 }
 
 /// Number of tooth pairs in contact at mesh phase `phase` for contact ratio ε (MODEL.md §3).
@@ -168,7 +157,7 @@ pub fn summary(
     let (_, t_flash_max) = min_max(rows.iter().map(|r| r.t_flash));
     let mut value = json!({
         "mesh": table.id.short_name(),
-        "flash": format!("{:?}", params.options.thermal_mode).to_lowercase(),
+        "flash": thermal_mode_name(params.options.thermal_mode),
         "crack_q_mm": params.crack.map(|c| c.length * 1e3),
         "crack_nu_deg": params.crack.map(|c| c.angle.to_degrees()),
         "cycles": table.cycles,
@@ -216,10 +205,8 @@ pub fn foundation_warnings(
     id: MeshId,
     context: &str,
 ) -> Result<Vec<String>, CliError> {
-    let train = TrainStiffness::new(params).map_err(|source| CliError::Params {
-        context: context.to_string(),
-        source,
-    })?;
+    let train =
+        TrainStiffness::new(params).map_err(|source| CliError::params_in(context, source))?;
     let (driver, driven) = train.meshes()[id as usize].foundation_coefficients();
     let (driver_name, driven_name) = GEAR_NAMES[id as usize];
     Ok([(driver_name, Some(driver)), (driven_name, driven)]
@@ -238,14 +225,14 @@ pub fn foundation_warnings(
 /// Runs `gearsim stiffness`.
 pub fn run(args: &StiffnessArgs) -> Result<(), CliError> {
     if args.out.is_none() && !args.summary {
-        return Err(CliError::Option {
-            option: "--out".into(),
-            value: "(missing)".into(),
-            reason: "give an output directory, or --summary to print the summary only".into(),
-        });
+        return Err(invalid(
+            "--out",
+            "(missing)",
+            "an output directory, or --summary to print the summary only",
+        ));
     }
     let base = load_params(args.params.as_deref())?;
-    let params = case_params(&base, args.crack_q, args.crack_nu, args.flash)?;
+    let params = case_params(&base, &args.crack, args.flash)?;
     let name = |v: Option<clap::builder::PossibleValue>| {
         v.map(|v| v.get_name().to_string()).unwrap_or_default()
     };
@@ -254,10 +241,7 @@ pub fn run(args: &StiffnessArgs) -> Result<(), CliError> {
         name(args.mesh.to_possible_value()),
         name(args.flash.to_possible_value())
     );
-    if let Some(q) = args.crack_q {
-        let nu = args.crack_nu.unwrap_or(DEFAULT_CRACK_ANGLE_DEG);
-        context.push_str(&format!(" --crack-q {q} mm --crack-nu {nu} deg"));
-    }
+    context.push_str(&args.crack.describe());
     let tables = tables_for(&params, &context)?;
     let table = tables.mesh(args.mesh.into());
     let mut summary = summary(&tables, table, &params);
@@ -267,16 +251,15 @@ pub fn run(args: &StiffnessArgs) -> Result<(), CliError> {
     }
     summary["warnings"] = json!(warnings);
     if let Some(dir) = &args.out {
-        ensure_dir(dir)?;
+        prepare_dir(dir)?;
         write_table_csv(&dir.join("stiffness.csv"), table)?;
         write_json(&dir.join("summary.json"), &summary)?;
         draw_table(&dir.join("stiffness.png"), table, &params)?;
     }
     if args.summary {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&summary).unwrap_or_default()
-        );
+        let text = serde_json::to_string_pretty(&summary)
+            .map_err(|e| CliError::Model(format!("summary JSON: {e}")))?;
+        println!("{text}");
     }
     Ok(())
 }
@@ -295,8 +278,9 @@ pub const CSV_HEADER: [&str; 9] = [
 ];
 
 fn write_table_csv(path: &std::path::Path, table: &MeshTable) -> Result<(), CliError> {
-    let rows = table.rows().iter().enumerate().map(|(i, r)| {
-        vec![
+    let mut csv = CsvFile::create(path, &CSV_HEADER)?;
+    for (i, r) in table.rows().iter().enumerate() {
+        csv.row(&[
             table.phase_of_row(i),
             r.k_t,
             r.k_sum,
@@ -306,9 +290,10 @@ fn write_table_csv(path: &std::path::Path, table: &MeshTable) -> Result<(), CliE
             r.arm_driven,
             r.t_flash,
             r.t_contact,
-        ]
-    });
-    write_csv(path, &CSV_HEADER, rows)
+        ])?;
+    }
+    csv.finish()?;
+    Ok(())
 }
 
 fn draw_table(
@@ -330,7 +315,7 @@ fn draw_table(
             )
         })
         .unwrap_or_default();
-    let flash = format!("{:?}", params.options.thermal_mode);
+    let flash = thermal_mode_name(params.options.thermal_mode);
     let chart = LineChart::new(
         format!(
             "Mesh {} stiffness{crack}, flash {flash}",

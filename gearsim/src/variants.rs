@@ -2,9 +2,11 @@
 //! changed ([`Variant`]), each swept over Ω_I into DIR/variants/<name>/ and compared with MODEL.md §7 case B, and
 //! the "Model variants" section of comparison.md.
 
-use crate::analysis_files::prepare_dir;
 use crate::bifurcation::{IntervalsFile, SweepWindow, bifurcation_to_dir};
 use crate::cli_error::{CliError, invalid};
+use crate::files::prepare_dir;
+use crate::reproduce::{Grid, Progress};
+use crate::units::Scales;
 use geartrain::analysis::cases::Variant;
 use geartrain::analysis::classify::RegimeFamily;
 use geartrain::analysis::gear_point::GearPoint;
@@ -14,16 +16,16 @@ use geartrain::params::GearTrainParams;
 use std::fmt::Write as _;
 use std::path::Path;
 
-/// Ω_I values of a reproduce sweep: 0.01 … 2.5 in steps of `step` (validated by the caller), and their text.
-pub fn omega_grid(flag: &str, step: f64) -> Result<(Vec<f64>, String), CliError> {
-    let text = format!("0.01:2.5:{step}");
+/// Ω_I values of a reproduce sweep over `grid` (validated by the caller), and their text.
+pub fn omega_grid(flag: &str, grid: Grid) -> Result<(Vec<f64>, String), CliError> {
+    let text = grid.text();
     let omegas = ParameterRange::parse(flag, &text)
         .and_then(|r| r.values(flag))
-        .map_err(|e| invalid(flag, step, &e.to_string()))?;
+        .map_err(|e| invalid(flag, grid.step, &e.to_string()))?;
     Ok((omegas, text))
 }
 
-/// One bifurcation sweep of `params` in `direction` with the progress bar, every file of `gearsim bifurcation`
+/// One bifurcation sweep of `params` in `direction` with its progress, every file of `gearsim bifurcation`
 /// written into `dir`, compared with MODEL.md §7 `case`.
 #[allow(clippy::too_many_arguments)]
 pub fn sweep_to_dir(
@@ -35,15 +37,17 @@ pub fn sweep_to_dir(
     case: ReferenceCase,
     dir: &Path,
     title: &str,
+    progress: &Progress,
 ) -> Result<IntervalsFile, CliError> {
     params.validate()?;
     let point = GearPoint::new(params)?;
+    let scales = Scales::of(&point, params.gears.i1.teeth);
     let sweep = SweepParams {
         direction,
         progress: true,
         ..SweepParams::default()
     };
-    eprintln!("gearsim reproduce: {title}, {} points", omegas.len());
+    progress.note(&format!("{title}, {} points", omegas.len()));
     bifurcation_to_dir(
         &point,
         omegas,
@@ -53,7 +57,18 @@ pub fn sweep_to_dir(
         omega_text,
         dir,
         title,
+        &scales,
     )
+    .inspect(|file| {
+        progress.note(&format!(
+            "{title}: {} points in {:.1} s, mean boundary error {}",
+            file.points,
+            file.wall_seconds,
+            file.comparison_with_model_md
+                .mean_abs_error
+                .map_or("n/a".to_string(), |e| format!("{e:.3}"))
+        ))
+    })
 }
 
 /// Sweeps every [`Variant`] over `omegas` into `dir/variants/<name>/`; the results in [`Variant::ALL`] order.
@@ -63,6 +78,7 @@ pub fn sweep_variants(
     omega_text: &str,
     periods: u64,
     dir: &Path,
+    progress: &Progress,
 ) -> Result<Vec<(Variant, IntervalsFile)>, CliError> {
     let root = prepare_dir(&dir.join("variants"))?;
     let mut results = Vec::with_capacity(Variant::ALL.len());
@@ -82,6 +98,7 @@ pub fn sweep_variants(
             ReferenceCase::B,
             &sub,
             &title,
+            progress,
         )?;
         results.push((variant, file));
     }

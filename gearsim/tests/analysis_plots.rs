@@ -52,6 +52,7 @@ fn synthetic_spectrum() -> SpectrumChart {
                 amplitude: l.amplitude,
             })
             .collect(),
+        log_amplitude: false,
     }
 }
 
@@ -68,6 +69,18 @@ fn analysis_plots_draw_pngs() {
     let path = dir.join("spectrum.png");
     draw_spectrum(&chart, &path).expect("spectrum png");
     assert!(is_png(&path));
+    // the same on a logarithmic amplitude axis; the two images differ
+    let log_chart = SpectrumChart {
+        log_amplitude: true,
+        ..chart.clone()
+    };
+    let log_path = dir.join("spectrum_log.png");
+    draw_spectrum(&log_chart, &log_path).expect("log spectrum png");
+    assert!(is_png(&log_path));
+    assert_ne!(
+        std::fs::read(&path).unwrap(),
+        std::fs::read(&log_path).unwrap()
+    );
 
     let time: Vec<f64> = (0..2000).map(|i| i as f64 * 0.05).collect();
     let u: Vec<f64> = time

@@ -567,3 +567,112 @@ fn bad_variant_step_is_rejected_with_exit_code_2() {
         &["--variant-step", "with --variants-only"],
     );
 }
+
+#[test]
+fn bad_input_reaching_reproduce_through_its_figures_step_exits_2() {
+    // with 28 pinion teeth the base set is valid, but Fig. 3's q = 1.5 mm crack passes the tooth centre line
+    let dir = scratch("reproduce-figures");
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("z28.toml");
+    std::fs::write(&file, "[gears.i1]\nteeth = 28\n").unwrap();
+    let out = dir.join("out");
+    assert_bad_input(
+        &[
+            "reproduce",
+            "--params",
+            file.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        &["crack.length", "0.0015", "q_max"],
+    );
+}
+
+#[test]
+fn crack_options_reach_every_dynamics_subcommand() {
+    let out = scratch("crack-options");
+    let out = out.to_str().unwrap();
+    // a crack past the centre line is rejected before any computation, naming the limit
+    let runs: [&[&str]; 4] = [
+        &["simulate", "--omega", "1.0"],
+        &["bifurcation", "--omega", "1.4:1.6:0.1"],
+        &["modal"],
+        &["figures"],
+    ];
+    for run in runs {
+        let args: Vec<&str> = run
+            .iter()
+            .copied()
+            .chain(["--crack-q", "2.0", "--out", out])
+            .collect();
+        assert_bad_input(&args, &["crack.length", "q_max"]);
+    }
+    // an angle needs a length unless the case is cracked
+    assert_bad_input(
+        &["modal", "--case", "B", "--crack-nu", "60", "--out", out],
+        &["--crack-nu", "60", "--crack-q"],
+    );
+    // the crack changes the model: the stage-I natural frequency drops (the mean mesh stiffness falls, §6)
+    let stage_i_hz = |extra: &[&str]| -> f64 {
+        let dir = format!("{out}/modal{}", extra.len());
+        let args: Vec<&str> = ["modal", "--case", "A", "--out", &dir]
+            .into_iter()
+            .chain(extra.iter().copied())
+            .collect();
+        let o = gearsim(&args);
+        assert_eq!(o.status.code(), Some(0), "{args:?}: {}", stderr(&o));
+        let modes = std::fs::read_to_string(Path::new(&dir).join("modes.csv")).unwrap();
+        let row: Vec<&str> = modes.lines().nth(1).unwrap().split(',').collect();
+        row[2].parse().unwrap()
+    };
+    let healthy = stage_i_hz(&[]);
+    let cracked = stage_i_hz(&["--crack-q", "1.5"]);
+    let steeper = stage_i_hz(&["--crack-q", "1.5", "--crack-nu", "60"]);
+    assert!(
+        cracked < healthy,
+        "healthy {healthy} Hz, cracked {cracked} Hz"
+    );
+    assert!(
+        steeper != cracked,
+        "the angle changes nothing: {steeper} Hz"
+    );
+}
+
+#[test]
+fn output_has_no_debug_text_and_sweeps_report_plain_progress() {
+    let out = scratch("plain-output");
+    let (sim, bif) = (out.join("sim"), out.join("bif"));
+    let short = ["--transient-periods", "5", "--periods", "8"];
+    let run = |args: &[&str], dir: &Path| {
+        let all: Vec<&str> = args
+            .iter()
+            .chain(&short)
+            .copied()
+            .chain(["--out", dir.to_str().unwrap()])
+            .collect();
+        let o = gearsim(&all);
+        assert_eq!(o.status.code(), Some(0), "{all:?}: {}", stderr(&o));
+        stderr(&o)
+    };
+    let simulated = run(&["simulate", "--omega", "1.5", "--log-spectrum"], &sim);
+    assert!(sim.join("fig7.png").is_file());
+    let swept = run(
+        &[
+            "bifurcation",
+            "--case",
+            "C",
+            "--crack-q",
+            "0.5",
+            "--omega",
+            "1.4:1.6:0.1",
+        ],
+        &bif,
+    );
+    // stderr is a pipe here, not a terminal: the sweep prints plain progress lines
+    assert!(swept.contains("3/3 points"), "{swept}");
+    for text in [simulated, swept] {
+        for debug in ["Some(", "None", "Ok(", "Err("] {
+            assert!(!text.contains(debug), "debug text `{debug}` in: {text}");
+        }
+    }
+}

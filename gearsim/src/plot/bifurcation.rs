@@ -50,7 +50,7 @@ pub fn draw_bifurcation(diagram: &BifurcationDiagram, path: &Path) -> Result<(),
     let (y0, y1) = finite_range(finite().map(|p| p.1)).ok_or_else(no_data)?;
     let pad = 0.04 * (y1 - y0);
     let err = |e: &dyn std::fmt::Display| backend_error(&diagram.title, path, e);
-    let root = BitMapBackend::new(path, (1400, 800)).into_drawing_area();
+    let root = super::bitmap(path, (1400, 800)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
     let labels = (diagram.x_label.as_str(), diagram.y_label.as_str());
     let y_range = (y0 - pad)..(y1 + pad);

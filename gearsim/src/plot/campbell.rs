@@ -50,7 +50,7 @@ pub fn draw_campbell(diagram: &CampbellDiagram, path: &Path) -> Result<(), PlotE
         });
     }
     let err = |e: &dyn std::fmt::Display| backend_error(&diagram.title, path, e);
-    let root = BitMapBackend::new(path, (1200, 800)).into_drawing_area();
+    let root = super::bitmap(path, (1200, 800)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
     let labels = (diagram.x_label.as_str(), diagram.y_label.as_str());
     let (x, y) = (0.0..diagram.omega_max, 0.0..diagram.frequency_max);

@@ -119,7 +119,7 @@ pub fn draw_line_chart(chart: &LineChart, path: &Path) -> Result<(), PlotError> 
         message: e.to_string(),
     };
 
-    let root = BitMapBackend::new(path, chart.size).into_drawing_area();
+    let root = super::bitmap(path, chart.size).into_drawing_area();
     root.fill(&WHITE).map_err(|e| backend_error(&e))?;
     let mut ctx = ChartBuilder::on(&root)
         .caption(&chart.title, ("sans-serif", 28))

@@ -12,8 +12,30 @@ pub mod spectrum;
 
 pub use lines::{LegendPosition, LineChart, draw_line_chart};
 
-use std::path::PathBuf;
+use plotters::prelude::BitMapBackend;
+use plotters::style::FontStyle;
+use std::path::{Path, PathBuf};
+use std::sync::Once;
 use thiserror::Error;
+
+/// DejaVu Sans (its licence: `gearsim/assets/fonts/LICENSE-DejaVu.txt`), embedded so that drawing text needs no
+/// system font library (plotters' `ab_glyph` backend instead of fontconfig and freetype).
+const FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+
+/// Registers the embedded font under the family name the charts ask for ("sans-serif"), once per process. A font
+/// that failed to register shows up as the backend error of the first text drawn.
+fn register_font() {
+    static REGISTER: Once = Once::new();
+    REGISTER.call_once(|| {
+        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+    });
+}
+
+/// A PNG canvas of `size` pixels at `path`, with the embedded font registered.
+pub(crate) fn bitmap(path: &Path, size: (u32, u32)) -> BitMapBackend<'_> {
+    register_font();
+    BitMapBackend::new(path, size)
+}
 
 /// Errors of the drawing helpers.
 #[derive(Debug, Error)]

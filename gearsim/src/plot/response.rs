@@ -65,7 +65,7 @@ fn draw_xy_panel<DB: DrawingBackend>(
 /// Draws the four panels to a 1600 × 1100 PNG at `path`.
 pub fn draw_response_panels(panels: &ResponsePanels, path: &Path) -> Result<(), PlotError> {
     let err = |e: &dyn std::fmt::Display| backend_error(&panels.title, path, e);
-    let root = BitMapBackend::new(path, (1600, 1100)).into_drawing_area();
+    let root = super::bitmap(path, (1600, 1100)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
     let root = root
         .titled(&panels.title, ("sans-serif", 28))

@@ -133,7 +133,8 @@ pub struct SweepParams {
     /// Points run before each segment's first point (except the first segment) to settle onto the branch the
     /// continuation from the previous segment would have reached; their results are dropped.
     pub overlap: usize,
-    /// Show an indicatif progress bar on stderr.
+    /// Show the progress on stderr: an indicatif bar on a terminal, plain lines (every tenth of the points, with
+    /// the elapsed time) otherwise, so that a log file shows it too.
     pub progress: bool,
 }
 
@@ -164,6 +165,37 @@ pub struct SweepPoint<R> {
 pub struct PointOutcome<R, S> {
     pub result: R,
     pub next_start: Option<S>,
+}
+
+/// Progress as plain stderr lines when stderr is not a terminal (a log file shows no progress bar).
+struct PlainProgress {
+    enabled: bool,
+    total: usize,
+    every: usize,
+    started: std::time::Instant,
+}
+
+impl PlainProgress {
+    fn new(progress: bool, total: usize) -> Self {
+        use std::io::IsTerminal;
+        Self {
+            enabled: progress && !std::io::stderr().is_terminal(),
+            total,
+            every: total.div_ceil(10).max(1),
+            started: std::time::Instant::now(),
+        }
+    }
+
+    /// After the `done`-th point: a line every tenth of the points and at the last one.
+    fn point_done(&self, done: usize) {
+        if self.enabled && (done % self.every == 0 || done == self.total) {
+            eprintln!(
+                "  {done}/{} points, {:.1} s",
+                self.total,
+                self.started.elapsed().as_secs_f64()
+            );
+        }
+    }
 }
 
 /// Splits `n` ordered points into at most `segments` contiguous runs of about equal total `cost`.
@@ -227,6 +259,7 @@ where
     } else {
         ProgressBar::hidden()
     };
+    let plain = PlainProgress::new(params.progress, ordered.len());
     let (tx, rx) = mpsc::channel::<SweepPoint<R>>();
     let mut delivered = 0;
     std::thread::scope(|scope| {
@@ -266,6 +299,7 @@ where
             bar.inc(1);
             sink(finished);
             delivered += 1;
+            plain.point_done(delivered);
         }
     });
     bar.finish_and_clear();

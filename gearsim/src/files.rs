@@ -1,9 +1,9 @@
-//! Output folders and files of the analysis subcommands: created up front so an unwritable folder fails before
-//! any computation, and streamed CSV writing.
+//! Output folders and files of every subcommand: the folder created and proved writable up front (so an
+//! unwritable `--out` fails before any computation), CSV through the `csv` crate with one number format, JSON and
+//! text files.
 
 use crate::cli_error::CliError;
 use std::fs::File;
-use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 /// Creates `dir` (and parents) and proves it writable by creating and removing a probe file.
@@ -20,33 +20,49 @@ pub fn prepare_dir(dir: &Path) -> Result<PathBuf, CliError> {
     Ok(dir.to_path_buf())
 }
 
-/// A buffered CSV file with a header line.
+/// The number format of every CSV cell: the shortest text that reads back to the same `f64`, in plain decimals
+/// for 1e-4 ≤ |v| < 1e15 (and 0), in scientific notation otherwise (so 1e-9 does not become nine zeros).
+pub fn format_number(v: f64) -> String {
+    let magnitude = v.abs();
+    if v == 0.0 || !v.is_finite() || (1e-4..1e15).contains(&magnitude) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
+/// A CSV file with a header record, written through the `csv` crate (quoting where a cell needs it).
 pub struct CsvFile {
     path: PathBuf,
-    writer: BufWriter<File>,
+    writer: csv::Writer<File>,
 }
 
 impl CsvFile {
     /// Creates `path` and writes the `header` columns.
     pub fn create(path: &Path, header: &[&str]) -> Result<Self, CliError> {
-        let file = File::create(path).map_err(|e| io_error(path, e))?;
+        let writer = csv::Writer::from_path(path).map_err(|e| csv_error(path, e))?;
         let mut csv = Self {
             path: path.to_path_buf(),
-            writer: BufWriter::new(file),
+            writer,
         };
-        csv.line(&header.join(","))?;
+        csv.record(header.iter().copied())?;
         Ok(csv)
     }
 
-    /// Writes one row of numbers (full precision, `{:e}`-free shortest round-trip form).
+    /// Writes one row of numbers in [`format_number`]'s format.
     pub fn row(&mut self, values: &[f64]) -> Result<(), CliError> {
-        let text: Vec<String> = values.iter().map(|v| format!("{v}")).collect();
-        self.line(&text.join(","))
+        self.record(values.iter().map(|v| format_number(*v)))
     }
 
-    /// Writes one preformatted line.
-    pub fn line(&mut self, text: &str) -> Result<(), CliError> {
-        writeln!(self.writer, "{text}").map_err(|e| io_error(&self.path, e))
+    /// Writes one row of text cells (numbers among them formatted with [`format_number`]).
+    pub fn record<I, T>(&mut self, cells: I) -> Result<(), CliError>
+    where
+        I: IntoIterator<Item = T>,
+        T: AsRef<[u8]>,
+    {
+        self.writer
+            .write_record(cells)
+            .map_err(|e| csv_error(&self.path, e))
     }
 
     /// Flushes the file.
@@ -63,7 +79,7 @@ pub fn write_json(path: &Path, value: &impl serde::Serialize) -> Result<(), CliE
         path: path.to_path_buf(),
         message: e.to_string(),
     })?;
-    std::fs::write(path, text + "\n").map_err(|e| io_error(path, e))
+    write_text(path, &(text + "\n"))
 }
 
 /// Writes `text` to `path`.
@@ -71,10 +87,14 @@ pub fn write_text(path: &Path, text: &str) -> Result<(), CliError> {
     std::fs::write(path, text).map_err(|e| io_error(path, e))
 }
 
-fn io_error(path: &Path, e: std::io::Error) -> CliError {
+fn io_error(path: &Path, e: impl std::fmt::Display) -> CliError {
     CliError::Unwritable {
         what: "file",
         path: path.to_path_buf(),
         message: e.to_string(),
     }
+}
+
+fn csv_error(path: &Path, e: csv::Error) -> CliError {
+    io_error(path, e)
 }
