@@ -80,6 +80,9 @@ pub enum ParamError {
     /// A file could not be parsed.
     #[error("parameter file `{path}` could not be parsed: {message}")]
     Parse { path: PathBuf, message: String },
+    /// Parameter text (not from a file) could not be parsed.
+    #[error("parameter set could not be parsed: {message}")]
+    ParseText { message: String },
     /// A file extension that is neither `.toml` nor `.json`.
     #[error("parameter file `{path}` has an unknown extension; use .toml or .json")]
     UnknownFormat { path: PathBuf },
@@ -986,32 +989,51 @@ impl GearTrainParams {
             path: path.to_path_buf(),
             message: e.to_string(),
         })?;
-        let parse_error = |message: String| ParamError::Parse {
-            path: path.to_path_buf(),
-            message: message.trim_end().to_string(),
-        };
-        // Every field the file leaves out keeps its default, also inside a gear table (e.g. only
-        // `gears.i1.bore_radius`); unknown fields are still rejected by `deny_unknown_fields`. TOML is merged
-        // as TOML because its `nan` / `inf` literals have no JSON value: they reach validate(), which names
-        // the parameter, the value and the allowed range.
-        let params: Self = match file_format(path)? {
-            FileFormat::Toml => {
-                let given: toml::Value =
-                    toml::from_str(&text).map_err(|e| parse_error(e.to_string()))?;
-                let mut merged = toml::Value::try_from(Self::default())
-                    .map_err(|e| parse_error(e.to_string()))?;
-                merge_toml(&mut merged, given);
-                merged.try_into().map_err(|e| parse_error(e.to_string()))?
-            }
-            FileFormat::Json => {
-                let given: serde_json::Value =
-                    serde_json::from_str(&text).map_err(|e| parse_error(e.to_string()))?;
-                let mut merged = serde_json::to_value(Self::default())
-                    .map_err(|e| parse_error(e.to_string()))?;
-                merge_json(&mut merged, given);
-                serde_json::from_value(merged).map_err(|e| parse_error(e.to_string()))?
-            }
-        };
+        match file_format(path)? {
+            FileFormat::Toml => Self::from_toml_str(&text),
+            FileFormat::Json => Self::from_json_str(&text),
+        }
+        .map_err(|e| match e {
+            ParamError::ParseText { message } => ParamError::Parse {
+                path: path.to_path_buf(),
+                message,
+            },
+            other => other,
+        })
+    }
+
+    /// A parameter set from TOML text, merged over the defaults and validated (see [`GearTrainParams::load`]).
+    pub fn from_toml_str(text: &str) -> Result<Self, ParamError> {
+        let given: toml::Value =
+            toml::from_str(text).map_err(|e| text_parse_error(e.to_string()))?;
+        Self::from_toml_value(given)
+    }
+
+    /// A parameter set from a TOML value (a table of the fields it sets), merged over the defaults and validated.
+    /// Every field the value leaves out keeps its default, also inside a gear table (e.g. only
+    /// `gears.i1.bore_radius`); unknown fields are still rejected by `deny_unknown_fields`. TOML is merged as TOML
+    /// because its `nan` / `inf` literals have no JSON value: they reach validate(), which names the parameter, the
+    /// value and the allowed range.
+    pub fn from_toml_value(given: toml::Value) -> Result<Self, ParamError> {
+        let mut merged =
+            toml::Value::try_from(Self::default()).map_err(|e| text_parse_error(e.to_string()))?;
+        merge_toml(&mut merged, given);
+        let params: Self = merged
+            .try_into()
+            .map_err(|e: toml::de::Error| text_parse_error(e.to_string()))?;
+        params.validate()?;
+        Ok(params)
+    }
+
+    /// A parameter set from JSON text, merged over the defaults and validated.
+    pub fn from_json_str(text: &str) -> Result<Self, ParamError> {
+        let given: serde_json::Value =
+            serde_json::from_str(text).map_err(|e| text_parse_error(e.to_string()))?;
+        let mut merged =
+            serde_json::to_value(Self::default()).map_err(|e| text_parse_error(e.to_string()))?;
+        merge_json(&mut merged, given);
+        let params: Self =
+            serde_json::from_value(merged).map_err(|e| text_parse_error(e.to_string()))?;
         params.validate()?;
         Ok(params)
     }
@@ -1071,6 +1093,13 @@ pub fn crack_tip_distance(
             h_c,
             q_max: gear.base_half_thickness / crack.angle.sin(),
         })
+    }
+}
+
+/// A parse error of text that came from no file ([`GearTrainParams::load`] names the file).
+fn text_parse_error(message: String) -> ParamError {
+    ParamError::ParseText {
+        message: message.trim_end().to_string(),
     }
 }
 

@@ -31,6 +31,13 @@ pub struct SweepSample<'a> {
     pub u: &'a [f64],
 }
 
+/// Expected relative cost of one point at Ω_I = `omega`, which balances the segments of a sweep (MODEL.md §13:
+/// stability-bound below Ω ≈ 0.2, ∝ 1/Ω; accuracy-bound above, ∝ periods). Public so that a distributed study
+/// can cut the same segments as [`sweep_gear_train`].
+pub fn point_cost(omega: f64) -> f64 {
+    1.0 / omega.max(1e-3) + 1.6
+}
+
 /// Sweeps Ω_I over `omegas` (ascending) in `params.direction`; `settings(omega)` gives each point's settings.
 /// Every finished point goes to `sink` at once; the rows are returned sorted by Ω_I.
 pub fn sweep_gear_train(
@@ -43,8 +50,6 @@ pub fn sweep_gear_train(
     // a point that cannot even start has no state to continue from: the zero state is never used because
     // `next_start = None` sends the next point back to its own static solution
     let cold = |omega: f64| point.static_start(omega).ok();
-    // cost model of MODEL.md §13: stability-bound below Ω ≈ 0.2 (∝ 1/Ω), accuracy-bound above (∝ periods)
-    let cost = |omega: f64| 1.0 / omega.max(1e-3) + 1.6;
     let compute = |omega: f64,
                    start: &Option<SVector<f64, STATE>>|
      -> PointOutcome<(RegimeRow, Vec<f64>), Option<SVector<f64, STATE>>> {
@@ -87,7 +92,7 @@ pub fn sweep_gear_train(
         }
     };
     let mut rows = Vec::with_capacity(omegas.len());
-    run_sweep(omegas, params, cold, cost, compute, |finished| {
+    run_sweep(omegas, params, cold, point_cost, compute, |finished| {
         let (row, u) = &finished.result;
         sink(SweepSample {
             order: finished.order,

@@ -1,0 +1,183 @@
+"""GearTrain in Python: the multistage gear-train model (two spur stages, a 4-planet stage, a cracked pinion tooth,
+flash temperature; Zhang, Li, Li 2024) over its Rust library.
+
+Parameter sets are plain dicts nested like the TOML parameter file; a dict may hold only the fields that differ
+from the defaults (the paper's case). Every function validates its parameter set in Rust and raises
+``ValueError`` with the model's message (the parameter, its value and the allowed range). The GIL is released
+while Rust computes, so threads and Dask workers run in parallel.
+
+>>> import geartrain
+>>> p = geartrain.case_params("B")
+>>> point = geartrain.run_point(p, 1.08, transient_periods=100, periods=400)
+>>> point["regime"], point["poincare"].shape
+
+Distributed studies: ``python -m geartrain.study SPEC.toml --out DIR`` (see :mod:`geartrain.study`).
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+from . import _native
+
+__all__ = [
+    "STATE_SIZE",
+    "case_params",
+    "compare_with_paper",
+    "default_params",
+    "load_params",
+    "mesh_tables",
+    "modal",
+    "omega_range",
+    "params_from_toml",
+    "reference_intervals",
+    "run_point",
+    "segment_ranges",
+    "sweep",
+    "validate",
+]
+
+#: Length of the model state: 10 displacements, 10 velocities, the stage-I mesh phase.
+STATE_SIZE = 21
+
+Params = Mapping[str, Any]
+
+
+def default_params() -> dict[str, Any]:
+    """The complete default parameter set (the paper's case, MODEL.md §2) as a dict."""
+    return _native.default_params()
+
+
+def params_from_toml(text: str) -> dict[str, Any]:
+    """A parameter set from TOML text (the format of ``gearsim --params``), merged over the defaults, validated."""
+    return _native.params_from_toml(text)
+
+
+def load_params(path: str | os.PathLike[str]) -> dict[str, Any]:
+    """A parameter set from a ``.toml`` or ``.json`` file, merged over the defaults, validated."""
+    path = os.fspath(path)
+    with open(path, encoding="utf-8") as f:
+        text = f.read()
+    if path.lower().endswith(".json"):
+        import json
+
+        return validate(json.loads(text))
+    if path.lower().endswith(".toml"):
+        return params_from_toml(text)
+    raise ValueError(f"parameter file `{path}` has an unknown extension; use .toml or .json")
+
+
+def validate(params: Params | None = None) -> dict[str, Any]:
+    """``params`` merged over the defaults and validated: the complete set, or ``ValueError`` naming the problem."""
+    return _native.normalize_params(params)
+
+
+def case_params(case: str, params: Params | None = None) -> dict[str, Any]:
+    """``params`` (default: the defaults) set up as paper case ``A`` (healthy, no flash temperature), ``B``
+    (healthy, flash temperature) or ``C`` (flash temperature + crack q = 1.0 mm at 70°)."""
+    return _native.case_params(case, params)
+
+
+def mesh_tables(params: Params | None = None) -> dict[str, Any]:
+    """The four mesh tables (keys ``I``, ``II``, ``sp``, ``rp``; each a dict of numpy arrays over the mesh phase in
+    cycles: ``k_sum``, ``k_t``, ``mu``, ``lambda``, ``arm_driver``, ``arm_driven``, ``t_flash``, ``t_contact``,
+    plus ``k_avg``, ``k_amp``, ``k_phase``, ``contact_ratio``) and ``omega_e`` [rad/s]."""
+    return _native.mesh_tables(params)
+
+
+def run_point(
+    params: Params | None,
+    omega: float,
+    *,
+    transient_periods: int = 400,
+    periods: int = 400,
+    samples_per_period: int = 32,
+    lyapunov: str = "when_unlocked",
+    divergence_bound: float = 1e3,
+    start: np.ndarray | None = None,
+    time_series: bool = False,
+) -> dict[str, Any]:
+    """One operating point at Ω_I = ``omega`` from the static solution (or from ``start``, a state of length
+    :data:`STATE_SIZE`, e.g. a previous point's ``final_state``).
+
+    Returns a dict: ``regime`` (e.g. ``"periodic-1"``, ``"quasi-periodic"``, ``"2T-quasi-periodic"``, ``"chaotic"``,
+    ``"diverged"``), ``family``, ``lyapunov`` (largest exponent per T_I, or None when the excitation-locked test
+    passed and ``lyapunov="when_unlocked"``), ``locked_ratio``, ``poincare`` (periods × 2 array of u_I, du_I/dτ at
+    τ = nT_I), ``section_times``, ``lines`` (identified spectral lines of u_I: label, order, amplitude, floor,
+    peak_to_floor, relative_amplitude, present, visible), ``spectrum`` (``order``, ``amplitude``), ``final_state``,
+    ``diverged_at`` / ``diverged_reason``, ``stats``; with ``time_series=True`` also ``tau`` and ``states``.
+    """
+    return _native.run_point(
+        params,
+        float(omega),
+        transient_periods=int(transient_periods),
+        periods=int(periods),
+        samples_per_period=int(samples_per_period),
+        lyapunov=lyapunov,
+        divergence_bound=float(divergence_bound),
+        start=None if start is None else np.ascontiguousarray(start, dtype=np.float64),
+        time_series=bool(time_series),
+    )
+
+
+def sweep(
+    params: Params | None,
+    omegas: Sequence[float] | np.ndarray,
+    *,
+    direction: str = "up",
+    segments: int | None = None,
+    overlap: int = 3,
+    transient_periods: int = 400,
+    periods: int = 400,
+    divergence_bound: float = 1e3,
+) -> dict[str, Any]:
+    """The bifurcation sweep over the ascending Ω_I values ``omegas``: warm-start continuation in ``direction``,
+    ``segments`` contiguous segments in parallel on Rust threads (default one per core; each later segment
+    starts ``overlap`` points early and drops them), exactly the computation of ``gearsim bifurcation``.
+
+    Returns a dict of per-point arrays in Ω order (``omega``, ``regime``, ``family``, ``lyapunov``,
+    ``locked_ratio``, ``diverged_at``, ``diverged_reason``, ``rhs_calls``) and the Poincaré samples u_I(nT) as
+    ``sample_omega``, ``sample_u``. A diverged point is a result (regime ``diverged`` with its reason)."""
+    return _native.sweep(
+        params,
+        [float(w) for w in omegas],
+        direction=direction,
+        segments=segments,
+        overlap=int(overlap),
+        transient_periods=int(transient_periods),
+        periods=int(periods),
+        divergence_bound=float(divergence_bound),
+    )
+
+
+def segment_ranges(omegas: Sequence[float], segments: int, direction: str = "up") -> list[tuple[int, int]]:
+    """The contiguous segments ``[start, end)`` (indices in sweep order) that :func:`sweep` and
+    ``gearsim bifurcation --segments`` cut ``omegas`` into, balanced by the expected cost of each point."""
+    return _native.segment_ranges([float(w) for w in omegas], int(segments), direction)
+
+
+def omega_range(start: float, stop: float, step: float, name: str = "omega") -> list[float]:
+    """The inclusive range ``start, start + step, …, ≤ stop`` exactly as the CLI's ``START:STOP:STEP``."""
+    return _native.parameter_range(name, float(start), float(stop), float(step))
+
+
+def modal(params: Params | None = None) -> dict[str, Any]:
+    """Linearised natural frequencies at the mean mesh stiffnesses: ``omega`` [rad/s], ``hz``,
+    ``omega_over_omega_e``, mode shapes ``angles`` and ``deflections`` (modes × coordinates), ``omega_e``,
+    ``k_mean``."""
+    return _native.modal(params)
+
+
+def reference_intervals(case: str) -> list[dict[str, Any]]:
+    """The paper's regime intervals in Ω_I for case ``A``, ``B`` or ``C`` (MODEL.md §7)."""
+    return _native.reference_intervals(case)
+
+
+def compare_with_paper(omegas: Sequence[float], regimes: Sequence[str], case: str) -> dict[str, Any]:
+    """Merges classified points into regime intervals and compares them with the paper's for ``case``: the
+    aligned ``boundaries`` (from, to, reference, simulated, one_sided), ``mean_abs_error`` (both neighbours
+    aligned), ``mean_abs_error_with_one_sided``, ``intervals`` and the unmatched counts."""
+    return _native.compare_with_paper([float(w) for w in omegas], list(regimes), case)

@@ -1,0 +1,45 @@
+"""Type stubs of the geartrain package (the implementations and their docstrings: __init__.py)."""
+
+from typing import Any, Mapping, Sequence
+import os
+
+import numpy as np
+import numpy.typing as npt
+
+STATE_SIZE: int
+Params = Mapping[str, Any]
+
+def default_params() -> dict[str, Any]: ...
+def params_from_toml(text: str) -> dict[str, Any]: ...
+def load_params(path: str | os.PathLike[str]) -> dict[str, Any]: ...
+def validate(params: Params | None = None) -> dict[str, Any]: ...
+def case_params(case: str, params: Params | None = None) -> dict[str, Any]: ...
+def mesh_tables(params: Params | None = None) -> dict[str, Any]: ...
+def run_point(
+    params: Params | None,
+    omega: float,
+    *,
+    transient_periods: int = 400,
+    periods: int = 400,
+    samples_per_period: int = 32,
+    lyapunov: str = "when_unlocked",
+    divergence_bound: float = 1e3,
+    start: npt.NDArray[np.float64] | None = None,
+    time_series: bool = False,
+) -> dict[str, Any]: ...
+def sweep(
+    params: Params | None,
+    omegas: Sequence[float] | npt.NDArray[np.float64],
+    *,
+    direction: str = "up",
+    segments: int | None = None,
+    overlap: int = 3,
+    transient_periods: int = 400,
+    periods: int = 400,
+    divergence_bound: float = 1e3,
+) -> dict[str, Any]: ...
+def segment_ranges(omegas: Sequence[float], segments: int, direction: str = "up") -> list[tuple[int, int]]: ...
+def omega_range(start: float, stop: float, step: float, name: str = "omega") -> list[float]: ...
+def modal(params: Params | None = None) -> dict[str, Any]: ...
+def reference_intervals(case: str) -> list[dict[str, Any]]: ...
+def compare_with_paper(omegas: Sequence[float], regimes: Sequence[str], case: str) -> dict[str, Any]: ...

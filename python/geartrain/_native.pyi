@@ -1,0 +1,40 @@
+"""Type stubs of the Rust extension geartrain._native (python/src/). The documented API is geartrain/__init__.py."""
+
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+import numpy.typing as npt
+
+def default_params() -> dict[str, Any]: ...
+def params_from_toml(text: str) -> dict[str, Any]: ...
+def normalize_params(params: Mapping[str, Any] | None = None) -> dict[str, Any]: ...
+def case_params(case: str, params: Mapping[str, Any] | None = None) -> dict[str, Any]: ...
+def mesh_tables(params: Mapping[str, Any] | None = None) -> dict[str, Any]: ...
+def run_point(
+    params: Mapping[str, Any] | None,
+    omega: float,
+    *,
+    transient_periods: int = 400,
+    periods: int = 400,
+    samples_per_period: int = 32,
+    lyapunov: str = "when_unlocked",
+    divergence_bound: float = 1e3,
+    start: npt.NDArray[np.float64] | None = None,
+    time_series: bool = False,
+) -> dict[str, Any]: ...
+def sweep(
+    params: Mapping[str, Any] | None,
+    omegas: Sequence[float],
+    *,
+    direction: str = "up",
+    segments: int | None = None,
+    overlap: int = 3,
+    transient_periods: int = 400,
+    periods: int = 400,
+    divergence_bound: float = 1e3,
+) -> dict[str, Any]: ...
+def segment_ranges(omegas: Sequence[float], segments: int, direction: str = "up") -> list[tuple[int, int]]: ...
+def parameter_range(name: str, start: float, stop: float, step: float) -> list[float]: ...
+def modal(params: Mapping[str, Any] | None = None) -> dict[str, Any]: ...
+def compare_with_paper(omegas: Sequence[float], regimes: Sequence[str], case: str) -> dict[str, Any]: ...
+def reference_intervals(case: str) -> list[dict[str, Any]]: ...

@@ -1,0 +1,30 @@
+//! `geartrain._native`: the Python extension over the geartrain model crate. Thin: each function converts its
+//! arguments, releases the GIL while Rust computes, and converts the result to dicts and numpy arrays. Every
+//! rejected input raises `ValueError` with the model's message (the parameter, its value and the allowed range).
+//! The documented Python API is `geartrain/__init__.py` and `geartrain/_native.pyi`.
+
+mod convert;
+mod intervals;
+mod modal;
+mod point;
+mod sweep;
+mod tables;
+
+use pyo3::prelude::*;
+
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(convert::default_params, m)?)?;
+    m.add_function(wrap_pyfunction!(convert::params_from_toml, m)?)?;
+    m.add_function(wrap_pyfunction!(convert::normalize_params, m)?)?;
+    m.add_function(wrap_pyfunction!(convert::case_params, m)?)?;
+    m.add_function(wrap_pyfunction!(tables::mesh_tables, m)?)?;
+    m.add_function(wrap_pyfunction!(point::run_point, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::segment_ranges, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::parameter_range, m)?)?;
+    m.add_function(wrap_pyfunction!(modal::modal, m)?)?;
+    m.add_function(wrap_pyfunction!(intervals::compare_with_paper, m)?)?;
+    m.add_function(wrap_pyfunction!(intervals::reference_intervals, m)?)?;
+    Ok(())
+}
