@@ -108,7 +108,7 @@ def connect(scheduler: str | None, workers: int | None, timeout: float):
             raise SpecError(f"scheduler `{scheduler}` cannot be reached within {timeout:g} s: {e}") from None
     n = workers or os.cpu_count() or 1
     cluster = LocalCluster(
-        n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=logging.ERROR
+        n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0", silence_logs=logging.ERROR
     )
     return Client(cluster)
 
@@ -191,9 +191,16 @@ def run_study(
     )
     if len(pending):
         summary["points_per_second_this_run"] = sum(len(t.kept) for t in pending) / wall
+    summary["worker_peak_rss_mib"] = sorted(client.run(_peak_rss_mib).values())
     with open(os.path.join(out, "summary.json"), "w", encoding="utf-8") as f:
         json.dump(summary, f, indent=2)
     return summary
+
+
+def _peak_rss_mib() -> float:
+    import resource
+
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
 def collect(study: Study, out: str) -> dict[str, Any]:
