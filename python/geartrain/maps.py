@@ -56,7 +56,7 @@ def draw_map(points: pd.DataFrame, name: str, path: str, title: str) -> None:
         ax.set_yticks(range(len(levels)), [str(v) for v in levels])
     ax.set_xlabel("Omega_I")
     ax.set_ylabel(name)
-    ax.set_title(title)
+    ax.set_title(title, fontsize=9)
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
     fig.tight_layout()
     tmp = path + ".tmp.png"
@@ -74,7 +74,8 @@ def draw_all(points: pd.DataFrame, design: list[str], out: str, title: str) -> l
         part = _slice(points, design, name)
         file = "map_" + "".join(c if c.isalnum() or c in "._-" else "_" for c in name) + ".png"
         fixed = ", ".join(f"{o} = {part[o].iloc[0]}" for o in design if o != name and o in part)
-        draw_map(part, name, os.path.join(out, file), f"{title}: regimes, {name} x Omega_I" + (f" ({fixed})" if fixed else ""))
+        label = f"{title}\nregimes, {name} x Omega_I" + (f"\n({fixed})" if fixed else "")
+        draw_map(part, name, os.path.join(out, file), label)
         drawn.append(file)
     return drawn
 

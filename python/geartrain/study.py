@@ -155,7 +155,9 @@ def run_study(
     tasks = all_tasks(study)
     pending = [t for t in tasks if not all(os.path.exists(p) for p in _task_files(out, t))]
     skipped = len(tasks) - len(pending)
-    bar = Progress(len(tasks), study.points, skipped, sum(len(t.kept) for t in tasks if t not in pending), progress)
+    pending_ids = {t.task_id for t in pending}
+    done_points = sum(len(t.kept) for t in tasks if t.task_id not in pending_ids)
+    bar = Progress(len(tasks), study.points, skipped, done_points, progress)
     started = time.perf_counter()
     from dask.distributed import as_completed
 
@@ -221,7 +223,8 @@ def collect(study: Study, out: str) -> dict[str, Any]:
     samples = pd.concat(sample_frames, ignore_index=True)
     _atomic_parquet(points, os.path.join(out, "points.parquet"))
     _atomic_parquet(samples, os.path.join(out, "samples.parquet"))
-    drawn = maps.draw_all(points, study.design, out, study.name)
+    # maps of a grid (a sampling design has no plane of fixed other values to draw)
+    drawn = maps.draw_all(points, study.design, out, study.name) if "grid" in study.spec else []
     failed = points["family"].isin(["failed", "diverged"])
     return {
         "name": study.name,
