@@ -12,6 +12,7 @@ pub mod analysis;
 pub mod cosim;
 pub mod dynamics;
 pub mod geometry;
+pub mod math;
 pub mod params;
 pub mod solver;
 pub mod stiffness;
