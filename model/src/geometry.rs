@@ -5,11 +5,12 @@
 //! planet–ring mesh: from the planet's tangency point N_p, i.e. s = ρ_p). The mesh phase φ is in mesh cycles;
 //! at integer φ a new tooth pair enters contact at s_A (MODEL.md A14).
 
+use crate::math;
 use crate::params::{GearParams, GearTrainParams, Gears, ParamError};
 
 /// Involute function inv α = tan α − α.
 pub fn involute(alpha: f64) -> f64 {
-    alpha.tan() - alpha
+    math::tan(alpha) - alpha
 }
 
 /// External or internal toothing.
@@ -71,7 +72,7 @@ pub struct GearGeometry {
 
 /// Dimensionless half thickness h̄(α) = sin α + (α₂ − α) cos α of the Tian parametrisation (MODEL.md §4.2).
 pub fn half_thickness_ratio(alpha: f64, alpha_2: f64) -> f64 {
-    alpha.sin() + (alpha_2 - alpha) * alpha.cos()
+    math::sin(alpha) + (alpha_2 - alpha) * math::cos(alpha)
 }
 
 impl GearGeometry {
@@ -79,28 +80,28 @@ impl GearGeometry {
     pub fn external(gear: &GearParams, gears: &Gears) -> Self {
         let alpha0 = gears.pressure_angle;
         let r = gear.pitch_radius();
-        let r_b = r * alpha0.cos();
+        let r_b = r * math::cos(alpha0);
         let r_a = r + gears.addendum_coefficient * gear.module;
         let r_f = r - gears.dedendum_coefficient * gear.module;
         let z = f64::from(gear.teeth);
         let alpha_2 = std::f64::consts::PI / (2.0 * z) + involute(alpha0);
-        let h_b = r_b * alpha_2.sin();
+        let h_b = r_b * math::sin(alpha_2);
         let has_root_segment = r_f < r_b;
         let (alpha_3, alpha_up) = if has_root_segment {
             // Straight parallel root segment of half thickness h_b down to the root circle.
-            ((h_b / r_f).asin(), alpha_2)
+            (math::asin(h_b / r_f), alpha_2)
         } else {
             // The involute starts at the root circle; no beam piece below it.
-            let alpha_rf = (r_b / r_f).acos();
-            (alpha_2 - involute(alpha_rf), alpha_2 - alpha_rf.tan())
+            let alpha_rf = math::acos(r_b / r_f);
+            (alpha_2 - involute(alpha_rf), alpha_2 - math::tan(alpha_rf))
         };
-        let alpha_a = (r_b / r_a).acos();
-        let alpha_1_max = alpha_a.tan() - alpha_2;
+        let alpha_a = math::acos(r_b / r_a);
+        let alpha_1_max = math::tan(alpha_a) - alpha_2;
         let clearance = gears.dedendum_coefficient - gears.addendum_coefficient;
-        let cutter_tip = clearance / (1.0 - alpha0.sin());
+        let cutter_tip = clearance / (1.0 - math::sin(alpha0));
         let fillet_root_angle = (std::f64::consts::FRAC_PI_2
-            + 2.0 * alpha0.tan() * (gears.addendum_coefficient - cutter_tip)
-            + 2.0 * cutter_tip / alpha0.cos())
+            + 2.0 * math::tan(alpha0) * (gears.addendum_coefficient - cutter_tip)
+            + 2.0 * cutter_tip / math::cos(alpha0))
             / z;
         Self {
             kind: GearKind::External,
@@ -118,8 +119,8 @@ impl GearGeometry {
             alpha_up,
             has_root_segment,
             base_half_thickness: h_b,
-            x_root: r_f * alpha_3.cos(),
-            x_base: r_b * alpha_2.cos(),
+            x_root: r_f * math::cos(alpha_3),
+            x_base: r_b * math::cos(alpha_2),
             fillet_root_angle,
             alpha_1_max,
             tip_half_thickness: r_b * half_thickness_ratio(-alpha_1_max, alpha_2),
@@ -131,7 +132,7 @@ impl GearGeometry {
     pub fn internal(gear: &GearParams, gears: &Gears) -> Self {
         let alpha0 = gears.pressure_angle;
         let r = gear.pitch_radius();
-        let r_b = r * alpha0.cos();
+        let r_b = r * math::cos(alpha0);
         let z = f64::from(gear.teeth);
         let alpha_2 = std::f64::consts::PI / (2.0 * z) - involute(alpha0);
         Self {
@@ -149,13 +150,13 @@ impl GearGeometry {
             alpha_3: 0.0,
             alpha_up: 0.0,
             has_root_segment: false,
-            base_half_thickness: r_b * alpha_2.sin(),
+            base_half_thickness: r_b * math::sin(alpha_2),
             x_root: 0.0,
             x_base: 0.0,
             fillet_root_angle: 0.0,
             alpha_1_max: 0.0,
             tip_half_thickness: 0.25 * std::f64::consts::PI * gear.module
-                - gears.addendum_coefficient * gear.module * alpha0.tan(),
+                - gears.addendum_coefficient * gear.module * math::tan(alpha0),
         }
     }
 
@@ -228,7 +229,7 @@ impl MeshGeometry {
     /// External mesh of `driver` on `driven` at the standard centre distance.
     pub fn external(driver: GearGeometry, driven: GearGeometry) -> Self {
         let alpha = driver.pressure_angle;
-        let n1n2 = (driver.base_radius + driven.base_radius) * alpha.tan();
+        let n1n2 = (driver.base_radius + driven.base_radius) * math::tan(alpha);
         let s_start = n1n2 - (driven.tip_radius.powi(2) - driven.base_radius.powi(2)).sqrt();
         let s_end = (driver.tip_radius.powi(2) - driver.base_radius.powi(2)).sqrt();
         Self::assemble(MeshKind::External, driver, driven, n1n2, s_start, s_end)
@@ -237,7 +238,7 @@ impl MeshGeometry {
     /// Internal mesh: `planet` drives `ring` (carrier frame).
     pub fn internal(planet: GearGeometry, ring: GearGeometry) -> Self {
         let alpha = planet.pressure_angle;
-        let npnr = (ring.base_radius - planet.base_radius) * alpha.tan();
+        let npnr = (ring.base_radius - planet.base_radius) * math::tan(alpha);
         let s_start = (ring.tip_radius.powi(2) - ring.base_radius.powi(2)).sqrt() - npnr;
         let s_end = (planet.tip_radius.powi(2) - planet.base_radius.powi(2)).sqrt();
         Self::assemble(MeshKind::Internal, planet, ring, npnr, s_start, s_end)
@@ -252,7 +253,7 @@ impl MeshGeometry {
         s_end: f64,
     ) -> Self {
         let alpha = driver.pressure_angle;
-        let base_pitch = std::f64::consts::PI * driver.module * alpha.cos();
+        let base_pitch = std::f64::consts::PI * driver.module * math::cos(alpha);
         Self {
             kind,
             driver,
@@ -260,7 +261,7 @@ impl MeshGeometry {
             pressure_angle: alpha,
             tangency_distance,
             s_start,
-            s_pitch: driver.base_radius * alpha.tan(),
+            s_pitch: driver.base_radius * math::tan(alpha),
             s_end,
             base_pitch,
             contact_ratio: (s_end - s_start) / base_pitch,
@@ -279,8 +280,8 @@ impl MeshGeometry {
     pub fn contact_at(&self, s: f64) -> ContactPoint {
         let rho = [s, self.rho_driven(s)];
         let rb = [self.driver.base_radius, self.driven.base_radius];
-        let radius = [rb[0].hypot(rho[0]), rb[1].hypot(rho[1])];
-        let pressure_angle = [(rb[0] / radius[0]).acos(), (rb[1] / radius[1]).acos()];
+        let radius = [math::hypot(rb[0], rho[0]), math::hypot(rb[1], rho[1])];
+        let pressure_angle = [math::acos(rb[0] / radius[0]), math::acos(rb[1] / radius[1])];
         let load_driven = match self.kind {
             MeshKind::External => self.driven.load_angle(rho[1]),
             MeshKind::Internal => pressure_angle[1],
@@ -399,7 +400,7 @@ impl TrainGeometry {
             sun_planet: MeshGeometry::external(ext(&g.sun), planet),
             ring_planet: MeshGeometry::internal(planet, GearGeometry::internal(&g.ring, g)),
             carrier_base_radius,
-            carrier_radius: carrier_base_radius / g.pressure_angle.cos(),
+            carrier_radius: carrier_base_radius / math::cos(g.pressure_angle),
             teeth: [
                 g.i1.teeth,
                 g.i2.teeth,

@@ -4,6 +4,7 @@
 //! `GearTrainParams::default()` is the paper's case. A parameter set can be loaded from / saved to a TOML or
 //! JSON file (chosen by the file extension); missing fields take their defaults, unknown fields are rejected.
 
+use crate::math;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use thiserror::Error;
@@ -149,7 +150,7 @@ impl GearParams {
 
     /// Base radius `r_b = m z cos α₀ / 2` [m] (computed; MODEL.md §2.1 uses the computed values).
     pub fn base_radius(&self, pressure_angle: f64) -> f64 {
-        self.pitch_radius() * pressure_angle.cos()
+        self.pitch_radius() * math::cos(pressure_angle)
     }
 
     /// Polar moment of inertia [kg m²]: the given value, or ½ m r_b² (A7).
@@ -263,7 +264,7 @@ impl Gears {
     /// Carrier inertia J_c [kg m²]: given, or J_c,body + N m_p r_c² with r_c = r_bc / cos α₀ (A7).
     pub fn carrier_inertia(&self) -> f64 {
         self.carrier_inertia.unwrap_or_else(|| {
-            let r_c = self.carrier_base_radius() / self.pressure_angle.cos();
+            let r_c = self.carrier_base_radius() / math::cos(self.pressure_angle);
             self.carrier_body_inertia + f64::from(self.planets) * self.planet.mass * r_c * r_c
         })
     }
@@ -948,7 +949,7 @@ impl GearTrainParams {
         // Neighbouring planets must not touch: tip diameter < chord between planet centres.
         let centre = 0.5 * (g.sun.module * f64::from(sum)) * 0.5;
         let tip = g.planet.pitch_radius() + g.addendum_coefficient * g.planet.module;
-        let chord = 2.0 * centre * (std::f64::consts::PI / f64::from(g.planets)).sin();
+        let chord = 2.0 * centre * math::sin(std::f64::consts::PI / f64::from(g.planets));
         if sum % g.planets != 0 || (g.planets > 1 && 2.0 * tip >= chord) {
             return Err(ParamError::PlanetSpacing {
                 planets: g.planets,
@@ -1060,7 +1061,7 @@ pub fn crack_tip_distance(
     gear: &crate::geometry::GearGeometry,
     crack: Crack,
 ) -> Result<f64, ParamError> {
-    let h_c = gear.base_half_thickness - crack.length * crack.angle.sin();
+    let h_c = gear.base_half_thickness - crack.length * math::sin(crack.angle);
     if h_c >= 0.0 && crack.length.is_finite() {
         Ok(h_c)
     } else {
@@ -1069,7 +1070,7 @@ pub fn crack_tip_distance(
             angle: crack.angle,
             angle_deg: crack.angle.to_degrees(),
             h_c,
-            q_max: gear.base_half_thickness / crack.angle.sin(),
+            q_max: gear.base_half_thickness / math::sin(crack.angle),
         })
     }
 }

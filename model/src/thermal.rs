@@ -4,6 +4,7 @@
 //! Pure functions with explicit arguments in SI units (temperatures in °C).
 
 use crate::geometry::involute;
+use crate::math;
 use crate::params::CombinationLaw;
 
 /// Tooth thickness ι_g at the contact radius (MODEL.md §4.5) [m]:
@@ -20,7 +21,7 @@ pub fn tooth_thickness_at_radius(
     pressure_angle: f64,
     internal: bool,
 ) -> f64 {
-    let alpha_contact = (base_radius / contact_radius).min(1.0).acos();
+    let alpha_contact = math::acos((base_radius / contact_radius).min(1.0));
     let bracket = involute(alpha_contact) - involute(pressure_angle);
     let sign = if internal { 1.0 } else { -1.0 };
     reference_thickness * contact_radius / pitch_radius + sign * 2.0 * contact_radius * bracket
@@ -85,8 +86,11 @@ pub struct FlankThermal {
 pub fn profile_deformation(kappa: f64, flank: &FlankThermal) -> f64 {
     let half_thickness = 0.5 * flank.thickness;
     kappa
-        * (flank.expansion * flank.temperature_rise * half_thickness * flank.pressure_angle.cos()
-            + flank.base_deformation * flank.pressure_angle.sin())
+        * (flank.expansion
+            * flank.temperature_rise
+            * half_thickness
+            * math::cos(flank.pressure_angle)
+            + flank.base_deformation * math::sin(flank.pressure_angle))
 }
 
 /// Flash-temperature stiffness of one tooth pair, eqs (22)–(23) [N/m]:
@@ -122,7 +126,7 @@ mod tests {
         let m = 1.5e-3;
         let r = 29.0 * m / 2.0;
         let alpha = 20f64.to_radians();
-        let rb = r * alpha.cos();
+        let rb = r * math::cos(alpha);
         let l = std::f64::consts::PI * m / 2.0;
         let iota = tooth_thickness_at_radius(l, r, rb, r, alpha, false);
         assert!((iota - l).abs() < 1e-15);

@@ -5,6 +5,7 @@
 //! Benedict–Kelley lubricant viscosity in cP and roughness in µin); the viscosity conversion happens here, the roughness
 //! one in [`roughness_in_unit`].
 
+use crate::math;
 use crate::params::{RoughnessUnit, roughness_in_unit};
 
 /// Benedict–Kelley constant 29.66 for f_e [N/m], η [cP], v [m/s] (MODEL.md §4.4, derived from B&K's imperial
@@ -55,7 +56,7 @@ impl BenedictKelley {
             return self.mu_max;
         }
         let argument = BENEDICT_KELLEY_CONSTANT * load_per_width / denominator;
-        let mu = BENEDICT_KELLEY_BASE * self.roughness_factor() * argument.log10();
+        let mu = BENEDICT_KELLEY_BASE * self.roughness_factor() * math::log10(argument);
         clamp_friction(mu, self.mu_max)
     }
 }
@@ -100,7 +101,7 @@ pub fn surface_velocity(omega: f64, radius_of_curvature: f64) -> f64 {
 
 /// Contact radius of a flank, eqs (18)–(19): r_g = √(r_b,g² + ρ_g²) [m].
 pub fn contact_radius(base_radius: f64, radius_of_curvature: f64) -> f64 {
-    base_radius.hypot(radius_of_curvature)
+    math::hypot(base_radius, radius_of_curvature)
 }
 
 /// The two flank surface velocities of one contact [m/s] (driver 1, driven 2).

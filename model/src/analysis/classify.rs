@@ -7,6 +7,7 @@
 //! excitation period returns to itself) separates regular from irregular motion; the geometry of the points then
 //! says how the paper would have labelled it by eye.
 
+use crate::math;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use thiserror::Error;
@@ -310,7 +311,7 @@ fn curve_roughness_of(points: &[[f64; 2]]) -> f64 {
         .iter()
         .map(|p| {
             let q = [(p[0] - c[0]) / sx, (p[1] - c[1]) / sy];
-            (q[1].atan2(q[0]), q)
+            (math::atan2(q[1], q[0]), q)
         })
         .collect();
     polar.sort_by(|a, b| a.0.total_cmp(&b.0));

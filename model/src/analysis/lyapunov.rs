@@ -4,6 +4,7 @@
 //!
 //! Generic over the flow map, so it is testable on a map (logistic, Hénon) or on any ODE.
 
+use crate::math;
 use thiserror::Error;
 
 /// Why the estimate could not be made.
@@ -114,7 +115,7 @@ pub fn largest_exponent<E>(
             });
         }
         if k >= params.n_transient {
-            log_sum += (d / params.d0).ln();
+            log_sum += math::ln(d / params.d0);
         }
         // pull the twin back to distance d0 along the current separation; excluded components follow the base
         for i in 0..n {

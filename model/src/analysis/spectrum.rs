@@ -6,6 +6,7 @@
 //! its neighbouring bins, its own leakage bins excluded), whatever the largest line is; how large it is against the
 //! largest line is reported beside it ([`IdentifiedLine::relative_amplitude`]).
 
+use crate::math;
 use rustfft::{FftPlanner, num_complex::Complex};
 use thiserror::Error;
 
@@ -35,7 +36,7 @@ impl Window {
             Window::Rectangular => vec![1.0; n],
             // periodic Hann: the DFT-even form keeps on-bin lines exact
             Window::Hann => (0..n)
-                .map(|i| 0.5 * (1.0 - (2.0 * std::f64::consts::PI * i as f64 / n as f64).cos()))
+                .map(|i| 0.5 * (1.0 - math::cos(2.0 * std::f64::consts::PI * i as f64 / n as f64)))
                 .collect(),
         }
     }

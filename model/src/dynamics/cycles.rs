@@ -68,6 +68,7 @@ pub fn sin_cos_cycles(x: f64) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math;
 
     #[test]
     fn matches_the_library_functions() {
@@ -75,7 +76,7 @@ mod tests {
         for k in 0..200_001 {
             let x = -3.0 + k as f64 * 3.7e-5 * 1.000_37;
             let (s, c) = sin_cos_cycles(x);
-            let (s0, c0) = (TAU * x).sin_cos();
+            let (s0, c0) = math::sin_cos(TAU * x);
             worst = worst.max((s - s0).abs()).max((c - c0).abs());
             assert_eq!(floor(x), x.floor());
         }

@@ -5,6 +5,7 @@
 //! `y = [u_0 .. u_{M−1}, u̇_0 .. u̇_{M−1}, φ_I]`, M = 2 + 2N relative coordinates in the order of
 //! [`super::coupling`], and the stage-I mesh phase φ_I in mesh cycles, integrated as dφ_I/dτ = Ω_I / 2π.
 
+use crate::math;
 use std::f64::consts::TAU;
 use std::sync::Arc;
 
@@ -141,13 +142,13 @@ impl<const S: usize> GearTrainModel<S> {
                 let t = harmonic_of(j);
                 k_avg[j] = t.k_avg;
                 k_amp[j] = t.k_amp;
-                k_phase_cos[j] = t.k_phase.cos();
-                k_phase_sin[j] = t.k_phase.sin();
+                k_phase_cos[j] = math::cos(t.k_phase);
+                k_phase_sin[j] = math::sin(t.k_phase);
             }
         }
         let r = &d.base_radius;
         let jn = &d.inertia;
-        let tan_alpha = params.gears.pressure_angle.tan();
+        let tan_alpha = math::tan(params.gears.pressure_angle);
         // Columns per mesh: [stiffness part, λμq products], SI arms divided by the radii of MODEL.md §4.10.
         let den_q1 = jn.i1 * r.i2 * r.i2 + jn.i2_ii1 * r.i1 * r.i1;
         let den_q4 = jn.i2_ii1 * r.ii2 * r.ii2 + jn.ii2_sun * r.ii1 * r.ii1;

@@ -4,6 +4,7 @@
 //! `fac = err^(1/5 − 0.75 β) / err_old^β`, bounded to `[1/fac_max, 1/fac_min]` after division by the safety
 //! factor, divides h. A rejected step uses the I part only and never grows the step.
 
+use crate::math;
 use serde::{Deserialize, Serialize};
 
 /// The controller's tuning constants and its memory (the error of the last accepted step).
@@ -41,8 +42,8 @@ impl PiController {
     /// New step size after an accepted step of size `h` with scaled error `err` (≤ 1). Updates the memory.
     /// `after_reject`: the previous attempt was rejected, so the step must not grow.
     pub fn accept(&mut self, h: f64, err: f64, after_reject: bool) -> f64 {
-        let fac11 = err.powf(self.expo1());
-        let fac = fac11 / self.err_old.powf(self.beta);
+        let fac11 = math::powf(err, self.expo1());
+        let fac = fac11 / math::powf(self.err_old, self.beta);
         let fac = (fac / self.safety).clamp(1.0 / self.fac_max, 1.0 / self.fac_min);
         self.err_old = err.max(1e-4);
         let h_new = h / fac;
@@ -51,7 +52,7 @@ impl PiController {
 
     /// New (smaller) step size after a rejected step of size `h` with scaled error `err` (> 1).
     pub fn reject(&self, h: f64, err: f64) -> f64 {
-        let fac11 = err.powf(self.expo1());
+        let fac11 = math::powf(err, self.expo1());
         h / (1.0 / self.fac_min).min(fac11 / self.safety)
     }
 }

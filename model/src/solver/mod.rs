@@ -17,6 +17,7 @@ pub mod stability;
 pub mod stats;
 pub mod tableau;
 
+use crate::math;
 use std::ops::ControlFlow;
 
 use nalgebra::SVector;
@@ -606,7 +607,7 @@ impl<const N: usize> DormandPrince<N> {
         let h1 = if dm <= 1e-15 {
             (h0 * 1e-3).max(1e-6)
         } else {
-            (0.01 / dm).powf(1.0 / tableau::ORDER as f64)
+            math::powf(0.01 / dm, 1.0 / tableau::ORDER as f64)
         };
         let h = (100.0 * h0).min(h1).min(self.h_max()).min(span);
         if h.is_finite() && h > 0.0 {

@@ -3,6 +3,7 @@
 
 use super::Elastic;
 use crate::geometry::GearGeometry;
+use crate::math;
 use crate::params::FoundationConvention;
 
 /// Sainsot's polynomial coefficients L*, M*, P*, Q* [-] for h_f = r_f / r_int and θ_f.
@@ -83,24 +84,24 @@ pub fn lever_arm(
     alpha_1: f64,
     convention: FoundationConvention,
 ) -> (f64, f64) {
-    let (s1, c1) = alpha_1.sin_cos();
+    let (s1, c1) = math::sin_cos(alpha_1);
     let k = alpha_1 + gear.alpha_2;
     let x_k = gear.base_radius * (k * s1 + c1);
     match convention {
         // The paper: at the base circle when the tooth has a root segment, else at the root circle.
         FoundationConvention::Paper if gear.has_root_segment => (
             x_k - gear.x_base,
-            2.0 * gear.base_radius * gear.alpha_2.sin(),
+            2.0 * gear.base_radius * math::sin(gear.alpha_2),
         ),
         FoundationConvention::Paper => (
             x_k - gear.x_root,
-            2.0 * gear.root_radius * gear.alpha_3.sin(),
+            2.0 * gear.root_radius * math::sin(gear.alpha_3),
         ),
         // Sainsot: from the root circle to where the load line crosses the tooth centre line; S_F the root arc.
         FoundationConvention::Sainsot => {
             let h_k = gear.base_radius * (k * c1 - s1);
             (
-                x_k - h_k * alpha_1.tan() - gear.root_radius,
+                x_k - h_k * math::tan(alpha_1) - gear.root_radius,
                 2.0 * gear.root_radius * gear.fillet_root_angle,
             )
         }
@@ -118,7 +119,7 @@ pub fn foundation_compliance(
     let (u, s) = lever_arm(gear, alpha_1, convention);
     let ratio = u / s;
     let c = coefficients;
-    let t = alpha_1.tan();
-    alpha_1.cos().powi(2) / (elastic.modulus * gear.face_width)
+    let t = math::tan(alpha_1);
+    math::cos(alpha_1).powi(2) / (elastic.modulus * gear.face_width)
         * (c.l * ratio * ratio + c.m * ratio + c.p * (1.0 + c.q * t * t))
 }

@@ -2,6 +2,7 @@
 //! the stiffness code) and adaptive Gauss–Kronrod 7–15 (the reference that the convergence test compares with).
 //! Integrands are vector valued (`[f64; N]`) so bending, shear and axial compliances share one pass.
 
+use crate::math;
 use std::sync::OnceLock;
 use thiserror::Error;
 
@@ -42,7 +43,7 @@ impl GaussLegendre {
         let mut weights = vec![0.0; n];
         for i in 0..n.div_ceil(2) {
             // Initial guess (Tricomi) and Newton steps on P_n.
-            let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
+            let mut x = math::cos(std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5));
             let mut dp = 1.0;
             for _ in 0..100 {
                 let (p, d) = legendre_with_derivative(n, x);

@@ -6,6 +6,7 @@ use super::Elastic;
 use super::quadrature::Quadrature;
 use super::tooth::ToothCompliance;
 use crate::geometry::GearGeometry;
+use crate::math;
 
 /// Compliances of the ring tooth loaded at contact radius `contact_radius` [m] with the load inclined at
 /// `load_angle` [rad] to the normal of the tooth centre line (the local pressure angle of the ring).
@@ -17,12 +18,12 @@ pub fn ring_tooth_compliance(
     quadrature: &Quadrature,
 ) -> ToothCompliance {
     let m = ring.module;
-    let tan0 = ring.pressure_angle.tan();
+    let tan0 = math::tan(ring.pressure_angle);
     let y_p = ring.root_radius - ring.pitch_radius;
     let half = |y: f64| 0.25 * std::f64::consts::PI * m + (y_p - y) * tan0;
     let y_k = ring.root_radius - contact_radius;
     let h_k = half(y_k);
-    let (sb, cb) = load_angle.sin_cos();
+    let (sb, cb) = math::sin_cos(load_angle);
     let eb = elastic.modulus * ring.face_width;
     let [bending, shear, axial] = quadrature.integrate(0.0, y_k, |y| {
         let h = half(y);

@@ -6,6 +6,7 @@ use super::Elastic;
 use super::crack::CrackedTooth;
 use super::quadrature::Quadrature;
 use crate::geometry::GearGeometry;
+use crate::math;
 
 /// Compliances of one tooth along the line of action [m/N].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -42,10 +43,10 @@ pub fn tooth_compliance(
     let alpha_2 = gear.alpha_2;
     let eb = elastic.modulus * gear.face_width;
     let shear_factor = 2.4 * (1.0 + elastic.poisson);
-    let (s1, c1) = alpha_1.sin_cos();
+    let (s1, c1) = math::sin_cos(alpha_1);
     let h_c_ratio = crack.map(|c| c.h_c / r_b);
     let integrand = |alpha: f64, cracked: bool| -> [f64; 3] {
-        let (s, c) = alpha.sin_cos();
+        let (s, c) = math::sin_cos(alpha);
         let h_bar = s + (alpha_2 - alpha) * c;
         let phi = 1.0 + c1 * ((alpha_2 - alpha) * s - c);
         let t = match (cracked, h_c_ratio) {

@@ -1,6 +1,8 @@
 //! First-harmonic fit of a periodic stiffness table, eq. (38): k(φ) ≈ k_avg + k_amp cos(2π φ + phase), φ in
 //! mesh cycles.
 
+use crate::math;
+
 /// Mean, first-harmonic amplitude and phase of a function sampled at φ_i = i / `points_per_cycle`,
 /// i = 0 … values.len() − 1, over a whole number of cycles. The uniform periodic grid makes the discrete Fourier
 /// sums exact for the sampled data. Returns `(k_avg, k_amp, phase)` with the phase in (−π, π] [rad].
@@ -9,7 +11,7 @@ pub fn first_harmonic(values: &[f64], points_per_cycle: usize) -> (f64, f64, f64
     let step = std::f64::consts::TAU / points_per_cycle as f64;
     // cos and sin repeat every cycle: compute them once.
     let basis: Vec<(f64, f64)> = (0..points_per_cycle)
-        .map(|i| (step * i as f64).sin_cos())
+        .map(|i| math::sin_cos(step * i as f64))
         .collect();
     let (mut sum, mut a, mut b) = (0.0, 0.0, 0.0);
     for (&k, &(sin, cos)) in values.iter().zip(basis.iter().cycle()) {
@@ -19,18 +21,19 @@ pub fn first_harmonic(values: &[f64], points_per_cycle: usize) -> (f64, f64, f64
     }
     let (a, b) = (2.0 * a / n, 2.0 * b / n);
     // a cos θ + b sin θ = A cos(θ + phase) with A cos(phase) = a, A sin(phase) = −b.
-    (sum / n, a.hypot(b), (-b).atan2(a))
+    (sum / n, math::hypot(a, b), math::atan2(-b, a))
 }
 
 #[cfg(test)]
 mod tests {
     use super::first_harmonic;
+    use crate::math;
 
     #[test]
     fn first_harmonic_recovers_a_cosine() {
         let n = 400;
         let values: Vec<f64> = (0..3 * n)
-            .map(|i| 3.0 + 0.5 * (std::f64::consts::TAU * i as f64 / n as f64 - 2.34).cos())
+            .map(|i| 3.0 + 0.5 * math::cos(std::f64::consts::TAU * i as f64 / n as f64 - 2.34))
             .collect();
         let (avg, amp, phase) = first_harmonic(&values, n);
         assert!((avg - 3.0).abs() < 1e-12);
