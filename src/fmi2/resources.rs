@@ -35,21 +35,13 @@ pub fn resource_directory(location: Option<&str>) -> Result<Option<PathBuf>, Str
     let rest = location
         .strip_prefix("file:")
         .ok_or_else(|| format!("fmuResourceLocation \"{location}\" is not a file URI"))?;
-    let path = match rest.strip_prefix("//") {
-        // An authority: only the local host can be read.
-        Some(after) => {
-            let slash = after.find('/').unwrap_or(after.len());
-            let host = &after[..slash];
-            if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
-                return Err(format!(
-                    "fmuResourceLocation \"{location}\" names the remote host \"{host}\""
-                ));
-            }
-            &after[slash..]
-        }
-        None => rest,
+    // An authority names the host: the local one (empty or "localhost"), or on Windows a file server.
+    let (host, path) = match rest.strip_prefix("//") {
+        Some(after) => after.split_at(after.find('/').unwrap_or(after.len())),
+        None => ("", rest),
     };
-    if !path.starts_with('/') {
+    let remote = !(host.is_empty() || host.eq_ignore_ascii_case("localhost"));
+    if !path.starts_with('/') && !remote {
         return Err(format!(
             "fmuResourceLocation \"{location}\" is not an absolute file URI"
         ));
@@ -59,18 +51,28 @@ pub fn resource_directory(location: Option<&str>) -> Result<Option<PathBuf>, Str
     #[cfg(unix)]
     {
         use std::os::unix::ffi::OsStringExt;
+        if remote {
+            return Err(format!(
+                "fmuResourceLocation \"{location}\" names the remote host \"{host}\""
+            ));
+        }
         Ok(Some(PathBuf::from(std::ffi::OsString::from_vec(decoded))))
     }
     #[cfg(not(unix))]
     {
         let text = String::from_utf8(decoded)
             .map_err(|_| format!("fmuResourceLocation \"{location}\" is not UTF-8"))?;
-        // file:///C:/dir → C:/dir
-        let text = text
-            .strip_prefix('/')
-            .filter(|t| t.as_bytes().get(1) == Some(&b':'))
-            .unwrap_or(&text);
-        Ok(Some(PathBuf::from(text)))
+        let path = if remote {
+            // file://server/share/dir → \\server\share\dir (UNC)
+            format!("//{host}{text}")
+        } else {
+            // file:///C:/dir → C:/dir; a path without a drive letter stays rooted on the current drive
+            text.strip_prefix('/')
+                .filter(|t| t.as_bytes().get(1) == Some(&b':'))
+                .unwrap_or(&text)
+                .to_string()
+        };
+        Ok(Some(PathBuf::from(path.replace('/', "\\"))))
     }
 }
 
@@ -78,9 +80,13 @@ pub fn resource_directory(location: Option<&str>) -> Result<Option<PathBuf>, Str
 mod tests {
     use super::*;
 
+    fn p(location: &str) -> PathBuf {
+        resource_directory(Some(location)).unwrap().unwrap()
+    }
+
     #[test]
+    #[cfg(unix)]
     fn resource_locations_work() {
-        let p = |s| resource_directory(Some(s)).unwrap().unwrap();
         assert_eq!(
             p("file:///tmp/a%20b/resources"),
             PathBuf::from("/tmp/a b/resources")
@@ -89,6 +95,36 @@ mod tests {
         assert_eq!(p("file://localhost/tmp/x%25y"), PathBuf::from("/tmp/x%y"));
         assert_eq!(resource_directory(None).unwrap(), None);
         assert_eq!(resource_directory(Some("")).unwrap(), None);
+        assert!(
+            resource_directory(Some("file://server/share"))
+                .unwrap_err()
+                .contains("remote host \"server\"")
+        );
+    }
+
+    #[test]
+    #[cfg(windows)]
+    fn windows_resource_locations_work() {
+        // Drive letters, as FMPy and Windows importers write them (pathlib's as_uri).
+        assert_eq!(
+            p("file:///C:/Users/a%20b/resources"),
+            PathBuf::from(r"C:\Users\a b\resources")
+        );
+        assert_eq!(p("file:/D:/x"), PathBuf::from(r"D:\x"));
+        assert_eq!(p("file://localhost/C:/x%25y"), PathBuf::from(r"C:\x%y"));
+        // UNC: a file server's share.
+        assert_eq!(
+            p("file://server/share/fmu%20dir/resources"),
+            PathBuf::from(r"\\server\share\fmu dir\resources")
+        );
+        let unc = p("file://server/share/x");
+        assert!(matches!(
+            unc.components().next(),
+            Some(std::path::Component::Prefix(prefix))
+                if matches!(prefix.kind(), std::path::Prefix::UNC(..))
+        ));
+        assert!(p("file:///C:/x").is_absolute());
+        assert_eq!(resource_directory(None).unwrap(), None);
     }
 
     #[test]
@@ -97,11 +133,6 @@ mod tests {
             resource_directory(Some("http://x/y"))
                 .unwrap_err()
                 .contains("not a file URI")
-        );
-        assert!(
-            resource_directory(Some("file://server/share"))
-                .unwrap_err()
-                .contains("remote host \"server\"")
         );
         assert!(
             resource_directory(Some("file:///a%2"))

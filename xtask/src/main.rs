@@ -1,32 +1,45 @@
-//! `cargo xtask fmu`: build the release cdylib and package `target/fmu/GearTrain.fmu`.
+//! `cargo xtask fmu [--platform NAME]...`: build the release cdylib for every platform and package
+//! `target/fmu/GearTrain.fmu`.
 //!
 //! A build script runs before the crate is linked, so it cannot zip the finished library; this post-build step
-//! does. It runs `cargo build --release --lib --message-format=json`, takes the cdylib's path from the
-//! `compiler-artifact` message, and writes the archive:
+//! does. Each platform's build (`platforms.rs`) reports the cdylib's path in cargo's `compiler-artifact` message;
+//! a stripped copy goes into the archive:
 //!
 //! ```text
 //! modelDescription.xml
-//! binaries/linux64/<modelIdentifier>.so     (no "lib" prefix)
+//! binaries/linux64/<modelIdentifier>.so     (no "lib" prefix; glibc 2.17)
+//! binaries/win64/<modelIdentifier>.dll
 //! documentation/index.html                  (every variable, generated from the XML)
 //! resources/README.txt                      (how params_file finds files here)
 //! ```
+//!
+//! Without `--platform` every platform is built, and a missing toolchain fails the command before anything is
+//! built; `--platform linux64` (repeatable) packages only the platforms named.
+
+mod platforms;
 
 #[path = "../../build/model_description.rs"]
 #[allow(dead_code)]
 mod model_description;
 
-use std::io::{BufRead, BufReader, Write};
+use platforms::Platform;
+use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Command, ExitCode, Stdio};
+use std::process::ExitCode;
 use zip::write::SimpleFileOptions;
 
 const XML: &str = "modelDescription/modelDescription.xml";
+const PACKAGE: &str = "geartrain-fmu";
+const USAGE: &str = "usage: cargo xtask fmu [--platform linux64|win64]...    (build the release cdylib for the \
+                     platforms, every one by default, and write target/fmu/GearTrain.fmu)";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let result = match args.first().map(String::as_str) {
-        Some("fmu") => package_fmu(),
-        _ => Err("usage: cargo xtask fmu    (build the release cdylib and write target/fmu/GearTrain.fmu)".into()),
+    let result = match args.split_first() {
+        Some((command, rest)) if command == "fmu" => {
+            parse_platforms(rest).and_then(|p| package_fmu(&p))
+        }
+        _ => Err(USAGE.into()),
     };
     match result {
         Ok(path) => {
@@ -48,53 +61,26 @@ fn workspace_root() -> PathBuf {
         .unwrap_or_else(|| PathBuf::from("."))
 }
 
-/// Build the cdylib and return the path cargo reports for it.
-fn build_cdylib(root: &Path) -> Result<PathBuf, String> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let mut child = Command::new(cargo)
-        .current_dir(root)
-        .args([
-            "build",
-            "--release",
-            "--lib",
-            "--package",
-            "geartrain-fmu",
-            "--message-format=json-render-diagnostics",
-        ])
-        .stdout(Stdio::piped())
-        .stderr(Stdio::inherit())
-        .spawn()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
-    let stdout = child.stdout.take().ok_or("cargo has no stdout")?;
-    let mut cdylib = None;
-    for line in BufReader::new(stdout).lines() {
-        let line = line.map_err(|e| format!("reading cargo's output: {e}"))?;
-        let Ok(message) = serde_json::from_str::<serde_json::Value>(&line) else {
-            continue;
+/// The platforms `--platform NAME` options name, every platform when there is none.
+fn parse_platforms(args: &[String]) -> Result<Vec<Platform>, String> {
+    let mut platforms = Vec::new();
+    let mut args = args.iter();
+    while let Some(arg) = args.next() {
+        let name = match arg.strip_prefix("--platform=") {
+            Some(name) => name,
+            None if arg == "--platform" => args.next().ok_or(USAGE)?,
+            None => return Err(format!("unknown argument \"{arg}\"\n{USAGE}")),
         };
-        if message["reason"] != "compiler-artifact" {
-            continue;
+        let platform =
+            Platform::parse(name).ok_or_else(|| format!("unknown platform \"{name}\"\n{USAGE}"))?;
+        if !platforms.contains(&platform) {
+            platforms.push(platform);
         }
-        let is_cdylib = message["target"]["kind"]
-            .as_array()
-            .is_some_and(|k| k.iter().any(|k| k == "cdylib"));
-        if !is_cdylib {
-            continue;
-        }
-        let files = message["filenames"].as_array().cloned().unwrap_or_default();
-        cdylib = files
-            .iter()
-            .filter_map(|f| f.as_str())
-            .find(|f| f.ends_with(".so"))
-            .map(PathBuf::from);
     }
-    let status = child
-        .wait()
-        .map_err(|e| format!("waiting for cargo: {e}"))?;
-    if !status.success() {
-        return Err(format!("cargo build failed ({status})"));
+    if platforms.is_empty() {
+        platforms.extend(Platform::ALL);
     }
-    cdylib.ok_or_else(|| "cargo reported no cdylib artifact (.so) for package geartrain".into())
+    Ok(platforms)
 }
 
 fn html_escape(s: &str) -> String {
@@ -189,36 +175,53 @@ fn documentation(d: &model_description::CheckedDescription) -> String {
 const RESOURCES_README: &str = "Files placed here can be named in the params_file parameter by a relative path.\n\
 A parameter file is the TOML or JSON form of GearTrainParams (MODEL.md section 2); missing fields take the paper's values.\n";
 
-fn package_fmu() -> Result<PathBuf, String> {
+fn package_fmu(platforms: &[Platform]) -> Result<PathBuf, String> {
     let root = workspace_root();
     let xml =
         std::fs::read_to_string(root.join(XML)).map_err(|e| format!("cannot read {XML}: {e}"))?;
     let md = model_description::parse(&xml)?;
     let checked = model_description::check(&md).map_err(|errors| errors.join("\n"))?;
-    let so = build_cdylib(&root)?;
-    let binary = std::fs::read(&so).map_err(|e| format!("cannot read {}: {e}", so.display()))?;
-
     let target_dir = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
     let out_dir = target_dir.join("fmu");
+    let fmu = out_dir.join(format!("{}.fmu", checked.model_identifier));
+    // A failed build must not leave the previous archive looking like this one.
+    if fmu.exists() {
+        std::fs::remove_file(&fmu).map_err(|e| format!("cannot remove {}: {e}", fmu.display()))?;
+    }
+    let built = platforms::build_all(&root, PACKAGE, platforms, &out_dir.join("stripped"))?;
+    let mut binaries = Vec::new();
+    for binary in &built {
+        let bytes = std::fs::read(&binary.stripped)
+            .map_err(|e| format!("cannot read {}: {e}", binary.stripped.display()))?;
+        eprintln!(
+            "xtask: {} stripped {} (with debug info: {})",
+            binary.platform.fmi_name(),
+            binary.stripped.display(),
+            binary.unstripped.display()
+        );
+        binaries.push((
+            binary.platform.archive_path(&checked.model_identifier),
+            bytes,
+        ));
+    }
+
     std::fs::create_dir_all(&out_dir)
         .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
-    let fmu = out_dir.join(format!("{}.fmu", checked.model_identifier));
     let file =
         std::fs::File::create(&fmu).map_err(|e| format!("cannot create {}: {e}", fmu.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let options = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     let docs = documentation(&checked);
-    let entries: [(String, &[u8]); 4] = [
-        ("modelDescription.xml".into(), xml.as_bytes()),
-        (
-            format!("binaries/linux64/{}.so", checked.model_identifier),
-            &binary,
-        ),
-        ("documentation/index.html".into(), docs.as_bytes()),
-        ("resources/README.txt".into(), RESOURCES_README.as_bytes()),
-    ];
+    let mut entries: Vec<(String, &[u8])> = vec![("modelDescription.xml".into(), xml.as_bytes())];
+    entries.extend(
+        binaries
+            .iter()
+            .map(|(name, bytes)| (name.clone(), bytes.as_slice())),
+    );
+    entries.push(("documentation/index.html".into(), docs.as_bytes()));
+    entries.push(("resources/README.txt".into(), RESOURCES_README.as_bytes()));
     for (name, bytes) in entries {
         zip.start_file(name.as_str(), options)
             .map_err(|e| format!("zip {name}: {e}"))?;

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Installs the toolchains of the FMU's two platforms on Debian 12 (bookworm); idempotent, and quick when all is there.
+#   linux64 against glibc 2.17: cargo-zigbuild with zig (PyPI ziglang), pinned, into .venv
+#   win64: Debian's rustc-web, cargo-web and rust-web-src (rustc 1.96 and its std sources, which
+#          `-Z build-std` compiles for x86_64-pc-windows-gnu) with gcc-mingw-w64-x86-64 as the linker,
+#          and wine 8.0 to run the win64 tests
+# Debian's packages come from the distribution's archive; their upstream versions are checked below and a
+# different one fails here, by name. Needs root or sudo for apt-get.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+ZIGLANG=0.17.0
+CARGO_ZIGBUILD=0.24.0
+APT_PACKAGES=(gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64 rustc-web cargo-web rust-web-src wine wine64 binutils)
+
+sudo_if_needed() {
+    if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
+}
+
+# apt-get, retried while another apt or dpkg holds the lock.
+apt_get() {
+    local try
+    for try in $(seq 1 30); do
+        if sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=60 -q "$@"; then
+            return 0
+        fi
+        echo "toolchains.sh: apt-get $* failed (try $try of 30; dpkg may be locked), retrying in 10 s" >&2
+        sleep 10
+    done
+    return 1
+}
+
+missing=()
+for package in "${APT_PACKAGES[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+        missing+=("$package")
+    fi
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    echo "toolchains.sh: installing ${missing[*]}" >&2
+    apt_get update
+    apt_get install -y --no-install-recommends "${missing[@]}"
+fi
+
+check_version() { # what, command output, expected prefix
+    case "$2" in
+        "$3"*) ;;
+        *) echo "toolchains.sh: $1 is \"$2\", the builds need $3" >&2; exit 1 ;;
+    esac
+}
+check_version /usr/bin/rustc "$(/usr/bin/rustc --version)" "rustc 1.96."
+check_version /usr/bin/cargo "$(/usr/bin/cargo --version)" "cargo 1.96."
+check_version wine "$(wine --version)" "wine-8.0"
+[ -d /usr/lib/rustlib/src/rust/library/std ] || { echo "toolchains.sh: rust-web-src left no std sources" >&2; exit 1; }
+
+if [ ! -x .venv/bin/python ]; then
+    python3 -m venv .venv
+fi
+.venv/bin/python -m pip install --quiet --disable-pip-version-check "ziglang==$ZIGLANG" "cargo-zigbuild==$CARGO_ZIGBUILD"

@@ -1,0 +1,287 @@
+//! The FMU's binary platforms: how each one is cross-built, stripped and named inside the archive.
+//!
+//! | FMI platform | Rust target                            | toolchain (installed by `scripts/toolchains.sh`)      |
+//! |--------------|----------------------------------------|-------------------------------------------------------|
+//! | `linux64`    | `x86_64-unknown-linux-gnu`, glibc 2.17 | `cargo zigbuild` with zig (PyPI `ziglang`) in `.venv` |
+//! | `win64`      | `x86_64-pc-windows-gnu`                | Debian's rustc 1.96 with its std sources (`-Z build-std`, `RUSTC_BOOTSTRAP=1`), mingw-w64 gcc as linker |
+//!
+//! Every build leaves the unstripped library, with its debug info, where cargo put it
+//! (`target/<rust target>/release/`); the archive gets a stripped copy.
+
+use std::io::{BufRead, BufReader};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Platform {
+    Linux64,
+    Win64,
+}
+
+/// One platform's library of one package: the unstripped build output and its stripped copy for the archive.
+pub struct Binary {
+    pub platform: Platform,
+    pub unstripped: PathBuf,
+    pub stripped: PathBuf,
+}
+
+/// The glibc version the linux64 binary is linked against (its symbol versions stay at or below it).
+pub const GLIBC_FLOOR: &str = "2.17";
+/// Debian's rustc that builds the win64 standard library from source (packages rustc-web, rust-web-src).
+const WIN64_RUSTC: &str = "/usr/bin/rustc";
+const WIN64_CARGO: &str = "/usr/bin/cargo";
+const WIN64_RUSTC_VERSION: &str = "rustc 1.96.";
+const WIN64_STD_SOURCES: &str = "/usr/lib/rustlib/src/rust/library/std";
+const MINGW_GCC: &str = "x86_64-w64-mingw32-gcc";
+const MINGW_STRIP: &str = "x86_64-w64-mingw32-strip";
+
+impl Platform {
+    pub const ALL: [Platform; 2] = [Platform::Linux64, Platform::Win64];
+
+    /// The FMI 2.0 platform folder under `binaries/`.
+    pub fn fmi_name(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "linux64",
+            Platform::Win64 => "win64",
+        }
+    }
+
+    pub fn parse(name: &str) -> Option<Platform> {
+        Platform::ALL.into_iter().find(|p| p.fmi_name() == name)
+    }
+
+    /// The shared-library extension, without the dot.
+    pub fn library_extension(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "so",
+            Platform::Win64 => "dll",
+        }
+    }
+
+    pub fn rust_target(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "x86_64-unknown-linux-gnu",
+            Platform::Win64 => "x86_64-pc-windows-gnu",
+        }
+    }
+
+    /// `binaries/<platform>/<modelIdentifier>.<ext>` (no "lib" prefix).
+    pub fn archive_path(self, model_identifier: &str) -> String {
+        format!(
+            "binaries/{}/{model_identifier}.{}",
+            self.fmi_name(),
+            self.library_extension()
+        )
+    }
+
+    /// What this machine lacks to build the platform (empty when it can).
+    pub fn missing_tools(self, root: &Path) -> Vec<String> {
+        let mut missing = Vec::new();
+        match self {
+            Platform::Linux64 => {
+                if !zigbuild(root).exists() {
+                    missing.push(format!(
+                        "{} (PyPI cargo-zigbuild)",
+                        zigbuild(root).display()
+                    ));
+                }
+                let zig = Command::new(venv_bin(root).join("python"))
+                    .args(["-m", "ziglang", "version"])
+                    .output();
+                if !zig.is_ok_and(|o| o.status.success()) {
+                    missing.push("zig in .venv (PyPI ziglang)".into());
+                }
+                if !runs("strip", &["--version"]) {
+                    missing.push("strip (Debian binutils)".into());
+                }
+            }
+            Platform::Win64 => {
+                let version = Command::new(WIN64_RUSTC).arg("--version").output();
+                match version {
+                    Ok(o)
+                        if String::from_utf8_lossy(&o.stdout).starts_with(WIN64_RUSTC_VERSION) => {}
+                    _ => missing.push(format!("{WIN64_RUSTC} 1.96 (Debian rustc-web)")),
+                }
+                if !Path::new(WIN64_CARGO).exists() {
+                    missing.push(format!("{WIN64_CARGO} (Debian cargo-web)"));
+                }
+                if !Path::new(WIN64_STD_SOURCES).exists() {
+                    missing.push(format!("{WIN64_STD_SOURCES} (Debian rust-web-src)"));
+                }
+                if !runs(MINGW_GCC, &["--version"]) {
+                    missing.push(format!("{MINGW_GCC} (Debian gcc-mingw-w64-x86-64)"));
+                }
+                if !runs(MINGW_STRIP, &["--version"]) {
+                    missing.push(format!("{MINGW_STRIP} (Debian binutils-mingw-w64-x86-64)"));
+                }
+            }
+        }
+        missing
+    }
+
+    /// The cargo command that builds `package`'s cdylib for this platform, with JSON messages on stdout.
+    fn build_command(self, root: &Path, package: &str) -> Command {
+        let mut command = match self {
+            Platform::Linux64 => {
+                let mut c = Command::new(zigbuild(root));
+                // cargo-zigbuild finds zig as `python3 -m ziglang`: the venv's python3 first on PATH.
+                c.env("PATH", prepend_path(&venv_bin(root)))
+                    .arg("zigbuild")
+                    .arg(format!("--target={}.{GLIBC_FLOOR}", self.rust_target()));
+                c
+            }
+            Platform::Win64 => {
+                let mut c = Command::new(WIN64_CARGO);
+                c.env("RUSTC", WIN64_RUSTC)
+                    .env_remove("RUSTUP_TOOLCHAIN")
+                    // -Z build-std is unstable; Debian's stable rustc takes it with RUSTC_BOOTSTRAP=1.
+                    .env("RUSTC_BOOTSTRAP", "1")
+                    .env("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER", MINGW_GCC)
+                    .arg("build")
+                    .args(["-Z", "build-std=std,panic_unwind"])
+                    .arg(format!("--target={}", self.rust_target()));
+                c
+            }
+        };
+        command.current_dir(root).args([
+            "--release",
+            "--lib",
+            "--package",
+            package,
+            "--message-format=json-render-diagnostics",
+        ]);
+        command
+    }
+
+    /// Build `package`'s cdylib for this platform and return the path cargo reports for it (unstripped).
+    pub fn build(self, root: &Path, package: &str) -> Result<PathBuf, String> {
+        let mut child = self
+            .build_command(root, package)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::inherit())
+            .spawn()
+            .map_err(|e| format!("{}: cannot run the build: {e}", self.fmi_name()))?;
+        let stdout = child.stdout.take().ok_or("the build has no stdout")?;
+        let extension = format!(".{}", self.library_extension());
+        let mut library = None;
+        for line in BufReader::new(stdout).lines() {
+            let line = line.map_err(|e| format!("reading cargo's output: {e}"))?;
+            let Ok(message) = serde_json::from_str::<serde_json::Value>(&line) else {
+                continue;
+            };
+            let is_cdylib = message["reason"] == "compiler-artifact"
+                && message["target"]["kind"]
+                    .as_array()
+                    .is_some_and(|k| k.iter().any(|k| k == "cdylib"));
+            if is_cdylib {
+                let files = message["filenames"].as_array().cloned().unwrap_or_default();
+                library = files
+                    .iter()
+                    .filter_map(|f| f.as_str())
+                    .find(|f| f.ends_with(&extension))
+                    .map(PathBuf::from);
+            }
+        }
+        let status = child
+            .wait()
+            .map_err(|e| format!("waiting for the build: {e}"))?;
+        if !status.success() {
+            return Err(format!("{} build failed ({status})", self.fmi_name()));
+        }
+        library.ok_or_else(|| {
+            format!(
+                "{}: cargo reported no cdylib ({extension}) for package {package}",
+                self.fmi_name()
+            )
+        })
+    }
+
+    /// Write a copy of `library` without debug info and symbol table to `out` (the dynamic exports stay).
+    pub fn strip(self, library: &Path, out: &Path) -> Result<(), String> {
+        let tool = match self {
+            Platform::Linux64 => "strip",
+            Platform::Win64 => MINGW_STRIP,
+        };
+        if let Some(dir) = out.parent() {
+            std::fs::create_dir_all(dir)
+                .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        }
+        let status = Command::new(tool)
+            .arg("--strip-all")
+            .arg("-o")
+            .arg(out)
+            .arg(library)
+            .status()
+            .map_err(|e| format!("cannot run {tool}: {e}"))?;
+        if !status.success() {
+            return Err(format!("{tool} {} failed ({status})", library.display()));
+        }
+        Ok(())
+    }
+}
+
+/// Build and strip `package` for each platform, after checking that every toolchain is there: a missing one fails
+/// the whole command before anything is built, naming what is missing.
+pub fn build_all(
+    root: &Path,
+    package: &str,
+    platforms: &[Platform],
+    stripped_dir: &Path,
+) -> Result<Vec<Binary>, String> {
+    let missing: Vec<String> = platforms
+        .iter()
+        .flat_map(|p| {
+            p.missing_tools(root)
+                .into_iter()
+                .map(move |tool| format!("  {}: {tool}", p.fmi_name()))
+        })
+        .collect();
+    if !missing.is_empty() {
+        return Err(format!(
+            "cannot build every platform, missing:\n{}\nInstall them with scripts/toolchains.sh, or package only \
+             the platforms this machine can build with --platform NAME (one of {}).",
+            missing.join("\n"),
+            Platform::ALL.map(Platform::fmi_name).join(", ")
+        ));
+    }
+    let mut binaries = Vec::new();
+    for &platform in platforms {
+        let unstripped = platform.build(root, package)?;
+        let name = unstripped
+            .file_name()
+            .ok_or("the library path has no file name")?;
+        let stripped = stripped_dir.join(platform.fmi_name()).join(name);
+        platform.strip(&unstripped, &stripped)?;
+        binaries.push(Binary {
+            platform,
+            unstripped,
+            stripped,
+        });
+    }
+    Ok(binaries)
+}
+
+fn venv_bin(root: &Path) -> PathBuf {
+    root.join(".venv").join("bin")
+}
+
+fn zigbuild(root: &Path) -> PathBuf {
+    venv_bin(root).join("cargo-zigbuild")
+}
+
+fn prepend_path(dir: &Path) -> std::ffi::OsString {
+    let mut paths = vec![dir.to_path_buf()];
+    if let Some(path) = std::env::var_os("PATH") {
+        paths.extend(std::env::split_paths(&path));
+    }
+    std::env::join_paths(paths).unwrap_or_default()
+}
+
+fn runs(program: &str, args: &[&str]) -> bool {
+    Command::new(program)
+        .args(args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success())
+}
