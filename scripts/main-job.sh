@@ -2,11 +2,12 @@
 # The main job on the paper's default case, end to end on a fresh machine:
 #   1. builds the `gearsim` CLI and reproduces the paper's figures with the library (results/paper/; the quick
 #      run: case sweeps at Omega_I step 0.05, no model variants — `gearsim reproduce --full` is the fidelity study);
-#   2. packages the FMU (target/fmu/GearTrain.fmu);
+#   2. packages the FMUs with their linux64 and win64 binaries (target/fmu/);
 #   3. runs the default paper case through the FMU with FMPy and draws its plots (results/fmu/).
 # Every line of progress, with the time since the start, also goes to results/main-job.log; the job ends with a
 # summary of what it wrote and the boundary errors of results/paper/comparison.md.
-# Needs only crates.io and PyPI (the Python packages are pinned in tests/python/requirements.txt).
+# Needs crates.io, PyPI (the Python packages are pinned in tests/python/requirements.txt) and Debian's packages (the
+# platforms' toolchains, scripts/toolchains.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-results}
@@ -23,10 +24,11 @@ cargo build --release -p gearsim
 step "reproduce the paper case into $out/paper (quick run)"
 target/release/gearsim reproduce --out "$out/paper" | tee "$out/paper-summary.txt"
 
-step "package the FMU"
-cargo xtask fmu
-step "Python environment for FMPy"
+step "Python environment and the platforms' toolchains"
 scripts/python-env.sh
+scripts/toolchains.sh
+step "package the FMUs (linux64 + win64)"
+cargo xtask fmu
 step "run the paper case through the FMU into $out/fmu"
 .venv/bin/python examples/run_fmu.py --out "$out/fmu"
 

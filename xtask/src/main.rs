@@ -1,34 +1,43 @@
-//! `cargo xtask fmu`: build the release cdylibs and package every FMU of [`fmus::FMUS`] into `target/fmu/`
-//! (`GearTrain.fmu`, `Motor.fmu`, `Load.fmu`).
+//! `cargo xtask fmu [--platform NAME]...`: build the release cdylibs for every platform and package every FMU of
+//! [`fmus::FMUS`] into `target/fmu/` (`GearTrain.fmu`, `Motor.fmu`, `Load.fmu`).
 //!
 //! A build script runs before the crate is linked, so it cannot zip the finished library; this post-build step
-//! does. It runs `cargo build --release --lib --message-format=json` for all FMU packages at once, takes each
-//! cdylib's path from its `compiler-artifact` message, and writes each archive:
+//! does. Each platform's build (`platforms.rs`) reports each cdylib's path in cargo's `compiler-artifact` message;
+//! a stripped copy goes into the archive:
 //!
 //! ```text
 //! modelDescription.xml
 //! <modelIdentifier>_OspModelDescription.xml  (when the crate has one; also copied beside the .fmu for libcosim)
-//! binaries/linux64/<modelIdentifier>.so     (no "lib" prefix)
+//! binaries/linux64/<modelIdentifier>.so     (no "lib" prefix; glibc 2.17)
+//! binaries/win64/<modelIdentifier>.dll
 //! documentation/index.html                  (every variable, generated from the XML)
 //! resources/README.txt                      (GearTrain: how params_file finds files here)
 //! ```
+//!
+//! Without `--platform` every platform is built, and a missing toolchain fails the command before anything is
+//! built; `--platform linux64` (repeatable) packages only the platforms named.
 
 mod fmus;
+mod platforms;
 
 use fmi_build as model_description;
 use fmus::{FMUS, Fmu};
-use std::collections::BTreeMap;
-
-use std::io::{BufRead, BufReader, Write};
+use platforms::{Binary, Platform};
+use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Command, ExitCode, Stdio};
+use std::process::ExitCode;
 use zip::write::SimpleFileOptions;
+
+const USAGE: &str = "usage: cargo xtask fmu [--platform linux64|win64]...    (build the release cdylibs for the \
+                     platforms, every one by default, and write target/fmu/<Model>.fmu for GearTrain, Motor, Load)";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let result = match args.first().map(String::as_str) {
-        Some("fmu") => package_fmus(),
-        _ => Err("usage: cargo xtask fmu    (build the release cdylibs and write target/fmu/<Model>.fmu for GearTrain, Motor, Load)".into()),
+    let result = match args.split_first() {
+        Some((command, rest)) if command == "fmu" => {
+            parse_platforms(rest).and_then(|p| package_fmus(&p))
+        }
+        _ => Err(USAGE.into()),
     };
     match result {
         Ok(paths) => {
@@ -52,62 +61,26 @@ fn workspace_root() -> PathBuf {
         .unwrap_or_else(|| PathBuf::from("."))
 }
 
-/// Build the cdylibs of all `fmus` in one cargo run and return the path cargo reports for each, by package.
-fn build_cdylibs(root: &Path, fmus: &[Fmu]) -> Result<BTreeMap<String, PathBuf>, String> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let mut args = vec!["build", "--release", "--lib"];
-    for fmu in fmus {
-        args.extend(["--package", fmu.package]);
-    }
-    args.push("--message-format=json-render-diagnostics");
-    let mut child = Command::new(cargo)
-        .current_dir(root)
-        .args(&args)
-        .stdout(Stdio::piped())
-        .stderr(Stdio::inherit())
-        .spawn()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
-    let stdout = child.stdout.take().ok_or("cargo has no stdout")?;
-    let mut cdylibs = BTreeMap::new();
-    for line in BufReader::new(stdout).lines() {
-        let line = line.map_err(|e| format!("reading cargo's output: {e}"))?;
-        let Ok(message) = serde_json::from_str::<serde_json::Value>(&line) else {
-            continue;
+/// The platforms `--platform NAME` options name, every platform when there is none.
+fn parse_platforms(args: &[String]) -> Result<Vec<Platform>, String> {
+    let mut platforms = Vec::new();
+    let mut args = args.iter();
+    while let Some(arg) = args.next() {
+        let name = match arg.strip_prefix("--platform=") {
+            Some(name) => name,
+            None if arg == "--platform" => args.next().ok_or(USAGE)?,
+            None => return Err(format!("unknown argument \"{arg}\"\n{USAGE}")),
         };
-        if message["reason"] != "compiler-artifact" {
-            continue;
-        }
-        let is_cdylib = message["target"]["kind"]
-            .as_array()
-            .is_some_and(|k| k.iter().any(|k| k == "cdylib"));
-        if !is_cdylib {
-            continue;
-        }
-        let files = message["filenames"].as_array().cloned().unwrap_or_default();
-        let so = files
-            .iter()
-            .filter_map(|f| f.as_str())
-            .find(|f| f.ends_with(".so"));
-        // The library target of a package is named after it, with '_' for '-'.
-        if let (Some(so), Some(name)) = (so, message["target"]["name"].as_str()) {
-            cdylibs.insert(name.replace('_', "-"), PathBuf::from(so));
+        let platform =
+            Platform::parse(name).ok_or_else(|| format!("unknown platform \"{name}\"\n{USAGE}"))?;
+        if !platforms.contains(&platform) {
+            platforms.push(platform);
         }
     }
-    let status = child
-        .wait()
-        .map_err(|e| format!("waiting for cargo: {e}"))?;
-    if !status.success() {
-        return Err(format!("cargo build failed ({status})"));
+    if platforms.is_empty() {
+        platforms.extend(Platform::ALL);
     }
-    for fmu in fmus {
-        if !cdylibs.contains_key(fmu.package) {
-            return Err(format!(
-                "cargo reported no cdylib artifact (.so) for package {}",
-                fmu.package
-            ));
-        }
-    }
-    Ok(cdylibs)
+    Ok(platforms)
 }
 
 fn html_escape(s: &str) -> String {
@@ -193,10 +166,10 @@ fn documentation(d: &model_description::CheckedDescription, fmu: &Fmu) -> String
     html
 }
 
-/// Build every FMU of the table and write its archive; returns the archives' paths.
-fn package_fmus() -> Result<Vec<PathBuf>, String> {
+/// Build every FMU of the table for `platforms` and write its archive; returns the archives' paths.
+fn package_fmus(platforms: &[Platform]) -> Result<Vec<PathBuf>, String> {
     let root = workspace_root();
-    // Check every model description before the (long) build.
+    // Check every model description before the (long) builds.
     let mut checked = Vec::new();
     for fmu in FMUS {
         let xml = root
@@ -213,17 +186,33 @@ fn package_fmus() -> Result<Vec<PathBuf>, String> {
         }
         checked.push(d);
     }
-    let cdylibs = build_cdylibs(&root, FMUS)?;
     let target_dir = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
     let out_dir = target_dir.join("fmu");
     std::fs::create_dir_all(&out_dir)
         .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
-    FMUS.iter()
-        .zip(&checked)
-        .map(|(fmu, d)| package_fmu(&root, &out_dir, fmu, d, &cdylibs[fmu.package]))
-        .collect()
+    let mut paths = Vec::new();
+    for (fmu, d) in FMUS.iter().zip(&checked) {
+        let path = out_dir.join(format!("{}.fmu", fmu.model_identifier));
+        // A failed build must not leave the previous archive looking like this one.
+        if path.exists() {
+            std::fs::remove_file(&path)
+                .map_err(|e| format!("cannot remove {}: {e}", path.display()))?;
+        }
+        let built = platforms::build_all(&root, fmu.package, platforms, &out_dir.join("stripped"))?;
+        for binary in &built {
+            eprintln!(
+                "xtask: {} {} stripped {} (with debug info: {})",
+                fmu.model_identifier,
+                binary.platform.fmi_name(),
+                binary.stripped.display(),
+                binary.unstripped.display()
+            );
+        }
+        paths.push(package_fmu(&root, &path, fmu, d, &built)?);
+    }
+    Ok(paths)
 }
 
 /// Read a file of the workspace.
@@ -231,18 +220,21 @@ fn read(path: &Path) -> Result<Vec<u8>, String> {
     std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))
 }
 
-/// Write `<out_dir>/<modelIdentifier>.fmu` (and the OSP description beside it, where libcosim looks for it).
+/// Write the archive `path` (and the OSP description beside it, where libcosim looks for it).
 fn package_fmu(
     root: &Path,
-    out_dir: &Path,
+    path: &Path,
     fmu: &Fmu,
     checked: &model_description::CheckedDescription,
-    so: &Path,
+    binaries: &[Binary],
 ) -> Result<PathBuf, String> {
     let id = fmu.model_identifier;
     let md_dir = root.join(fmu.model_description_dir);
     let xml = read(&md_dir.join("modelDescription.xml"))?;
-    let binary = read(so)?;
+    let mut libraries = Vec::new();
+    for binary in binaries {
+        libraries.push((binary.platform.archive_path(id), read(&binary.stripped)?));
+    }
     let osp_name = format!("{id}_OspModelDescription.xml");
     let osp = md_dir.join(&osp_name);
     let osp = if osp.exists() {
@@ -252,14 +244,16 @@ fn package_fmu(
     };
     let docs = documentation(checked, fmu);
 
-    let mut entries: Vec<(String, &[u8])> = vec![
-        ("modelDescription.xml".into(), &xml),
-        (format!("binaries/linux64/{id}.so"), &binary),
-        ("documentation/index.html".into(), docs.as_bytes()),
-    ];
+    let mut entries: Vec<(String, &[u8])> = vec![("modelDescription.xml".into(), &xml)];
+    entries.extend(
+        libraries
+            .iter()
+            .map(|(name, bytes)| (name.clone(), bytes.as_slice())),
+    );
+    entries.push(("documentation/index.html".into(), docs.as_bytes()));
     if let Some(osp) = &osp {
         entries.push((osp_name.clone(), osp));
-        let beside = out_dir.join(&osp_name);
+        let beside = path.with_file_name(&osp_name);
         std::fs::write(&beside, osp)
             .map_err(|e| format!("cannot write {}: {e}", beside.display()))?;
     }
@@ -267,8 +261,7 @@ fn package_fmu(
         entries.push(("resources/README.txt".into(), readme.as_bytes()));
     }
 
-    let path = out_dir.join(format!("{id}.fmu"));
-    let file = std::fs::File::create(&path)
+    let file = std::fs::File::create(path)
         .map_err(|e| format!("cannot create {}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let options = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
@@ -279,5 +272,5 @@ fn package_fmu(
             .map_err(|e| format!("zip {name}: {e}"))?;
     }
     zip.finish().map_err(|e| format!("zip: {e}"))?;
-    Ok(path)
+    Ok(path.to_path_buf())
 }

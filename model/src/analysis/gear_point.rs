@@ -2,6 +2,7 @@
 //! state, sectioned at τ = n·T_I on (u_I, du_I/dτ), with the mesh phase excluded from the distances (a phase
 //! shift is a neutral time shift, not a separation of trajectories).
 
+use crate::math;
 use super::operating_point::{
     Method, PointError, PointRun, PointSettings, StateLayout, TransientMode, run_point,
 };
@@ -111,7 +112,7 @@ impl GearPoint {
     /// decays by [`SHORT_TRANSIENT_DECAY`], at least [`MIN_SHORT_TRANSIENT`] periods.
     pub fn short_transient(&self, omega: f64) -> Option<u64> {
         let sigma = self.slowest_decay?;
-        let tau = (1.0 / SHORT_TRANSIENT_DECAY).ln() / sigma;
+        let tau = math::ln(1.0 / SHORT_TRANSIENT_DECAY) / sigma;
         Some(((tau * omega / (2.0 * PI)).ceil() as u64).max(MIN_SHORT_TRANSIENT))
     }
 

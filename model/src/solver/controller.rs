@@ -4,6 +4,7 @@
 //! `fac = err^(1/k − 0.75 β) / err_old^β` (k = embedded order + 1: 5 for Dormand–Prince), bounded to `[1/fac_max, 1/fac_min]` after division by the safety
 //! factor, divides h. A rejected step uses the I part only and never grows the step.
 
+use crate::math;
 use serde::{Deserialize, Serialize};
 
 /// The controller's tuning constants and its memory (the error of the last accepted step).
@@ -52,8 +53,8 @@ impl PiController {
         after_reject: bool,
         error_exponent: f64,
     ) -> f64 {
-        let fac11 = err.powf(self.expo1(error_exponent));
-        let fac = fac11 / self.err_old.powf(self.beta);
+        let fac11 = math::powf(err, self.expo1(error_exponent));
+        let fac = fac11 / math::powf(self.err_old, self.beta);
         let fac = (fac / self.safety).clamp(1.0 / self.fac_max, 1.0 / self.fac_min);
         self.err_old = err.max(1e-4);
         let h_new = h / fac;
@@ -67,7 +68,7 @@ impl PiController {
 
     /// As [`PiController::reject`] for an error estimate of order `1 / error_exponent` in h.
     pub fn reject_with(&self, h: f64, err: f64, error_exponent: f64) -> f64 {
-        let fac11 = err.powf(self.expo1(error_exponent));
+        let fac11 = math::powf(err, self.expo1(error_exponent));
         h / (1.0 / self.fac_min).min(fac11 / self.safety)
     }
 }

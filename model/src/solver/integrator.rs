@@ -5,6 +5,7 @@
 //! tried by the [`Scheme`], checked for events ([`Integrator::event_in_trial`]) and then rejected or accepted
 //! ([`Integrator::accept`]). What an attempt hands to the next lives in [`StepLoop`].
 
+use crate::math;
 use std::ops::ControlFlow;
 
 use nalgebra::SVector;
@@ -554,7 +555,7 @@ impl<const N: usize, M: Scheme<N>> Integrator<N, M> {
         let h1 = if dm <= 1e-15 {
             (h0 * 1e-3).max(1e-6)
         } else {
-            (0.01 / dm).powf(1.0 / M::ORDER as f64)
+            math::powf(0.01 / dm, 1.0 / M::ORDER as f64)
         };
         let h = (100.0 * h0).min(h1).min(self.h_max()).min(span);
         if h.is_finite() && h > 0.0 {
