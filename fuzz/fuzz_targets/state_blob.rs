@@ -1,0 +1,7 @@
+//! libFuzzer over `fuzz_entry::state_blob` (tests/fuzz_entry/mod.rs says what it checks).
+#![no_main]
+
+#[path = "../../tests/fuzz_entry/mod.rs"]
+mod fuzz_entry;
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| fuzz_entry::state_blob(data));
