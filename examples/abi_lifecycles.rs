@@ -9,8 +9,9 @@
 //! Under valgrind memcheck the first form must show 0 errors and 0 bytes definitely lost; the second prints
 //! `step,rss_kib` lines and the growth between the first and the last sample.
 
-#[path = "../tests/fmi2_support/mod.rs"]
+#[path = "../fmi/testing/abi.rs"]
 mod fmi2_support;
+use geartrain_fmu::fmi2 as fmu_under_test;
 
 use fmi2_support::{Fmu, real_outputs, vr};
 use geartrain_fmu::fmi2::exports::*;
