@@ -507,7 +507,7 @@ fn paper_sections(
     let spectra = experiment_spectra(base, dir, args.log_spectrum, progress)?;
 
     write_interval_tables(report, &sweeps);
-    write_trends(report, &sweeps);
+    write_trends(report, &sweeps, plan.cases.step);
     write_observations(report, "Fig. 7 (case B)", &FIG7, &singles["fig7"], None);
     write_observations(
         report,
@@ -682,7 +682,7 @@ fn length_within(file: &IntervalsFile, family: RegimeFamily, lo: f64, hi: f64) -
         .sum()
 }
 
-fn write_trends(report: &mut String, sweeps: &BTreeMap<&str, IntervalsFile>) {
+fn write_trends(report: &mut String, sweeps: &BTreeMap<&str, IntervalsFile>, step: f64) {
     let (Some(a), Some(b), Some(c)) = (
         sweeps.get("fig6a"),
         sweeps.get("fig6b"),
@@ -695,7 +695,15 @@ fn write_trends(report: &mut String, sweeps: &BTreeMap<&str, IntervalsFile>) {
         report,
         "Measured as total lengths of our intervals inside a window around the paper's interval: low-frequency QP in \
          [0.5, 1.2], 2T-QP in [0.8, 1.3], high-frequency chaos in [1.0, 2.0]; 2T onset = start of the first 2T-QP \
-         interval above 0.5.\n"
+         interval above 0.5.{}\n",
+        if step > 0.02 {
+            format!(
+                " The paper's trends are changes of 0.01–0.07 in Omega_I, below the resolution of this run's step \
+                 {step}: read them from `gearsim reproduce --full` (step 0.01)."
+            )
+        } else {
+            String::new()
+        }
     );
     let qp = |f| length_within(f, RegimeFamily::QuasiPeriodic, 0.5, 1.2);
     let two = |f| length_within(f, RegimeFamily::TwoTQuasiPeriodic, 0.8, 1.3);
