@@ -14,7 +14,9 @@
 //! (default 4: one call in 4 is fingerprinted; 1 in `scripts/long-checks.sh`) set the run; a failure prints the
 //! seed, the call number and the call.
 
+#[path = "../fmi/testing/abi.rs"]
 mod fmi2_support;
+use geartrain_fmu::fmi2 as fmu_under_test;
 
 use fmi2_support::{logger, real_outputs, vr};
 use geartrain_fmu::fmi2::boundary::MAX_ARRAY_ELEMENTS;
