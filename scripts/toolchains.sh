@@ -50,7 +50,7 @@ check_version() { # what, command output, expected prefix
 }
 check_version /usr/bin/rustc "$(/usr/bin/rustc --version)" "rustc 1.96."
 check_version /usr/bin/cargo "$(/usr/bin/cargo --version)" "cargo 1.96."
-check_version wine "$(wine --version)" "wine-8.0"
+check_version wine "$(wine --version 2>/dev/null)" "wine-8.0"
 [ -d /usr/lib/rustlib/src/rust/library/std ] || { echo "toolchains.sh: rust-web-src left no std sources" >&2; exit 1; }
 
 if [ ! -x .venv/bin/python ]; then
