@@ -1138,3 +1138,116 @@ fn file_format(path: &Path) -> Result<FileFormat, ParamError> {
         }),
     }
 }
+
+/// How the gearbox is bonded to its neighbours (MODEL.md §14.1). The serde names are the item names of the FMU's
+/// `Coupling` enumeration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Coupling {
+    /// The paper's model: the excitation frequency is prescribed, T_in and T_out act on I1 and the carrier.
+    #[default]
+    Prescribed,
+    /// The input flange takes a speed and returns the reaction torque; the output flange takes the load torque
+    /// and returns speed and angle.
+    SpeedTorque,
+    /// Both flanges take torques and return speeds and angles.
+    TorqueTorque,
+}
+
+/// A compliant port shaft between a flange and the first / last gear member (MODEL.md §14.3).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Shaft {
+    /// Torsional stiffness k [N m/rad].
+    /// ```text
+    /// range: (0, ∞)
+    /// ```
+    pub stiffness: f64,
+    /// Torsional damping c [N m s/rad].
+    /// ```text
+    /// range: (0, ∞)
+    /// ```
+    pub damping: f64,
+}
+
+/// The drivetrain ports: the coupling mode and the two port shafts (MODEL.md §14).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Ports {
+    pub coupling: Coupling,
+    /// Between the input flange and I1.
+    pub input_shaft: Shaft,
+    /// Between the carrier and the output flange.
+    pub output_shaft: Shaft,
+    /// Free length L of both port shafts [m]; it sets the flange inertia J_f = ρ L² k / (2G) (half the shaft's
+    /// own inertia, MODEL.md §14.3).
+    /// ```text
+    /// range: (0, 10] m
+    /// ```
+    pub shaft_length: f64,
+}
+
+/// The assumed free length of the port shafts (Table 1 gives none) [m] (MODEL.md §14.3).
+pub const PORT_SHAFT_LENGTH: f64 = 0.1;
+/// The radius of the carrier's output shaft (Table 1 gives none): the largest shaft of Table 1 (II2) [m].
+pub const CARRIER_SHAFT_RADIUS: f64 = 0.015;
+/// The damping ratio of a port shaft on its flange, eq. (36) applied to the shaft (MODEL.md §14.3) [-].
+pub const PORT_SHAFT_DAMPING_RATIO: f64 = 0.07;
+
+impl Material {
+    /// Shear modulus G = E / (2 (1 + ν)) [Pa].
+    pub fn shear_modulus(&self) -> f64 {
+        self.elastic_modulus / (2.0 * (1.0 + self.poisson_ratio))
+    }
+}
+
+impl Shaft {
+    /// A solid shaft of `radius` and `length` of `material`: k = G π r⁴ / (2 L), and c = 2 ζ √(k J_f) with the
+    /// flange inertia J_f of [`Ports::flange_inertia`] and ζ = [`PORT_SHAFT_DAMPING_RATIO`] (MODEL.md §14.3).
+    pub fn solid(radius: f64, length: f64, material: &Material) -> Self {
+        let stiffness =
+            material.shear_modulus() * std::f64::consts::PI * radius.powi(4) / (2.0 * length);
+        let flange = flange_inertia(stiffness, length, material);
+        Shaft {
+            stiffness,
+            damping: 2.0 * PORT_SHAFT_DAMPING_RATIO * (stiffness * flange).sqrt(),
+        }
+    }
+}
+
+/// Half the own inertia ρ J_p L of a solid shaft of stiffness k = G J_p / L: J_f = ρ L² k / (2 G) [kg m²].
+fn flange_inertia(stiffness: f64, length: f64, material: &Material) -> f64 {
+    material.density * length * length * stiffness / (2.0 * material.shear_modulus())
+}
+
+impl Default for Ports {
+    /// Table 1 as solid steel shafts: the I1 shaft (r = 5 mm) at the input, the assumed carrier shaft
+    /// ([`CARRIER_SHAFT_RADIUS`]) at the output, both [`PORT_SHAFT_LENGTH`] long.
+    fn default() -> Self {
+        let material = Material::default();
+        let radius_in = Gears::default().i1.bore_radius;
+        Ports {
+            coupling: Coupling::Prescribed,
+            input_shaft: Shaft::solid(radius_in, PORT_SHAFT_LENGTH, &material),
+            output_shaft: Shaft::solid(CARRIER_SHAFT_RADIUS, PORT_SHAFT_LENGTH, &material),
+            shaft_length: PORT_SHAFT_LENGTH,
+        }
+    }
+}
+
+impl Ports {
+    /// Every port parameter finite and > 0 (the length at most 10 m).
+    pub fn validate(&self) -> Result<(), ParamError> {
+        positive("input_shaft.stiffness", self.input_shaft.stiffness)?;
+        positive("input_shaft.damping", self.input_shaft.damping)?;
+        positive("output_shaft.stiffness", self.output_shaft.stiffness)?;
+        positive("output_shaft.damping", self.output_shaft.damping)?;
+        check_range("shaft_length", self.shaft_length, 0.0, true, 10.0, false)
+    }
+
+    /// The flange inertias [input, output] of `material` [kg m²].
+    pub fn flange_inertia(&self, material: &Material) -> [f64; 2] {
+        [self.input_shaft, self.output_shaft]
+            .map(|s| flange_inertia(s.stiffness, self.shaft_length, material))
+    }
+}

@@ -42,6 +42,20 @@ pub fn dead_zone(u: f64, beta: f64) -> f64 {
     }
 }
 
+/// The phase-dependent terms of the right-hand side at one stage-I phase (see [`GearTrainModel::mesh_terms`]).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct MeshTerms {
+    /// Stiffness k_j [N/m] of I, II, s–p, r–p.
+    pub k: [f64; 4],
+    pub friction: FrictionProducts,
+    pub forcing: Forcing,
+    /// λ_I μ_I L_I1 / r_bI1 [-] (the I1 arm of eq. (24)).
+    pub arm_i1: f64,
+    /// sin 2πφ_j and cos 2πφ_j of the four meshes.
+    pub sin: [f64; 4],
+    pub cos: [f64; 4],
+}
+
 /// Constants of the dimensionless equations, computed once per parameter set.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct ModelConstants {
@@ -165,12 +179,13 @@ impl<const S: usize> GearTrainModel<S> {
                 0.0
             };
             match j {
-                // q1 (own mesh, stage I), q2 = L_I2 / r_bI2.
+                // q1 (own mesh, stage I), q2 = L_I2 / r_bI2, and L_I1 / r_bI1 for the I1 torque of the ports
+                // model (MODEL.md §14.2; unused by eqs (44)–(47)).
                 0 => [
                     stiff,
                     lm * (jn.i1 * s.arm_driven * r.i2 + jn.i2_ii1 * s.arm_driver * r.i1) / den_q1,
                     lm * s.arm_driven / r.i2,
-                    0.0,
+                    lm * s.arm_driver / r.i1,
                 ],
                 // q3 = L_II1 / r_bII1, q4 (own mesh, stage II, J'' consistently), q6 = L_II2 / r_bII2.
                 1 => [
@@ -308,6 +323,14 @@ impl<const S: usize> GearTrainModel<S> {
         phi: f64,
         limit: Limit,
     ) -> ([f64; 4], FrictionProducts, Forcing) {
+        let t = self.mesh_terms(phi, &self.inputs, limit);
+        (t.k, t.friction, t.forcing)
+    }
+
+    /// [`Self::mesh_state`] at explicit inputs (Ω for the transmission error, the torques for the forcing), with
+    /// the I1 friction arm and the phase cosines the ports model needs (MODEL.md §14.2).
+    #[inline(always)]
+    pub(crate) fn mesh_terms(&self, phi: f64, inputs: &Inputs, limit: Limit) -> MeshTerms {
         let c = &self.constants;
         let ph = self.mesh_phases(phi);
         let col = [
@@ -330,14 +353,14 @@ impl<const S: usize> GearTrainModel<S> {
         let cos = [c0, c1, c2, c3];
         let mut k = [0.0; 4];
         let mut te = [0.0; 4];
-        let omega = self.inputs.omega;
+        let omega = inputs.omega;
         for j in 0..4 {
             let harmonic = cos[j] * c.k_phase_cos[j] - sin[j] * c.k_phase_sin[j];
             k[j] = c.k_avg[j] + c.k_amp[j] * harmonic + col[j][0];
             let w = omega * c.ratio[j];
             te[j] = c.te[j] * w * w * sin[j];
         }
-        let fr = FrictionProducts {
+        let friction = FrictionProducts {
             q1: col[0][1],
             q2: col[0][2],
             q3: col[1][1],
@@ -350,11 +373,18 @@ impl<const S: usize> GearTrainModel<S> {
             tan_rp: col[3][2],
         };
         let forcing = Forcing {
-            input: c.input_per_torque * self.inputs.input_torque,
-            output: c.output_per_torque * self.inputs.output_torque,
+            input: c.input_per_torque * inputs.input_torque,
+            output: c.output_per_torque * inputs.output_torque,
             te,
         };
-        (k, fr, forcing)
+        MeshTerms {
+            k,
+            friction,
+            forcing,
+            arm_i1: col[0][3],
+            sin,
+            cos,
+        }
     }
 
     /// Mesh index (I, II, s–p, r–p) of relative coordinate `i`.
@@ -370,7 +400,7 @@ impl<const S: usize> GearTrainModel<S> {
 
     /// Force groups G(j) = (c_j/ω_e) u̇_j + (k_j/ω_e²) f(u_j) [kg] of every coordinate.
     #[inline(always)]
-    fn force_groups(&self, y: &SVector<f64, S>, k: &[f64; 4], g: &mut [f64]) {
+    pub(crate) fn force_groups(&self, y: &SVector<f64, S>, k: &[f64; 4], g: &mut [f64]) {
         let c = &self.constants;
         let inv_we2 = c.inv_omega_e_sq;
         let m = Self::COORDS;
@@ -401,17 +431,21 @@ impl<const S: usize> GearTrainModel<S> {
         dy[Self::PHASE] = self.inputs.omega / TAU;
     }
 
-    /// The force groups G(j) [kg] and the accelerations ü_j [-] at state `y` (for outputs).
-    pub(crate) fn groups_and_accelerations(&self, y: &SVector<f64, S>) -> (Vec<f64>, Vec<f64>) {
+    /// The force groups G(j) [kg] and the accelerations ü_j [-] at state `y` and `inputs` (for outputs).
+    pub(crate) fn groups_and_accelerations_with(
+        &self,
+        y: &SVector<f64, S>,
+        inputs: &Inputs,
+    ) -> (Vec<f64>, Vec<f64>) {
         let m = Self::COORDS;
-        let (k, fr, forcing) = self.mesh_state(y[Self::PHASE], Limit::Plain);
+        let t = self.mesh_terms(y[Self::PHASE], inputs, Limit::Plain);
         let mut g = vec![0.0; m];
-        self.force_groups(y, &k, &mut g);
+        self.force_groups(y, &t.k, &mut g);
         let mut acc = vec![0.0; m];
         accelerations(
             &self.constants.inv,
-            &fr,
-            &forcing,
+            &t.friction,
+            &t.forcing,
             self.constants.consistent_carrier,
             &g,
             &mut acc,
@@ -450,11 +484,28 @@ impl<const S: usize> System<S> for GearTrainModel<S> {
     /// The next mesh-phase kink (contact-zone change, pitch point, pair entry) of any mesh whose tabulated
     /// columns are not all zero. None at standstill.
     fn next_boundary(&self, t: f64, y: &SVector<f64, S>) -> Option<f64> {
-        let omega = self.inputs.omega;
+        self.next_kink(t, y[Self::PHASE], self.inputs.omega)
+    }
+
+    /// Backlash kinks: u_j − β_j and u_j + β_j of every coordinate.
+    fn n_events(&self) -> usize {
+        2 * Self::COORDS
+    }
+
+    fn events(&self, _t: f64, y: &SVector<f64, S>, g: &mut [f64]) {
+        self.backlash_events(y.as_slice(), g)
+    }
+}
+
+impl<const S: usize> GearTrainModel<S> {
+    /// The time of the next mesh-phase kink (contact-zone change, pitch point, pair entry) of any mesh whose
+    /// tabulated columns are not all zero, from stage-I phase `phi` at speed Ω_I = `omega`. None at standstill.
+    #[inline]
+    pub(crate) fn next_kink(&self, t: f64, phi: f64, omega: f64) -> Option<f64> {
         if !(omega > 0.0) {
             return None;
         }
-        let ph = self.mesh_phases(y[Self::PHASE]);
+        let ph = self.mesh_phases(phi);
         let mut best_dphi = f64::INFINITY;
         for j in 0..4 {
             let kinks = &self.kinks[j];
@@ -475,12 +526,9 @@ impl<const S: usize> System<S> for GearTrainModel<S> {
         best_dphi.is_finite().then(|| t + best_dphi * TAU / omega)
     }
 
-    /// Backlash kinks: u_j − β_j and u_j + β_j of every coordinate.
-    fn n_events(&self) -> usize {
-        2 * Self::COORDS
-    }
-
-    fn events(&self, _t: f64, y: &SVector<f64, S>, g: &mut [f64]) {
+    /// The backlash event functions u_j ∓ β_j of the relative coordinates at the start of `y`.
+    #[inline]
+    pub(crate) fn backlash_events(&self, y: &[f64], g: &mut [f64]) {
         for i in 0..Self::COORDS {
             let beta = self.constants.beta[Self::mesh_of(i)];
             g[2 * i] = y[i] - beta;

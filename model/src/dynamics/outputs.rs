@@ -3,7 +3,7 @@
 use nalgebra::SVector;
 use serde::Serialize;
 
-use super::model::{GearTrainModel, dead_zone};
+use super::model::{GearTrainModel, Inputs, dead_zone};
 
 /// Contact state of a mesh from the backlash dead zone, eq. (37).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -81,6 +81,12 @@ pub struct Outputs {
 impl<const S: usize> GearTrainModel<S> {
     /// The outputs at time `tau` and state `y`.
     pub fn outputs(&self, tau: f64, y: &SVector<f64, S>) -> Outputs {
+        self.outputs_with(tau, y, self.inputs())
+    }
+
+    /// The outputs at explicit inputs (Ω and the torques on I1 and the carrier; the ports model passes its
+    /// integrated speed and its shaft torques, MODEL.md §14.2).
+    pub fn outputs_with(&self, tau: f64, y: &SVector<f64, S>, inputs: &Inputs) -> Outputs {
         let c = self.constants();
         let m = Self::COORDS;
         let n = Self::PLANETS;
@@ -88,7 +94,7 @@ impl<const S: usize> GearTrainModel<S> {
         let we = c.omega_e;
         let phi = y[Self::PHASE];
         let k = self.stiffness_at(phi);
-        let (g, acc) = self.groups_and_accelerations(y);
+        let (g, acc) = self.groups_and_accelerations_with(y, inputs);
         let tables = self.tables();
         let phases = self.mesh_phases(phi);
         let samples: [crate::tables::MeshSample; 4] =
@@ -125,7 +131,6 @@ impl<const S: usize> GearTrainModel<S> {
         // Eqs (24)–(29) with F_f L = λ μ F L from the tables.
         let d = &tables.derived;
         let (r, jn) = (&d.base_radius, &d.inertia);
-        let inputs = self.inputs();
         let lm = |j: usize| samples[j].lambda * samples[j].mu;
         let (f_i, f_ii) = (meshes[0].force, meshes[1].force);
         let i1 = (inputs.input_torque - r.i1 * f_i + samples[0].arm_driver * lm(0) * f_i) / jn.i1;

@@ -22,7 +22,7 @@ use super::model::{DEFAULT_DIVERGENCE_BOUND, GearTrainModel, Inputs};
 use super::outputs::Outputs;
 use super::static_solution::StaticSolution;
 use crate::params::GearTrainParams;
-use crate::solver::{Advance, DenseStep, DormandPrince, SolverParams, Stats, StepObserver};
+use crate::solver::{Advance, DenseStep, DormandPrince, SolverParams, Stats, StepObserver, System};
 use crate::tables::{TrainTables, build_tables};
 
 /// Relative (to the sample spacing) distance within which a grid time counts as the interval's end point in
@@ -172,25 +172,14 @@ impl<const S: usize> Simulator<S> {
         tau_end: f64,
         observer: &mut O,
     ) -> Result<(), DynamicsError> {
-        let bound = self.divergence_bound;
-        let mut diverged: Option<f64> = None;
-        let mut guard = |step: &DenseStep<S>, y: &SVector<f64, S>| {
-            let norm = GearTrainModel::<S>::displacement_norm(y);
-            if norm > bound {
-                diverged = Some(norm);
-                return ControlFlow::Break(());
-            }
-            observer.on_step(step, y)
-        };
-        let outcome = self.solver.advance_to(&self.model, tau_end, &mut guard)?;
-        if let (Advance::Stopped { t }, Some(value)) = (outcome, diverged) {
-            return Err(DynamicsError::Diverged {
-                tau: t,
-                value,
-                bound,
-            });
-        }
-        Ok(())
+        advance_guarded(
+            &mut self.solver,
+            &self.model,
+            tau_end,
+            self.divergence_bound,
+            GearTrainModel::<S>::displacement_norm,
+            observer,
+        )
     }
 
     /// Integrates to exactly `tau_end` and calls `sample(τ_k, y(τ_k))` at every τ_k = origin + k·spacing with
@@ -253,4 +242,34 @@ impl<const S: usize> Simulator<S> {
         self.divergence_bound = state.divergence_bound;
         Ok(())
     }
+}
+
+/// Integrates `system` to exactly `tau_end`, stopping with [`DynamicsError::Diverged`] after the first accepted step
+/// whose `norm` exceeds `bound` (the solver then stays where it stopped).
+pub(crate) fn advance_guarded<const N: usize, Y: System<N>, O: StepObserver<N> + ?Sized>(
+    solver: &mut DormandPrince<N>,
+    system: &Y,
+    tau_end: f64,
+    bound: f64,
+    norm: impl Fn(&SVector<f64, N>) -> f64,
+    observer: &mut O,
+) -> Result<(), DynamicsError> {
+    let mut diverged: Option<f64> = None;
+    let mut guard = |step: &DenseStep<N>, y: &SVector<f64, N>| {
+        let value = norm(y);
+        if value > bound {
+            diverged = Some(value);
+            return ControlFlow::Break(());
+        }
+        observer.on_step(step, y)
+    };
+    let outcome = solver.advance_to(system, tau_end, &mut guard)?;
+    if let (Advance::Stopped { t }, Some(value)) = (outcome, diverged) {
+        return Err(DynamicsError::Diverged {
+            tau: t,
+            value,
+            bound,
+        });
+    }
+    Ok(())
 }

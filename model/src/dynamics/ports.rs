@@ -1,0 +1,561 @@
+//! The gearbox as a drivetrain component (MODEL.md §14): the paper's relative coordinates (44)–(47) plus the
+//! rigid-body rotation of the train and a compliant shaft (spring + damper) at each port, for the coupling modes
+//! `speed_torque` and `torque_torque` (the `prescribed` mode is [`super::GearTrainModel`] unchanged).
+//!
+//! State (26 values, dimensionless time τ = ω_e t; [`PortsModel::STATE`]):
+//! `y = [u (10), u' (10), φ_I, Ω_I, δ_in, w_fi, δ_out, w_fo]` with the relative coordinates of the paper, the stage-I
+//! mesh phase φ_I [cycles], the actual stage-I excitation frequency Ω_I = z_I1 θ'_I1 (θ' = dθ/dτ), the input shaft
+//! twist δ_in = θ_fi − θ_I1 [rad], the input flange speed w_fi = θ'_fi (`torque_torque` only), the output shaft twist
+//! δ_out = θ_c − θ_fo [rad] and the output flange speed w_fo = θ'_fo.
+//!
+//! The mesh stiffness, friction and transmission-error terms are those of the prescribed model
+//! ([`super::GearTrainModel::mesh_terms`]), evaluated at the integrated phase and speed: the excitation frequency is
+//! the actual one, the friction direction follows the sign of the rotation, and the transmission error carries the
+//! term of the angular acceleration (MODEL.md §14.2).
+
+use std::f64::consts::TAU;
+use std::sync::Arc;
+
+use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
+
+use super::coupling::{FrictionProducts, accelerations};
+use super::error::DynamicsError;
+use super::lookup::Limit;
+use super::model::{FourPlanetModel, Inputs, MeshTerms, dead_zone};
+use super::outputs::Outputs;
+use super::simulator::advance_guarded;
+use crate::params::{Coupling, GearTrainParams, Ports};
+use crate::solver::{DormandPrince, Side, SolverParams, StepObserver, System};
+use crate::tables::TrainTables;
+use crate::tables::derived::{BaseRadii, Inertias};
+
+/// Relative coordinates of the four-planet train.
+const M: usize = FourPlanetModel::COORDS;
+const PHASE: usize = FourPlanetModel::PHASE;
+const OMEGA: usize = PHASE + 1;
+const TWIST_IN: usize = PHASE + 2;
+const FLANGE_IN: usize = PHASE + 3;
+const TWIST_OUT: usize = PHASE + 4;
+const FLANGE_OUT: usize = PHASE + 5;
+
+/// The flange inputs held over a step.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PortInputs {
+    /// Input flange speed [rad/s] (`speed_torque`).
+    pub input_speed: f64,
+    /// Torque on the input flange [N m] (`torque_torque`).
+    pub input_torque: f64,
+    /// Load torque on the output flange [N m] (both modes).
+    pub output_torque: f64,
+}
+
+/// Angle, speed and transmitted torque of both flanges, SI. Signs: power into the gearbox at the input flange
+/// (torque × speed) and power out of it at the output flange are positive (MODEL.md §14.4).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct Flanges {
+    /// θ_fi [rad], θ̇_fi [rad/s], shaft torque k_in δ_in + c_in δ̇_in [N m].
+    pub input_angle: f64,
+    pub input_speed: f64,
+    pub input_torque: f64,
+    /// θ_fo [rad], θ̇_fo [rad/s], shaft torque k_out δ_out + c_out δ̇_out [N m].
+    pub output_angle: f64,
+    pub output_speed: f64,
+    pub output_torque: f64,
+}
+
+/// Body speeds θ' (per unit τ) and the shaft torques at one state.
+#[derive(Clone, Copy, Debug)]
+struct Kinematics {
+    i1: f64,
+    i2: f64,
+    sun: f64,
+    carrier: f64,
+    flange_in: f64,
+    torque_in: f64,
+    torque_out: f64,
+}
+
+/// The train with its two port shafts, as an ODE (see the module documentation).
+#[derive(Clone, Debug)]
+pub struct PortsModel {
+    train: FourPlanetModel,
+    coupling: Coupling,
+    ports: Ports,
+    /// [input, output] flange inertia [kg m²].
+    flange_inertia: [f64; 2],
+    radius: BaseRadii,
+    inertia: Inertias,
+    /// Teeth of I1.
+    z_i1: f64,
+    inputs: PortInputs,
+}
+
+impl PortsModel {
+    /// State dimension.
+    pub const STATE: usize = FLANGE_OUT + 1;
+
+    /// The model of `params` with `ports` (a coupled mode: `speed_torque` or `torque_torque`).
+    pub fn new(
+        params: &GearTrainParams,
+        tables: Arc<TrainTables>,
+        ports: Ports,
+    ) -> Result<Self, DynamicsError> {
+        ports.validate()?;
+        if ports.coupling == Coupling::Prescribed {
+            return Err(DynamicsError::Input {
+                name: "coupling",
+                value: 0.0,
+                allowed: "speed_torque or torque_torque (prescribed is GearTrainModel)",
+            });
+        }
+        let train = FourPlanetModel::new(params, tables)?;
+        let d = &train.tables().derived;
+        let (radius, inertia) = (d.base_radius, d.inertia);
+        Ok(PortsModel {
+            coupling: ports.coupling,
+            ports,
+            flange_inertia: ports.flange_inertia(&params.material),
+            radius,
+            inertia,
+            z_i1: f64::from(params.gears.i1.teeth),
+            inputs: PortInputs {
+                input_speed: 0.0,
+                input_torque: d.input_torque,
+                output_torque: d.output_torque,
+            },
+            train,
+        })
+    }
+
+    /// The paper's train inside (constants, tables, outputs).
+    pub fn train(&self) -> &FourPlanetModel {
+        &self.train
+    }
+    pub fn coupling(&self) -> Coupling {
+        self.coupling
+    }
+    pub fn ports(&self) -> &Ports {
+        &self.ports
+    }
+    pub fn inputs(&self) -> &PortInputs {
+        &self.inputs
+    }
+    /// [input, output] flange inertia [kg m²].
+    pub fn flange_inertia(&self) -> [f64; 2] {
+        self.flange_inertia
+    }
+
+    /// The kinematic ratio θ̇_I1 / θ̇_c = (r_bI2 / r_bI1)(r_bII2 / r_bII1)(2 r_bc / r_bs) [-].
+    pub fn kinematic_ratio(&self) -> f64 {
+        let r = &self.radius;
+        (r.i2 / r.i1) * (r.ii2 / r.ii1) * (2.0 * r.carrier / r.sun)
+    }
+
+    /// Sets the flange inputs (finite; the speed is read in `speed_torque`, the input torque in `torque_torque`).
+    pub fn set_inputs(&mut self, inputs: PortInputs) -> Result<(), DynamicsError> {
+        for (name, value) in [
+            ("input_speed", inputs.input_speed),
+            ("input_torque", inputs.input_torque),
+            ("output_torque", inputs.output_torque),
+        ] {
+            if !value.is_finite() {
+                return Err(DynamicsError::Input {
+                    name,
+                    value,
+                    allowed: "finite",
+                });
+            }
+        }
+        self.inputs = inputs;
+        Ok(())
+    }
+
+    /// The start state at input speed `speed` [rad/s]: the train rotating rigidly at the kinematic ratio with the
+    /// static mesh deflections and shaft twists of the load, the input shaft carrying T_out / i (MODEL.md §14.5).
+    pub fn initial_state(&mut self, speed: f64) -> Result<SVector<f64, 26>, DynamicsError> {
+        let we = self.train.constants().omega_e;
+        let ratio = self.kinematic_ratio();
+        let load = self.inputs.output_torque;
+        let omega = self.z_i1 * speed / we;
+        self.train.set_inputs(Inputs {
+            omega: omega.abs(),
+            input_torque: load / ratio,
+            output_torque: load,
+        })?;
+        let start = self.train.static_solution()?;
+        let mut y = SVector::<f64, 26>::zeros();
+        y.fixed_rows_mut::<21>(0).copy_from(&start.state);
+        y[OMEGA] = omega;
+        y[TWIST_IN] = load / ratio / self.ports.input_shaft.stiffness;
+        y[FLANGE_IN] = speed / we;
+        y[TWIST_OUT] = load / self.ports.output_shaft.stiffness;
+        y[FLANGE_OUT] = speed / ratio / we;
+        Ok(y)
+    }
+
+    /// The sign of the sliding at every mesh: the tables' λ holds for forward rotation (MODEL.md §14.2).
+    #[inline]
+    fn sliding_sign(omega: f64) -> f64 {
+        if omega > 0.0 {
+            1.0
+        } else if omega < 0.0 {
+            -1.0
+        } else {
+            0.0
+        }
+    }
+
+    /// The mesh terms at the integrated phase and speed, torques still zero (they depend on the kinematics).
+    #[inline(always)]
+    fn terms(&self, y: &SVector<f64, 26>, limit: Limit) -> MeshTerms {
+        let omega = y[OMEGA];
+        let at = Inputs {
+            omega,
+            input_torque: 0.0,
+            output_torque: 0.0,
+        };
+        let mut t = self.train.mesh_terms(y[PHASE], &at, limit);
+        let s = Self::sliding_sign(omega);
+        let f = &mut t.friction;
+        *f = FrictionProducts {
+            q1: s * f.q1,
+            q2: s * f.q2,
+            q3: s * f.q3,
+            q4: s * f.q4,
+            q5: s * f.q5,
+            q6: s * f.q6,
+            q7: s * f.q7,
+            q8: s * f.q8,
+            tan_sp: s * f.tan_sp,
+            tan_rp: s * f.tan_rp,
+        };
+        t.arm_i1 *= s;
+        t
+    }
+
+    /// dx/dτ of the transmission error of mesh j divided by p: (e_j/p) Ω_j cos 2πφ_j.
+    #[inline(always)]
+    fn te_rate(&self, t: &MeshTerms, omega: f64, j: usize) -> f64 {
+        let c = self.train.constants();
+        c.te[j] * c.ratio[j] * omega * t.cos[j]
+    }
+
+    /// Body speeds from the relative velocities and θ'_I1 = Ω_I / z_I1 (eqs (31)–(34) differentiated; the carrier
+    /// from the mean over the planets), and the two shaft torques.
+    #[inline(always)]
+    fn kinematics(&self, y: &SVector<f64, 26>, t: &MeshTerms) -> Kinematics {
+        let c = self.train.constants();
+        let (p, we, r) = (c.length_scale, c.omega_e, &self.radius);
+        let n = FourPlanetModel::PLANETS;
+        let omega = y[OMEGA];
+        let i1 = omega / self.z_i1;
+        let i2 = (r.i1 * i1 - p * (y[M] + self.te_rate(t, omega, 0))) / r.i2;
+        let sun = (r.ii1 * i2 - p * (y[M + 1] + self.te_rate(t, omega, 1))) / r.ii2;
+        let planets: f64 = (0..n).map(|k| y[M + 2 + k] + y[M + 2 + n + k]).sum::<f64>() / n as f64;
+        let te_planetary = self.te_rate(t, omega, 2) + self.te_rate(t, omega, 3);
+        let carrier = (r.sun * sun - p * (planets + te_planetary)) / (2.0 * r.carrier);
+        let flange_in = match self.coupling {
+            Coupling::SpeedTorque => self.inputs.input_speed / we,
+            _ => y[FLANGE_IN],
+        };
+        let (si, so) = (&self.ports.input_shaft, &self.ports.output_shaft);
+        Kinematics {
+            i1,
+            i2,
+            sun,
+            carrier,
+            flange_in,
+            torque_in: si.stiffness * y[TWIST_IN] + si.damping * we * (flange_in - i1),
+            torque_out: so.stiffness * y[TWIST_OUT] + so.damping * we * (carrier - y[FLANGE_OUT]),
+        }
+    }
+
+    fn rhs_with(&self, y: &SVector<f64, 26>, dy: &mut SVector<f64, 26>, limit: Limit) {
+        let c = self.train.constants();
+        let we2 = c.omega_e * c.omega_e;
+        let mut t = self.terms(y, limit);
+        let v = self.kinematics(y, &t);
+        t.forcing.input = c.input_per_torque * v.torque_in;
+        t.forcing.output = c.output_per_torque * v.torque_out;
+        let y21: SVector<f64, 21> = y.fixed_rows::<21>(0).into_owned();
+        let mut g = [0.0; M];
+        self.train.force_groups(&y21, &t.k, &mut g);
+        // Eq. (24) with the input shaft torque: θ''_I1 = (τ_in − r_bI1 F_I (1 − λμ L_I1 / r_bI1)) / (J_I1 ω_e²).
+        let f_i = c.length_scale * we2 * g[0];
+        let i1_acc =
+            (v.torque_in - self.radius.i1 * f_i * (1.0 - t.arm_i1)) / (self.inertia.i1 * we2);
+        let omega_rate = self.z_i1 * i1_acc;
+        let mut acc = [0.0; M];
+        accelerations(
+            &c.inv,
+            &t.friction,
+            &t.forcing,
+            c.consistent_carrier,
+            &g,
+            &mut acc,
+        );
+        for i in 0..M {
+            let j = FourPlanetModel::mesh_of(i);
+            // −e''/p = (e/p)(Ω_j² sin − Ω'_j cos): the Ω_j² part is in the forcing, the Ω' part is added here.
+            acc[i] -= c.te[j] * c.ratio[j] * omega_rate * t.cos[j];
+            dy[i] = y[M + i];
+            dy[M + i] = acc[i];
+        }
+        dy[PHASE] = y[OMEGA] / TAU;
+        dy[OMEGA] = omega_rate;
+        dy[TWIST_IN] = v.flange_in - v.i1;
+        dy[FLANGE_IN] = match self.coupling {
+            Coupling::SpeedTorque => 0.0,
+            _ => (self.inputs.input_torque - v.torque_in) / (self.flange_inertia[0] * we2),
+        };
+        dy[TWIST_OUT] = v.carrier - y[FLANGE_OUT];
+        dy[FLANGE_OUT] =
+            (v.torque_out - self.inputs.output_torque) / (self.flange_inertia[1] * we2);
+    }
+
+    /// Absolute angles [rad] of I1 and the carrier: θ_I1 = 2π φ_I / z_I1 (φ_I = 0 at θ_I1 = 0) and eqs (31)–(34).
+    fn angles(&self, y: &SVector<f64, 26>, t: &MeshTerms) -> (f64, f64) {
+        let c = self.train.constants();
+        let (p, r) = (c.length_scale, &self.radius);
+        let n = FourPlanetModel::PLANETS;
+        let e = |j: usize| c.te[j] * t.sin[j];
+        let i1 = TAU * y[PHASE] / self.z_i1;
+        let i2 = (r.i1 * i1 - p * (y[0] + e(0))) / r.i2;
+        let sun = (r.ii1 * i2 - p * (y[1] + e(1))) / r.ii2;
+        let planets: f64 = (0..n).map(|k| y[2 + k] + y[2 + n + k]).sum::<f64>() / n as f64;
+        let carrier = (r.sun * sun - p * (planets + e(2) + e(3))) / (2.0 * r.carrier);
+        (i1, carrier)
+    }
+
+    /// The flange quantities at state `y` (SI).
+    pub fn flanges(&self, y: &SVector<f64, 26>) -> Flanges {
+        let t = self.terms(y, Limit::Plain);
+        let v = self.kinematics(y, &t);
+        let (i1, carrier) = self.angles(y, &t);
+        let we = self.train.constants().omega_e;
+        Flanges {
+            input_angle: i1 + y[TWIST_IN],
+            input_speed: we * v.flange_in,
+            input_torque: v.torque_in,
+            output_angle: carrier - y[TWIST_OUT],
+            output_speed: we * y[FLANGE_OUT],
+            output_torque: v.torque_out,
+        }
+    }
+
+    /// The outputs of the train (meshes, body accelerations with the shaft torques on I1 and the carrier) and of
+    /// the flanges at time `tau` and state `y`.
+    pub fn outputs(&self, tau: f64, y: &SVector<f64, 26>) -> (Outputs, Flanges) {
+        let flanges = self.flanges(y);
+        let y21: SVector<f64, 21> = y.fixed_rows::<21>(0).into_owned();
+        let at = Inputs {
+            omega: y[OMEGA],
+            input_torque: flanges.input_torque,
+            output_torque: flanges.output_torque,
+        };
+        (self.train.outputs_with(tau, &y21, &at), flanges)
+    }
+
+    /// Power into the gearbox at the input flange and out of it at the output flange [W]: the flange torque
+    /// applied from outside (the shaft torque for a speed input, T_in for a torque input; T_out at the output)
+    /// times the flange speed.
+    pub fn port_power(&self, y: &SVector<f64, 26>) -> (f64, f64) {
+        let f = self.flanges(y);
+        let input = match self.coupling {
+            Coupling::SpeedTorque => f.input_torque * f.input_speed,
+            _ => self.inputs.input_torque * f.input_speed,
+        };
+        (input, self.inputs.output_torque * f.output_speed)
+    }
+
+    /// Kinetic energy of every body and flange plus the elastic energy of the meshes (½ k_j f(x_j)²) and of the
+    /// two shafts [J] (MODEL.md §14.6).
+    pub fn stored_energy(&self, y: &SVector<f64, 26>) -> f64 {
+        let c = self.train.constants();
+        let (p, we, r, j) = (c.length_scale, c.omega_e, &self.radius, &self.inertia);
+        let n = FourPlanetModel::PLANETS;
+        let t = self.terms(y, Limit::Plain);
+        let v = self.kinematics(y, &t);
+        let omega = y[OMEGA];
+        let mut kinetic = j.i1 * v.i1 * v.i1
+            + j.i2_ii1 * v.i2 * v.i2
+            + j.ii2_sun * v.sun * v.sun
+            + j.carrier * v.carrier * v.carrier
+            + self.flange_inertia[1] * y[FLANGE_OUT] * y[FLANGE_OUT];
+        if self.coupling == Coupling::TorqueTorque {
+            kinetic += self.flange_inertia[0] * y[FLANGE_IN] * y[FLANGE_IN];
+        }
+        for k in 0..n {
+            // θ_pn = (x_rpn + r_bc θ_c + e_rp) / r_bp.
+            let planet = (p * (y[M + 2 + n + k] + self.te_rate(&t, omega, 3))
+                + r.carrier * v.carrier)
+                / r.planet;
+            kinetic += j.planet * planet * planet;
+        }
+        let mut elastic = 0.0;
+        for i in 0..M {
+            let mesh = FourPlanetModel::mesh_of(i);
+            let f = p * dead_zone(y[i], c.beta[mesh]);
+            elastic += t.k[mesh] * f * f;
+        }
+        let (si, so) = (&self.ports.input_shaft, &self.ports.output_shaft);
+        elastic +=
+            si.stiffness * y[TWIST_IN] * y[TWIST_IN] + so.stiffness * y[TWIST_OUT] * y[TWIST_OUT];
+        0.5 * (kinetic * we * we + elastic)
+    }
+
+    /// Largest |u_j|, or infinity if any state component is not finite (the divergence guard).
+    pub fn displacement_norm(y: &SVector<f64, 26>) -> f64 {
+        if y.iter().any(|v| !v.is_finite()) {
+            return f64::INFINITY;
+        }
+        (0..M).map(|i| y[i].abs()).fold(0.0, f64::max)
+    }
+}
+
+impl System<26> for PortsModel {
+    #[inline]
+    fn rhs(&self, _t: f64, y: &SVector<f64, 26>, dy: &mut SVector<f64, 26>) {
+        self.rhs_with(y, dy, Limit::Plain)
+    }
+
+    fn rhs_on_boundary(
+        &self,
+        _t: f64,
+        y: &SVector<f64, 26>,
+        dy: &mut SVector<f64, 26>,
+        side: Side,
+    ) {
+        let limit = match side {
+            Side::Before => Limit::Left,
+            Side::After => Limit::Right,
+        };
+        self.rhs_with(y, dy, limit)
+    }
+
+    /// The next mesh-phase kink predicted at the current speed Ω_I (asked again before a step ends on it, so the
+    /// speed's change over the step only shortens the last approach).
+    fn next_boundary(&self, t: f64, y: &SVector<f64, 26>) -> Option<f64> {
+        self.train.next_kink(t, y[PHASE], y[OMEGA])
+    }
+
+    fn n_events(&self) -> usize {
+        2 * M
+    }
+
+    fn events(&self, _t: f64, y: &SVector<f64, 26>, g: &mut [f64]) {
+        self.train.backlash_events(y.as_slice(), g)
+    }
+}
+
+/// The restorable state of a [`PortSimulator`].
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct PortSimulatorState {
+    pub solver: DormandPrince<26>,
+    pub inputs: PortInputs,
+    pub divergence_bound: f64,
+}
+
+/// A running simulation of the ports model (the counterpart of [`super::Simulator`]).
+#[derive(Clone, Debug)]
+pub struct PortSimulator {
+    model: PortsModel,
+    solver: DormandPrince<26>,
+    divergence_bound: f64,
+}
+
+impl PortSimulator {
+    /// A simulation at `inputs`, started from [`PortsModel::initial_state`] at input speed `speed` [rad/s], τ = 0.
+    pub fn new(
+        params: &GearTrainParams,
+        tables: Arc<TrainTables>,
+        ports: Ports,
+        inputs: PortInputs,
+        speed: f64,
+        solver: SolverParams,
+    ) -> Result<Self, DynamicsError> {
+        let mut model = PortsModel::new(params, tables, ports)?;
+        model.set_inputs(inputs)?;
+        let y0 = model.initial_state(speed)?;
+        Ok(PortSimulator {
+            solver: DormandPrince::new(solver, 0.0, y0)?,
+            model,
+            divergence_bound: super::model::DEFAULT_DIVERGENCE_BOUND,
+        })
+    }
+
+    pub fn model(&self) -> &PortsModel {
+        &self.model
+    }
+    pub fn tau(&self) -> f64 {
+        self.solver.t()
+    }
+    pub fn state(&self) -> &SVector<f64, 26> {
+        self.solver.y()
+    }
+    pub fn stats(&self) -> &crate::solver::Stats {
+        self.solver.stats()
+    }
+
+    /// Changes the flange inputs from the current time on.
+    pub fn set_inputs(&mut self, inputs: PortInputs) -> Result<(), DynamicsError> {
+        self.model.set_inputs(inputs)?;
+        self.solver.invalidate_derivative();
+        Ok(())
+    }
+
+    /// Restarts at `tau` from `y`.
+    pub fn reset(&mut self, tau: f64, y: SVector<f64, 26>) -> Result<(), DynamicsError> {
+        if !tau.is_finite() || y.iter().any(|v| !v.is_finite()) {
+            return Err(DynamicsError::Input {
+                name: "state",
+                value: f64::NAN,
+                allowed: "finite τ and y",
+            });
+        }
+        self.solver.reset_state(tau, y);
+        Ok(())
+    }
+
+    /// Integrates to exactly `tau_end`.
+    pub fn advance_to(&mut self, tau_end: f64) -> Result<(), DynamicsError> {
+        self.advance_with(tau_end, &mut crate::solver::NoObserver)
+    }
+
+    /// Integrates to exactly `tau_end`, handing every accepted step to `observer`.
+    pub fn advance_with<O: StepObserver<26> + ?Sized>(
+        &mut self,
+        tau_end: f64,
+        observer: &mut O,
+    ) -> Result<(), DynamicsError> {
+        advance_guarded(
+            &mut self.solver,
+            &self.model,
+            tau_end,
+            self.divergence_bound,
+            PortsModel::displacement_norm,
+            observer,
+        )
+    }
+
+    /// The outputs at the current state.
+    pub fn outputs(&self) -> (Outputs, Flanges) {
+        self.model.outputs(self.tau(), self.state())
+    }
+
+    pub fn snapshot(&self) -> PortSimulatorState {
+        PortSimulatorState {
+            solver: self.solver.clone(),
+            inputs: self.model.inputs,
+            divergence_bound: self.divergence_bound,
+        }
+    }
+
+    pub fn restore(&mut self, state: &PortSimulatorState) -> Result<(), DynamicsError> {
+        self.model.set_inputs(state.inputs)?;
+        self.solver = state.solver.clone();
+        self.divergence_bound = state.divergence_bound;
+        Ok(())
+    }
+}

@@ -1,0 +1,196 @@
+//! The drivetrain ports model (MODEL.md §14): the energy balance with friction, damping and transmission error off,
+//! the mean efficiency with everything on, and the speed ratio against the kinematic ratio.
+
+use std::ops::ControlFlow;
+use std::sync::Arc;
+
+use geartrain::dynamics::{PortInputs, PortSimulator};
+use geartrain::params::{Coupling, FrictionModel, GearTrainParams, Ports};
+use geartrain::solver::{DenseStep, SolverParams};
+use geartrain::tables::build_tables;
+use nalgebra::SVector;
+
+/// The motor speed of the paper's rig: 40 Hz [rad/s] (MODEL.md §2.2).
+const SPEED: f64 = 80.0 * std::f64::consts::PI;
+
+/// Three-point Gauss–Legendre nodes and weights on [−1, 1].
+const GAUSS: [(f64, f64); 3] = [
+    (-0.774_596_669_241_483_4, 5.0 / 9.0),
+    (0.0, 8.0 / 9.0),
+    (0.774_596_669_241_483_4, 5.0 / 9.0),
+];
+
+fn simulator(params: &GearTrainParams, ports: Ports, solver: SolverParams) -> PortSimulator {
+    let tables = build_tables(params).expect("tables");
+    let inputs = PortInputs {
+        input_speed: SPEED,
+        input_torque: params.operating.input_torque,
+        output_torque: params.operating.output_torque,
+    };
+    PortSimulator::new(params, Arc::clone(&tables), ports, inputs, SPEED, solver).expect("model")
+}
+
+/// ∫ f(y(τ)) dt [f's unit × s] over `tau_end` (τ = ω_e t), Gauss–Legendre on every accepted step's interpolant.
+fn integrate(
+    sim: &mut PortSimulator,
+    tau_end: f64,
+    mut integrands: impl FnMut(&SVector<f64, 26>) -> Vec<f64>,
+) -> Vec<f64> {
+    let we = sim.model().train().constants().omega_e;
+    let mut sums: Vec<f64> = Vec::new();
+    let mut observer = |step: &DenseStep<26>, _: &SVector<f64, 26>| {
+        for (x, w) in GAUSS {
+            let y = step.eval(step.t0 + 0.5 * step.h * (1.0 + x));
+            let values = integrands(&y);
+            sums.resize(values.len(), 0.0);
+            for (s, v) in sums.iter_mut().zip(values) {
+                *s += 0.5 * step.h / we * w * v;
+            }
+        }
+        ControlFlow::Continue(())
+    };
+    sim.advance_with(tau_end, &mut observer)
+        .expect("integration");
+    sums
+}
+
+/// With friction, mesh damping and transmission error off and the shaft damping negligible, the work done at the
+/// flanges plus the work of the varying mesh stiffness equals the change of the stored energy:
+/// E(t1) − E(t0) = ∫ (P_in − P_out + ½ Σ k̇_j f_j²) dt (MODEL.md §14.6), over 58 stage-I mesh periods.
+#[test]
+fn energy_balance_without_losses() {
+    let mut params = GearTrainParams::default();
+    params.options.friction = FrictionModel::Off;
+    params.operating.damping_ratio = 0.0;
+    params.operating.te_amplitude = [0.0; 4];
+    let solver = SolverParams {
+        rtol: 1e-10,
+        atol: 1e-13,
+        ..SolverParams::default()
+    };
+    for coupling in [Coupling::SpeedTorque, Coupling::TorqueTorque] {
+        let mut ports = Ports {
+            coupling,
+            ..Ports::default()
+        };
+        ports.input_shaft.damping *= 1e-12;
+        ports.output_shaft.damping *= 1e-12;
+        let mut sim = simulator(&params, ports, solver.clone());
+        let we = sim.model().train().constants().omega_e;
+        let p = sim.model().train().constants().length_scale;
+        let beta = sim.model().train().constants().beta;
+        let e0 = sim.model().stored_energy(sim.state());
+        let t_end = 0.05;
+        let model = sim.model().clone();
+        let sums = integrate(&mut sim, we * t_end, |y| {
+            let (p_in, p_out) = model.port_power(y);
+            // ½ Σ (dk_j/dφ_I)(dφ_I/dt) (p f(u_j))², dk/dφ by a central difference.
+            let (phi, eps) = (y[20], 1e-6);
+            let (k_plus, k_minus) = (
+                model.train().stiffness_at(phi + eps),
+                model.train().stiffness_at(phi - eps),
+            );
+            let phase_rate = y[21] * we / std::f64::consts::TAU;
+            let mut p_k = 0.0;
+            for i in 0..10 {
+                let j = geartrain::dynamics::FourPlanetModel::mesh_of(i);
+                let f = p * geartrain::dynamics::dead_zone(y[i], beta[j]);
+                p_k += 0.5 * (k_plus[j] - k_minus[j]) / (2.0 * eps) * phase_rate * f * f;
+            }
+            vec![p_in, p_out, p_k, p_in.abs()]
+        });
+        let e1 = sim.model().stored_energy(sim.state());
+        let residual = (e1 - e0) - (sums[0] - sums[1] + sums[2]);
+        eprintln!(
+            "{coupling:?}: ΔE = {:.9e} J, ∫P_in = {:.9e} J, ∫P_out = {:.9e} J, ∫P_k = {:.3e} J, residual {:.3e} J \
+             ({:.2e} of ∫|P_in|)",
+            e1 - e0,
+            sums[0],
+            sums[1],
+            sums[2],
+            residual,
+            residual / sums[3]
+        );
+        assert!(sums[3] > 10.0, "the flanges did work: {sums:?}");
+        assert!(
+            residual.abs() <= 1e-6 * sums[3],
+            "{coupling:?}: energy residual {residual:e} J of ∫|P_in| = {} J",
+            sums[3]
+        );
+    }
+}
+
+/// Everything on (Benedict–Kelley friction, mesh damping, transmission error, flash stiffness M1), speed_torque
+/// at the rig's 40 Hz and the paper's 265 N m: the mean efficiency ∫P_out / ∫P_in over 0.05–0.15 s lies in
+/// (0.9, 1), and the flange speed ratio equals the kinematic ratio (within the twist of the lightly damped
+/// train-on-input-shaft mode, ≈ 5e-4 rad over 25 rad of input rotation).
+#[test]
+fn efficiency_and_speed_ratio_with_everything_on() {
+    for carrier in [
+        geartrain::params::CarrierFriction::Paper,
+        geartrain::params::CarrierFriction::Consistent,
+    ] {
+        let mut params = GearTrainParams::default();
+        params.options.carrier_friction = carrier;
+        let ports = Ports {
+            coupling: Coupling::SpeedTorque,
+            ..Ports::default()
+        };
+        let mut sim = simulator(&params, ports, SolverParams::default());
+        let we = sim.model().train().constants().omega_e;
+        sim.advance_to(we * 0.05).expect("run-in");
+        let start = sim.model().flanges(sim.state());
+        let model = sim.model().clone();
+        let sums = integrate(&mut sim, we * 0.15, |y| {
+            let (p_in, p_out) = model.port_power(y);
+            vec![p_in, p_out]
+        });
+        let end = sim.model().flanges(sim.state());
+        let efficiency = sums[1] / sums[0];
+        let ratio = (end.input_angle - start.input_angle) / (end.output_angle - start.output_angle);
+        let kinematic = sim.model().kinematic_ratio();
+        eprintln!(
+            "carrier friction {carrier:?}: mean efficiency {efficiency:.6}, speed ratio {ratio:.9} against the \
+             kinematic {kinematic:.9} (relative {:.2e}); mean input torque {:.4} N m",
+            ratio / kinematic - 1.0,
+            sums[0] / (0.1 * SPEED)
+        );
+        assert!(
+            efficiency > 0.9 && efficiency < 1.0,
+            "efficiency {efficiency}"
+        );
+        assert!(
+            (ratio / kinematic - 1.0).abs() < 2e-4,
+            "speed ratio {ratio} vs {kinematic}"
+        );
+    }
+}
+
+/// The default port shafts are the Table 1 solid steel shafts of MODEL.md §14.3: k = G π r⁴ / (2L) with
+/// G = E / (2(1 + ν)) = 79.23 GPa, L = 0.1 m, r = 5 mm (I1) and 15 mm (carrier), and c = 2 ζ √(k J_f).
+#[test]
+fn default_shafts_follow_the_derivation() {
+    let ports = Ports::default();
+    let g: f64 = 206e9 / 2.6;
+    let k = |r: f64| g * std::f64::consts::PI * r.powi(4) / 0.2;
+    assert!((ports.input_shaft.stiffness / k(0.005) - 1.0).abs() < 1e-14);
+    assert!((ports.output_shaft.stiffness / k(0.015) - 1.0).abs() < 1e-14);
+    // (Numbers of MODEL.md §14.3.)
+    assert!((ports.input_shaft.stiffness - 777.846).abs() < 1e-3);
+    assert!((ports.output_shaft.stiffness - 63005.5).abs() < 0.1);
+    let material = geartrain::params::Material::default();
+    let [jf_in, jf_out] = ports.flange_inertia(&material);
+    // Half of ρ J_p L.
+    let half_own = |r: f64| 0.5 * 7850.0 * std::f64::consts::PI * r.powi(4) / 2.0 * 0.1;
+    assert!((jf_in / half_own(0.005) - 1.0).abs() < 1e-12);
+    assert!((jf_out / half_own(0.015) - 1.0).abs() < 1e-12);
+    assert!((ports.input_shaft.damping / (0.14 * (k(0.005) * jf_in).sqrt()) - 1.0).abs() < 1e-12);
+    assert_eq!(ports.validate(), Ok(()));
+    let mut bad = ports;
+    bad.output_shaft.damping = 0.0;
+    let message = bad.validate().unwrap_err().to_string();
+    assert!(
+        message.contains("output_shaft.damping") && message.contains("(0, inf"),
+        "{message}"
+    );
+}
