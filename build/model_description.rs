@@ -193,6 +193,11 @@ pub struct UnknownList {
 pub struct Unknown {
     #[serde(rename = "@index")]
     pub index: usize,
+    /// Indices of the knowns this unknown depends on (absent = all of them, FMI 2.0 §2.2.8).
+    #[serde(rename = "@dependencies", default)]
+    pub dependencies: Option<String>,
+    #[serde(rename = "@dependenciesKind", default)]
+    pub dependencies_kind: Option<String>,
 }
 
 /// The FMI base type of a variable (Enumeration is read and written through the Integer functions).
@@ -704,6 +709,83 @@ pub fn check(md: &ModelDescription) -> Result<CheckedDescription, Vec<String>> {
             .map(|u| u.index)
             .collect()
     };
+    // `dependencies` (FMI 2.0 §2.2.8): with `dependenciesKind`, of equal length, ascending indices of knowns, legal
+    // kinds. At communication points the knowns are the inputs; at initialisation also the parameters (initial
+    // exact), and there only "dependent" and "constant" are kinds.
+    let mut check_dependencies = |what: &str, list: &Option<UnknownList>, initial: bool| {
+        for u in list.iter().flat_map(|l| &l.unknowns) {
+            let name = by_index.get(&u.index).map_or("?", |v| v.name.as_str());
+            let (deps, kinds) = match (&u.dependencies, &u.dependencies_kind) {
+                (None, None) => continue,
+                (Some(d), Some(k)) => (d, k),
+                _ => {
+                    errors.push(format!(
+                        "<{what}>: \"{name}\" needs both dependencies and dependenciesKind, or neither"
+                    ));
+                    continue;
+                }
+            };
+            let indices: Vec<Result<usize, _>> = deps.split_whitespace().map(str::parse).collect();
+            let kinds: Vec<&str> = kinds.split_whitespace().collect();
+            if indices.len() != kinds.len() {
+                errors.push(format!(
+                    "<{what}>: \"{name}\" has {} dependencies but {} dependenciesKind",
+                    indices.len(),
+                    kinds.len()
+                ));
+            }
+            let mut previous = 0;
+            for index in indices {
+                let Ok(index) = index else {
+                    errors.push(format!(
+                        "<{what}>: \"{name}\": dependencies must be indices"
+                    ));
+                    continue;
+                };
+                if index <= previous {
+                    errors.push(format!(
+                        "<{what}>: \"{name}\": dependencies must be ascending"
+                    ));
+                }
+                previous = index;
+                match by_index.get(&index) {
+                    None => errors.push(format!(
+                        "<{what}>: \"{name}\" depends on index {index}, which is not a variable"
+                    )),
+                    Some(k) => {
+                        let known = k.causality == "input"
+                            || (initial
+                                && k.causality == "parameter"
+                                && k.initial.as_deref() == Some("exact"));
+                        if !known {
+                            errors.push(format!(
+                                "<{what}>: \"{name}\" depends on \"{}\", which is not a known here (causality=\"{}\")",
+                                k.name, k.causality
+                            ));
+                        }
+                    }
+                }
+            }
+            let legal: &[&str] = if initial {
+                &["dependent", "constant"]
+            } else {
+                &["dependent", "constant", "fixed", "tunable", "discrete"]
+            };
+            for kind in kinds {
+                if !legal.contains(&kind) {
+                    errors.push(format!(
+                        "<{what}>: \"{name}\": dependenciesKind \"{kind}\" is not one of {legal:?}"
+                    ));
+                }
+            }
+        }
+    };
+    check_dependencies("Outputs", &md.model_structure.outputs, false);
+    check_dependencies(
+        "InitialUnknowns",
+        &md.model_structure.initial_unknowns,
+        true,
+    );
     let mut check_list = |what: &str, listed: Vec<usize>, expected: &BTreeSet<usize>| {
         let mut seen = BTreeSet::new();
         for &i in &listed {

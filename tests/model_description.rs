@@ -277,7 +277,7 @@ fn checker_enforces_the_model_structure() {
     let text = xml();
     let outputs_start = text.find("<Outputs>").unwrap();
     let initial_start = text.find("<InitialUnknowns>").unwrap();
-    let unknown = format!("<Unknown index=\"{tau}\"/>");
+    let unknown = format!("<Unknown index=\"{tau}\" dependencies=\"\" dependenciesKind=\"\"/>");
     // An output missing from <Outputs>.
     let mut broken = text.clone();
     let at = outputs_start + text[outputs_start..].find(&unknown).unwrap();
@@ -302,6 +302,61 @@ fn checker_enforces_the_model_structure() {
         .join("\n");
     assert!(
         e.contains("\"damping_ratio\"") && e.contains("must not be listed"),
+        "{e}"
+    );
+}
+
+#[test]
+fn checker_enforces_the_dependencies() {
+    let position = |name: &str| VARIABLES.iter().position(|v| v.name == name).unwrap() + 1;
+    let (w_in, damping) = (position("w_in"), position("damping_ratio"));
+    let w = position("input_shaft.w");
+    let from = format!("<Unknown index=\"{w}\" dependencies=\"{w_in}\" dependenciesKind=\"fixed\"");
+    let cases = [
+        (
+            format!("dependencies=\"{w_in} 5\" dependenciesKind=\"fixed\""),
+            "has 2 dependencies but 1 dependenciesKind",
+        ),
+        (
+            format!("dependencies=\"{damping}\" dependenciesKind=\"fixed\""),
+            "\"damping_ratio\", which is not a known here",
+        ),
+        (
+            "dependencies=\"999\" dependenciesKind=\"fixed\"".to_string(),
+            "index 999, which is not a variable",
+        ),
+        (
+            format!("dependencies=\"{w_in}\" dependenciesKind=\"sometimes\""),
+            "dependenciesKind \"sometimes\" is not one of",
+        ),
+        (
+            format!("dependencies=\"{w_in}\""),
+            "needs both dependencies and dependenciesKind",
+        ),
+        (
+            "dependencies=\"4 3\" dependenciesKind=\"fixed fixed\"".to_string(),
+            "must be ascending",
+        ),
+    ];
+    for (replacement, expected) in cases {
+        let e = errors_after(&from, &format!("<Unknown index=\"{w}\" {replacement}"));
+        assert!(e.contains("<Outputs>: \"input_shaft.w\""), "{e}");
+        assert!(e.contains(expected), "{replacement}: {e}");
+    }
+    // At initialisation only "dependent" and "constant" are kinds.
+    let initial = xml();
+    let at = initial.find("<InitialUnknowns>").unwrap();
+    let first = initial[at..].find("dependenciesKind=\"dependent").unwrap() + at;
+    let mut broken = initial.clone();
+    broken.replace_range(
+        first..first + "dependenciesKind=\"dependent".len(),
+        "dependenciesKind=\"fixed",
+    );
+    let e = model_description::check(&model_description::parse(&broken).unwrap())
+        .unwrap_err()
+        .join("\n");
+    assert!(
+        e.contains("<InitialUnknowns>") && e.contains("dependenciesKind \"fixed\""),
         "{e}"
     );
 }

@@ -8,9 +8,19 @@
 //! * Parameters: the paper case or a parameter file, with the overrides applied. The loads and the crack always
 //!   come from the inputs (the file's operating torques stay the nominal point of the tables, MODEL.md A18).
 //! * A failed integration (step limit, step-size underflow, divergence) keeps the last accepted state.
+//! * Coupling (MODEL.md §14): `prescribed` runs the paper's model ([`Simulator`]); `speed_torque` and
+//!   `torque_torque` run the ports model ([`PortSimulator`]), whose flanges read `w_in` (speed_torque) or `T_in`
+//!   (torque_torque) and `T_out`. In `torque_torque` `w_in` is only the start speed. The flange outputs exist in
+//!   every mode; in `prescribed` they are the nominal kinematics and the mesh reaction torques.
 
-use crate::dynamics::{self, Contact, DynamicsError, FourPlanetModel, Simulator, SimulatorState};
-use crate::params::{Crack, FrictionModel, GearTrainParams, ParamError, ThermalMode};
+use crate::dynamics::ports::kinematic_ratio;
+use crate::dynamics::{
+    self, Contact, DynamicsError, Flanges, FourPlanetModel, PortInputs, PortSimulator,
+    PortSimulatorState, Simulator, SimulatorState,
+};
+use crate::params::{
+    Coupling, Crack, FrictionModel, GearTrainParams, ParamError, Ports, ThermalMode,
+};
 use crate::solver::SolverParams;
 use crate::tables::{TrainTables, build_tables};
 use serde::{Deserialize, Serialize};
@@ -34,7 +44,7 @@ pub const MESH_QUANTITIES: [&str; 9] = [
     "T_contact",
 ];
 /// The real outputs that are not per mesh, in output order.
-pub const GLOBAL_OUTPUTS: [&str; 14] = [
+pub const GLOBAL_OUTPUTS: [&str; 20] = [
     "omega_e",
     "Omega_I",
     "f_mesh.I",
@@ -49,6 +59,12 @@ pub const GLOBAL_OUTPUTS: [&str; 14] = [
     "alpha.p2",
     "alpha.p3",
     "alpha.p4",
+    "input_shaft.phi",
+    "input_shaft.w",
+    "input_shaft.tau",
+    "output_shaft.phi",
+    "output_shaft.w",
+    "output_shaft.tau",
 ];
 /// Number of real outputs.
 pub const N_REAL_OUTPUTS: usize = GLOBAL_OUTPUTS.len() + MESHES.len() * MESH_QUANTITIES.len();
@@ -174,6 +190,8 @@ pub struct Configuration {
     pub excitation: Excitation,
     pub overrides: Overrides,
     pub solver: SolverSettings,
+    /// Coupling mode and port shafts (MODEL.md §14).
+    pub ports: Ports,
 }
 
 /// The parameter values in use after the overrides were applied (what a getter should report).
@@ -186,6 +204,7 @@ pub struct EffectiveParameters {
     pub damping_ratio: f64,
     pub half_backlash: [f64; 4],
     pub te_amplitude: [f64; 4],
+    pub ports: Ports,
 }
 
 /// Errors of the co-simulation facade.
@@ -226,7 +245,11 @@ pub struct InputChange {
 pub const DEFAULT_MU_CONSTANT: f64 = 0.06;
 
 /// Version of the byte form of [`Snapshot::to_bytes`]; incremented when its content changes.
-pub const SNAPSHOT_FORMAT: u32 = 1;
+pub const SNAPSHOT_FORMAT: u32 = 2;
+
+/// A communication step may span at most this fraction of the period of the faster port-shaft mode of a coupled
+/// mode (MODEL.md §14.7): the neighbours see the shaft only at the communication points.
+pub const PORT_STEP_FRACTION: f64 = 0.1;
 
 impl From<ParamError> for CoSimError {
     fn from(e: ParamError) -> Self {
@@ -349,7 +372,7 @@ fn base_parameters(configuration: &Configuration) -> Result<GearTrainParams, CoS
     Ok(p)
 }
 
-fn effective_parameters(p: &GearTrainParams) -> EffectiveParameters {
+fn effective_parameters(p: &GearTrainParams, ports: Ports) -> EffectiveParameters {
     let (flash, thermal_mode) = match p.options.thermal_mode {
         ThermalMode::Off => (false, ThermalChoice::M1),
         ThermalMode::M1 => (true, ThermalChoice::M1),
@@ -369,6 +392,7 @@ fn effective_parameters(p: &GearTrainParams) -> EffectiveParameters {
         damping_ratio: p.operating.damping_ratio,
         half_backlash: p.operating.half_backlash,
         te_amplitude: p.operating.te_amplitude,
+        ports,
     }
 }
 
@@ -383,10 +407,93 @@ fn step_error(e: DynamicsError, time: f64) -> CoSimError {
     }
 }
 
-/// The facade's outputs from the simulator's, in the order of [`GLOBAL_OUTPUTS`] and [`MESH_QUANTITIES`].
-fn compute_outputs(sim: &Simulator<21>) -> Outputs {
-    let o = sim.outputs();
-    let ratio = sim.model().constants().ratio;
+/// The dynamics behind the facade: the paper's model, or the ports model of a coupled mode.
+#[derive(Debug, Clone)]
+enum Engine {
+    Prescribed(Simulator<21>),
+    Ports(PortSimulator),
+}
+
+impl Engine {
+    fn omega_e(&self) -> f64 {
+        match self {
+            Engine::Prescribed(sim) => sim.model().constants().omega_e,
+            Engine::Ports(sim) => sim.model().train().constants().omega_e,
+        }
+    }
+
+    fn tau(&self) -> f64 {
+        match self {
+            Engine::Prescribed(sim) => sim.tau(),
+            Engine::Ports(sim) => sim.tau(),
+        }
+    }
+
+    fn advance_to(&mut self, tau_end: f64) -> Result<(), DynamicsError> {
+        match self {
+            Engine::Prescribed(sim) => sim.advance_to(tau_end),
+            Engine::Ports(sim) => sim.advance_to(tau_end),
+        }
+    }
+
+    /// The state with its velocities (u̇ and, in the ports model, Ω_I and the flange speeds) multiplied by
+    /// `scale` = ω_e,old / ω_e,new, so that the physical speeds stay continuous across a table rebuild.
+    fn rescaled_state(&self, scale: f64) -> Vec<f64> {
+        let n = FourPlanetModel::COORDS;
+        let (mut y, speeds): (Vec<f64>, &[usize]) = match self {
+            Engine::Prescribed(sim) => (sim.state().iter().copied().collect(), &[]),
+            Engine::Ports(sim) => (sim.state().iter().copied().collect(), &[21, 23, 25]),
+        };
+        for i in (n..2 * n).chain(speeds.iter().copied()) {
+            y[i] *= scale;
+        }
+        y
+    }
+
+    fn reset(&mut self, tau: f64, y: &[f64]) -> Result<(), DynamicsError> {
+        match self {
+            Engine::Prescribed(sim) => sim.reset(tau, nalgebra::SVector::from_column_slice(y)),
+            Engine::Ports(sim) => sim.reset(tau, nalgebra::SVector::from_column_slice(y)),
+        }
+    }
+}
+
+/// The flanges of the prescribed model: the nominal kinematics (θ_I1 = 2π φ_I / z_I1, ω = Ω_I ω_e / z_I1, the
+/// carrier at the kinematic ratio) and the mesh reaction torques (T_in − J_I1 θ̈_I1 on I1, T_out + J_c θ̈_c on the
+/// carrier).
+fn nominal_flanges(sim: &Simulator<21>, o: &dynamics::Outputs, z_i1: f64) -> Flanges {
+    let d = &sim.model().tables().derived;
+    let ratio = kinematic_ratio(&d.base_radius);
+    let inputs = sim.inputs();
+    let angle = std::f64::consts::TAU * o.phase / z_i1;
+    let speed = o.omega * o.omega_e / z_i1;
+    Flanges {
+        input_angle: angle,
+        input_speed: speed,
+        input_torque: inputs.input_torque - d.inertia.i1 * o.angular_acceleration.i1,
+        output_angle: angle / ratio,
+        output_speed: speed / ratio,
+        output_torque: inputs.output_torque + d.inertia.carrier * o.angular_acceleration.carrier,
+    }
+}
+
+/// The facade's outputs from the engine's, in the order of [`GLOBAL_OUTPUTS`] and [`MESH_QUANTITIES`]. In
+/// `speed_torque` an input speed set since the last step (`staged_speed`) acts on the input flange at once.
+fn compute_outputs(engine: &Engine, z_i1: f64, staged_speed: Option<f64>) -> Outputs {
+    let (o, ratio, flanges) = match engine {
+        Engine::Prescribed(sim) => {
+            let o = sim.outputs();
+            let flanges = nominal_flanges(sim, &o, z_i1);
+            (o, sim.model().constants().ratio, flanges)
+        }
+        Engine::Ports(sim) => {
+            let (o, mut flanges) = sim.outputs();
+            if let Some(speed) = staged_speed {
+                flanges = sim.model().flanges_at_speed(sim.state(), speed);
+            }
+            (o, sim.model().train().constants().ratio, flanges)
+        }
+    };
 
     let f_i = o.omega * o.omega_e / (2.0 * std::f64::consts::PI);
     let a = &o.angular_acceleration;
@@ -406,6 +513,12 @@ fn compute_outputs(sim: &Simulator<21>) -> Outputs {
         planet(1),
         planet(2),
         planet(3),
+        flanges.input_angle,
+        flanges.input_speed,
+        flanges.input_torque,
+        flanges.output_angle,
+        flanges.output_speed,
+        flanges.output_torque,
     ];
     let mut real = [f64::NAN; N_REAL_OUTPUTS];
     real[..GLOBAL_OUTPUTS.len()].copy_from_slice(&globals);
@@ -454,13 +567,23 @@ fn dynamics_inputs(
     }
 }
 
+/// The flange inputs of the ports model: w_in (speed_torque), T_in (torque_torque) and T_out.
+fn port_inputs(inputs: &Inputs) -> PortInputs {
+    PortInputs {
+        input_speed: inputs.shaft_speed,
+        input_torque: inputs.input_torque,
+        output_torque: inputs.output_torque,
+    }
+}
+
 /// One running co-simulation.
 #[derive(Debug, Clone)]
 pub struct CoSimulation {
     /// The parameters in use, crack included.
     params: GearTrainParams,
     tables: Arc<TrainTables>,
-    sim: Simulator<21>,
+    engine: Engine,
+    ports: Ports,
     inputs: Inputs,
     excitation: Excitation,
     solver: SolverSettings,
@@ -470,6 +593,8 @@ pub struct CoSimulation {
     t_origin: f64,
     tau_origin: f64,
     outputs: Option<Outputs>,
+    /// `speed_torque`: an input speed set after the last step, shown by the flange outputs before the next.
+    staged_speed: Option<f64>,
 }
 
 /// A saved co-simulation state: a clone of everything that evolves (the tables are shared, not copied).
@@ -481,23 +606,33 @@ pub struct Snapshot(CoSimulation);
 struct SnapshotData {
     format: u32,
     params: GearTrainParams,
+    ports: Ports,
     inputs: Inputs,
     excitation: Excitation,
     solver: SolverSettings,
     time: f64,
     t_origin: f64,
     tau_origin: f64,
-    simulator: SimulatorState<21>,
+    simulator: EngineState,
+}
+
+/// The restorable state of the engine.
+#[derive(Serialize, Deserialize)]
+enum EngineState {
+    Prescribed(SimulatorState<21>),
+    Ports(PortSimulatorState),
 }
 
 impl CoSimulation {
-    /// Build the tables and the dynamics at `start_time` [s], starting from the static solution at the inputs.
+    /// Build the tables and the dynamics at `start_time` [s], starting from the static solution at the inputs
+    /// (coupled modes: the rigid rotation at `w_in` with the static deflections of `T_out`, MODEL.md §14.5).
     pub fn new(
         configuration: &Configuration,
         inputs: &Inputs,
         start_time: f64,
     ) -> Result<Self, CoSimError> {
         inputs.validate()?;
+        configuration.ports.validate()?;
         let mut params = base_parameters(configuration)?;
         params.crack = inputs.crack();
         params.validate()?;
@@ -505,47 +640,68 @@ impl CoSimulation {
         let mut cosim = Self::assemble(
             params,
             tables,
+            configuration.ports,
             *inputs,
             configuration.excitation,
             configuration.solver,
             start_time,
         )?;
-        let start = cosim
-            .sim
-            .static_solution()
-            .map_err(|e| CoSimError::Parameters(e.to_string()))?;
-        cosim
-            .sim
-            .reset(0.0, start.state)
-            .map_err(|e| CoSimError::Parameters(e.to_string()))?;
+        if let Engine::Prescribed(sim) = &mut cosim.engine {
+            let bad = |e: DynamicsError| CoSimError::Parameters(e.to_string());
+            let start = sim.static_solution().map_err(bad)?;
+            sim.reset(0.0, start.state).map_err(bad)?;
+        }
         Ok(cosim)
     }
 
-    /// A simulator over `tables` at the inputs, τ = 0 at `time` (the state is set by the caller).
+    /// The engine over `tables` at the inputs, τ = 0 at `time` (the prescribed state is set by the caller; the
+    /// ports model starts from its initial state).
     fn assemble(
         params: GearTrainParams,
         tables: Arc<TrainTables>,
+        ports: Ports,
         inputs: Inputs,
         excitation: Excitation,
         solver: SolverSettings,
         time: f64,
     ) -> Result<Self, CoSimError> {
         let bad = |e: DynamicsError| CoSimError::Parameters(e.to_string());
-        let mut sim =
-            Simulator::<21>::with_tables(&params, tables.clone(), 0.0, solver.solver_params())
+        let engine = match ports.coupling {
+            Coupling::Prescribed => {
+                let mut sim = Simulator::<21>::with_tables(
+                    &params,
+                    tables.clone(),
+                    0.0,
+                    solver.solver_params(),
+                )
                 .map_err(bad)?;
-        let omega_e = sim.model().constants().omega_e;
-        sim.set_inputs(dynamics_inputs(
-            &inputs,
-            excitation,
-            params.gears.i1.teeth,
-            omega_e,
-        ))
-        .map_err(bad)?;
+                let omega_e = sim.model().constants().omega_e;
+                sim.set_inputs(dynamics_inputs(
+                    &inputs,
+                    excitation,
+                    params.gears.i1.teeth,
+                    omega_e,
+                ))
+                .map_err(bad)?;
+                Engine::Prescribed(sim)
+            }
+            Coupling::SpeedTorque | Coupling::TorqueTorque => Engine::Ports(
+                PortSimulator::new(
+                    &params,
+                    tables.clone(),
+                    ports,
+                    port_inputs(&inputs),
+                    inputs.shaft_speed,
+                    solver.solver_params(),
+                )
+                .map_err(bad)?,
+            ),
+        };
         Ok(CoSimulation {
             params,
             tables,
-            sim,
+            engine,
+            ports,
             inputs,
             excitation,
             solver,
@@ -553,12 +709,48 @@ impl CoSimulation {
             t_origin: time,
             tau_origin: 0.0,
             outputs: None,
+            staged_speed: None,
         })
     }
 
     /// ω_e of the current tables [rad/s].
     pub fn omega_e(&self) -> f64 {
-        self.sim.model().constants().omega_e
+        self.engine.omega_e()
+    }
+
+    /// The coupling mode and port shafts in use.
+    pub fn ports(&self) -> &Ports {
+        &self.ports
+    }
+
+    /// The largest communication step [s] a coupled mode accepts: [`PORT_STEP_FRACTION`] of the period of the
+    /// faster of the two port-shaft modes with the train (the input shaft on J_I1, the output shaft on the whole
+    /// train's inertia referred to the carrier; MODEL.md §14.7). None in `prescribed`.
+    pub fn max_communication_step(&self) -> Option<f64> {
+        if self.ports.coupling == Coupling::Prescribed {
+            return None;
+        }
+        let d = &self.tables.derived;
+        let (r, j) = (&d.base_radius, &d.inertia);
+        let i = kinematic_ratio(r);
+        let i_ii = (r.ii2 / r.ii1) * (2.0 * r.carrier / r.sun);
+        let i_sun = 2.0 * r.carrier / r.sun;
+        let train_at_carrier =
+            j.i1 * i * i + j.i2_ii1 * i_ii * i_ii + j.ii2_sun * i_sun * i_sun + j.carrier;
+        let w_in = (self.ports.input_shaft.stiffness / j.i1).sqrt();
+        let w_out = (self.ports.output_shaft.stiffness / train_at_carrier).sqrt();
+        Some(PORT_STEP_FRACTION * std::f64::consts::TAU / w_in.max(w_out))
+    }
+
+    /// Show an input speed set after the last step on the flange outputs at once (`speed_torque`, where the input
+    /// flange speed and its shaft torque depend directly on `w_in`); the dynamics takes it at the next step.
+    pub fn stage_inputs(&mut self, inputs: &Inputs) {
+        let speed = inputs.shaft_speed;
+        let direct = self.ports.coupling == Coupling::SpeedTorque && speed.is_finite();
+        if direct && Some(speed) != self.staged_speed && speed != self.inputs.shaft_speed {
+            self.staged_speed = Some(speed);
+            self.outputs = None;
+        }
     }
 
     /// The inputs in use.
@@ -582,41 +774,42 @@ impl CoSimulation {
             params.validate()?;
             let tables = build_tables(&params)?;
             let old_omega_e = self.omega_e();
-            let (tau, mut y) = (self.sim.tau(), *self.sim.state());
+            let tau = self.engine.tau();
             let mut next = Self::assemble(
                 params,
                 tables,
+                self.ports,
                 *inputs,
                 self.excitation,
                 self.solver,
                 self.time,
             )?;
-            // State layout y = [u, u̇, φ_I] (ARCHITECTURE.md "dynamics"): u = x/p and φ_I keep their values, u̇ =
-            // ẋ/(p ω_e) is rescaled so that the physical velocity ẋ is continuous.
-            let scale = old_omega_e / next.omega_e();
-            let n = FourPlanetModel::COORDS;
-            for i in n..2 * n {
-                y[i] *= scale;
-            }
-            next.sim
-                .reset(tau, y)
+            // u = x/p, the phase and the twists keep their values; the dimensionless speeds are rescaled so that
+            // the physical ones are continuous.
+            let y = self.engine.rescaled_state(old_omega_e / next.omega_e());
+            next.engine
+                .reset(tau, &y)
                 .map_err(|e| CoSimError::Parameters(e.to_string()))?;
             next.t_origin = self.time;
             next.tau_origin = tau;
             *self = next;
         } else {
-            let next = dynamics_inputs(
-                inputs,
-                self.excitation,
-                self.params.gears.i1.teeth,
-                self.omega_e(),
-            );
-            self.sim
-                .set_inputs(next)
-                .map_err(|e| CoSimError::Parameters(e.to_string()))?;
+            let bad = |e: DynamicsError| CoSimError::Parameters(e.to_string());
+            match &mut self.engine {
+                Engine::Prescribed(sim) => sim
+                    .set_inputs(dynamics_inputs(
+                        inputs,
+                        self.excitation,
+                        self.params.gears.i1.teeth,
+                        sim.model().constants().omega_e,
+                    ))
+                    .map_err(bad)?,
+                Engine::Ports(sim) => sim.set_inputs(port_inputs(inputs)).map_err(bad)?,
+            }
             self.inputs = *inputs;
         }
         self.outputs = None;
+        self.staged_speed = None;
         Ok(InputChange {
             tables_rebuilt: crack_changed,
         })
@@ -628,17 +821,18 @@ impl CoSimulation {
         if solver == self.solver {
             return Ok(());
         }
-        let (tau, y) = (self.sim.tau(), *self.sim.state());
+        let (tau, y) = (self.engine.tau(), self.engine.rescaled_state(1.0));
         let mut next = Self::assemble(
             self.params.clone(),
             self.tables.clone(),
+            self.ports,
             self.inputs,
             self.excitation,
             solver,
             self.time,
         )?;
-        next.sim
-            .reset(tau, y)
+        next.engine
+            .reset(tau, &y)
             .map_err(|e| CoSimError::Parameters(e.to_string()))?;
         next.t_origin = self.t_origin;
         next.tau_origin = self.tau_origin;
@@ -655,15 +849,30 @@ impl CoSimulation {
                 time: self.time,
             });
         }
+        if let Some(limit) = self.max_communication_step()
+            && t - self.time > limit
+        {
+            return Err(CoSimError::StepFailed {
+                time: self.time,
+                reason: format!(
+                    "communication step {:e} s exceeds {limit:e} s, a tenth of the period of the port-shaft mode \
+                     (input_shaft.stiffness = {} N.m/rad, output_shaft.stiffness = {} N.m/rad): take shorter steps \
+                     or stiffer shafts",
+                    t - self.time,
+                    self.ports.input_shaft.stiffness,
+                    self.ports.output_shaft.stiffness
+                ),
+            });
+        }
         let tau_end = self.tau_origin + self.omega_e() * (t - self.t_origin);
         self.outputs = None;
-        match self.sim.advance_to(tau_end) {
+        match self.engine.advance_to(tau_end) {
             Ok(()) => {
                 self.time = t;
                 Ok(())
             }
             Err(e) => {
-                self.time = self.t_origin + (self.sim.tau() - self.tau_origin) / self.omega_e();
+                self.time = self.t_origin + (self.engine.tau() - self.tau_origin) / self.omega_e();
                 Err(step_error(e, self.time))
             }
         }
@@ -676,13 +885,15 @@ impl CoSimulation {
 
     /// The outputs at the current time (computed once per state).
     pub fn outputs(&mut self) -> &Outputs {
+        let z_i1 = f64::from(self.params.gears.i1.teeth);
+        let (engine, staged) = (&self.engine, self.staged_speed);
         self.outputs
-            .get_or_insert_with(|| compute_outputs(&self.sim))
+            .get_or_insert_with(|| compute_outputs(engine, z_i1, staged))
     }
 
     /// The parameter values in use.
     pub fn effective_parameters(&self) -> EffectiveParameters {
-        effective_parameters(&self.params)
+        effective_parameters(&self.params, self.ports)
     }
 
     /// Save the evolving state.
@@ -703,13 +914,17 @@ impl Snapshot {
         let data = SnapshotData {
             format: SNAPSHOT_FORMAT,
             params: c.params.clone(),
+            ports: c.ports,
             inputs: c.inputs,
             excitation: c.excitation,
             solver: c.solver,
             time: c.time,
             t_origin: c.t_origin,
             tau_origin: c.tau_origin,
-            simulator: c.sim.snapshot(),
+            simulator: match &c.engine {
+                Engine::Prescribed(sim) => EngineState::Prescribed(sim.snapshot()),
+                Engine::Ports(sim) => EngineState::Ports(sim.snapshot()),
+            },
         };
         // Plain data with finite numbers serializes; a non-finite state (never kept after a failure) would give
         // an empty blob, which `from_bytes` rejects.
@@ -728,17 +943,26 @@ impl Snapshot {
         }
         data.params.validate()?;
         let tables = build_tables(&data.params)?;
+        data.ports.validate()?;
         let mut c = CoSimulation::assemble(
             data.params,
             tables,
+            data.ports,
             data.inputs,
             data.excitation,
             data.solver,
             data.time,
         )?;
-        c.sim
-            .restore(&data.simulator)
-            .map_err(|e| CoSimError::Format(format!("model state rejected: {e}")))?;
+        let restored = match (&mut c.engine, &data.simulator) {
+            (Engine::Prescribed(sim), EngineState::Prescribed(state)) => sim.restore(state),
+            (Engine::Ports(sim), EngineState::Ports(state)) => sim.restore(state),
+            _ => {
+                return Err(CoSimError::Format(
+                    "model state of another coupling mode".to_string(),
+                ));
+            }
+        };
+        restored.map_err(|e| CoSimError::Format(format!("model state rejected: {e}")))?;
         c.t_origin = data.t_origin;
         c.tau_origin = data.tau_origin;
         Ok(Snapshot(c))

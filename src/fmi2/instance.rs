@@ -449,6 +449,13 @@ impl ModelInstance {
                 ));
             }
         }
+        // Inputs set since the last step act on the outputs that depend on them directly (the declared
+        // dependencies); the dynamics takes them at the next fmi2DoStep.
+        if self.pending.inputs
+            && let Some(cosim) = self.cosim.as_mut()
+        {
+            cosim.stage_inputs(&self.store.inputs());
+        }
         let outputs = self.cosim.as_mut().map(|c| &*c.outputs());
         for (k, &vr) in vrs.iter().enumerate() {
             let Some(i) = self.index.find(accessor, vr) else {

@@ -6,6 +6,7 @@ use geartrain::cosim::{
     self, Configuration, EffectiveParameters, Excitation, FrictionChoice, Inputs, Outputs,
     Overrides, SolverSettings, ThermalChoice,
 };
+use geartrain::params::{Coupling, Ports};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -292,7 +293,39 @@ impl VariableStore {
             excitation,
             overrides,
             solver: self.solver(experiment_tolerance),
+            ports: self.ports()?,
         })
+    }
+
+    /// The coupling mode and the port shafts: an importer-set value, else the default of MODEL.md §14.3.
+    fn ports(&self) -> Result<Ports, String> {
+        let coupling = match self.integer(VR_COUPLING) {
+            COUPLING_PRESCRIBED => Coupling::Prescribed,
+            COUPLING_SPEED_TORQUE => Coupling::SpeedTorque,
+            COUPLING_TORQUE_TORQUE => Coupling::TorqueTorque,
+            other => {
+                return Err(format!(
+                    "coupling = {other} is not an item of Coupling (1 = prescribed, 2 = speed_torque, 3 = torque_torque)"
+                ));
+            }
+        };
+        let mut ports = Ports {
+            coupling,
+            ..Ports::default()
+        };
+        let shafts = [
+            (VR_INPUT_SHAFT_STIFFNESS, &mut ports.input_shaft.stiffness),
+            (VR_INPUT_SHAFT_DAMPING, &mut ports.input_shaft.damping),
+            (VR_OUTPUT_SHAFT_STIFFNESS, &mut ports.output_shaft.stiffness),
+            (VR_OUTPUT_SHAFT_DAMPING, &mut ports.output_shaft.damping),
+        ];
+        for (vr, value) in shafts {
+            if let Some(x) = self.real_override(vr) {
+                *value = x;
+            }
+        }
+        ports.validate().map_err(|e| e.to_string())?;
+        Ok(ports)
     }
 
     /// After the co-simulation is built, store the parameter values in use, so that the getters report what the
@@ -325,6 +358,15 @@ impl VariableStore {
             Kind::Real,
             Value::Real(effective.damping_ratio),
         );
+        let p = &effective.ports;
+        for (vr, x) in [
+            (VR_INPUT_SHAFT_STIFFNESS, p.input_shaft.stiffness),
+            (VR_INPUT_SHAFT_DAMPING, p.input_shaft.damping),
+            (VR_OUTPUT_SHAFT_STIFFNESS, p.output_shaft.stiffness),
+            (VR_OUTPUT_SHAFT_DAMPING, p.output_shaft.damping),
+        ] {
+            put(vr, Kind::Real, Value::Real(x));
+        }
         for (vr, x) in [
             VR_BACKLASH_I,
             VR_BACKLASH_II,
@@ -358,6 +400,14 @@ pub fn output_value(outputs: &Outputs, slot: OutputSlot) -> Value {
     }
 }
 
+/// The Real parameters that must be > 0 (a bound the XML's inclusive `min` cannot express): the port shafts.
+const STRICTLY_POSITIVE: [u32; 4] = [
+    VR_INPUT_SHAFT_STIFFNESS,
+    VR_INPUT_SHAFT_DAMPING,
+    VR_OUTPUT_SHAFT_STIFFNESS,
+    VR_OUTPUT_SHAFT_DAMPING,
+];
+
 /// Check a value against the variable's type rules before it is stored: finite, inside [min, max], an
 /// enumeration item. The message names the variable, the value and the allowed range.
 pub fn check_value(v: &VariableInfo, value: &Value) -> Result<(), String> {
@@ -387,6 +437,12 @@ pub fn check_value(v: &VariableInfo, value: &Value) -> Result<(), String> {
                     "{} = {x}{unit} is outside the allowed range {}{unit}",
                     v.name,
                     range()
+                ));
+            }
+            if STRICTLY_POSITIVE.contains(&v.value_reference) && v.kind == Kind::Real && *x <= 0.0 {
+                return Err(format!(
+                    "{} = {x}{unit} is outside the allowed range (0, inf){unit}",
+                    v.name
                 ));
             }
         }

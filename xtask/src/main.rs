@@ -9,6 +9,7 @@
 //! binaries/linux64/<modelIdentifier>.so     (no "lib" prefix)
 //! documentation/index.html                  (every variable, generated from the XML)
 //! resources/README.txt                      (how params_file finds files here)
+//! <modelIdentifier>_OspModelDescription.xml (OSP-IS ports, when modelDescription/ has one)
 //! ```
 
 #[path = "../../build/model_description.rs"]
@@ -224,6 +225,14 @@ fn package_fmu() -> Result<PathBuf, String> {
             .map_err(|e| format!("zip {name}: {e}"))?;
         zip.write_all(bytes)
             .map_err(|e| format!("zip {name}: {e}"))?;
+    }
+    // The OSP-IS description at the archive root, when the model has one (libcosim bonds the FMU by its ports).
+    let osp = format!("{}_OspModelDescription.xml", checked.model_identifier);
+    if let Ok(bytes) = std::fs::read(root.join("modelDescription").join(&osp)) {
+        zip.start_file(osp.as_str(), options)
+            .map_err(|e| format!("zip {osp}: {e}"))?;
+        zip.write_all(&bytes)
+            .map_err(|e| format!("zip {osp}: {e}"))?;
     }
     zip.finish().map_err(|e| format!("zip: {e}"))?;
     Ok(fmu)

@@ -76,6 +76,11 @@ struct Kinematics {
     torque_out: f64,
 }
 
+/// The kinematic ratio θ̇_I1 / θ̇_c = (r_bI2 / r_bI1)(r_bII2 / r_bII1)(2 r_bc / r_bs) [-] (MODEL.md §4.8).
+pub fn kinematic_ratio(r: &BaseRadii) -> f64 {
+    (r.i2 / r.i1) * (r.ii2 / r.ii1) * (2.0 * r.carrier / r.sun)
+}
+
 /// The train with its two port shafts, as an ODE (see the module documentation).
 #[derive(Clone, Debug)]
 pub struct PortsModel {
@@ -146,10 +151,9 @@ impl PortsModel {
         self.flange_inertia
     }
 
-    /// The kinematic ratio θ̇_I1 / θ̇_c = (r_bI2 / r_bI1)(r_bII2 / r_bII1)(2 r_bc / r_bs) [-].
+    /// The kinematic ratio θ̇_I1 / θ̇_c [-] ([`kinematic_ratio`]).
     pub fn kinematic_ratio(&self) -> f64 {
-        let r = &self.radius;
-        (r.i2 / r.i1) * (r.ii2 / r.ii1) * (2.0 * r.carrier / r.sun)
+        kinematic_ratio(&self.radius)
     }
 
     /// Sets the flange inputs (finite; the speed is read in `speed_torque`, the input torque in `torque_torque`).
@@ -244,7 +248,7 @@ impl PortsModel {
     /// Body speeds from the relative velocities and θ'_I1 = Ω_I / z_I1 (eqs (31)–(34) differentiated; the carrier
     /// from the mean over the planets), and the two shaft torques.
     #[inline(always)]
-    fn kinematics(&self, y: &SVector<f64, 26>, t: &MeshTerms) -> Kinematics {
+    fn kinematics(&self, y: &SVector<f64, 26>, t: &MeshTerms, input_speed: f64) -> Kinematics {
         let c = self.train.constants();
         let (p, we, r) = (c.length_scale, c.omega_e, &self.radius);
         let n = FourPlanetModel::PLANETS;
@@ -256,7 +260,7 @@ impl PortsModel {
         let te_planetary = self.te_rate(t, omega, 2) + self.te_rate(t, omega, 3);
         let carrier = (r.sun * sun - p * (planets + te_planetary)) / (2.0 * r.carrier);
         let flange_in = match self.coupling {
-            Coupling::SpeedTorque => self.inputs.input_speed / we,
+            Coupling::SpeedTorque => input_speed / we,
             _ => y[FLANGE_IN],
         };
         let (si, so) = (&self.ports.input_shaft, &self.ports.output_shaft);
@@ -275,7 +279,7 @@ impl PortsModel {
         let c = self.train.constants();
         let we2 = c.omega_e * c.omega_e;
         let mut t = self.terms(y, limit);
-        let v = self.kinematics(y, &t);
+        let v = self.kinematics(y, &t, self.inputs.input_speed);
         t.forcing.input = c.input_per_torque * v.torque_in;
         t.forcing.output = c.output_per_torque * v.torque_out;
         let y21: SVector<f64, 21> = y.fixed_rows::<21>(0).into_owned();
@@ -330,8 +334,14 @@ impl PortsModel {
 
     /// The flange quantities at state `y` (SI).
     pub fn flanges(&self, y: &SVector<f64, 26>) -> Flanges {
+        self.flanges_at_speed(y, self.inputs.input_speed)
+    }
+
+    /// [`Self::flanges`] with another input flange speed [rad/s] (`speed_torque`: the speed and the shaft torque
+    /// follow a newly set speed at once, a direct feedthrough; MODEL.md §14.4).
+    pub fn flanges_at_speed(&self, y: &SVector<f64, 26>, input_speed: f64) -> Flanges {
         let t = self.terms(y, Limit::Plain);
-        let v = self.kinematics(y, &t);
+        let v = self.kinematics(y, &t, input_speed);
         let (i1, carrier) = self.angles(y, &t);
         let we = self.train.constants().omega_e;
         Flanges {
@@ -376,7 +386,7 @@ impl PortsModel {
         let (p, we, r, j) = (c.length_scale, c.omega_e, &self.radius, &self.inertia);
         let n = FourPlanetModel::PLANETS;
         let t = self.terms(y, Limit::Plain);
-        let v = self.kinematics(y, &t);
+        let v = self.kinematics(y, &t, self.inputs.input_speed);
         let omega = y[OMEGA];
         let mut kinetic = j.i1 * v.i1 * v.i1
             + j.i2_ii1 * v.i2 * v.i2

@@ -1,0 +1,96 @@
+"""The drivetrain ports (MODEL.md section 14) through the real importers: the OSP-IS description is at the FMU root
+and names existing variables; libcosim runs GearTrain in coupling = speed_torque with the flange inputs driven by an
+override manipulator, and its trajectory equals FMPy's for the same input history, bit for bit; the output flange
+turns at the kinematic ratio."""
+
+import zipfile
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import pytest
+from fmpy.fmi2 import FMU2Slave
+
+libcosimpy = pytest.importorskip("libcosimpy")
+from libcosimpy.CosimEnums import CosimVariableType  # noqa: E402
+from libcosimpy.CosimExecution import CosimExecution  # noqa: E402
+from libcosimpy.CosimManipulator import CosimManipulator  # noqa: E402
+from libcosimpy.CosimObserver import CosimObserver  # noqa: E402
+from libcosimpy.CosimSlave import CosimLocalSlave  # noqa: E402
+
+H = 1e-4  # [s]
+N = 100  # steps
+NS = 1_000_000_000
+SPEED_TORQUE = 2
+W_IN = 80 * np.pi  # [rad/s], the start speed (a jump of the held speed would ring the input-shaft mode)
+T_OUT = 250.0  # [N m] (start value 265: the override acts)
+RATIO = (100 / 29) * (90 / 36) * (1 + 100 / 28)
+OBSERVED = ["input_shaft.tau", "output_shaft.w", "input_shaft.w"]
+
+
+def test_osp_description_is_packaged_and_names_fmu_variables(fmu_path, model_description):
+    with zipfile.ZipFile(fmu_path) as z:
+        assert "GearTrain_OspModelDescription.xml" in z.namelist()
+        root = ET.fromstring(z.read("GearTrain_OspModelDescription.xml"))
+    ns = {"osp": "https://open-simulation-platform.com/OspModelDescription/1.0.0"}
+    ports = root.findall(".//osp:AngularMechanicalPort", ns)
+    assert [p.get("name") for p in ports] == ["input_flange", "output_flange"]
+    names = {v.name: v for v in model_description.modelVariables}
+    refs = [v.get("ref") for v in root.iter("{%s}Variable" % ns["osp"])]
+    assert refs and all(r in names for r in refs), refs
+    # Each port bonds one input with one output (speed_torque causality).
+    for port in ports:
+        causalities = sorted(names[v.get("ref")].causality for v in port.iter("{%s}Variable" % ns["osp"]))
+        assert causalities == ["input", "output"], port.get("name")
+
+
+def fmpy_trajectory(model_description, unzipdir, vr):
+    fmu = FMU2Slave(
+        guid=model_description.guid, unzipDirectory=str(unzipdir), modelIdentifier="GearTrain", instanceName="ref"
+    )
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.setInteger([vr["coupling"]], [SPEED_TORQUE])
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    rows = [fmu.getReal([vr[n] for n in OBSERVED])]
+    step = round(H * NS)
+    for k in range(N - 1):
+        fmu.setReal([vr["w_in"], vr["T_out"]], [W_IN, T_OUT])
+        t0, t1 = k * step / NS, (k + 1) * step / NS
+        fmu.doStep(t0, t1 - t0)
+        rows.append(fmu.getReal([vr[n] for n in OBSERVED]))
+    fmu.terminate()
+    fmu.freeInstance()
+    return np.array(rows)
+
+
+def test_libcosim_runs_speed_torque_with_driven_flanges(fmu_path, model_description, unzipdir, vr):
+    execution = CosimExecution.from_step_size(step_size=round(H * NS))
+    train = execution.add_local_slave(CosimLocalSlave(fmu_path=str(fmu_path), instance_name="gearbox"))
+    assert execution.integer_initial_value(train, vr["coupling"], SPEED_TORQUE)
+    override = CosimManipulator.create_override()
+    assert execution.add_manipulator(manipulator=override)
+    assert override.slave_real_values(train, [vr["w_in"], vr["T_out"]], [W_IN, T_OUT])
+    observer = CosimObserver.create_time_series()
+    assert execution.add_observer(observer=observer)
+    for name in OBSERVED:
+        observer.start_time_series(train, value_reference=vr[name], variable_type=CosimVariableType.REAL)
+    assert execution.simulate_until(target_time=round(N * H * NS)), "libcosim ran the execution"
+    columns = []
+    for name in OBSERVED:
+        _, _, values = observer.time_series_real_samples(
+            train, value_reference=vr[name], from_step=0, sample_count=N + 1
+        )
+        assert len(values) == N
+        columns.append(values)
+    cosim = np.array(columns).T
+    reference = fmpy_trajectory(model_description, unzipdir, vr)
+    assert np.array_equal(cosim, reference)
+    # The override really acted: the load change moves the reaction torque.
+    assert cosim[-1, 0] != cosim[0, 0]
+    tau_in, w_out, w_in = cosim[-1]
+    # The input flange runs at the driven speed; the output at the kinematic ratio within the shaft vibration.
+    assert w_in == W_IN
+    assert abs(w_out * RATIO / W_IN - 1) < 0.05, w_out * RATIO / W_IN
+    # The reaction torque carries the load referred to the input (plus losses and the speed change's inertia).
+    assert tau_in > 0
