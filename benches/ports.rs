@@ -53,15 +53,12 @@ fn run(coupling: i32) -> (f64, f64, f64) {
         .map(|v| v.value_reference)
         .collect();
     let slot = |n: &str| outputs.iter().position(|&v| v == vr(n)).unwrap();
-    let flange = [
-        "input_shaft.phi",
-        "input_shaft.w",
-        "input_shaft.tau",
-        "output_shaft.phi",
-        "output_shaft.w",
-        "output_shaft.tau",
-    ]
-    .map(slot);
+    // phi, w, tau of the input flange, then of the output flange (the facade's output order).
+    let flange: Vec<usize> = geartrain::cosim::GLOBAL_OUTPUTS
+        .iter()
+        .filter(|n| n.contains("_shaft."))
+        .map(|n| slot(n))
+        .collect();
     let mut values = vec![0.0; outputs.len()];
     let (mut work_in, mut work_out, mut phi0) = (0.0, 0.0, [0.0; 2]);
     let seconds;

@@ -52,13 +52,6 @@
         <Item name="in_contact" value="1" description="Teeth in contact on the working flank (x &gt; b)"/>
       </Enumeration>
     </SimpleType>
-    <SimpleType name="Coupling">
-      <Enumeration>
-        <Item name="prescribed" value="1" description="The paper's model: the excitation frequency is prescribed (Omega or w_in), T_in acts on I1 and T_out on the carrier"/>
-        <Item name="speed_torque" value="2" description="Input flange takes the speed w_in and returns the reaction torque; output flange takes the load torque T_out and returns speed and angle"/>
-        <Item name="torque_torque" value="3" description="Both flanges take torques (T_in, T_out) and return speeds and angles; w_in is the start speed"/>
-      </Enumeration>
-    </SimpleType>
     <SimpleType name="ExcitationInput">
       <Enumeration>
         <Item name="Omega" value="1" description="The input Omega sets Omega_I"/>
@@ -187,8 +180,8 @@
       <Integer min="1" start="1000000"/>
     </ScalarVariable>
     <ScalarVariable name="coupling" valueReference="5" causality="parameter" variability="fixed"
-      description="How the gearbox is bonded to its neighbours (MODEL.md section 14): prescribed (the paper), speed_torque, torque_torque">
-      <Enumeration declaredType="Coupling" start="1"/>
+      description="How the gearbox is bonded to its neighbours (MODEL.md section 14.1): 1 = prescribed (the paper's model: Omega or w_in, T_in, T_out), 2 = speed_torque (input flange takes w_in and returns the reaction torque, output flange takes T_out and returns speed and angle), 3 = torque_torque (both flanges take torques T_in, T_out; w_in is the start speed). An Integer, not an Enumeration, so that libcosim can set it">
+      <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="input_shaft.stiffness" valueReference="113" causality="parameter" variability="fixed"
       description="Torsional stiffness of the input port shaft between the input flange and I1, &gt; 0 (default: Table 1 I1 shaft, solid steel, r = 5 mm, L = 0.1 m; MODEL.md section 14.3)">

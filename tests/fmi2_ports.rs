@@ -186,7 +186,7 @@ fn bad_port_parameters_are_rejected() {
         fmi2Status::fmi2Error
     );
     let e = fmu.last_error();
-    assert!(e.contains("coupling = 4") && e.contains("[1, 2, 3]"), "{e}");
+    assert!(e.contains("coupling = 4") && e.contains("[1, 3]"), "{e}");
     for name in [
         "input_shaft.stiffness",
         "input_shaft.damping",

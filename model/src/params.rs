@@ -1139,8 +1139,8 @@ fn file_format(path: &Path) -> Result<FileFormat, ParamError> {
     }
 }
 
-/// How the gearbox is bonded to its neighbours (MODEL.md §14.1). The serde names are the item names of the FMU's
-/// `Coupling` enumeration.
+/// How the gearbox is bonded to its neighbours (MODEL.md §14.1). The serde names are the mode names of the FMU's
+/// `coupling` parameter (codes 1, 2, 3 in this order).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Coupling {

@@ -299,13 +299,14 @@ impl VariableStore {
 
     /// The coupling mode and the port shafts: an importer-set value, else the default of MODEL.md §14.3.
     fn ports(&self) -> Result<Ports, String> {
+        // The codes of the `coupling` Integer (modelDescription.xml; libcosim drops Enumeration variables).
         let coupling = match self.integer(VR_COUPLING) {
-            COUPLING_PRESCRIBED => Coupling::Prescribed,
-            COUPLING_SPEED_TORQUE => Coupling::SpeedTorque,
-            COUPLING_TORQUE_TORQUE => Coupling::TorqueTorque,
+            1 => Coupling::Prescribed,
+            2 => Coupling::SpeedTorque,
+            3 => Coupling::TorqueTorque,
             other => {
                 return Err(format!(
-                    "coupling = {other} is not an item of Coupling (1 = prescribed, 2 = speed_torque, 3 = torque_torque)"
+                    "coupling = {other} is outside the allowed range [1, 3] (1 = prescribed, 2 = speed_torque, 3 = torque_torque)"
                 ));
             }
         };

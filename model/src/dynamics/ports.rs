@@ -24,7 +24,7 @@ use super::error::DynamicsError;
 use super::lookup::Limit;
 use super::model::{FourPlanetModel, Inputs, MeshTerms, dead_zone};
 use super::outputs::Outputs;
-use super::simulator::advance_guarded;
+use super::simulator::{advance_guarded, reset_checked};
 use crate::params::{Coupling, GearTrainParams, Ports};
 use crate::solver::{DormandPrince, Side, SolverParams, StepObserver, System};
 use crate::tables::TrainTables;
@@ -517,15 +517,7 @@ impl PortSimulator {
 
     /// Restarts at `tau` from `y`.
     pub fn reset(&mut self, tau: f64, y: SVector<f64, 26>) -> Result<(), DynamicsError> {
-        if !tau.is_finite() || y.iter().any(|v| !v.is_finite()) {
-            return Err(DynamicsError::Input {
-                name: "state",
-                value: f64::NAN,
-                allowed: "finite τ and y",
-            });
-        }
-        self.solver.reset_state(tau, y);
-        Ok(())
+        reset_checked(&mut self.solver, tau, y)
     }
 
     /// Integrates to exactly `tau_end`.

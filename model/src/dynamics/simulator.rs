@@ -149,15 +149,7 @@ impl<const S: usize> Simulator<S> {
 
     /// Restarts at time `tau` from state `y` (e.g. the static solution, or a warm start from another run).
     pub fn reset(&mut self, tau: f64, y: SVector<f64, S>) -> Result<(), DynamicsError> {
-        if !tau.is_finite() || y.iter().any(|v| !v.is_finite()) {
-            return Err(DynamicsError::Input {
-                name: "state",
-                value: f64::NAN,
-                allowed: "finite τ and y",
-            });
-        }
-        self.solver.reset_state(tau, y);
-        Ok(())
+        reset_checked(&mut self.solver, tau, y)
     }
 
     /// Integrates to exactly `tau_end`.
@@ -271,5 +263,22 @@ pub(crate) fn advance_guarded<const N: usize, Y: System<N>, O: StepObserver<N> +
             bound,
         });
     }
+    Ok(())
+}
+
+/// Restarts `solver` at `tau` from `y`, both finite.
+pub(crate) fn reset_checked<const N: usize>(
+    solver: &mut DormandPrince<N>,
+    tau: f64,
+    y: SVector<f64, N>,
+) -> Result<(), DynamicsError> {
+    if !tau.is_finite() || y.iter().any(|v| !v.is_finite()) {
+        return Err(DynamicsError::Input {
+            name: "state",
+            value: f64::NAN,
+            allowed: "finite τ and y",
+        });
+    }
+    solver.reset_state(tau, y);
     Ok(())
 }
