@@ -229,6 +229,11 @@ pub struct UnknownList {
 pub struct Unknown {
     #[serde(rename = "@index")]
     pub index: usize,
+    /// Indices of the knowns this unknown depends on (absent = all of them, FMI 2.0 §2.2.8).
+    #[serde(rename = "@dependencies", default)]
+    pub dependencies: Option<String>,
+    #[serde(rename = "@dependenciesKind", default)]
+    pub dependencies_kind: Option<String>,
 }
 
 /// The FMI base type of a variable (Enumeration is read and written through the Integer functions).
@@ -899,6 +904,20 @@ fn check_model_structure(
         })
         .map(|v| v.index)
         .collect();
+    check_dependencies(
+        "Outputs",
+        &md.model_structure.outputs,
+        false,
+        &by_index,
+        errors,
+    );
+    check_dependencies(
+        "InitialUnknowns",
+        &md.model_structure.initial_unknowns,
+        true,
+        &by_index,
+        errors,
+    );
     check_unknown_list(
         "Outputs",
         listed(&md.model_structure.outputs),
@@ -930,6 +949,84 @@ fn listed(list: &Option<UnknownList>) -> Vec<usize> {
         .flat_map(|l| &l.unknowns)
         .map(|u| u.index)
         .collect()
+}
+
+/// `dependencies` (FMI 2.0 §2.2.8): with `dependenciesKind`, of equal length, ascending indices of knowns, legal
+/// kinds. At communication points the knowns are the inputs; at initialisation also the parameters (initial
+/// exact), and there only "dependent" and "constant" are kinds.
+fn check_dependencies(
+    what: &str,
+    list: &Option<UnknownList>,
+    initial: bool,
+    by_index: &BTreeMap<usize, &CheckedVariable>,
+    errors: &mut Vec<String>,
+) {
+    for u in list.iter().flat_map(|l| &l.unknowns) {
+        let name = by_index.get(&u.index).map_or("?", |v| v.name.as_str());
+        let (deps, kinds) = match (&u.dependencies, &u.dependencies_kind) {
+            (None, None) => continue,
+            (Some(d), Some(k)) => (d, k),
+            _ => {
+                errors.push(format!(
+                    "<{what}>: \"{name}\" needs both dependencies and dependenciesKind, or neither"
+                ));
+                continue;
+            }
+        };
+        let indices: Vec<Result<usize, _>> = deps.split_whitespace().map(str::parse).collect();
+        let kinds: Vec<&str> = kinds.split_whitespace().collect();
+        if indices.len() != kinds.len() {
+            errors.push(format!(
+                "<{what}>: \"{name}\" has {} dependencies but {} dependenciesKind",
+                indices.len(),
+                kinds.len()
+            ));
+        }
+        let mut previous = 0;
+        for index in indices {
+            let Ok(index) = index else {
+                errors.push(format!(
+                    "<{what}>: \"{name}\": dependencies must be indices"
+                ));
+                continue;
+            };
+            if index <= previous {
+                errors.push(format!(
+                    "<{what}>: \"{name}\": dependencies must be ascending"
+                ));
+            }
+            previous = index;
+            match by_index.get(&index) {
+                None => errors.push(format!(
+                    "<{what}>: \"{name}\" depends on index {index}, which is not a variable"
+                )),
+                Some(k) => {
+                    let known = k.causality == "input"
+                        || (initial
+                            && k.causality == "parameter"
+                            && k.initial.as_deref() == Some("exact"));
+                    if !known {
+                        errors.push(format!(
+                            "<{what}>: \"{name}\" depends on \"{}\", which is not a known here (causality=\"{}\")",
+                            k.name, k.causality
+                        ));
+                    }
+                }
+            }
+        }
+        let legal: &[&str] = if initial {
+            &["dependent", "constant"]
+        } else {
+            &["dependent", "constant", "fixed", "tunable", "discrete"]
+        };
+        for kind in kinds {
+            if !legal.contains(&kind) {
+                errors.push(format!(
+                    "<{what}>: \"{name}\": dependenciesKind \"{kind}\" is not one of {legal:?}"
+                ));
+            }
+        }
+    }
 }
 
 /// One `<Unknown>` list: each index once, a variable, expected, in ascending order; every expected index present.

@@ -2,7 +2,7 @@
 //! against the variable table's set rules and ranges) and the time bookkeeping; the model builds itself from
 //! those values, takes up changes at communication points, integrates, and reports its outputs.
 
-use crate::description::Description;
+use crate::description::{Description, VariableInfo};
 use crate::instance::{Experiment, Pending};
 use crate::logger::Logger;
 use crate::sys::fmi2Status;
@@ -47,6 +47,13 @@ pub trait Model: Sized + 'static {
     /// Checked by `fmi2Instantiate`: can the model serve every variable of its table? The message says which
     /// variable it cannot.
     fn check_description() -> Result<(), String> {
+        Ok(())
+    }
+
+    /// A bound of the model's own beyond the table's type rules (e.g. strictly positive where the XML's
+    /// inclusive `min` cannot say so), checked before a value is stored. The message names the variable, the
+    /// value and the allowed range. Default: none.
+    fn check_value(_variable: &VariableInfo, _value: &Value) -> Result<(), String> {
         Ok(())
     }
 

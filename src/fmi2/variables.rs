@@ -8,6 +8,7 @@ use geartrain::cosim::{
     self, Configuration, EffectiveParameters, Excitation, FrictionChoice, Inputs, Outputs,
     Overrides, SolverSettings, ThermalChoice,
 };
+use geartrain::params::{Coupling, Ports};
 use std::path::{Path, PathBuf};
 
 pub use fmi::variables::{Value, VariableIndex};
@@ -67,6 +68,8 @@ pub trait GearTrainValues {
         resources: Option<&Path>,
         experiment_tolerance: Option<f64>,
     ) -> Result<Configuration, String>;
+    /// The coupling mode and the port shafts.
+    fn ports(&self) -> Result<Ports, String>;
     /// Store the parameter values in use.
     fn write_back(&mut self, effective: &EffectiveParameters);
 }
@@ -176,7 +179,40 @@ impl GearTrainValues for VariableStore {
             excitation,
             overrides,
             solver: self.solver(experiment_tolerance),
+            ports: self.ports()?,
         })
+    }
+
+    /// The coupling mode and the port shafts: an importer-set value, else the default of MODEL.md §14.3.
+    fn ports(&self) -> Result<Ports, String> {
+        // The codes of the `coupling` Integer (modelDescription.xml; libcosim drops Enumeration variables).
+        let coupling = match self.integer(VR_COUPLING) {
+            1 => Coupling::Prescribed,
+            2 => Coupling::SpeedTorque,
+            3 => Coupling::TorqueTorque,
+            other => {
+                return Err(format!(
+                    "coupling = {other} is outside the allowed range [1, 3] (1 = prescribed, 2 = speed_torque, 3 = torque_torque)"
+                ));
+            }
+        };
+        let mut ports = Ports {
+            coupling,
+            ..Ports::default()
+        };
+        let shafts = [
+            (VR_INPUT_SHAFT_STIFFNESS, &mut ports.input_shaft.stiffness),
+            (VR_INPUT_SHAFT_DAMPING, &mut ports.input_shaft.damping),
+            (VR_OUTPUT_SHAFT_STIFFNESS, &mut ports.output_shaft.stiffness),
+            (VR_OUTPUT_SHAFT_DAMPING, &mut ports.output_shaft.damping),
+        ];
+        for (vr, value) in shafts {
+            if let Some(x) = self.real_override(vr) {
+                *value = x;
+            }
+        }
+        ports.validate().map_err(|e| e.to_string())?;
+        Ok(ports)
     }
 
     /// After the co-simulation is built, store the parameter values in use, so that the getters report what the
@@ -208,6 +244,15 @@ impl GearTrainValues for VariableStore {
             Kind::Real,
             Value::Real(effective.damping_ratio),
         );
+        let p = &effective.ports;
+        for (vr, x) in [
+            (VR_INPUT_SHAFT_STIFFNESS, p.input_shaft.stiffness),
+            (VR_INPUT_SHAFT_DAMPING, p.input_shaft.damping),
+            (VR_OUTPUT_SHAFT_STIFFNESS, p.output_shaft.stiffness),
+            (VR_OUTPUT_SHAFT_DAMPING, p.output_shaft.damping),
+        ] {
+            put(vr, Kind::Real, Value::Real(x));
+        }
         for (vr, x) in [
             VR_BACKLASH_I,
             VR_BACKLASH_II,
@@ -238,5 +283,30 @@ pub fn output_value(outputs: &Outputs, slot: OutputSlot) -> Value {
     match slot {
         OutputSlot::Real(k) => Value::Real(outputs.real[k]),
         OutputSlot::Contact(m) => Value::Integer(outputs.contact[m] as i32),
+    }
+}
+
+/// The Real parameters that must be > 0 (a bound the XML's inclusive `min` cannot express): the port shafts.
+const STRICTLY_POSITIVE: [u32; 4] = [
+    VR_INPUT_SHAFT_STIFFNESS,
+    VR_INPUT_SHAFT_DAMPING,
+    VR_OUTPUT_SHAFT_STIFFNESS,
+    VR_OUTPUT_SHAFT_DAMPING,
+];
+
+/// GearTrain's bounds beyond the table's [min, max]: the port shafts are strictly positive.
+pub fn check_strictly_positive(v: &VariableInfo, value: &Value) -> Result<(), String> {
+    match value {
+        Value::Real(x)
+            if v.kind == Kind::Real
+                && STRICTLY_POSITIVE.contains(&v.value_reference)
+                && *x <= 0.0 =>
+        {
+            Err(format!(
+                "{} = {x} {} is outside the allowed range (0, inf) {}",
+                v.name, v.unit, v.unit
+            ))
+        }
+        _ => Ok(()),
     }
 }
