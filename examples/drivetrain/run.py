@@ -1,0 +1,400 @@
+"""Motor.fmu -> GearTrain.fmu (coupling = speed_torque) -> Load.fmu, the paper's rig as a drive train, run by two
+co-simulation masters: libcosim (libcosimpy, from motor_gearbox_load/OspSystemStructure.xml) and FMPy (a fixed-step
+Jacobi master over the connections of motor_gearbox_load/SystemStructure.ssd, the same exchange as libcosim's
+fixed-step algorithm: every FMU steps from the outputs of the others at the start of the step).
+
+    cargo xtask fmu --platform linux64 && scripts/python-env.sh
+    .venv/bin/python examples/drivetrain/run.py [--short] [--out results/drivetrain]
+
+The motor runs up to 40 Hz in 2 s, then holds it (to 4.5 s; --short: 3.2 s); the last second is the steady window, healthy and cracked
+(crack.length = 1.0 mm). Writes per case `<case>.csv` (both masters' signals), `<case>_signals.png` (motor speed and
+torque, gearbox output speed, stage-I mesh force, contact temperature), `spectra.png` (the motor current proxy in
+steady operation, healthy against cracked, f_d and its harmonics, f_I and f_I +- f_d marked), `order_map.png` (the
+run-up's waterfall with the linearised natural frequencies of `gearsim modal`), `lines.csv` (the line-presence
+figures) and `drivetrain.ssp` (the SSP 1.0 archive: SystemStructure.ssd + the three FMUs).
+"""
+
+import argparse
+import subprocess
+import sys
+import time
+import zipfile
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+REPO = HERE.parents[1]
+SYSTEM = HERE / "motor_gearbox_load"
+OSP = SYSTEM / "OspSystemStructure.xml"
+SSD = SYSTEM / "SystemStructure.ssd"
+FMU_DIR = REPO / "target" / "fmu"
+NS = 1_000_000_000  # libcosim time is in integer nanoseconds
+STEP = 1e-4  # [s], the default communication step (BaseStepSize of the OSP structure)
+CRACK = 1.0e-3  # [m]
+Z_I1 = 29  # teeth of the pinion I1 (Table 1): f_I = z_I1 f_d
+SSD_NS = {
+    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+}
+
+# The recorded signals: (column, instance, variable).
+SIGNALS = [
+    ("motor_w", "motor", "shaft.w"),
+    ("motor_tau", "motor", "airgap.tau"),
+    ("motor_current", "motor", "current"),
+    ("gear_tau_in", "gearbox", "input_shaft.tau"),
+    ("gear_w_out", "gearbox", "output_shaft.w"),
+    ("F_I", "gearbox", "F_I"),
+    ("T_contact_I", "gearbox", "T_contact_I"),
+    ("load_tau", "load", "flange.tau"),
+]
+
+
+def scenario(short):
+    """(run-up duration, stop time) [s] of the rig: run-up to motor 40 Hz, then steady."""
+    return (2.0, 3.2) if short else (2.0, 4.5)
+
+
+def read_ssd(path=SSD):
+    """Components {name: (fmu file name, {parameter: (type, value)})} and connections [(from, var, to, var)]."""
+    root = ET.parse(path).getroot()
+    components = {}
+    for c in root.iterfind(".//ssd:Component", SSD_NS):
+        params = {}
+        for p in c.iterfind(".//ssv:Parameter", SSD_NS):
+            value = p[0]
+            kind = value.tag.split("}")[1]
+            params[p.get("name")] = (kind, float(value.get("value")))
+        components[c.get("name")] = (Path(c.get("source")).name, params)
+    connections = [
+        (c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
+        for c in root.iterfind(".//ssd:Connection", SSD_NS)
+    ]
+    return components, connections
+
+
+def write_ssp(out):
+    """The SSP 1.0 archive: SystemStructure.ssd at the root, the FMUs under resources/ (as the ssd names them)."""
+    components, _ = read_ssd()
+    path = Path(out) / "drivetrain.ssp"
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
+        z.write(SSD, "SystemStructure.ssd")
+        for fmu, _ in components.values():
+            z.write(FMU_DIR / fmu, f"resources/{fmu}")
+    return path
+
+
+W_SET = 2 * np.pi * 40  # [rad/s], the motor set-point (Motor's default)
+W_START = 5.0  # [rad/s]: GearTrain's w_in is >= 0, and from standstill the first reaction torque turns the rotor back
+
+
+def case_values(run_up, crack):
+    """Start values beyond the system structures' own: the run-up duration, a start on the ramp at W_START (the
+    ramp starts before t = 0 so that it passes W_START at t = 0) and the crack."""
+    return {
+        ("motor", "setpoint.run_up_duration"): run_up,
+        ("motor", "setpoint.run_up_start"): -run_up * W_START / W_SET,
+        ("motor", "shaft.w_start"): W_START,
+        ("gearbox", "w_in"): W_START,
+        ("gearbox", "crack.length"): crack,
+    }
+
+
+def run_libcosim(run_up, stop, crack, step=STEP, record=True):
+    """The system from the OSP structure in libcosim; {column: array} sampled at every communication point."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel.WARNING)
+
+    execution = CosimExecution.from_osp_config_file(osp_path=str(OSP))
+    index = {s.name.decode(): s.index for s in execution.slave_infos()}
+    refs = {
+        name: {v.name.decode(): v.reference for v in execution.slave_variables(i)} for name, i in index.items()
+    }
+    for (instance, var), value in case_values(run_up, crack).items():
+        assert execution.real_initial_value(index[instance], refs[instance][var], value)
+    if step != STEP:
+        raise ValueError("the OSP structure fixes the communication step; use the FMPy master for other steps")
+    n = round(stop / step)
+    if not record:
+        cpu = time.process_time()
+        assert execution.simulate_until(target_time=round(n * step * NS))
+        return time.process_time() - cpu
+    observer = CosimObserver.create_last_value()
+    assert execution.add_observer(observer=observer)
+    rows = np.empty((n, len(SIGNALS)))
+    by_instance = {}
+    for k, (_, instance, var) in enumerate(SIGNALS):
+        by_instance.setdefault(instance, []).append((k, refs[instance][var]))
+    for i in range(n):
+        assert execution.step(step_count=1)
+        for instance, cols in by_instance.items():
+            values = observer.last_real_values(index[instance], [r for _, r in cols])
+            for (k, _), v in zip(cols, values):
+                rows[i, k] = v
+    out = {name: rows[:, k] for k, (name, _, _) in enumerate(SIGNALS)}
+    out["t"] = step * np.arange(1, n + 1)
+    return out
+
+
+def run_fmpy(run_up, stop, crack, step=STEP, record=True):
+    """The system from the SSD in FMPy's FMU2Slave, Jacobi exchange at a fixed step; like run_libcosim."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    components, connections = read_ssd()
+    slaves, refs = {}, {}
+    for name, (fmu, params) in components.items():
+        md = read_model_description(str(FMU_DIR / fmu))
+        refs[name] = {v.name: v.valueReference for v in md.modelVariables}
+        s = FMU2Slave(
+            guid=md.guid,
+            unzipDirectory=extract(str(FMU_DIR / fmu)),
+            modelIdentifier=md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        s.instantiate()
+        s.setupExperiment(startTime=0.0)
+        for var, (kind, value) in params.items():
+            if kind == "Integer":
+                s.setInteger([refs[name][var]], [int(value)])
+            else:
+                s.setReal([refs[name][var]], [value])
+        slaves[name] = s
+    for (instance, var), value in case_values(run_up, crack).items():
+        slaves[instance].setReal([refs[instance][var]], [value])
+    for s in slaves.values():
+        s.enterInitializationMode()
+
+    def exchange():
+        values = [slaves[a].getReal([refs[a][x]])[0] for a, x, _, _ in connections]
+        for (_, _, b, y), v in zip(connections, values):
+            slaves[b].setReal([refs[b][y]], [v])
+
+    exchange()
+    for s in slaves.values():
+        s.exitInitializationMode()
+    n = round(stop / step)
+    rows = np.empty((n, len(SIGNALS))) if record else None
+    cpu = time.process_time()
+    for i in range(n):
+        exchange()
+        t0 = i * step
+        for s in slaves.values():
+            s.doStep(currentCommunicationPoint=t0, communicationStepSize=step)
+        if record:
+            for k, (_, instance, var) in enumerate(SIGNALS):
+                rows[i, k] = slaves[instance].getReal([refs[instance][var]])[0]
+    cpu = time.process_time() - cpu
+    for s in slaves.values():
+        s.terminate()
+        s.freeInstance()
+    if not record:
+        return cpu
+    out = {name: rows[:, k] for k, (name, _, _) in enumerate(SIGNALS)}
+    out["t"] = step * np.arange(1, n + 1)
+    return out
+
+
+STEADY = 1.0  # [s], the steady window at the end of a run (1 Hz resolution)
+
+
+def steady(run, run_up):
+    """The steady window: the last STEADY seconds (after the run-up and the catch-up under the torque limit)."""
+    return run["t"] > run["t"][-1] - STEADY
+
+
+def amplitude_spectrum(x, dt):
+    """One-sided amplitude spectrum (Hann window, mean removed): (f [Hz], |X|)."""
+    x = np.asarray(x) - np.mean(x)
+    w = np.hanning(len(x))
+    spec = np.abs(np.fft.rfft(x * w)) * 2 / np.sum(w)
+    return np.fft.rfftfreq(len(x), dt), spec
+
+
+def line_ratio(f, spec, f0, neighbours=20, guard=2):
+    """The project's line-presence rule at f0: the local peak (bin nearest f0 +- guard bins) over the median of the
+    +-neighbours bins around it without the peak's +-guard bins. >= 10 counts as a line."""
+    i = int(np.argmin(np.abs(f - f0)))
+    lo, hi = max(i - guard, 0), i + guard + 1
+    peak = lo + int(np.argmax(spec[lo:hi]))
+    around = np.r_[spec[max(peak - neighbours, 0) : max(peak - guard, 0)], spec[peak + guard + 1 : peak + neighbours + 1]]
+    return spec[peak] / np.median(around), f[peak]
+
+
+def shaft_order(run, window):
+    """f_d [Hz]: the mean motor speed in the window / 2 pi."""
+    return float(np.mean(run["motor_w"][window])) / (2 * np.pi)
+
+
+def line_table(run, run_up, harmonics=3):
+    """[(label, f0, ratio, peak f)] of the motor current proxy in steady operation."""
+    window = steady(run, run_up)
+    f, spec = amplitude_spectrum(run["motor_current"][window], STEP)
+    fd = shaft_order(run, window)
+    lines = [(f"{k}f_d", k * fd) for k in range(1, harmonics + 1)]
+    lines += [("f_I - f_d", (Z_I1 - 1) * fd), ("f_I", Z_I1 * fd), ("f_I + f_d", (Z_I1 + 1) * fd)]
+    return [(label, f0, *line_ratio(f, spec, f0)) for label, f0 in lines]
+
+
+def system_figures(run, run_up):
+    """Mean efficiency (output power / input power at the flanges) and speed ratio in steady operation."""
+    window = steady(run, run_up)
+    p_in = np.mean(run["gear_tau_in"][window] * run["motor_w"][window])
+    p_out = np.mean(run["load_tau"][window] * run["gear_w_out"][window])
+    ratio = np.mean(run["motor_w"][window]) / np.mean(run["gear_w_out"][window])
+    return p_out / p_in, ratio
+
+
+def modal_frequencies(out):
+    """The linearised natural frequencies [Hz] of `gearsim modal` (case B: flash temperature on, as the FMU)."""
+    cli = REPO / "target" / "release" / "gearsim"
+    if not cli.exists():
+        subprocess.run(["cargo", "build", "--release", "-p", "gearsim"], cwd=REPO, check=True)
+    modal_dir = Path(out) / "modal"
+    subprocess.run([str(cli), "modal", "--case", "B", "--out", str(modal_dir)], check=True, capture_output=True)
+    data = np.genfromtxt(modal_dir / "modes.csv", delimiter=",", names=True, usecols=(0, 1, 2, 3))
+    return np.unique(np.round(np.atleast_1d(data["hz"]), 2))
+
+
+def write_csv(path, runs):
+    names = ["t"] + [f"{master}.{name}" for master in runs for name, _, _ in SIGNALS]
+    columns = [next(iter(runs.values()))["t"]] + [runs[m][name] for m in runs for name, _, _ in SIGNALS]
+    np.savetxt(path, np.column_stack(columns), delimiter=",", header=",".join(names), comments="")
+
+
+def plot_signals(path, runs, title):
+    import matplotlib.pyplot as plt
+
+    panels = [
+        ("motor_w", "motor speed [rad/s]"),
+        ("motor_tau", "motor air-gap torque [N m]"),
+        ("gear_w_out", "gearbox output speed [rad/s]"),
+        ("F_I", "stage-I mesh force F_I [N]"),
+        ("T_contact_I", "contact temperature I [K]"),
+    ]
+    fig, axes = plt.subplots(len(panels), 1, figsize=(9, 11), sharex=True)
+    for ax, (name, label) in zip(axes, panels):
+        for master, run in runs.items():
+            ax.plot(run["t"], run[name], lw=0.6, label=master)
+        ax.set_ylabel(label, fontsize=8)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)
+    axes[-1].set_xlabel("t [s]")
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_spectra(path, cases, run_up):
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 1, figsize=(10, 8))
+    for (label, run), color in zip(cases.items(), ["tab:blue", "tab:red"]):
+        window = steady(run, run_up)
+        f, spec = amplitude_spectrum(run["motor_current"][window], STEP)
+        fd = shaft_order(run, window)
+        for ax, fmax in zip(axes, [6 * fd, (Z_I1 + 3) * fd]):
+            ax.semilogy(f, spec, lw=0.7, color=color, label=label)
+            ax.set_xlim(0, fmax)
+    marks = [(k * fd, f"{k}f_d") for k in range(1, 6)]
+    marks += [((Z_I1 - 1) * fd, "f_I-f_d"), (Z_I1 * fd, "f_I"), ((Z_I1 + 1) * fd, "f_I+f_d")]
+    for ax in axes:
+        lo, hi = ax.get_xlim()
+        for f0, text in marks:
+            if lo <= f0 <= hi:
+                ax.axvline(f0, color="gray", lw=0.5, ls="--")
+                ax.text(f0, ax.get_ylim()[1], text, fontsize=7, rotation=90, va="top", ha="right")
+        ax.set_xlabel("f [Hz]")
+        ax.set_ylabel("motor current proxy [A]")
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+    fig.suptitle(f"motor current in steady operation (f_d = {fd:.2f} Hz)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_order_map(path, run, run_up, modes, signal="F_I", window_s=0.05):
+    """Waterfall of the run-up: short-time spectra of `signal` against the motor speed, the natural frequencies as
+    horizontal lines, the excitation orders f_d and f_I as rays."""
+    import matplotlib.pyplot as plt
+
+    n = round(window_s / STEP)
+    run_up_rows = np.nonzero(run["t"] <= run_up)[0]
+    starts = range(0, max(len(run_up_rows) - n, 1), n // 2)
+    speeds, spectra = [], []
+    for s in starts:
+        seg = slice(s, s + n)
+        f, spec = amplitude_spectrum(run[signal][seg], STEP)
+        speeds.append(np.mean(run["motor_w"][seg]) / (2 * np.pi))
+        spectra.append(spec)
+    fig, ax = plt.subplots(figsize=(9, 6))
+    mesh = ax.pcolormesh(speeds, f, np.log10(np.array(spectra).T + 1e-12), shading="nearest", cmap="viridis")
+    fig.colorbar(mesh, ax=ax, label=f"log10 |{signal}|")
+    for m in modes:
+        if m < f[-1]:
+            ax.axhline(m, color="white", lw=0.8, ls="--")
+            ax.text(speeds[0], m, f" mode {m:.0f} Hz", color="white", fontsize=7, va="bottom")
+    sp = np.array(speeds)
+    for order, text in [(1, "f_d"), (Z_I1, "f_I"), (2 * Z_I1, "2 f_I")]:
+        ax.plot(sp, order * sp, color="red", lw=0.6)
+        ax.text(sp[-1], min(order * sp[-1], f[-1]), text, color="red", fontsize=7)
+    ax.set_ylim(0, f[-1])
+    ax.set_xlabel("motor speed [Hz] (f_d)")
+    ax.set_ylabel("f [Hz]")
+    ax.set_title(f"order map of the run-up: {signal}")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--short", action="store_true", help="stop at 3.2 s instead of 4.5 s")
+    parser.add_argument("--out", default=str(REPO / "results" / "drivetrain"))
+    args = parser.parse_args(argv)
+    for fmu in ["Motor.fmu", "GearTrain.fmu", "Load.fmu"]:
+        if not (FMU_DIR / fmu).exists():
+            sys.exit(f"{FMU_DIR / fmu} does not exist: run `cargo xtask fmu` first")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    run_up, stop = scenario(args.short)
+    print(f"wrote {write_ssp(out)}")
+    cases = {}
+    lines = []
+    for case, crack in [("healthy", 0.0), ("cracked", CRACK)]:
+        runs = {}
+        for master, run in [("libcosim", run_libcosim), ("fmpy", run_fmpy)]:
+            wall = time.perf_counter()
+            runs[master] = run(run_up, stop, crack)
+            print(f"{case}: {master} ran {stop} s in {time.perf_counter() - wall:.1f} s wall")
+        write_csv(out / f"{case}.csv", runs)
+        plot_signals(out / f"{case}_signals.png", runs, f"Motor -> GearTrain (speed_torque) -> Load, {case}")
+        cosim = runs["libcosim"]
+        diff = max(
+            np.max(np.abs(cosim[n] - runs["fmpy"][n])) / max(np.max(np.abs(cosim[n])), 1e-300) for n, _, _ in SIGNALS
+        )
+        efficiency, ratio = system_figures(cosim, run_up)
+        print(f"{case}: libcosim vs FMPy max relative difference {diff:.3g}; efficiency {efficiency:.6f}, speed ratio {ratio:.6f}")
+        for label, f0, r, fpk in line_table(cosim, run_up):
+            lines.append((case, label, f0, fpk, r))
+            print(f"{case}: {label:10s} {f0:8.2f} Hz  peak at {fpk:8.2f} Hz  {r:8.2f} x local floor")
+        cases[case] = cosim
+    with open(out / "lines.csv", "w") as fh:
+        fh.write("case,line,f_expected_hz,f_peak_hz,peak_over_floor\n")
+        for row in lines:
+            fh.write("{},{},{:.4f},{:.4f},{:.4f}\n".format(*row))
+    plot_spectra(out / "spectra.png", cases, run_up)
+    plot_order_map(out / "order_map.png", cases["healthy"], run_up, modal_frequencies(out))
+    print(f"wrote {out}")
+
+
+if __name__ == "__main__":
+    main()
