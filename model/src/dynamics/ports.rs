@@ -346,7 +346,11 @@ impl PortsModel {
         let we = self.train.constants().omega_e;
         Flanges {
             input_angle: i1 + y[TWIST_IN],
-            input_speed: we * v.flange_in,
+            // A speed input is reported as given (not through the dimensionless round trip).
+            input_speed: match self.coupling {
+                Coupling::SpeedTorque => input_speed,
+                _ => we * v.flange_in,
+            },
             input_torque: v.torque_in,
             output_angle: carrier - y[TWIST_OUT],
             output_speed: we * y[FLANGE_OUT],
