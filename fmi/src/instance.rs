@@ -504,7 +504,9 @@ impl<M: Model> ModelInstance<M> {
                 };
                 return self.error(&format!("{}: {what}", call.name()));
             }
-            if let Err(message) = check_value(v, &value(k)) {
+            if let Err(message) =
+                check_value(v, &value(k)).and_then(|()| M::check_value(v, &value(k)))
+            {
                 return self.error(&format!("{}: {message}", call.name()));
             }
         }

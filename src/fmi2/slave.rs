@@ -1,8 +1,10 @@
 //! GearTrain as a model of the generic FMI layer: builds the co-simulation facade from the importer's values, hands
 //! it inputs and tunable parameters at communication points, and reads its outputs.
 
-use super::description::{DESCRIPTION, Description};
-use super::variables::{GearTrainValues, OutputSlots, VariableStore, output_value};
+use super::description::{DESCRIPTION, Description, VariableInfo};
+use super::variables::{
+    GearTrainValues, OutputSlots, VariableStore, check_strictly_positive, output_value,
+};
 use fmi::instance::Pending;
 use fmi::model::{Context, Model, StepFailure};
 use fmi::variables::Value;
@@ -20,6 +22,10 @@ impl Model for GearTrainSlave {
 
     fn check_description() -> Result<(), String> {
         OutputSlots::new().map(|_| ())
+    }
+
+    fn check_value(variable: &VariableInfo, value: &Value) -> Result<(), String> {
+        check_strictly_positive(variable, value)
     }
 
     fn build(context: &Context<'_>, store: &mut VariableStore) -> Result<Self, String> {
@@ -77,6 +83,11 @@ impl Model for GearTrainSlave {
             pending.inputs = false;
         }
         Ok(())
+    }
+
+    /// In `speed_torque` a new `w_in` acts on `input_shaft.w` and `.tau` at once (their declared dependencies).
+    fn stage_inputs(&mut self, store: &VariableStore) {
+        self.cosim.stage_inputs(&store.inputs());
     }
 
     fn output(&mut self, variable: usize, _store: &VariableStore) -> Value {

@@ -2,11 +2,11 @@
 //! state, sectioned at τ = n·T_I on (u_I, du_I/dτ), with the mesh phase excluded from the distances (a phase
 //! shift is a neutral time shift, not a separation of trajectories).
 
-use crate::math;
 use super::operating_point::{
     Method, PointError, PointRun, PointSettings, StateLayout, TransientMode, run_point,
 };
 use crate::dynamics::{DynamicsError, FourPlanetModel, Inputs};
+use crate::math;
 use crate::params::GearTrainParams;
 use crate::solver::stability::{jacobian, step_limit};
 use crate::tables::build_tables;
