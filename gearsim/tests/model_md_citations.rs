@@ -1,7 +1,6 @@
 //! Every "MODEL.md §x", every assumption id ("A18") and every "§12 item N" cited in the repository's code, tests,
 //! XML descriptions, CLI help, scripts and documents resolves in docs/MODEL.md: a cited section to a heading
 //! `^#+ *(§ *)?x([ .:)]|$)`, an id to its row `| A18 |` of the assumption table, an item to the numbered entry of §12.
-//! docs/model-ports.md (§14, kept apart until it is folded in) counts as part of MODEL.md when it exists.
 
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
@@ -14,15 +13,9 @@ fn root() -> PathBuf {
         .to_path_buf()
 }
 
-/// The text of MODEL.md and its separately kept sections.
+/// The text of docs/MODEL.md.
 fn model_md() -> String {
-    let docs = root().join("docs");
-    let mut text = std::fs::read_to_string(docs.join("MODEL.md")).expect("docs/MODEL.md");
-    if let Ok(ports) = std::fs::read_to_string(docs.join("model-ports.md")) {
-        text.push('\n');
-        text.push_str(&ports);
-    }
-    text
+    std::fs::read_to_string(root().join("docs").join("MODEL.md")).expect("docs/MODEL.md")
 }
 
 /// Folders that hold no source of the project (build output, environments, generated results).
@@ -37,7 +30,7 @@ const SKIPPED_DIRS: [&str; 6] = [
 /// Extensions of the files that can cite MODEL.md.
 const SCANNED: [&str; 8] = ["rs", "md", "xml", "py", "toml", "sh", "txt", "yml"];
 
-/// Every scanned file below `dir`, except docs/MODEL.md and docs/model-ports.md themselves.
+/// Every scanned file below `dir`, except docs/MODEL.md itself.
 fn source_files(dir: &Path, files: &mut Vec<PathBuf>) {
     let Ok(entries) = std::fs::read_dir(dir) else {
         return;
@@ -52,8 +45,7 @@ fn source_files(dir: &Path, files: &mut Vec<PathBuf>) {
         } else if path
             .extension()
             .is_some_and(|e| SCANNED.contains(&e.to_string_lossy().as_ref()))
-            && !(path.parent() == Some(&root().join("docs"))
-                && (name == "MODEL.md" || name == "model-ports.md"))
+            && !(path.parent() == Some(&root().join("docs")) && name == "MODEL.md")
         {
             files.push(path);
         }
