@@ -210,7 +210,59 @@ struct WindowObserver<'a, const N: usize> {
     diverged_at: Option<f64>,
 }
 
-impl<const N: usize> WindowObserver<'_, N> {
+impl<'a, const N: usize> WindowObserver<'a, N> {
+    /// The observer of the kept window that follows `transient_periods` discarded periods.
+    fn new(layout: &'a StateLayout<N>, settings: &PointSettings, transient_periods: u64) -> Self {
+        WindowObserver {
+            layout,
+            period: settings.period,
+            next_section: transient_periods + 1,
+            last_section: transient_periods + settings.kept_periods,
+            uniform_dt: settings.uniform_dt,
+            next_uniform: 0,
+            t_start: transient_periods as f64 * settings.period,
+            bound: settings.divergence_bound,
+            section_times: Vec::with_capacity(settings.kept_periods as usize),
+            sections: Vec::with_capacity(settings.kept_periods as usize),
+            samples: Vec::new(),
+            diverged_at: None,
+        }
+    }
+
+    /// The window starts at the end of the transient, state `y`: the first uniform sample.
+    fn start_window(&mut self, y: &SVector<f64, N>) {
+        if self.uniform_dt.is_some() {
+            self.samples.push((self.t_start, *y));
+            self.next_uniform = 1;
+        }
+    }
+
+    /// What was sampled until `solver` stopped for `reason`.
+    fn into_diverged_run<M: Scheme<N>>(
+        self,
+        solver: &Integrator<N, M>,
+        reason: String,
+        method: Method,
+        transient_periods: u64,
+    ) -> PointRun<N> {
+        PointRun {
+            section_times: self.section_times,
+            sections: self.sections,
+            samples: self.samples,
+            locked_ratio: None,
+            lyapunov: None,
+            classification: None,
+            regime: Regime::Diverged,
+            final_state: None,
+            divergence: Some(Divergence {
+                t: self.diverged_at.unwrap_or(solver.t()),
+                reason,
+            }),
+            stats: solver.stats().clone(),
+            method,
+            transient_periods,
+        }
+    }
     fn record(&mut self, step: &DenseStep<N>, y_end: &SVector<f64, N>) -> ControlFlow<()> {
         let t1 = step.t1();
         while self.next_section <= self.last_section {
@@ -300,6 +352,39 @@ pub fn run_point<const N: usize, S: System<N> + ?Sized>(
     layout: &StateLayout<N>,
     settings: &PointSettings,
 ) -> Result<PointRun<N>, PointError> {
+    check_settings(layout, settings)?;
+    let run = |transient_periods: u64| match settings.method {
+        Method::Rosenbrock => {
+            run_with::<N, S, Ros34Pw2<N>>(system, y0, layout, settings, transient_periods)
+        }
+        Method::DormandPrince | Method::Auto => {
+            run_with::<N, S, Dopri5<N>>(system, y0, layout, settings, transient_periods)
+        }
+    };
+    match short_transient(settings) {
+        Some(short) => {
+            let first = run(short)?;
+            if first.regime != Regime::Diverged
+                && first
+                    .locked_ratio
+                    .is_some_and(|r| r < settings.classifier.locked_tolerance)
+            {
+                return Ok(first);
+            }
+            let mut again = run(settings.transient_periods)?;
+            again.stats = add_stats(&first.stats, &again.stats);
+            Ok(again)
+        }
+        None => run(settings.transient_periods),
+    }
+}
+
+/// The settings' own checks: a positive finite period, bound and sample interval, a kept window, and state
+/// indices inside the state.
+fn check_settings<const N: usize>(
+    layout: &StateLayout<N>,
+    settings: &PointSettings,
+) -> Result<(), PointError> {
     let period = settings.period;
     if !(period.is_finite() && period > 0.0) {
         return Err(PointError::BadPeriod { period });
@@ -325,34 +410,14 @@ pub fn run_point<const N: usize, S: System<N> + ?Sized>(
             return Err(PointError::BadSampleInterval { dt });
         }
     }
-    let run = |transient_periods: u64| match settings.method {
-        Method::Rosenbrock => {
-            run_with::<N, S, Ros34Pw2<N>>(system, y0, layout, settings, transient_periods)
-        }
-        Method::DormandPrince | Method::Auto => {
-            run_with::<N, S, Dopri5<N>>(system, y0, layout, settings, transient_periods)
-        }
-    };
-    let full = settings.transient_periods;
-    let short = match settings.transient {
-        TransientMode::TryShort(n) if n < full => Some(n),
+    Ok(())
+}
+
+/// The shorter transient to try first, if the settings ask for one shorter than the full transient.
+fn short_transient(settings: &PointSettings) -> Option<u64> {
+    match settings.transient {
+        TransientMode::TryShort(n) if n < settings.transient_periods => Some(n),
         _ => None,
-    };
-    match short {
-        Some(short) => {
-            let first = run(short)?;
-            if first.regime != Regime::Diverged
-                && first
-                    .locked_ratio
-                    .is_some_and(|r| r < settings.classifier.locked_tolerance)
-            {
-                return Ok(first);
-            }
-            let mut again = run(full)?;
-            again.stats = add_stats(&first.stats, &again.stats);
-            Ok(again)
-        }
-        None => run(full),
     }
 }
 
@@ -367,7 +432,11 @@ fn add_stats(a: &Stats, b: &Stats) -> Stats {
     }
 }
 
-/// One run of the point with method `M` and `transient_periods` discarded periods.
+/// The integration of one run reached its end, or stopped for the reason given.
+type Reached = Result<(), String>;
+
+/// One run of the point with method `M` and `transient_periods` discarded periods: the transient under the
+/// guard, the kept window under the observer, the twin's exponent if wanted, and the classification.
 fn run_with<const N: usize, S: System<N> + ?Sized, M: Scheme<N>>(
     system: &S,
     y0: SVector<f64, N>,
@@ -375,121 +444,30 @@ fn run_with<const N: usize, S: System<N> + ?Sized, M: Scheme<N>>(
     settings: &PointSettings,
     transient_periods: u64,
 ) -> Result<PointRun<N>, PointError> {
-    let period = settings.period;
     let method = match settings.method {
         Method::Rosenbrock => Method::Rosenbrock,
         _ => Method::DormandPrince,
     };
     let mut solver = Integrator::<N, M>::new(settings.solver.clone(), 0.0, y0)?;
-    let t_transient = transient_periods as f64 * period;
-    let t_end = (transient_periods + settings.kept_periods) as f64 * period;
-    let mut obs = WindowObserver {
-        layout,
-        period,
-        next_section: transient_periods + 1,
-        last_section: transient_periods + settings.kept_periods,
-        uniform_dt: settings.uniform_dt,
-        next_uniform: 0,
-        t_start: t_transient,
-        bound: settings.divergence_bound,
-        section_times: Vec::with_capacity(settings.kept_periods as usize),
-        sections: Vec::with_capacity(settings.kept_periods as usize),
-        samples: Vec::new(),
-        diverged_at: None,
+    let mut obs = WindowObserver::new(layout, settings, transient_periods);
+    let diverged = |obs: WindowObserver<'_, N>, solver: &Integrator<N, M>, reason: String| {
+        obs.into_diverged_run(solver, reason, method, transient_periods)
     };
-    let diverged =
-        |obs: &WindowObserver<'_, N>, solver: &Integrator<N, M>, reason: String| PointRun {
-            section_times: obs.section_times.clone(),
-            sections: obs.sections.clone(),
-            samples: obs.samples.clone(),
-            locked_ratio: None,
-            lyapunov: None,
-            classification: None,
-            regime: Regime::Diverged,
-            final_state: None,
-            divergence: Some(Divergence {
-                t: obs.diverged_at.unwrap_or(solver.t()),
-                reason,
-            }),
-            stats: solver.stats().clone(),
-            method,
-            transient_periods,
-        };
-    // transient: only the guard
-    let mut guard = Guard {
-        layout,
-        bound: settings.divergence_bound,
-    };
-    match solver.advance_to(system, t_transient, &mut guard) {
-        Ok(Advance::Reached) => {}
-        Ok(Advance::Stopped { t }) => {
-            obs.diverged_at = Some(t);
-            let reason = format!(
-                "|u| exceeded the divergence bound {}",
-                settings.divergence_bound
-            );
-            return Ok(diverged(&obs, &solver, reason));
-        }
-        Err(e) => return Ok(diverged(&obs, &solver, e.to_string())),
+    if let Err(reason) = run_transient(system, &mut solver, &mut obs, settings, transient_periods) {
+        return Ok(diverged(obs, &solver, reason));
     }
-    if settings.uniform_dt.is_some() {
-        obs.samples.push((t_transient, *solver.y()));
-        obs.next_uniform = 1;
-    }
+    obs.start_window(solver.y());
     let y_transient = *solver.y();
-    // The kept window runs to the start of the twin's window, then period by period, so that the twin's base
-    // states are exact step ends of the main trajectory (the twin itself starts from a copy of this solver).
-    let twin_periods = if settings.lyapunov == LyapunovMode::Off {
-        0
-    } else {
-        let (align, accumulate) = settings.twin_window();
-        (align + accumulate) as u64
+    let twin = match run_window(system, &mut solver, &mut obs, settings, transient_periods) {
+        Ok(twin) => twin,
+        Err(reason) => return Ok(diverged(obs, &solver, reason)),
     };
-    let first_twin_period = transient_periods + settings.kept_periods - twin_periods;
-    let mut stops = vec![first_twin_period as f64 * period];
-    stops.extend(
-        (first_twin_period + 1..=first_twin_period + twin_periods).map(|n| n as f64 * period),
-    );
-    let mut twin_start: Option<Integrator<N, M>> = None;
-    let mut base_states = Vec::with_capacity(twin_periods as usize + 1);
-    for (i, &stop) in stops.iter().enumerate() {
-        let stop = if i + 1 == stops.len() { t_end } else { stop };
-        match solver.advance_to(system, stop, &mut obs) {
-            Ok(Advance::Reached) => {}
-            Ok(Advance::Stopped { .. }) => {
-                let reason = format!(
-                    "|u| exceeded the divergence bound {}",
-                    settings.divergence_bound
-                );
-                return Ok(diverged(&obs, &solver, reason));
-            }
-            Err(e) => return Ok(diverged(&obs, &solver, e.to_string())),
-        }
-        if twin_periods > 0 {
-            if i == 0 {
-                twin_start = Some(solver.clone());
-            }
-            base_states.push((stop, *solver.y()));
-        }
-    }
     let y_end = *solver.y();
     let ratio = locked_ratio(y_transient.as_slice(), y_end.as_slice(), &layout.weights);
     let stats = solver.stats().clone();
-    let want_twin = match settings.lyapunov {
-        LyapunovMode::Off => false,
-        LyapunovMode::Always => true,
-        LyapunovMode::WhenUnlocked => ratio >= settings.classifier.locked_tolerance,
-    };
-    let lyapunov = match (want_twin, twin_start) {
-        (true, Some(start)) => match twin_exponent(system, start, &base_states, layout, settings) {
-            Ok(l) => Some(l),
-            Err(LyapunovError::Flow(e)) => {
-                return Ok(diverged(&obs, &solver, format!("twin trajectory: {e}")));
-            }
-            // a degenerate separation (e.g. the twin collapsed exactly onto the base) carries no exponent
-            Err(_) => None,
-        },
-        _ => None,
+    let lyapunov = match window_exponent(system, twin, ratio, layout, settings) {
+        Ok(lyapunov) => lyapunov,
+        Err(reason) => return Ok(diverged(obs, &solver, reason)),
     };
     let classification = classify(&obs.sections, Some(ratio), lyapunov, &settings.classifier).ok();
     let regime = classification
@@ -510,6 +488,115 @@ fn run_with<const N: usize, S: System<N> + ?Sized, M: Scheme<N>>(
         method,
         transient_periods,
     })
+}
+
+/// The reason of a stop by the divergence guard.
+fn bound_exceeded(settings: &PointSettings) -> String {
+    format!(
+        "|u| exceeded the divergence bound {}",
+        settings.divergence_bound
+    )
+}
+
+/// Integrates over the transient with only the divergence guard.
+fn run_transient<const N: usize, S: System<N> + ?Sized, M: Scheme<N>>(
+    system: &S,
+    solver: &mut Integrator<N, M>,
+    obs: &mut WindowObserver<'_, N>,
+    settings: &PointSettings,
+    transient_periods: u64,
+) -> Reached {
+    let mut guard = Guard {
+        layout: obs.layout,
+        bound: settings.divergence_bound,
+    };
+    let t_transient = transient_periods as f64 * settings.period;
+    match solver.advance_to(system, t_transient, &mut guard) {
+        Ok(Advance::Reached) => Ok(()),
+        Ok(Advance::Stopped { t }) => {
+            obs.diverged_at = Some(t);
+            Err(bound_exceeded(settings))
+        }
+        Err(e) => Err(e.to_string()),
+    }
+}
+
+/// Where the twin trajectory starts (a copy of the main solver) and the main trajectory's (time, state) at the
+/// period ends of the twin's window; `None` without a twin window.
+struct TwinStart<const N: usize, M: Scheme<N>> {
+    solver: Option<Integrator<N, M>>,
+    base_states: Vec<(f64, SVector<f64, N>)>,
+}
+
+/// Integrates the kept window. It runs to the start of the twin's window, then period by period, so that the
+/// twin's base states are exact step ends of the main trajectory (the twin itself starts from a copy of this
+/// solver).
+fn run_window<const N: usize, S: System<N> + ?Sized, M: Scheme<N>>(
+    system: &S,
+    solver: &mut Integrator<N, M>,
+    obs: &mut WindowObserver<'_, N>,
+    settings: &PointSettings,
+    transient_periods: u64,
+) -> Result<TwinStart<N, M>, String> {
+    let period = settings.period;
+    let t_end = (transient_periods + settings.kept_periods) as f64 * period;
+    let twin_periods = if settings.lyapunov == LyapunovMode::Off {
+        0
+    } else {
+        let (align, accumulate) = settings.twin_window();
+        (align + accumulate) as u64
+    };
+    let first_twin_period = transient_periods + settings.kept_periods - twin_periods;
+    let mut stops = vec![first_twin_period as f64 * period];
+    stops.extend(
+        (first_twin_period + 1..=first_twin_period + twin_periods).map(|n| n as f64 * period),
+    );
+    let mut twin = TwinStart {
+        solver: None,
+        base_states: Vec::with_capacity(twin_periods as usize + 1),
+    };
+    for (i, &stop) in stops.iter().enumerate() {
+        let stop = if i + 1 == stops.len() { t_end } else { stop };
+        match solver.advance_to(system, stop, obs) {
+            Ok(Advance::Reached) => {}
+            Ok(Advance::Stopped { .. }) => return Err(bound_exceeded(settings)),
+            Err(e) => return Err(e.to_string()),
+        }
+        if twin_periods > 0 {
+            if i == 0 {
+                twin.solver = Some(solver.clone());
+            }
+            twin.base_states.push((stop, *solver.y()));
+        }
+    }
+    Ok(twin)
+}
+
+/// The twin trajectory's exponent when the settings want it (always, or when the locked ratio `ratio` says the
+/// motion is not excitation-locked); a flow failure of the twin stops the point with its reason.
+fn window_exponent<const N: usize, S: System<N> + ?Sized, M: Scheme<N>>(
+    system: &S,
+    twin: TwinStart<N, M>,
+    ratio: f64,
+    layout: &StateLayout<N>,
+    settings: &PointSettings,
+) -> Result<Option<f64>, String> {
+    let want_twin = match settings.lyapunov {
+        LyapunovMode::Off => false,
+        LyapunovMode::Always => true,
+        LyapunovMode::WhenUnlocked => ratio >= settings.classifier.locked_tolerance,
+    };
+    match (want_twin, twin.solver) {
+        (true, Some(start)) => {
+            match twin_exponent(system, start, &twin.base_states, layout, settings) {
+                Ok(l) => Ok(Some(l)),
+                Err(LyapunovError::Flow(e)) => Err(format!("twin trajectory: {e}")),
+                // a degenerate separation (e.g. the twin collapsed exactly onto the base) carries no exponent
+                Err(_) => Ok(None),
+            }
+        }
+        _ => Ok(None),
+    }
 }
 
 /// The largest Lyapunov exponent per period by a twin trajectory beside the main one: `base_states` are the main
