@@ -18,7 +18,8 @@ use super::error::DynamicsError;
 use super::lookup::{COLUMNS, JumpTable, Limit};
 use crate::params::{CarrierFriction, GearTrainParams, StiffnessRepresentation};
 use crate::solver::{Side, System};
-use crate::tables::{MeshTable, TrainTables};
+use crate::tables::derived::{BaseRadii, Derived, Inertias};
+use crate::tables::{MeshSample, TrainTables};
 
 /// The inputs that may change between integration calls.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -108,6 +109,135 @@ pub struct ModelConstants {
     pub planets: usize,
 }
 
+/// The first harmonic of eq. (38) per mesh, from the healthy table (with a crack the deviation from it is
+/// tabulated, A13); all zero with the full table.
+#[derive(Clone, Copy, Debug, Default)]
+struct HarmonicFit {
+    k_avg: [f64; 4],
+    k_amp: [f64; 4],
+    k_phase_cos: [f64; 4],
+    k_phase_sin: [f64; 4],
+}
+
+impl HarmonicFit {
+    fn of(tables: &TrainTables, full: bool) -> Self {
+        let mut fit = HarmonicFit::default();
+        if full {
+            return fit;
+        }
+        for j in 0..4 {
+            let t = match (&tables.stage_i_healthy, j) {
+                (Some(h), 0) => h,
+                _ => &tables.meshes[j],
+            };
+            fit.k_avg[j] = t.k_avg;
+            fit.k_amp[j] = t.k_amp;
+            fit.k_phase_cos[j] = math::cos(t.k_phase);
+            fit.k_phase_sin[j] = math::sin(t.k_phase);
+        }
+        fit
+    }
+}
+
+/// What turns a table row into the lookup columns: the base radii and inertias of MODEL.md §4.10, tan α and the
+/// stiffness representation.
+struct ColumnScales<'a> {
+    r: &'a BaseRadii,
+    jn: &'a Inertias,
+    den_q1: f64,
+    den_q4: f64,
+    tan_alpha: f64,
+    full: bool,
+}
+
+impl<'a> ColumnScales<'a> {
+    fn new(d: &'a Derived, tan_alpha: f64, full: bool) -> Self {
+        let (r, jn) = (&d.base_radius, &d.inertia);
+        ColumnScales {
+            r,
+            jn,
+            den_q1: jn.i1 * r.i2 * r.i2 + jn.i2_ii1 * r.i1 * r.i1,
+            den_q4: jn.i2_ii1 * r.ii2 * r.ii2 + jn.ii2_sun * r.ii1 * r.ii1,
+            tan_alpha,
+            full,
+        }
+    }
+
+    /// Columns of row `s` of mesh `j`: [stiffness part, λμq products], SI arms divided by the radii of
+    /// MODEL.md §4.10. `healthy_k` is the healthy stage-I k_sum of the same row when stage I is cracked.
+    fn row(&self, j: usize, s: &MeshSample, healthy_k: Option<f64>) -> [f64; COLUMNS] {
+        let (r, jn, tan_alpha) = (self.r, self.jn, self.tan_alpha);
+        let lm = s.lambda * s.mu;
+        let stiff = if self.full {
+            s.k_sum
+        } else if let Some(h) = healthy_k.filter(|_| j == 0) {
+            s.k_sum - h
+        } else {
+            0.0
+        };
+        match j {
+            // q1 (own mesh, stage I), q2 = L_I2 / r_bI2, and L_I1 / r_bI1 for the I1 torque of the ports
+            // model (MODEL.md §14.2; unused by eqs (44)–(47)).
+            0 => [
+                stiff,
+                lm * (jn.i1 * s.arm_driven * r.i2 + jn.i2_ii1 * s.arm_driver * r.i1) / self.den_q1,
+                lm * s.arm_driven / r.i2,
+                lm * s.arm_driver / r.i1,
+            ],
+            // q3 = L_II1 / r_bII1, q4 (own mesh, stage II, J'' consistently), q6 = L_II2 / r_bII2.
+            1 => [
+                stiff,
+                lm * s.arm_driver / r.ii1,
+                lm * (jn.i2_ii1 * s.arm_driven * r.ii2 + jn.ii2_sun * s.arm_driver * r.ii1)
+                    / self.den_q4,
+                lm * s.arm_driven / r.ii2,
+            ],
+            // q5 = L_s / r_bs, q7 = L_pns / r_bp, λμ tan α.
+            2 => [
+                stiff,
+                lm * s.arm_driver / r.sun,
+                lm * s.arm_driven / r.planet,
+                lm * tan_alpha,
+            ],
+            // q8 = L_pnr / r_bp, λμ tan α.
+            _ => [stiff, lm * s.arm_driver / r.planet, lm * tan_alpha, 0.0],
+        }
+    }
+}
+
+/// The lookup table of every mesh with its jumps at φ = 0, the exit and the pitch phase, and the kink phases of
+/// the meshes whose columns are not all zero.
+fn jump_tables(tables: &TrainTables, columns: &ColumnScales) -> ([JumpTable; 4], [Vec<f64>; 4]) {
+    let mut kinks: [Vec<f64>; 4] = Default::default();
+    let lookup: [JumpTable; 4] = std::array::from_fn(|j| {
+        let t = &tables.meshes[j];
+        let healthy_k = |i: usize| {
+            tables
+                .stage_i_healthy
+                .as_ref()
+                .map(|h| h.rows()[i % h.rows().len()].k_sum)
+        };
+        let rows: Vec<[f64; COLUMNS]> = t
+            .rows()
+            .iter()
+            .enumerate()
+            .map(|(i, s)| columns.row(j, s, healthy_k(i)))
+            .collect();
+        let mut jumps = vec![
+            0.0,
+            t.exit_phase.rem_euclid(1.0),
+            t.pitch_phase.rem_euclid(1.0),
+        ];
+        jumps.sort_by(f64::total_cmp);
+        jumps.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
+        if rows.iter().any(|row| row.iter().any(|v| *v != 0.0)) {
+            kinks[j] = jumps.clone();
+        }
+        JumpTable::new(&rows, t.points_per_cycle, &jumps, KINK_TOL)
+    });
+    (lookup, kinks)
+}
+
 /// Bound on |u_j| beyond which a run counts as diverged (|x| > 1000 p = 5 mm for p = 5 μm).
 pub const DEFAULT_DIVERGENCE_BOUND: f64 = 1e3;
 
@@ -148,100 +278,39 @@ impl<const S: usize> GearTrainModel<S> {
                 model: Self::PLANETS,
             });
         }
+        let full = params.options.stiffness_repr == StiffnessRepresentation::FullTable;
+        let tan_alpha = math::tan(params.gears.pressure_angle);
+        let fit = HarmonicFit::of(&tables, full);
+        let columns = ColumnScales::new(&tables.derived, tan_alpha, full);
+        let (lookup, kinks) = jump_tables(&tables, &columns);
+        let consistent_carrier = params.options.carrier_friction == CarrierFriction::Consistent;
+        let constants = Self::equation_constants(&tables, fit, tan_alpha, consistent_carrier);
+        let d = &tables.derived;
+        let inputs = Inputs {
+            omega: 1.0,
+            input_torque: d.input_torque,
+            output_torque: d.output_torque,
+        };
+        Ok(Self {
+            tables,
+            constants,
+            lookup,
+            kinks,
+            inputs,
+        })
+    }
+
+    /// The constants of the dimensionless equations from the derived groups of `tables` and the fit of eq. (38).
+    fn equation_constants(
+        tables: &TrainTables,
+        fit: HarmonicFit,
+        tan_alpha: f64,
+        consistent_carrier: bool,
+    ) -> ModelConstants {
         let d = &tables.derived;
         let we2 = d.omega_e * d.omega_e;
         let p = d.length_scale;
-        let full = params.options.stiffness_repr == StiffnessRepresentation::FullTable;
-        let cracked = tables.stage_i_healthy.is_some();
-        // Eq. (38) from the healthy table; with a crack the deviation from it is tabulated (A13).
-        let harmonic_of = |j: usize| -> &MeshTable {
-            match (&tables.stage_i_healthy, j) {
-                (Some(h), 0) => h,
-                _ => &tables.meshes[j],
-            }
-        };
-        let mut k_avg = [0.0; 4];
-        let mut k_amp = [0.0; 4];
-        let mut k_phase_cos = [0.0; 4];
-        let mut k_phase_sin = [0.0; 4];
-        if !full {
-            for j in 0..4 {
-                let t = harmonic_of(j);
-                k_avg[j] = t.k_avg;
-                k_amp[j] = t.k_amp;
-                k_phase_cos[j] = math::cos(t.k_phase);
-                k_phase_sin[j] = math::sin(t.k_phase);
-            }
-        }
-        let r = &d.base_radius;
-        let jn = &d.inertia;
-        let tan_alpha = math::tan(params.gears.pressure_angle);
-        // Columns per mesh: [stiffness part, λμq products], SI arms divided by the radii of MODEL.md §4.10.
-        let den_q1 = jn.i1 * r.i2 * r.i2 + jn.i2_ii1 * r.i1 * r.i1;
-        let den_q4 = jn.i2_ii1 * r.ii2 * r.ii2 + jn.ii2_sun * r.ii1 * r.ii1;
-        let column_row = |j: usize, i: usize, s: &crate::tables::MeshSample| -> [f64; COLUMNS] {
-            let lm = s.lambda * s.mu;
-            let stiff = if full {
-                s.k_sum
-            } else if j == 0 && cracked {
-                let h = tables
-                    .stage_i_healthy
-                    .as_ref()
-                    .map(|h| h.rows()[i % h.rows().len()].k_sum);
-                s.k_sum - h.unwrap_or(s.k_sum)
-            } else {
-                0.0
-            };
-            match j {
-                // q1 (own mesh, stage I), q2 = L_I2 / r_bI2, and L_I1 / r_bI1 for the I1 torque of the ports
-                // model (MODEL.md §14.2; unused by eqs (44)–(47)).
-                0 => [
-                    stiff,
-                    lm * (jn.i1 * s.arm_driven * r.i2 + jn.i2_ii1 * s.arm_driver * r.i1) / den_q1,
-                    lm * s.arm_driven / r.i2,
-                    lm * s.arm_driver / r.i1,
-                ],
-                // q3 = L_II1 / r_bII1, q4 (own mesh, stage II, J'' consistently), q6 = L_II2 / r_bII2.
-                1 => [
-                    stiff,
-                    lm * s.arm_driver / r.ii1,
-                    lm * (jn.i2_ii1 * s.arm_driven * r.ii2 + jn.ii2_sun * s.arm_driver * r.ii1)
-                        / den_q4,
-                    lm * s.arm_driven / r.ii2,
-                ],
-                // q5 = L_s / r_bs, q7 = L_pns / r_bp, λμ tan α.
-                2 => [
-                    stiff,
-                    lm * s.arm_driver / r.sun,
-                    lm * s.arm_driven / r.planet,
-                    lm * tan_alpha,
-                ],
-                // q8 = L_pnr / r_bp, λμ tan α.
-                _ => [stiff, lm * s.arm_driver / r.planet, lm * tan_alpha, 0.0],
-            }
-        };
-        let mut kinks: [Vec<f64>; 4] = Default::default();
-        let lookup: [JumpTable; 4] = std::array::from_fn(|j| {
-            let t = &tables.meshes[j];
-            let rows: Vec<[f64; COLUMNS]> = t
-                .rows()
-                .iter()
-                .enumerate()
-                .map(|(i, s)| column_row(j, i, s))
-                .collect();
-            let mut jumps = vec![
-                0.0,
-                t.exit_phase.rem_euclid(1.0),
-                t.pitch_phase.rem_euclid(1.0),
-            ];
-            jumps.sort_by(f64::total_cmp);
-            jumps.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
-            if rows.iter().any(|row| row.iter().any(|v| *v != 0.0)) {
-                kinks[j] = jumps.clone();
-            }
-            JumpTable::new(&rows, t.points_per_cycle, &jumps, KINK_TOL)
-        });
-        let constants = ModelConstants {
+        ModelConstants {
             omega_e: d.omega_e,
             length_scale: p,
             inv: InverseMasses {
@@ -255,32 +324,20 @@ impl<const S: usize> GearTrainModel<S> {
             },
             damping: d.damping.map(|c| c / d.omega_e),
             k_mean: std::array::from_fn(|j| tables.meshes[j].k_avg),
-            k_avg,
-            k_amp,
-            k_phase_cos,
-            k_phase_sin,
+            k_avg: fit.k_avg,
+            k_amp: fit.k_amp,
+            k_phase_cos: fit.k_phase_cos,
+            k_phase_sin: fit.k_phase_sin,
             beta: d.beta,
             te: d.te_over_p,
             ratio: d.frequency_ratio,
-            input_per_torque: r.i1 / (jn.i1 * p * we2),
-            output_per_torque: 1.0 / (d.m_c * r.carrier * p * we2),
-            consistent_carrier: params.options.carrier_friction == CarrierFriction::Consistent,
+            input_per_torque: d.base_radius.i1 / (d.inertia.i1 * p * we2),
+            output_per_torque: 1.0 / (d.m_c * d.base_radius.carrier * p * we2),
+            consistent_carrier,
             tan_alpha,
             inv_omega_e_sq: 1.0 / we2,
             planets: Self::PLANETS,
-        };
-        let inputs = Inputs {
-            omega: 1.0,
-            input_torque: d.input_torque,
-            output_torque: d.output_torque,
-        };
-        Ok(Self {
-            tables,
-            constants,
-            lookup,
-            kinks,
-            inputs,
-        })
+        }
     }
 
     /// The constants of the equations.
