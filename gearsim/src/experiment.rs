@@ -19,7 +19,7 @@
 use crate::case_arg::load_params;
 use crate::cli_error::{CliError, check_divergence_bound, invalid};
 use crate::files::{CsvFile, format_number, prepare_dir, write_json};
-use clap::{Args, ValueEnum};
+use clap::Args;
 use gearsim::plot::spectrum::{SpectrumChart, draw_spectrum, present_line_markers};
 use geartrain::analysis::cases::CASE_C_CRACK_ANGLE_DEG;
 use geartrain::analysis::gear_point::GearPoint;
@@ -29,7 +29,7 @@ use geartrain::analysis::spectrum::{
     identify_lines,
 };
 use geartrain::dynamics::MeshOutput;
-use geartrain::params::{Crack, GearTrainParams, ThermalMode};
+use geartrain::params::{Crack, GearTrainParams};
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
@@ -46,21 +46,10 @@ pub const ALIGNED_SAMPLES_PER_MESH: u64 = 16;
 /// The lines written to peaks.json (other tools read these names).
 pub const PEAK_KEYS: [&str; 6] = ["f_I", "f_II", "2f_II", "f_I-f_d", "f_I+f_d", "f_d"];
 
-/// Flash temperature on the command line.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum FlashArg {
-    On,
-    Off,
-}
-
-impl FlashArg {
-    /// The name as the command line spells it.
-    pub fn name(self) -> &'static str {
-        match self {
-            FlashArg::On => "on",
-            FlashArg::Off => "off",
-        }
-    }
+/// `on` or `off` on the command line.
+fn on_off() -> impl clap::builder::TypedValueParser<Value = bool> {
+    use clap::builder::TypedValueParser;
+    clap::builder::PossibleValuesParser::new(["on", "off"]).map(|v| v == "on")
 }
 
 #[derive(Args, Debug)]
@@ -72,8 +61,8 @@ pub struct ExperimentArgs {
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub crack_q: f64,
     /// Flash-temperature stiffness (mode M1 unless the parameter file says otherwise).
-    #[arg(long, value_enum, default_value = "on")]
-    pub flash: FlashArg,
+    #[arg(long, value_parser = on_off(), action = clap::ArgAction::Set, default_value = "on")]
+    pub flash: bool,
     /// Parameter file (TOML or JSON).
     #[arg(long)]
     pub params: Option<PathBuf>,
@@ -130,7 +119,7 @@ pub fn experiment_params(
     base: &GearTrainParams,
     motor_hz: f64,
     crack_q_mm: f64,
-    flash: FlashArg,
+    flash: bool,
 ) -> Result<GearTrainParams, CliError> {
     if !(motor_hz.is_finite() && motor_hz > 0.0 && motor_hz <= 1000.0) {
         return Err(invalid(
@@ -145,11 +134,7 @@ pub fn experiment_params(
     let mut p = base.clone();
     p.operating.motor_frequency = motor_hz;
     p.crack = (crack_q_mm > 0.0).then(|| Crack::from_mm_deg(crack_q_mm, CASE_C_CRACK_ANGLE_DEG));
-    p.options.thermal_mode = match (flash, base.options.thermal_mode) {
-        (FlashArg::Off, _) => ThermalMode::Off,
-        (FlashArg::On, ThermalMode::Off) => ThermalMode::M1,
-        (FlashArg::On, mode) => mode,
-    };
+    p.options.thermal_mode = base.options.thermal_mode.with_flash(flash);
     p.validate()?;
     Ok(p)
 }
@@ -167,7 +152,7 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
         "motor {} Hz, crack q = {} mm, flash {}",
         args.motor_hz,
         args.crack_q,
-        args.flash.name()
+        if args.flash { "on" } else { "off" }
     );
     let experiment = run_experiment(&params, &window)?;
     let result = write_experiment(&experiment, &dir, "", &title, args.log_spectrum)?;

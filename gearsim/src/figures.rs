@@ -5,10 +5,10 @@
 use crate::case_arg::{CrackArgs, load_params};
 use crate::cli_error::{CliError, invalid};
 use crate::files::{CsvFile, prepare_dir};
-use crate::stiffness::{FlashArg, case_params, tables_for};
+use crate::stiffness::{case_params, tables_for};
 use gearsim::plot::{LegendPosition, LineChart, Series, draw_line_chart};
 use geartrain::analysis::cases::{CASE_C_CRACK_ANGLE_DEG, CASE_C_CRACK_MM};
-use geartrain::params::GearTrainParams;
+use geartrain::params::{GearTrainParams, ThermalMode};
 use geartrain::tables::MeshId;
 use std::path::{Path, PathBuf};
 
@@ -20,7 +20,7 @@ pub struct FiguresArgs {
     pub out: PathBuf,
     /// Flash-temperature mode of the "with flash" curves of Fig. 4 (MODEL.md §4.5; M1 is the default mode).
     #[arg(long, value_enum, ignore_case = true, default_value = "m1")]
-    pub flash: FlashArg,
+    pub flash: ThermalMode,
     /// Mesh cycles of stage I shown, starting where the cracked tooth enters contact (1 to 29).
     #[arg(long, value_name = "N", default_value_t = 3)]
     pub cycles: usize,
@@ -37,7 +37,7 @@ pub struct FiguresArgs {
 struct Case {
     label: String,
     crack: Option<(f64, f64)>,
-    flash: FlashArg,
+    flash: ThermalMode,
 }
 
 /// Stage-I k_t and k_sum of each case over the first `cycles` mesh cycles: (phase, [k_t per case], [k_sum]).
@@ -122,7 +122,7 @@ pub fn run(args: &FiguresArgs) -> Result<(), CliError> {
             "1 ..= 29 (one I1 revolution)",
         ));
     }
-    if args.flash == FlashArg::Off {
+    if args.flash == ThermalMode::Off {
         return Err(invalid(
             "--flash",
             "off",
@@ -154,7 +154,7 @@ pub fn run(args: &FiguresArgs) -> Result<(), CliError> {
                 crack_label(q)
             },
             crack: (q > 0.0).then_some((q, nu)),
-            flash: FlashArg::Off,
+            flash: ThermalMode::Off,
         })
         .collect();
     let (phase, k_t, _) = stage_i_curves(&base, &fig3, args.cycles)?;
@@ -168,19 +168,23 @@ pub fn run(args: &FiguresArgs) -> Result<(), CliError> {
         curves,
     )?;
 
-    let mode = crate::stiffness::thermal_mode_name(args.flash.into()).to_uppercase();
+    let mode = args.flash.name().to_uppercase();
     let cracked = (q_fig4 > 0.0).then_some((q_fig4, nu));
     let cracked_label = crack_label(q_fig4);
     let fig4 = [
-        ("healthy, no flash".to_string(), None, FlashArg::Off),
+        ("healthy, no flash".to_string(), None, ThermalMode::Off),
         ("healthy, flash".to_string(), None, args.flash),
-        (format!("{cracked_label}, no flash"), cracked, FlashArg::Off),
+        (
+            format!("{cracked_label}, no flash"),
+            cracked,
+            ThermalMode::Off,
+        ),
         (format!("{cracked_label}, flash"), cracked, args.flash),
     ]
     .map(|(label, crack, flash)| Case {
         label: format!(
             "{label}{}",
-            if flash == FlashArg::Off {
+            if flash == ThermalMode::Off {
                 String::new()
             } else {
                 format!(" {mode}")

@@ -9,7 +9,7 @@ use crate::case_arg::{CaseArg, CrackArgs, load_case_params, load_params, referen
 use crate::cli_error::{CliError, invalid};
 use crate::experiment::{
     ALIGNED_REVOLUTIONS, ALIGNED_SAMPLES_PER_MESH, Experiment, ExperimentResult, ExperimentWindow,
-    FlashArg, experiment_params, run_experiment, write_experiment as write_experiment_files,
+    experiment_params, run_experiment, write_experiment as write_experiment_files,
 };
 use crate::files::{prepare_dir, write_text};
 use crate::simulate::{
@@ -462,7 +462,7 @@ fn paper_sections(
     progress.note("figs 3 and 4");
     let figures_args = crate::figures::FiguresArgs {
         out: prepare_dir(&dir.join("fig3_fig4"))?,
-        flash: crate::stiffness::FlashArg::M1,
+        flash: geartrain::params::ThermalMode::M1,
         cycles: 3,
         params: args.params.clone(),
         crack: CrackArgs::default(),
@@ -582,8 +582,7 @@ fn experiment_spectra(
     let runs: Vec<Result<Experiment, CliError>> = cases
         .par_iter()
         .map(|&(flash, cracked)| {
-            let f = if flash { FlashArg::On } else { FlashArg::Off };
-            let params = experiment_params(base, 40.0, if cracked { 1.0 } else { 0.0 }, f)?;
+            let params = experiment_params(base, 40.0, if cracked { 1.0 } else { 0.0 }, flash)?;
             run_experiment(&params, &ExperimentWindow::paper())
         })
         .collect();

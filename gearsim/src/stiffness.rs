@@ -40,30 +40,6 @@ impl From<MeshArg> for MeshId {
     }
 }
 
-/// Flash-temperature (thermal deformation) mode of the command line (MODEL.md §4.5).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum FlashArg {
-    /// No flash-temperature stiffness: k_sum = k_t.
-    Off,
-    /// ΔT = T_F.
-    M1,
-    /// ΔT = T_C − T_0.
-    M2,
-    /// ΔT = T_C − T_0 plus the base-circle term.
-    M3,
-}
-
-impl From<FlashArg> for ThermalMode {
-    fn from(f: FlashArg) -> Self {
-        match f {
-            FlashArg::Off => ThermalMode::Off,
-            FlashArg::M1 => ThermalMode::M1,
-            FlashArg::M2 => ThermalMode::M2,
-            FlashArg::M3 => ThermalMode::M3,
-        }
-    }
-}
-
 /// Options of `gearsim stiffness`.
 #[derive(Debug, clap::Args)]
 pub struct StiffnessArgs {
@@ -74,7 +50,7 @@ pub struct StiffnessArgs {
     pub crack: CrackArgs,
     /// Flash-temperature mode; overrides the parameter file's `options.thermal_mode`.
     #[arg(long, value_enum, ignore_case = true, default_value = "off")]
-    pub flash: FlashArg,
+    pub flash: ThermalMode,
     /// Parameter file (TOML or JSON); missing fields take the paper's defaults.
     #[arg(long, value_name = "FILE")]
     pub params: Option<PathBuf>,
@@ -90,22 +66,12 @@ pub struct StiffnessArgs {
 pub fn case_params(
     base: &GearTrainParams,
     crack: &CrackArgs,
-    flash: FlashArg,
+    flash: ThermalMode,
 ) -> Result<GearTrainParams, CliError> {
     let mut params = base.clone();
-    params.options.thermal_mode = flash.into();
+    params.options.thermal_mode = flash;
     crack.apply(&mut params)?;
     Ok(params)
-}
-
-/// The name of a thermal mode as the command line spells it (`off`, `m1`, …).
-pub fn thermal_mode_name(mode: ThermalMode) -> &'static str {
-    match mode {
-        ThermalMode::Off => "off",
-        ThermalMode::M1 => "m1",
-        ThermalMode::M2 => "m2",
-        ThermalMode::M3 => "m3",
-    }
 }
 
 /// Builds the tables of `params`, naming the command-line options in the error.
@@ -157,7 +123,7 @@ pub fn summary(
     let (_, t_flash_max) = min_max(rows.iter().map(|r| r.t_flash));
     let mut value = json!({
         "mesh": table.id.short_name(),
-        "flash": thermal_mode_name(params.options.thermal_mode),
+        "flash": params.options.thermal_mode.name(),
         "crack_q_mm": params.crack.map(|c| c.length * 1e3),
         "crack_nu_deg": params.crack.map(|c| c.angle.to_degrees()),
         "cycles": table.cycles,
@@ -239,7 +205,7 @@ pub fn run(args: &StiffnessArgs) -> Result<(), CliError> {
     let mut context = format!(
         "--mesh {} --flash {}",
         name(args.mesh.to_possible_value()),
-        name(args.flash.to_possible_value())
+        args.flash.name()
     );
     context.push_str(&args.crack.describe());
     let tables = tables_for(&params, &context)?;
@@ -315,7 +281,7 @@ fn draw_table(
             )
         })
         .unwrap_or_default();
-    let flash = thermal_mode_name(params.options.thermal_mode);
+    let flash = params.options.thermal_mode.name();
     let chart = LineChart::new(
         format!(
             "Mesh {} stiffness{crack}, flash {flash}",

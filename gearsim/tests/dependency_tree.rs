@@ -1,4 +1,4 @@
-//! The FMU's cdylib links no command-line or plotting crate and no system font library, and nothing in the
+//! The FMU's cdylib links no command-line, plotting or terminal-progress crate and no system font library, and nothing in the
 //! workspace needs fontconfig or freetype (plotters draws text with the embedded font through ab_glyph): checked on
 //! `cargo tree` of the locked workspace, offline.
 
@@ -45,11 +45,14 @@ const FONT_LIBRARIES: [&str; 6] = [
     "font-kit",
 ];
 
+/// The command line, its plots and the sweep's terminal progress bar (with its terminal crate).
+const CLI_CRATES: [&str; 4] = ["clap", "plotters", "indicatif", "console"];
+
 #[test]
-fn the_fmu_links_no_cli_plotting_or_font_crate() {
+fn the_fmu_links_no_cli_plotting_progress_or_font_crate() {
     let tree = normal_tree("geartrain-fmu");
     assert!(tree.iter().any(|c| c == "geartrain"), "{tree:?}");
-    for banned in ["clap", "plotters"].iter().chain(FONT_LIBRARIES.iter()) {
+    for banned in CLI_CRATES.iter().chain(FONT_LIBRARIES.iter()) {
         assert!(
             !tree.iter().any(|c| c == banned),
             "geartrain-fmu depends on {banned}: {tree:?}"
@@ -60,7 +63,10 @@ fn the_fmu_links_no_cli_plotting_or_font_crate() {
 #[test]
 fn gearsim_draws_without_system_font_libraries() {
     let tree = normal_tree("gearsim");
-    assert!(tree.iter().any(|c| c == "plotters"), "{tree:?}");
+    // the banned list of the FMU is not vacuous: gearsim has every crate of it
+    for wanted in CLI_CRATES {
+        assert!(tree.iter().any(|c| c == wanted), "{wanted}: {tree:?}");
+    }
     assert!(tree.iter().any(|c| c == "ab_glyph"), "{tree:?}");
     for banned in FONT_LIBRARIES {
         assert!(

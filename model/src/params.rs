@@ -467,18 +467,55 @@ pub enum FoundationConvention {
     Sainsot,
 }
 
-/// Thermal profile-deformation mode of eq. (21) (MODEL.md §4.5, A2).
+/// Thermal profile-deformation mode of eq. (21) (MODEL.md §4.5, A2). The one representation of the switch: the
+/// serde names are the names in parameter files, the command line's values (clap's `ValueEnum` with the feature
+/// `clap`) and the items of the FMU's `thermal_mode` enumeration (checked by the FMU's build).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
+#[cfg_attr(
+    feature = "clap",
+    derive(clap::ValueEnum),
+    value(rename_all = "snake_case")
+)]
 pub enum ThermalMode {
-    /// No flash-temperature stiffness.
+    /// No flash-temperature stiffness: k_sum = k_t.
     Off,
-    /// ΔT = T_F (default).
+    /// ΔT = T_F (the default of a parameter set).
     M1,
     /// ΔT = T_C − T_0.
     M2,
     /// ΔT = T_C − T_0 plus the base-circle term.
     M3,
+}
+
+impl ThermalMode {
+    /// Every mode, in declaration order.
+    pub const ALL: [ThermalMode; 4] = [
+        ThermalMode::Off,
+        ThermalMode::M1,
+        ThermalMode::M2,
+        ThermalMode::M3,
+    ];
+
+    /// The serde name (`off`, `m1`, `m2`, `m3`).
+    pub fn name(self) -> &'static str {
+        match self {
+            ThermalMode::Off => "off",
+            ThermalMode::M1 => "m1",
+            ThermalMode::M2 => "m2",
+            ThermalMode::M3 => "m3",
+        }
+    }
+
+    /// This mode with flash temperature switched on or off (a Boolean `flash` beside the mode): off gives
+    /// [`ThermalMode::Off`]; on keeps this mode, or takes the default M1 when this mode is off.
+    pub fn with_flash(self, on: bool) -> ThermalMode {
+        match (on, self) {
+            (false, _) => ThermalMode::Off,
+            (true, ThermalMode::Off) => ThermalMode::M1,
+            (true, mode) => mode,
+        }
+    }
 }
 
 /// Combination law of k_t and k_flash in eq. (1) (A1).

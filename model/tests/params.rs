@@ -448,3 +448,15 @@ mod robustness {
         }
     }
 }
+
+/// The Boolean `flash` beside a thermal mode (the experiment command and the FMU): off always gives no flash, on
+/// keeps a flash mode and turns "off" into the default M1.
+#[test]
+fn flash_switch_over_a_thermal_mode() {
+    use geartrain::params::ThermalMode::{M1, M2, M3, Off};
+    let on = [(Off, M1), (M1, M1), (M2, M2), (M3, M3)];
+    for (mode, expected) in on {
+        assert_eq!(mode.with_flash(true), expected, "{mode:?} on");
+        assert_eq!(mode.with_flash(false), Off, "{mode:?} off");
+    }
+}
