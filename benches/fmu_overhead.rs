@@ -15,6 +15,7 @@
 
 use geartrain::dynamics::{Inputs, Simulator, default_solver_params};
 use geartrain::params::GearTrainParams;
+use geartrain::valid::ValidParams;
 use geartrain_fmu::fmi2::description::{
     Causality, GUID, Kind, VARIABLES, VR_CRACK_LENGTH, VR_OMEGA, VR_T_IN,
 };
@@ -112,7 +113,7 @@ fn fmu_run() -> (f64, f64) {
 }
 
 fn plain_run() -> (f64, f64) {
-    let params = GearTrainParams::default();
+    let params = ValidParams::new(GearTrainParams::default()).unwrap();
     let mut sim = Simulator::<21>::new(&params, OMEGA, default_solver_params()).unwrap();
     let inputs = Inputs {
         omega: OMEGA,

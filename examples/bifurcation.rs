@@ -13,6 +13,7 @@ use geartrain::dynamics::{DynamicsError, Simulator};
 use geartrain::params::GearTrainParams;
 use geartrain::solver::SolverParams;
 use geartrain::tables::build_tables;
+use geartrain::valid::ValidParams;
 use nalgebra::SVector;
 use std::f64::consts::PI;
 use std::io::Write;
@@ -29,7 +30,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let out = args.next().unwrap_or_else(|| "bifurcation.csv".into());
     let omegas = ParameterRange::parse("omega", &range)?.values("omega")?;
 
-    let params = case_params(&GearTrainParams::default(), ReferenceCase::B);
+    let params = ValidParams::new(case_params(&GearTrainParams::default(), ReferenceCase::B))?;
     let tables = build_tables(&params)?; // built once, shared by every point
     let simulator = |omega: f64| {
         Simulator::<S>::with_tables(&params, tables.clone(), omega, SolverParams::default())

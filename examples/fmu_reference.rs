@@ -10,6 +10,7 @@
 
 use geartrain::dynamics::{Inputs, Simulator, default_solver_params};
 use geartrain::params::GearTrainParams;
+use geartrain::valid::ValidParams;
 use std::process::ExitCode;
 
 fn value(args: &[String], flag: &str) -> Option<String> {
@@ -50,6 +51,7 @@ fn run(args: &[String]) -> Result<(), String> {
         rows.push((f[0], f[1], f[2]));
     }
     let first = *rows.first().ok_or("no input rows")?;
+    let params = ValidParams::new(params).map_err(|e| e.to_string())?;
     let mut sim = Simulator::<21>::new(&params, first.1, default_solver_params())
         .map_err(|e| e.to_string())?;
     let inputs = |omega, t_in| Inputs {

@@ -10,6 +10,7 @@ use geartrain::params::{Crack, GearTrainParams, ThermalMode};
 use geartrain::stiffness::TrainStiffness;
 use geartrain::stiffness::foundation::SAINSOT_P_RANGE;
 use geartrain::tables::build_tables;
+use geartrain::valid::ValidParams;
 use std::io::Write;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -22,6 +23,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     params.crack = Some(Crack::from_mm_deg(1.0, 70.0));
 
     // With a crack the tables hold the cracked stage I over 29 cycles and the healthy one beside it.
+    let params = ValidParams::new(params)?;
     let tables = build_tables(&params)?;
     let cracked = &tables.meshes[0];
     let healthy = tables

@@ -10,6 +10,7 @@ use geartrain::analysis::intervals::ReferenceCase;
 use geartrain::dynamics::modal::modal_analysis;
 use geartrain::params::GearTrainParams;
 use geartrain::tables::build_tables;
+use geartrain::valid::ValidParams;
 
 /// MODEL.md §12: ω/ω_e of the seven elastic modes at the mean stiffnesses of MODEL.md §6.
 const MODEL_SECTION_12: [f64; 7] = [0.99531, 3.42225, 21.608, 60.774, 60.774, 60.774, 61.100];
@@ -20,7 +21,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ("case A (no flash)", ReferenceCase::A),
         ("case B (flash M1)", ReferenceCase::B),
     ] {
-        let tables = build_tables(&case_params(&base, case))?;
+        let tables = build_tables(&ValidParams::new(case_params(&base, case))?)?;
         // k_avg of each mesh (I, II, s–p, r–p) from the first-harmonic fit of eq. (38).
         let k_mean = std::array::from_fn(|j| tables.meshes[j].k_avg);
         let modal = modal_analysis(&tables.derived, k_mean);

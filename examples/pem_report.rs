@@ -5,6 +5,7 @@
 
 use geartrain::params::{Crack, FoundationConvention, GearTrainParams};
 use geartrain::stiffness::{MeshStiffness, TrainStiffness};
+use geartrain::valid::ValidParams;
 
 const POINTS: usize = 400;
 
@@ -25,7 +26,7 @@ fn main() -> Result<(), geartrain::params::ParamError> {
     let mut params = GearTrainParams::default();
     for convention in [FoundationConvention::Paper, FoundationConvention::Sainsot] {
         params.options.foundation = convention;
-        let train = TrainStiffness::new(&params)?;
+        let train = TrainStiffness::new(&ValidParams::new(params.clone())?)?;
         println!("foundation convention {convention:?}: mesh, ε, min, max, mean, k_amp1 [N/m]");
         for (name, m) in ["I", "II", "s-p", "r-p"].iter().zip(train.meshes()) {
             let (min, max, mean, amp) = summary(m);
@@ -47,7 +48,7 @@ fn main() -> Result<(), geartrain::params::ParamError> {
     params.options.foundation = FoundationConvention::Paper;
     for q in [0.5, 1.0, 1.5] {
         params.crack = Some(Crack::from_mm_deg(q, 70.0));
-        let m = TrainStiffness::new(&params)?.stage_i;
+        let m = TrainStiffness::new(&ValidParams::new(params.clone())?)?.stage_i;
         let tip = m.mesh.s_end;
         let ratio = m.pair_stiffness(tip, true) / m.pair_stiffness(tip, false);
         let (min, _, mean, _) = summary(&m);

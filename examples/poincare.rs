@@ -10,6 +10,7 @@ use geartrain::analysis::cases::case_params;
 use geartrain::analysis::gear_point::GearPoint;
 use geartrain::analysis::intervals::ReferenceCase;
 use geartrain::params::GearTrainParams;
+use geartrain::valid::ValidParams;
 use std::io::Write;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -17,7 +18,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let omega: f64 = args.next().map_or(Ok(1.05), |a| a.parse())?;
     let out = args.next().unwrap_or_else(|| "poincare.csv".into());
 
-    let params = case_params(&GearTrainParams::default(), ReferenceCase::B);
+    let params = ValidParams::new(case_params(&GearTrainParams::default(), ReferenceCase::B))?;
     // GearPoint binds the four-planet model to the operating-point runner: section on (u_I, du_I/dτ), the mesh
     // phase left out of the distances, start from the static solution.
     let point = GearPoint::new(&params)?;

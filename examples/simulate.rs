@@ -10,6 +10,7 @@ use geartrain::analysis::intervals::ReferenceCase;
 use geartrain::dynamics::Simulator;
 use geartrain::params::GearTrainParams;
 use geartrain::solver::SolverParams;
+use geartrain::valid::ValidParams;
 use std::f64::consts::PI;
 use std::io::Write;
 
@@ -23,7 +24,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let omega: f64 = args.next().map_or(Ok(0.8), |a| a.parse())?;
     let out = args.next().unwrap_or_else(|| "simulate.csv".into());
 
-    let params = case_params(&GearTrainParams::default(), ReferenceCase::B);
+    let params = ValidParams::new(case_params(&GearTrainParams::default(), ReferenceCase::B))?;
     // Simulator::<21>: the paper's four planets (state = 10 displacements, 10 velocities, mesh phase φ_I).
     let mut sim = Simulator::<21>::new(&params, omega, SolverParams::default())?;
     let period = 2.0 * PI / omega;

@@ -16,6 +16,7 @@ use geartrain::analysis::spectrum::{
 use geartrain::dynamics::Simulator;
 use geartrain::params::GearTrainParams;
 use geartrain::solver::SolverParams;
+use geartrain::valid::ValidParams;
 use std::f64::consts::PI;
 
 /// Transient discarded before the window [mesh periods].
@@ -26,7 +27,7 @@ const SAMPLES_PER_PERIOD: f64 = 16.0;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let omega: f64 = std::env::args().nth(1).map_or(Ok(0.6), |a| a.parse())?;
-    let params = case_params(&GearTrainParams::default(), ReferenceCase::C);
+    let params = ValidParams::new(case_params(&GearTrainParams::default(), ReferenceCase::C))?;
     let mut sim = Simulator::<21>::new(&params, omega, SolverParams::default())?;
     let period = 2.0 * PI / omega;
     let dt = period / SAMPLES_PER_PERIOD;

@@ -5,6 +5,7 @@ use clap::{Args, ValueEnum};
 use geartrain::analysis::cases::{CASE_C_CRACK_ANGLE_DEG, case_params};
 use geartrain::analysis::intervals::ReferenceCase;
 use geartrain::params::{Crack, GearTrainParams};
+use geartrain::valid::ValidParams;
 use std::fmt;
 use std::path::Path;
 
@@ -111,18 +112,21 @@ pub fn load_case_params(
     file: Option<&Path>,
     case: CaseArg,
     crack: &CrackArgs,
-) -> Result<GearTrainParams, CliError> {
+) -> Result<ValidParams, CliError> {
     let mut params = case_params(&load_params(file)?, case.reference());
     crack.apply(&mut params)?;
-    params.validate().map_err(|e| {
+    // the checks that need the geometry run here, so the message names the file too
+    ValidParams::new(params).map_err(|e| {
+        let file = file.map(|f| format!("--params {} ", f.display()));
         let options = crack.describe();
-        if options.is_empty() {
-            e.into()
-        } else {
-            CliError::params_in(format!("--case {case}{options}"), e)
+        match (file, options.is_empty()) {
+            (None, true) => e.into(),
+            (file, _) => CliError::params_in(
+                format!("{}--case {case}{options}", file.unwrap_or_default()),
+                e,
+            ),
         }
-    })?;
-    Ok(params)
+    })
 }
 
 /// Checks a dimensionless mesh frequency given on the command line.

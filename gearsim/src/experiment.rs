@@ -30,6 +30,7 @@ use geartrain::analysis::spectrum::{
 };
 use geartrain::dynamics::MeshOutput;
 use geartrain::params::{Crack, GearTrainParams};
+use geartrain::valid::ValidParams;
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
@@ -120,7 +121,7 @@ pub fn experiment_params(
     motor_hz: f64,
     crack_q_mm: f64,
     flash: bool,
-) -> Result<GearTrainParams, CliError> {
+) -> Result<ValidParams, CliError> {
     if !(motor_hz.is_finite() && motor_hz > 0.0 && motor_hz <= 1000.0) {
         return Err(invalid(
             "--motor-hz",
@@ -135,8 +136,7 @@ pub fn experiment_params(
     p.operating.motor_frequency = motor_hz;
     p.crack = (crack_q_mm > 0.0).then(|| Crack::from_mm_deg(crack_q_mm, CASE_C_CRACK_ANGLE_DEG));
     p.options.thermal_mode = base.options.thermal_mode.with_flash(flash);
-    p.validate()?;
-    Ok(p)
+    Ok(ValidParams::new(p)?)
 }
 
 pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
@@ -204,7 +204,7 @@ struct Spectra {
 
 /// Runs the experiment of `params` (both windows) and identifies the lines; no file is written.
 pub fn run_experiment(
-    params: &GearTrainParams,
+    params: &ValidParams,
     window: &ExperimentWindow,
 ) -> Result<Experiment, CliError> {
     let point = GearPoint::new(params)?;

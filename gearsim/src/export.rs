@@ -66,7 +66,7 @@ pub fn run(args: &ExportArgs) -> Result<(), CliError> {
     let mut doc = json!({
         "format": "geartrain-export-1",
         "case": args.case.to_string(),
-        "params": params,
+        "params": params.params(),
         "constants": model.constants(),
         "inputs": model.inputs(),
         "full_table": params.options.stiffness_repr == geartrain::params::StiffnessRepresentation::FullTable,

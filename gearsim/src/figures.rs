@@ -54,7 +54,7 @@ fn stage_i_curves(
             crack_nu: case.crack.map(|c| c.1),
         };
         let params = case_params(base, &crack, case.flash)?;
-        let tables = tables_for(&params, &format!("figure case `{}`", case.label))?;
+        let (_, tables) = tables_for(params, &format!("figure case `{}`", case.label))?;
         let table = tables.mesh(MeshId::I);
         let n = table.points_per_cycle * cycles;
         // A healthy table has one cycle; its lookup is periodic, so sample it on the same phases.

@@ -63,7 +63,7 @@ fn orders() -> Vec<ExcitationOrder> {
 
 /// Writes modes.csv, crossings.csv and campbell.png for `params` into `dir`.
 pub fn modal_to_dir(
-    params: &geartrain::params::GearTrainParams,
+    params: &geartrain::valid::ValidParams,
     dir: &Path,
     title: &str,
 ) -> Result<ModalAnalysis, CliError> {

@@ -29,6 +29,7 @@ use geartrain::analysis::spectrum::{
 };
 use geartrain::analysis::sweep::Direction;
 use geartrain::params::GearTrainParams;
+use geartrain::valid::ValidParams;
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::f64::consts::TAU;
@@ -771,7 +772,7 @@ fn write_trends(report: &mut String, sweeps: &BTreeMap<&str, IntervalsFile>, ste
 /// every harmonic of f_sp sit on bins, 11 f_sp seven bins from f_I − f_d, and the lines are read on their own bin
 /// (tests/crack_sidebands.rs).
 fn aligned_u_lines(
-    params: &GearTrainParams,
+    params: &ValidParams,
     omega: f64,
     transient: u64,
 ) -> Result<Vec<IdentifiedLine>, CliError> {

@@ -9,6 +9,7 @@ use geartrain::params::{GearTrainParams, ThermalMode};
 use geartrain::stiffness::TrainStiffness;
 use geartrain::stiffness::foundation::SAINSOT_P_RANGE;
 use geartrain::tables::{MeshId, MeshTable, TrainTables, build_tables};
+use geartrain::valid::ValidParams;
 use serde_json::json;
 use std::path::PathBuf;
 
@@ -74,12 +75,15 @@ pub fn case_params(
     Ok(params)
 }
 
-/// Builds the tables of `params`, naming the command-line options in the error.
+/// Validates `params` and builds their tables, naming the command-line options in the error.
 pub fn tables_for(
-    params: &GearTrainParams,
+    params: GearTrainParams,
     context: &str,
-) -> Result<std::sync::Arc<TrainTables>, CliError> {
-    build_tables(params).map_err(|source| CliError::params_in(context, source))
+) -> Result<(ValidParams, std::sync::Arc<TrainTables>), CliError> {
+    let in_context = |source| CliError::params_in(context, source);
+    let params = ValidParams::new(params).map_err(in_context)?;
+    let tables = build_tables(&params).map_err(in_context)?;
+    Ok((params, tables))
 }
 
 /// Number of tooth pairs in contact at mesh phase `phase` for contact ratio ε (MODEL.md §3).
@@ -167,7 +171,7 @@ const GEAR_NAMES: [(&str, &str); 4] = [
 /// One warning per gear of mesh `id` whose foundation coefficient P* lies outside the range Sainsot's formula was
 /// fitted on (MODEL.md A16: its foundation compliance is extrapolated). The ring has no foundation term (A17).
 pub fn foundation_warnings(
-    params: &GearTrainParams,
+    params: &ValidParams,
     id: MeshId,
     context: &str,
 ) -> Result<Vec<String>, CliError> {
@@ -208,7 +212,7 @@ pub fn run(args: &StiffnessArgs) -> Result<(), CliError> {
         args.flash.name()
     );
     context.push_str(&args.crack.describe());
-    let tables = tables_for(&params, &context)?;
+    let (params, tables) = tables_for(params, &context)?;
     let table = tables.mesh(args.mesh.into());
     let mut summary = summary(&tables, table, &params);
     let warnings = foundation_warnings(&params, table.id, &context)?;

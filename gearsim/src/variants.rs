@@ -13,6 +13,7 @@ use geartrain::analysis::gear_point::GearPoint;
 use geartrain::analysis::intervals::{ReferenceCase, reference_intervals};
 use geartrain::analysis::sweep::{Direction, ParameterRange, SweepParams};
 use geartrain::params::GearTrainParams;
+use geartrain::valid::ValidParams;
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -29,7 +30,7 @@ pub fn omega_grid(flag: &str, grid: Grid) -> Result<(Vec<f64>, String), CliError
 /// written into `dir`, compared with MODEL.md §7 `case`.
 #[allow(clippy::too_many_arguments)]
 pub fn sweep_to_dir(
-    params: &GearTrainParams,
+    params: &ValidParams,
     direction: Direction,
     omegas: &[f64],
     omega_text: &str,
@@ -39,7 +40,6 @@ pub fn sweep_to_dir(
     title: &str,
     progress: &Progress,
 ) -> Result<IntervalsFile, CliError> {
-    params.validate()?;
     let point = GearPoint::new(params)?;
     let scales = Scales::of(&point, params.gears.i1.teeth);
     let sweep = SweepParams {
@@ -90,7 +90,7 @@ pub fn sweep_variants(
             variant.description()
         );
         let file = sweep_to_dir(
-            &variant.params(base),
+            &ValidParams::new(variant.params(base))?,
             variant.direction(),
             omegas,
             omega_text,

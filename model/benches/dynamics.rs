@@ -13,6 +13,9 @@ use geartrain::params::GearTrainParams;
 use geartrain::solver::{SolverParams, Stats, System};
 use geartrain::tables::build_tables;
 use nalgebra::SVector;
+#[path = "../tests/common/valid.rs"]
+mod valid_params;
+use valid_params::valid;
 
 #[path = "common/cpu_time.rs"]
 mod cpu_time;
@@ -32,11 +35,11 @@ fn median(mut v: Vec<f64>) -> f64 {
 
 /// One Ω point: 800 T_I from the static solution with Poincaré samples at τ = nT. Returns (wall, CPU, stats).
 fn omega_point(params: &GearTrainParams, omega: f64, solver: &SolverParams) -> (f64, f64, Stats) {
-    let tables = build_tables(params).expect("tables");
+    let tables = build_tables(&valid(params)).expect("tables");
     let mut stats = Stats::default();
     let (wall, cpu) = timed(|| {
-        let mut sim =
-            Simulator::<21>::with_tables(params, tables, omega, solver.clone()).expect("simulator");
+        let mut sim = Simulator::<21>::with_tables(&valid(params), tables, omega, solver.clone())
+            .expect("simulator");
         let period = std::f64::consts::TAU / omega;
         let mut last = 0.0;
         sim.advance_sampled(800.0 * period, 0.0, period, |_, y| last = y[0])
@@ -51,8 +54,8 @@ fn main() {
     let quick = std::env::args().any(|a| a == "quick");
     let runs = if quick { 1 } else { 3 };
     let params = GearTrainParams::default();
-    let tables = build_tables(&params).expect("tables");
-    let model = FourPlanetModel::new(&params, tables).expect("model");
+    let tables = build_tables(&valid(&params)).expect("tables");
+    let model = FourPlanetModel::new(&valid(&params), tables).expect("model");
     let y0 = model.static_solution().expect("static").state;
 
     // Bare right-hand side: 2e6 evaluations at states whose phase advances (all table intervals are visited).

@@ -26,6 +26,9 @@ use geartrain::params::GearTrainParams;
 use geartrain::solver::{Side, System};
 use nalgebra::SVector;
 use std::f64::consts::PI;
+#[path = "../tests/common/valid.rs"]
+mod valid_params;
+use valid_params::valid;
 
 #[path = "common/cpu_time.rs"]
 mod cpu_time;
@@ -124,7 +127,7 @@ fn section_error(run: &PointRun<STATE>, reference: &PointRun<STATE>) -> (f64, f6
 
 fn main() {
     let params = case_params(&GearTrainParams::default(), ReferenceCase::B);
-    let point = GearPoint::new(&params).expect("case-B model");
+    let point = GearPoint::new(&valid(&params)).expect("case-B model");
     let points: Vec<f64> = std::env::var("POINTS")
         .ok()
         .map(|v| v.split(',').filter_map(|x| x.trim().parse().ok()).collect())

@@ -5,6 +5,9 @@ use geartrain::params::{Crack, GearTrainParams};
 use geartrain::stiffness::TrainStiffness;
 use std::hint::black_box;
 use std::time::Instant;
+#[path = "../tests/common/valid.rs"]
+mod valid_params;
+use valid_params::valid;
 
 fn median_ms(runs: usize, mut f: impl FnMut()) -> f64 {
     let mut t: Vec<f64> = (0..runs)
@@ -26,7 +29,7 @@ fn main() {
     let runs = 21;
     let mut rows = Vec::new();
     for (name, params) in [("healthy", &healthy), ("cracked q = 1.0 mm", &cracked)] {
-        let train = TrainStiffness::new(params).expect("valid parameters");
+        let train = TrainStiffness::new(&valid(params)).expect("valid parameters");
         let all = median_ms(runs, || {
             for m in train.meshes() {
                 black_box(m.sample_period(points));

@@ -18,6 +18,9 @@ use geartrain::params::GearTrainParams;
 use geartrain::solver::System;
 use nalgebra::SVector;
 use std::time::Instant;
+#[path = "../tests/common/valid.rs"]
+mod valid_params;
+use valid_params::valid;
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
@@ -41,7 +44,7 @@ use paper_sweep::{env_or, paper_sweep};
 
 fn main() {
     let params = case_params(&GearTrainParams::default(), ReferenceCase::B);
-    let point = GearPoint::new(&params).expect("case-B model");
+    let point = GearPoint::new(&valid(&params)).expect("case-B model");
     let repeats: usize = env_or("POINT_REPEATS", 3);
     println!(
         "case B, 800 T_I per point (400 discarded + 400 sectioned), rtol 1e-6, atol 1e-9, events on"

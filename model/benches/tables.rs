@@ -6,6 +6,9 @@ use geartrain::params::{Crack, GearTrainParams, ThermalMode};
 use geartrain::tables::{build_tables, build_tables_uncached};
 use std::hint::black_box;
 use std::time::Instant;
+#[path = "../tests/common/valid.rs"]
+mod valid_params;
+use valid_params::valid;
 
 fn median_ms(runs: usize, mut f: impl FnMut(usize)) -> f64 {
     let mut t: Vec<f64> = (0..runs)
@@ -30,15 +33,17 @@ fn cracked(q_mm: f64) -> GearTrainParams {
 fn measure(runs: usize) -> (f64, f64, f64) {
     let params = cracked(1.0);
     let scratch = median_ms(runs, |_| {
-        black_box(build_tables_uncached(&params).expect("valid parameters"));
+        black_box(build_tables_uncached(&valid(&params)).expect("valid parameters"));
     });
     // A new crack length on every run: only the cracked tooth's k_t and the tribology are recomputed.
-    build_tables(&params).expect("valid parameters");
+    build_tables(&valid(&params)).expect("valid parameters");
     let change = median_ms(runs, |i| {
-        black_box(build_tables(&cracked(1.0 - 1e-4 * (i + 1) as f64)).expect("valid parameters"));
+        black_box(
+            build_tables(&valid(&cracked(1.0 - 1e-4 * (i + 1) as f64))).expect("valid parameters"),
+        );
     });
     let hit = median_ms(runs, |_| {
-        black_box(build_tables(&params).expect("valid parameters"));
+        black_box(build_tables(&valid(&params)).expect("valid parameters"));
     });
     (scratch, change, hit)
 }

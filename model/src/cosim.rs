@@ -23,6 +23,7 @@ use crate::params::{
 };
 use crate::solver::SolverParams;
 use crate::tables::{TrainTables, build_tables};
+use crate::valid::ValidParams;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -580,7 +581,7 @@ fn port_inputs(inputs: &Inputs) -> PortInputs {
 #[derive(Debug, Clone)]
 pub struct CoSimulation {
     /// The parameters in use, crack included.
-    params: GearTrainParams,
+    params: ValidParams,
     tables: Arc<TrainTables>,
     engine: Engine,
     ports: Ports,
@@ -635,7 +636,7 @@ impl CoSimulation {
         configuration.ports.validate()?;
         let mut params = base_parameters(configuration)?;
         params.crack = inputs.crack();
-        params.validate()?;
+        let params = ValidParams::new(params)?;
         let tables = build_tables(&params)?;
         let mut cosim = Self::assemble(
             params,
@@ -657,7 +658,7 @@ impl CoSimulation {
     /// The engine over `tables` at the inputs, τ = 0 at `time` (the prescribed state is set by the caller; the
     /// ports model starts from its initial state).
     fn assemble(
-        params: GearTrainParams,
+        params: ValidParams,
         tables: Arc<TrainTables>,
         ports: Ports,
         inputs: Inputs,
@@ -769,9 +770,9 @@ impl CoSimulation {
         inputs.validate()?;
         let crack_changed = inputs.crack() != self.params.crack;
         if crack_changed {
-            let mut params = self.params.clone();
+            let mut params = self.params.params().clone();
             params.crack = inputs.crack();
-            params.validate()?;
+            let params = ValidParams::new(params)?;
             let tables = build_tables(&params)?;
             let old_omega_e = self.omega_e();
             let tau = self.engine.tau();
@@ -917,7 +918,7 @@ impl Snapshot {
         let c = &self.0;
         let data = SnapshotData {
             format: SNAPSHOT_FORMAT,
-            params: c.params.clone(),
+            params: c.params.params().clone(),
             ports: c.ports,
             inputs: c.inputs,
             excitation: c.excitation,
@@ -945,11 +946,11 @@ impl Snapshot {
                 data.format
             )));
         }
-        data.params.validate()?;
-        let tables = build_tables(&data.params)?;
+        let params = ValidParams::new(data.params)?;
+        let tables = build_tables(&params)?;
         data.ports.validate()?;
         let mut c = CoSimulation::assemble(
-            data.params,
+            params,
             tables,
             data.ports,
             data.inputs,

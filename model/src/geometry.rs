@@ -6,11 +6,49 @@
 //! at integer φ a new tooth pair enters contact at s_A (MODEL.md A14).
 
 use crate::math;
-use crate::params::{GearParams, GearTrainParams, Gears, ParamError};
+use crate::params::{Crack, GearParams, GearTrainParams, Gears, MESH_NAMES, ParamError};
 
 /// Involute function inv α = tan α − α.
 pub fn involute(alpha: f64) -> f64 {
     math::tan(alpha) - alpha
+}
+
+impl GearParams {
+    /// Base radius `r_b = m z cos α₀ / 2` [m] (computed; MODEL.md §2.1 uses the computed values).
+    pub fn base_radius(&self, pressure_angle: f64) -> f64 {
+        self.pitch_radius() * math::cos(pressure_angle)
+    }
+
+    /// Polar moment of inertia [kg m²]: the given value, or ½ m r_b² (A7).
+    pub fn inertia_or_disc(&self, pressure_angle: f64) -> f64 {
+        self.inertia
+            .unwrap_or_else(|| 0.5 * self.mass * self.base_radius(pressure_angle).powi(2))
+    }
+}
+
+impl Gears {
+    /// Carrier arm r_bc = r_bs + r_bp [m] (MODEL.md §4.7).
+    pub fn carrier_base_radius(&self) -> f64 {
+        self.sun.base_radius(self.pressure_angle) + self.planet.base_radius(self.pressure_angle)
+    }
+
+    /// Sun inertia J_s [kg m²] (given or ½ m_s r_bs²).
+    pub fn sun_inertia(&self) -> f64 {
+        self.sun.inertia_or_disc(self.pressure_angle)
+    }
+
+    /// Planet inertia J_p [kg m²] (given or ½ m_p r_bp²).
+    pub fn planet_inertia(&self) -> f64 {
+        self.planet.inertia_or_disc(self.pressure_angle)
+    }
+
+    /// Carrier inertia J_c [kg m²]: given, or J_c,body + N m_p r_c² with r_c = r_bc / cos α₀ (A7).
+    pub fn carrier_inertia(&self) -> f64 {
+        self.carrier_inertia.unwrap_or_else(|| {
+            let r_c = self.carrier_base_radius() / math::cos(self.pressure_angle);
+            self.carrier_body_inertia + f64::from(self.planets) * self.planet.mass * r_c * r_c
+        })
+    }
 }
 
 /// External or internal toothing.
@@ -382,14 +420,9 @@ pub struct TrainGeometry {
 }
 
 impl TrainGeometry {
-    /// Validates the parameters and builds the geometry.
-    pub fn new(params: &GearTrainParams) -> Result<Self, ParamError> {
-        params.validate()?;
-        Ok(Self::build(params))
-    }
-
-    /// Builds the geometry without validation (values may be NaN for invalid input).
-    fn build(params: &GearTrainParams) -> Self {
+    /// Builds the geometry of field-checked parameters; [`crate::valid::ValidParams::new`] then checks it
+    /// ([`TrainGeometry::check_meshes`]) and keeps it (values may be NaN for invalid input).
+    pub(crate) fn build(params: &GearTrainParams) -> Self {
         let g = &params.gears;
         let ext = |p: &GearParams| GearGeometry::external(p, g);
         let planet = ext(&g.planet);
@@ -424,12 +457,10 @@ impl TrainGeometry {
         ]
     }
 
-    /// Mesh-level checks used by `GearTrainParams::validate`: contact must start above the base circles,
+    /// Mesh-level checks of [`crate::valid::ValidParams::new`]: contact must start above the base circles,
     /// teeth must not be pointed, and 1 ≤ ε < 3.
-    pub(crate) fn check_meshes(params: &GearTrainParams) -> Result<(), ParamError> {
-        let geometry = Self::build(params);
-        let names = crate::params::MESH_NAMES;
-        for (name, mesh) in names.iter().zip(geometry.meshes()) {
+    pub(crate) fn check_meshes(&self) -> Result<(), ParamError> {
+        for (name, mesh) in MESH_NAMES.iter().zip(self.meshes()) {
             let err = |quantity: &str, value: f64, range: String| ParamError::MeshGeometry {
                 mesh: name.to_string(),
                 quantity: quantity.to_string(),
@@ -525,4 +556,23 @@ pub struct GearRatios {
     pub planetary: f64,
     /// Product of the three.
     pub total: f64,
+}
+
+impl GearGeometry {
+    /// Distance of the crack tip from the tooth centre line h_c = r_b sin α₂ − q sin ν [m] (MODEL.md §4.3), or
+    /// the error stating the largest admissible length q_max = r_b sin α₂ / sin ν when h_c < 0.
+    pub fn crack_tip_distance(&self, crack: Crack) -> Result<f64, ParamError> {
+        let h_c = self.base_half_thickness - crack.length * math::sin(crack.angle);
+        if h_c >= 0.0 && crack.length.is_finite() {
+            Ok(h_c)
+        } else {
+            Err(ParamError::CrackPastCentreLine {
+                length: crack.length,
+                angle: crack.angle,
+                angle_deg: crack.angle.to_degrees(),
+                h_c,
+                q_max: self.base_half_thickness / math::sin(crack.angle),
+            })
+        }
+    }
 }

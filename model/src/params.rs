@@ -150,17 +150,6 @@ impl GearParams {
     pub fn pitch_radius(&self) -> f64 {
         0.5 * self.module * f64::from(self.teeth)
     }
-
-    /// Base radius `r_b = m z cos α₀ / 2` [m] (computed; MODEL.md §2.1 uses the computed values).
-    pub fn base_radius(&self, pressure_angle: f64) -> f64 {
-        self.pitch_radius() * math::cos(pressure_angle)
-    }
-
-    /// Polar moment of inertia [kg m²]: the given value, or ½ m r_b² (A7).
-    pub fn inertia_or_disc(&self, pressure_angle: f64) -> f64 {
-        self.inertia
-            .unwrap_or_else(|| 0.5 * self.mass * self.base_radius(pressure_angle).powi(2))
-    }
 }
 
 /// The seven gears, the common tooth-form data and the planetary layout.
@@ -247,29 +236,6 @@ impl Gears {
             ("planet", &self.planet),
             ("ring", &self.ring),
         ]
-    }
-
-    /// Carrier arm r_bc = r_bs + r_bp [m] (MODEL.md §4.7).
-    pub fn carrier_base_radius(&self) -> f64 {
-        self.sun.base_radius(self.pressure_angle) + self.planet.base_radius(self.pressure_angle)
-    }
-
-    /// Sun inertia J_s [kg m²] (given or ½ m_s r_bs²).
-    pub fn sun_inertia(&self) -> f64 {
-        self.sun.inertia_or_disc(self.pressure_angle)
-    }
-
-    /// Planet inertia J_p [kg m²] (given or ½ m_p r_bp²).
-    pub fn planet_inertia(&self) -> f64 {
-        self.planet.inertia_or_disc(self.pressure_angle)
-    }
-
-    /// Carrier inertia J_c [kg m²]: given, or J_c,body + N m_p r_c² with r_c = r_bc / cos α₀ (A7).
-    pub fn carrier_inertia(&self) -> f64 {
-        self.carrier_inertia.unwrap_or_else(|| {
-            let r_c = self.carrier_base_radius() / math::cos(self.pressure_angle);
-            self.carrier_body_inertia + f64::from(self.planets) * self.planet.mass * r_c * r_c
-        })
     }
 }
 
@@ -737,18 +703,18 @@ fn positive(name: &str, value: f64) -> Result<(), ParamError> {
 }
 
 impl GearTrainParams {
-    /// Checks every parameter, in file order, and returns the first violation.
-    pub fn validate(&self) -> Result<(), ParamError> {
-        self.validate_gears()?;
-        self.validate_material_and_lubricant()?;
-        self.validate_operating_and_options()?;
-        self.validate_planetary()?;
-        self.validate_crack()?;
-        // Mesh-level checks (contact ratio, undercut) need the geometry.
-        crate::geometry::TrainGeometry::check_meshes(self)
+    /// Checks every field's own range, in file order, and returns the first violation. The checks that need the
+    /// geometry (the crack against the tooth, contact ratio, undercut) follow in [`crate::valid::ValidParams::new`],
+    /// the one constructor of a validated set.
+    pub fn check_fields(&self) -> Result<(), ParamError> {
+        self.check_gears()?;
+        self.check_material_and_lubricant()?;
+        self.check_operating_and_options()?;
+        self.check_planetary()?;
+        self.check_crack()
     }
 
-    fn validate_gears(&self) -> Result<(), ParamError> {
+    fn check_gears(&self) -> Result<(), ParamError> {
         let g = &self.gears;
         check_range(
             "gears.pressure_angle",
@@ -848,7 +814,7 @@ impl GearTrainParams {
         Ok(())
     }
 
-    fn validate_material_and_lubricant(&self) -> Result<(), ParamError> {
+    fn check_material_and_lubricant(&self) -> Result<(), ParamError> {
         let m = &self.material;
         positive_below("material.elastic_modulus", m.elastic_modulus, 1e13)?;
         check_range(
@@ -901,7 +867,7 @@ impl GearTrainParams {
         Ok(())
     }
 
-    fn validate_operating_and_options(&self) -> Result<(), ParamError> {
+    fn check_operating_and_options(&self) -> Result<(), ParamError> {
         let o = &self.operating;
         positive_below("operating.input_torque", o.input_torque, 1e5)?;
         positive_below("operating.output_torque", o.output_torque, 1e7)?;
@@ -967,7 +933,7 @@ impl GearTrainParams {
         Ok(())
     }
 
-    fn validate_planetary(&self) -> Result<(), ParamError> {
+    fn check_planetary(&self) -> Result<(), ParamError> {
         let g = &self.gears;
         let expected = g.sun.teeth + 2 * g.planet.teeth;
         if g.ring.teeth != expected {
@@ -1003,7 +969,7 @@ impl GearTrainParams {
         Ok(())
     }
 
-    fn validate_crack(&self) -> Result<(), ParamError> {
+    fn check_crack(&self) -> Result<(), ParamError> {
         let Some(crack) = self.crack else {
             return Ok(());
         };
@@ -1015,12 +981,10 @@ impl GearTrainParams {
             std::f64::consts::FRAC_PI_2,
             true,
         )?;
-        check_range("crack.length", crack.length, 0.0, false, 1.0, true)?;
-        let g = &self.gears;
-        crack_tip_distance(&crate::geometry::GearGeometry::external(&g.i1, g), crack).map(|_| ())
+        check_range("crack.length", crack.length, 0.0, false, 1.0, true)
     }
 
-    /// Loads a parameter set from a `.toml` or `.json` file and validates it.
+    /// Loads a parameter set from a `.toml` or `.json` file and checks its fields ([`GearTrainParams::check_fields`]).
     pub fn load(path: impl AsRef<Path>) -> Result<Self, ParamError> {
         let path = path.as_ref();
         let text = read_parameter_file(path)?;
@@ -1037,17 +1001,17 @@ impl GearTrainParams {
         })
     }
 
-    /// A parameter set from TOML text, merged over the defaults and validated (see [`GearTrainParams::load`]).
+    /// A parameter set from TOML text, merged over the defaults and field-checked (see [`GearTrainParams::load`]).
     pub fn from_toml_str(text: &str) -> Result<Self, ParamError> {
         let given: toml::Value =
             toml::from_str(text).map_err(|e| text_parse_error(e.to_string()))?;
         Self::from_toml_value(given)
     }
 
-    /// A parameter set from a TOML value (a table of the fields it sets), merged over the defaults and validated.
+    /// A parameter set from a TOML value (a table of the fields it sets), merged over the defaults and field-checked.
     /// Every field the value leaves out keeps its default, also inside a gear table (e.g. only
     /// `gears.i1.bore_radius`); unknown fields are still rejected by `deny_unknown_fields`. TOML is merged as TOML
-    /// because its `nan` / `inf` literals have no JSON value: they reach validate(), which names the parameter, the
+    /// because its `nan` / `inf` literals have no JSON value: they reach check_fields(), which names the parameter, the
     /// value and the allowed range.
     pub fn from_toml_value(given: toml::Value) -> Result<Self, ParamError> {
         let mut merged =
@@ -1056,11 +1020,11 @@ impl GearTrainParams {
         let params: Self = merged
             .try_into()
             .map_err(|e: toml::de::Error| text_parse_error(e.to_string()))?;
-        params.validate()?;
+        params.check_fields()?;
         Ok(params)
     }
 
-    /// A parameter set from JSON text, merged over the defaults and validated.
+    /// A parameter set from JSON text, merged over the defaults and field-checked.
     pub fn from_json_str(text: &str) -> Result<Self, ParamError> {
         let given: serde_json::Value =
             serde_json::from_str(text).map_err(|e| text_parse_error(e.to_string()))?;
@@ -1069,7 +1033,7 @@ impl GearTrainParams {
         merge_json(&mut merged, given);
         let params: Self =
             serde_json::from_value(merged).map_err(|e| text_parse_error(e.to_string()))?;
-        params.validate()?;
+        params.check_fields()?;
         Ok(params)
     }
 
@@ -1108,26 +1072,6 @@ impl GearTrainParams {
         } else {
             self.operating.output_torque
         }
-    }
-}
-
-/// Distance of the crack tip from the tooth centre line h_c = r_b sin α₂ − q sin ν [m] (MODEL.md §4.3), or the
-/// error stating the largest admissible length q_max = r_b sin α₂ / sin ν when h_c < 0.
-pub fn crack_tip_distance(
-    gear: &crate::geometry::GearGeometry,
-    crack: Crack,
-) -> Result<f64, ParamError> {
-    let h_c = gear.base_half_thickness - crack.length * math::sin(crack.angle);
-    if h_c >= 0.0 && crack.length.is_finite() {
-        Ok(h_c)
-    } else {
-        Err(ParamError::CrackPastCentreLine {
-            length: crack.length,
-            angle: crack.angle,
-            angle_deg: crack.angle.to_degrees(),
-            h_c,
-            q_max: gear.base_half_thickness / math::sin(crack.angle),
-        })
     }
 }
 

@@ -17,7 +17,8 @@ mod rows;
 pub use build::{build_tables_uncached, pair_contacts};
 pub use derived::Derived;
 
-use crate::params::{GearTrainParams, ParamError};
+use crate::params::ParamError;
+use crate::valid::ValidParams;
 use std::sync::Arc;
 
 /// The four meshes; `as usize` gives the index into [`TrainTables::meshes`] and the per-mesh arrays.
@@ -195,8 +196,8 @@ impl TrainTables {
     }
 }
 
-/// Validates `params` and returns the tables of that parameter set, built once and cached by parameter value
-/// (the healthy per-pair stiffnesses are cached separately, so that a crack or flash change rebuilds little).
-pub fn build_tables(params: &GearTrainParams) -> Result<Arc<TrainTables>, ParamError> {
+/// The tables of the validated parameter set `params`, built once and cached by parameter value (the healthy
+/// per-pair stiffnesses are cached separately, so that a crack or flash change rebuilds little).
+pub fn build_tables(params: &ValidParams) -> Result<Arc<TrainTables>, ParamError> {
     cache::tables(params)
 }

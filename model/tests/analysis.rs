@@ -778,8 +778,8 @@ fn paper_cases_set_flash_and_crack() {
     assert_relative_eq!(crack.length, 1.0e-3, epsilon = 1e-15);
     assert_relative_eq!(crack.angle, 70f64.to_radians(), epsilon = 1e-15);
     assert_eq!(c.options.thermal_mode, ThermalMode::M1);
-    for p in [&a, &b, &c] {
-        p.validate().expect("each case is a valid parameter set");
+    for p in [a, b, c] {
+        geartrain::valid::ValidParams::new(p).expect("each case is a valid parameter set");
     }
     assert_eq!(parse_case("c"), Some(ReferenceCase::C));
     assert_eq!(parse_case("D"), None);

@@ -3,14 +3,20 @@
 use geartrain::params::{Crack, GearTrainParams};
 use geartrain::stiffness::crack::{CrackCase, CrackedTooth};
 use geartrain::stiffness::{MeshStiffness, TrainStiffness};
+use geartrain::valid::ValidParams;
 use proptest::prelude::*;
+#[path = "common/valid.rs"]
+mod valid_params;
+use valid_params::valid;
 
 const POINTS: usize = 400;
 
 fn cracked_stage_i(q_mm: f64, nu_deg: f64) -> MeshStiffness {
     let mut p = GearTrainParams::default();
     p.crack = Some(Crack::from_mm_deg(q_mm, nu_deg));
-    TrainStiffness::new(&p).expect("admissible crack").stage_i
+    TrainStiffness::new(&valid(&p))
+        .expect("admissible crack")
+        .stage_i
 }
 
 /// Smallest ratio k_t(cracked pair) / k_t(healthy pair) over the contact path, and where it occurs [m].
@@ -173,7 +179,7 @@ fn crack_past_the_centre_line_is_rejected() {
         length: q_max * 1.01,
         angle: 70f64.to_radians(),
     });
-    assert!(TrainStiffness::new(&p).is_err());
+    assert!(ValidParams::new(p).is_err());
 }
 
 proptest! {

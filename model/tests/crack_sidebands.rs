@@ -26,6 +26,9 @@ use geartrain::params::{GearTrainParams, ThermalMode};
 use geartrain::solver::SolverParams;
 use geartrain::stiffness::TrainStiffness;
 use std::f64::consts::TAU;
+#[path = "common/valid.rs"]
+mod valid_params;
+use valid_params::valid;
 
 /// Teeth of the cracked input gear I1: the stage-I table of a cracked train spans this many mesh cycles.
 const Z_I1: f64 = 29.0;
@@ -51,7 +54,7 @@ struct Response {
 
 fn response(case: ReferenceCase, omega: f64) -> Response {
     let params = case_params(&GearTrainParams::default(), case);
-    let mut sim = Simulator::<21>::new(&params, omega, SolverParams::default()).unwrap();
+    let mut sim = Simulator::<21>::new(&valid(&params), omega, SolverParams::default()).unwrap();
     let period = TAU / omega;
     let dt = period / SAMPLES_PER_PERIOD as f64;
     let start = TRANSIENT_PERIODS * period;
@@ -152,7 +155,7 @@ fn experiment_speed_has_fault_sidebands_only_with_the_crack() {
 fn crack_lowers_the_stage_i_stiffness_once_per_revolution() {
     let base = GearTrainParams::default();
     let model_of = |params: &GearTrainParams| {
-        Simulator::<21>::new(params, 1.0, SolverParams::default())
+        Simulator::<21>::new(&valid(params), 1.0, SolverParams::default())
             .unwrap()
             .model()
             .clone()
@@ -198,7 +201,7 @@ fn crack_lowers_the_stage_i_stiffness_once_per_revolution() {
     let (c, h) = (model_of(&no_flash), model_of(&no_flash_healthy));
     let tip = contact_ratio - 1e-6;
     let loss = h.stiffness_at(tip)[0] - c.stiffness_at(tip)[0];
-    let stage_i = TrainStiffness::new(&no_flash).unwrap().stage_i;
+    let stage_i = TrainStiffness::new(&valid(&no_flash)).unwrap().stage_i;
     let pair_at_tip = stage_i.pair_stiffness(stage_i.mesh.s_end, false);
     let ratio = 1.0 - loss / pair_at_tip;
     println!(

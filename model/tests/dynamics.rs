@@ -8,6 +8,9 @@ use geartrain::params::{FrictionModel, GearTrainParams, ThermalMode};
 use geartrain::solver::SolverParams;
 use geartrain::tables::build_tables;
 use nalgebra::{DMatrix, DVector, SVector};
+#[path = "common/valid.rs"]
+mod valid_params;
+use valid_params::valid;
 
 type Model = FourPlanetModel;
 const M: usize = 10;
@@ -23,7 +26,7 @@ fn conservative_params() -> GearTrainParams {
 }
 
 fn model(params: &GearTrainParams) -> Model {
-    Model::new(params, build_tables(params).unwrap()).unwrap()
+    Model::new(&valid(params), build_tables(&valid(params)).unwrap()).unwrap()
 }
 
 fn tight() -> SolverParams {
@@ -69,10 +72,14 @@ fn static_deflection_under_input_torque_is_force_over_mean_stiffness() {
     let mut params = conservative_params();
     params.operating.damping_ratio = 0.2;
     params.options.tout_consistent = true;
-    let tables = build_tables(&params).unwrap();
-    let mut sim =
-        Simulator::<21>::with_tables(&params, tables.clone(), 0.0, SolverParams::default())
-            .unwrap();
+    let tables = build_tables(&valid(&params)).unwrap();
+    let mut sim = Simulator::<21>::with_tables(
+        &valid(&params),
+        tables.clone(),
+        0.0,
+        SolverParams::default(),
+    )
+    .unwrap();
     let c = sim.model().constants().clone();
     let table_i = &tables.meshes[0];
     // cos(2π φ + k_phase) = 0.
@@ -150,8 +157,8 @@ fn coupling_is_symmetric_with_rank_seven() {
 #[test]
 fn energy_is_conserved_without_friction_damping_and_excitation() {
     let params = conservative_params();
-    let tables = build_tables(&params).unwrap();
-    let mut sim = Simulator::<21>::with_tables(&params, tables, 0.0, tight()).unwrap();
+    let tables = build_tables(&valid(&params)).unwrap();
+    let mut sim = Simulator::<21>::with_tables(&valid(&params), tables, 0.0, tight()).unwrap();
     let (a, b) = coupling_matrix(sim.model());
     let a_pinv = a.clone().pseudo_inverse(1e-12 * a.amax()).unwrap();
     let w = &a_pinv * &b;
@@ -201,7 +208,7 @@ fn energy_is_conserved_without_friction_damping_and_excitation() {
 #[test]
 fn planet_invariant_holds_along_the_trajectory() {
     let params = GearTrainParams::default();
-    let mut sim = Simulator::<21>::new(&params, 0.8, SolverParams::default()).unwrap();
+    let mut sim = Simulator::<21>::new(&valid(&params), 0.8, SolverParams::default()).unwrap();
     let mut y = *sim.state();
     y[2] += 0.3; // u_sp1
     y[6] -= 0.3; // u_rp1: the invariant is unchanged
@@ -239,7 +246,7 @@ const SECTION_12: [f64; 7] = [0.99531, 3.42225, 21.608, 60.774, 60.774, 60.774, 
 #[test]
 fn modal_frequencies_match_model_section_12() {
     let params = GearTrainParams::default();
-    let tables = build_tables(&params).unwrap();
+    let tables = build_tables(&valid(&params)).unwrap();
     // MODEL.md §6, healthy without flash: k_avg of I, II, s–p, r–p [N/m] (three significant digits).
     let k_section_6 = [3.46e8, 4.03e8, 3.30e8, 5.62e8];
     let modal = modal_analysis(&tables.derived, k_section_6);
@@ -268,7 +275,7 @@ fn modal_frequencies_match_model_section_12() {
 fn modal_frequencies_of_the_equations_equal_the_physical_model() {
     let mut params = GearTrainParams::default();
     params.options.thermal_mode = ThermalMode::Off;
-    let tables = build_tables(&params).unwrap();
+    let tables = build_tables(&valid(&params)).unwrap();
     let k_mean = std::array::from_fn(|j| tables.meshes[j].k_avg);
     let modal = modal_analysis(&tables.derived, k_mean);
     let got: Vec<f64> = modal.modes.iter().map(|m| m.omega_over_omega_e).collect();
@@ -317,11 +324,15 @@ fn modal_frequencies_of_the_equations_equal_the_physical_model() {
 #[test]
 fn short_runs_at_the_papers_settings_stay_bounded() {
     let params = GearTrainParams::default();
-    let tables = build_tables(&params).unwrap();
+    let tables = build_tables(&valid(&params)).unwrap();
     for omega in [0.3, 1.5] {
-        let mut sim =
-            Simulator::<21>::with_tables(&params, tables.clone(), omega, SolverParams::default())
-                .unwrap();
+        let mut sim = Simulator::<21>::with_tables(
+            &valid(&params),
+            tables.clone(),
+            omega,
+            SolverParams::default(),
+        )
+        .unwrap();
         let period = std::f64::consts::TAU / omega;
         let mut max_u: f64 = 0.0;
         sim.advance_sampled(20.0 * period, 0.0, period / 50.0, |_, y| {
@@ -340,11 +351,11 @@ fn short_runs_at_the_papers_settings_stay_bounded() {
 #[test]
 fn snapshot_restore_continues_bit_for_bit() {
     let params = GearTrainParams::default();
-    let mut a = Simulator::<21>::new(&params, 1.2, SolverParams::default()).unwrap();
+    let mut a = Simulator::<21>::new(&valid(&params), 1.2, SolverParams::default()).unwrap();
     a.advance_to(30.0).unwrap();
     let json = serde_json::to_string(&a.snapshot()).unwrap();
     a.advance_to(70.0).unwrap();
-    let mut b = Simulator::<21>::new(&params, 0.3, SolverParams::default()).unwrap();
+    let mut b = Simulator::<21>::new(&valid(&params), 0.3, SolverParams::default()).unwrap();
     b.restore(&serde_json::from_str(&json).unwrap()).unwrap();
     b.advance_to(70.0).unwrap();
     for i in 0..21 {
@@ -360,7 +371,7 @@ fn snapshot_restore_continues_bit_for_bit() {
 #[test]
 fn standstill_and_changing_speed_keep_the_phase_continuous() {
     let params = GearTrainParams::default();
-    let mut sim = Simulator::<21>::new(&params, 0.0, SolverParams::default()).unwrap();
+    let mut sim = Simulator::<21>::new(&valid(&params), 0.0, SolverParams::default()).unwrap();
     sim.advance_to(10.0).unwrap();
     assert_eq!(sim.state()[PHASE], 0.0, "Ω = 0 freezes the mesh phase");
     sim.set_omega(1.0).unwrap();
@@ -377,7 +388,7 @@ fn standstill_and_changing_speed_keep_the_phase_continuous() {
 #[test]
 fn bad_inputs_name_the_variable() {
     let params = GearTrainParams::default();
-    match Simulator::<21>::new(&params, -0.1, SolverParams::default()) {
+    match Simulator::<21>::new(&valid(&params), -0.1, SolverParams::default()) {
         Err(DynamicsError::Input { name, value, .. }) => {
             assert_eq!(name, "omega");
             assert_eq!(value, -0.1);
@@ -386,14 +397,14 @@ fn bad_inputs_name_the_variable() {
     }
     let mut two = params.clone();
     two.gears.planets = 2;
-    match Simulator::<21>::new(&two, 1.0, SolverParams::default()) {
+    match Simulator::<21>::new(&valid(&two), 1.0, SolverParams::default()) {
         Err(DynamicsError::PlanetCount {
             params: 2,
             model: 4,
         }) => {}
         other => panic!("expected a planet-count error, got {:?}", other.map(|_| ())),
     }
-    let mut sim = Simulator::<21>::new(&params, 1.0, SolverParams::default()).unwrap();
+    let mut sim = Simulator::<21>::new(&valid(&params), 1.0, SolverParams::default()).unwrap();
     let bad = Inputs {
         omega: 1.0,
         input_torque: f64::NAN,
@@ -411,7 +422,7 @@ fn bad_inputs_name_the_variable() {
 #[test]
 fn divergence_guard_stops_with_the_time() {
     let params = GearTrainParams::default();
-    let mut sim = Simulator::<21>::new(&params, 1.0, SolverParams::default()).unwrap();
+    let mut sim = Simulator::<21>::new(&valid(&params), 1.0, SolverParams::default()).unwrap();
     sim.set_divergence_bound(1.5).unwrap();
     let mut y = *sim.state();
     y[M] = 5.0;
@@ -434,8 +445,8 @@ fn crack_deviation_and_full_table_stiffness() {
     use geartrain::params::{Crack, StiffnessRepresentation};
     let mut params = GearTrainParams::default();
     params.crack = Some(Crack::from_mm_deg(1.0, 70.0));
-    let tables = build_tables(&params).unwrap();
-    let cracked = Model::new(&params, tables.clone()).unwrap();
+    let tables = build_tables(&valid(&params)).unwrap();
+    let cracked = Model::new(&valid(&params), tables.clone()).unwrap();
     let healthy_table = tables
         .stage_i_healthy
         .as_ref()
@@ -489,7 +500,7 @@ fn crack_deviation_and_full_table_stiffness() {
     );
 
     params.options.stiffness_repr = StiffnessRepresentation::FullTable;
-    let full = Model::new(&params, tables.clone()).unwrap();
+    let full = Model::new(&valid(&params), tables.clone()).unwrap();
     for i in 0..29 * 13 {
         let phi = (i as f64 + 0.37) / 13.0;
         if near_jump(phi) {
@@ -522,7 +533,8 @@ fn crack_deviation_and_full_table_stiffness() {
     }
     // A short cracked run stays bounded.
     let mut sim =
-        Simulator::<21>::with_tables(&params, tables, 1.0, SolverParams::default()).unwrap();
+        Simulator::<21>::with_tables(&valid(&params), tables, 1.0, SolverParams::default())
+            .unwrap();
     sim.advance_to(29.0 * std::f64::consts::TAU).unwrap();
     assert!(Model::displacement_norm(sim.state()) < 20.0);
 }

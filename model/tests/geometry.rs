@@ -2,9 +2,13 @@
 
 use geartrain::geometry::{MeshGeometry, Ratio, TrainGeometry};
 use geartrain::params::GearTrainParams;
+use geartrain::valid::ValidParams;
 
 fn train() -> TrainGeometry {
-    TrainGeometry::new(&GearTrainParams::default()).expect("default geometry")
+    ValidParams::new(GearTrainParams::default())
+        .expect("default geometry")
+        .geometry()
+        .clone()
 }
 
 fn mm(x: f64) -> f64 {
@@ -202,5 +206,5 @@ fn frequency_and_gear_ratios() {
 fn invalid_parameters_give_no_geometry() {
     let mut p = GearTrainParams::default();
     p.gears.sun.teeth = 0;
-    assert!(TrainGeometry::new(&p).is_err());
+    assert!(ValidParams::new(p).is_err());
 }

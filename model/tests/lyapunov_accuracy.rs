@@ -14,6 +14,9 @@ use geartrain::params::GearTrainParams;
 use geartrain::solver::{DormandPrince, NoObserver, SolverParams};
 use nalgebra::SVector;
 use std::f64::consts::PI;
+#[path = "common/valid.rs"]
+mod valid_params;
+use valid_params::valid;
 
 const TRANSIENT: u64 = 200;
 const ALIGN: usize = 10;
@@ -69,7 +72,7 @@ fn reference_exponent(
 #[test]
 fn sweep_exponent_matches_a_tight_tolerance_reference() {
     let params = case_params(&GearTrainParams::default(), ReferenceCase::B);
-    let point = GearPoint::new(&params).expect("case B");
+    let point = GearPoint::new(&valid(&params)).expect("case B");
     for (omega, chaotic) in [(1.4, true), (1.55, false)] {
         let start = point.static_start(omega).expect("static");
         let period = 2.0 * PI / omega;

@@ -4,6 +4,10 @@ use geartrain::params::{
     Crack, FoundationConvention, FrictionModel, GearTrainParams, ParamError, RoughnessUnit,
     ThermalMode,
 };
+#[path = "common/valid.rs"]
+mod valid_params;
+use geartrain::valid::ValidParams;
+use valid_params::valid;
 
 fn rel(a: f64, b: f64) -> f64 {
     ((a - b) / b).abs()
@@ -12,7 +16,7 @@ fn rel(a: f64, b: f64) -> f64 {
 #[test]
 fn defaults_are_table_1() {
     let p = GearTrainParams::default();
-    p.validate().expect("the paper's case is valid");
+    valid(&p);
     let g = &p.gears;
     // MODEL.md §2.1 Table 1: tooth numbers, modules [m], widths [m], shaft radii [m], masses [kg], inertias.
     let teeth: Vec<u32> = g.named().iter().map(|(_, x)| x.teeth).collect();
@@ -151,7 +155,7 @@ fn partial_file_takes_defaults_and_unknown_fields_are_rejected() {
 
 #[test]
 fn non_finite_toml_literals_name_the_parameter_value_and_range() {
-    // TOML has `nan` and `inf` literals: they must reach validate(), not fail as an anonymous type error
+    // TOML has `nan` and `inf` literals: they must reach check_fields(), not fail as an anonymous type error
     let cases: [(&str, &str, &[&str]); 4] = [
         (
             "[operating]\ninput_torque = nan\n",
@@ -359,8 +363,8 @@ fn invalid_parameter_sets_give_their_own_error() {
     for case in &cases {
         let mut p = GearTrainParams::default();
         (case.edit)(&mut p);
-        let result = std::panic::catch_unwind(|| p.validate());
-        let result = result.unwrap_or_else(|_| panic!("{}: validate() panicked", case.what));
+        let result = std::panic::catch_unwind(|| ValidParams::new(p.clone()));
+        let result = result.unwrap_or_else(|_| panic!("{}: ValidParams::new panicked", case.what));
         let err = result.expect_err(case.what);
         let text = err.to_string();
         for word in case.must_contain {
@@ -387,7 +391,7 @@ fn crack_error_states_the_largest_admissible_length() {
     // MODEL.md §4.3: r_b sin α_2 = 1.4105 mm for I1, so q_max = 1.4105 / sin 70° = 1.50104 mm.
     let mut p = GearTrainParams::default();
     p.crack = Some(Crack::from_mm_deg(1.51, 70.0));
-    let Err(ParamError::CrackPastCentreLine { q_max, .. }) = p.validate() else {
+    let Err(ParamError::CrackPastCentreLine { q_max, .. }) = ValidParams::new(p.clone()) else {
         panic!("expected a crack error")
     };
     assert!(
@@ -398,54 +402,83 @@ fn crack_error_states_the_largest_admissible_length() {
         length: q_max * (1.0 - 1e-9),
         angle: 70f64.to_radians(),
     });
-    p.validate().expect("q just below q_max is admissible");
+    ValidParams::new(p.clone()).expect("q just below q_max is admissible");
     // The paper's q = 1.5 mm is admissible (h_c ≈ 0.001 mm).
     p.crack = Some(Crack::from_mm_deg(1.5, 70.0));
-    p.validate().expect("q = 1.5 mm");
+    ValidParams::new(p).expect("q = 1.5 mm");
 }
 
 mod robustness {
     use geartrain::params::{Crack, GearTrainParams};
     use geartrain::stiffness::TrainStiffness;
+    use geartrain::valid::ValidParams;
     use proptest::prelude::*;
+    use proptest::test_runner::TestRunner;
+    use std::sync::atomic::{AtomicUsize, Ordering};
 
-    proptest! {
-        #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+    const CASES: u32 = 256;
 
-        /// Arbitrary (also absurd) values never panic: validation either rejects them with an error or the
-        /// stiffness model built from them is finite and positive.
-        #[test]
-        fn arbitrary_parameters_never_panic(
-            z1 in 0u32..80, z2 in 0u32..200, zs in prop_oneof![1 => 0u32..60, 2 => Just(28u32)], zp in prop_oneof![1 => 0u32..60, 2 => Just(36u32)],
-            module in prop_oneof![1 => Just(f64::NAN), 1 => -1e-3..0.2f64, 6 => 0.5e-3..5e-3f64],
-            bore in prop_oneof![1 => -1e-3..0.05f64, 4 => 1e-3..8e-3f64],
-            pressure_deg in prop_oneof![1 => -5.0f64..60.0, 4 => 14.0f64..28.0],
-            dedendum in prop_oneof![1 => 0.5f64..2.0, 4 => 1.1f64..1.4],
-            q_mm in prop_oneof![1 => -0.5f64..3.0, 2 => 0.0f64..1.4], nu_deg in prop_oneof![1 => -10.0f64..100.0, 2 => 70.0f64..89.0],
-            phase in -30.0f64..30.0,
-        ) {
-            let mut p = GearTrainParams::default();
-            p.gears.i1.teeth = z1;
-            p.gears.i2.teeth = z2;
-            p.gears.sun.teeth = zs;
-            p.gears.planet.teeth = zp;
-            p.gears.ring.teeth = zs + 2 * zp;
-            p.gears.i1.module = module;
-            p.gears.i2.module = module;
-            p.gears.i1.bore_radius = bore;
-            p.gears.pressure_angle = pressure_deg.to_radians();
-            p.gears.dedendum_coefficient = dedendum;
-            p.crack = Some(Crack::from_mm_deg(q_mm, nu_deg));
-            let outcome = std::panic::catch_unwind(|| {
-                TrainStiffness::new(&p).map(|t| t.meshes().map(|m| m.mesh_stiffness(phase)))
-            });
-            prop_assert!(outcome.is_ok(), "panicked for {:?}", p.gears);
-            if let Ok(Ok(k)) = outcome {
-                for v in k {
-                    prop_assert!(v.is_finite() && v > 0.0, "k = {} for {:?}", v, p.gears);
+    /// Arbitrary (also absurd) values never panic: validation either rejects them with an error or the stiffness
+    /// model built from them is finite and positive. At least a tenth of the cases must pass validation, so that
+    /// the second half is exercised (about a fifth do with these ranges).
+    #[test]
+    fn arbitrary_parameters_never_panic() {
+        let gears = (
+            0u32..80,
+            0u32..200,
+            prop_oneof![1 => 0u32..60, 2 => Just(28u32)],
+            prop_oneof![1 => 0u32..60, 2 => Just(36u32)],
+        );
+        let form = (
+            prop_oneof![1 => Just(f64::NAN), 1 => -1e-3..0.2f64, 6 => 0.5e-3..5e-3f64],
+            prop_oneof![1 => -1e-3..0.05f64, 4 => 1e-3..8e-3f64],
+            prop_oneof![1 => -5.0f64..60.0, 4 => 14.0f64..28.0],
+            prop_oneof![1 => 0.5f64..2.0, 4 => 1.1f64..1.4],
+        );
+        let crack = (
+            prop_oneof![1 => -0.5f64..3.0, 2 => 0.0f64..1.4],
+            prop_oneof![1 => -10.0f64..100.0, 2 => 70.0f64..89.0],
+            -30.0f64..30.0,
+        );
+        let accepted = AtomicUsize::new(0);
+        let mut runner = TestRunner::new(ProptestConfig::with_cases(CASES));
+        let result = runner.run(
+            &(gears, form, crack),
+            |((z1, z2, zs, zp), (module, bore, pressure_deg, dedendum), (q_mm, nu_deg, phase))| {
+                let mut p = GearTrainParams::default();
+                p.gears.i1.teeth = z1;
+                p.gears.i2.teeth = z2;
+                p.gears.sun.teeth = zs;
+                p.gears.planet.teeth = zp;
+                p.gears.ring.teeth = zs + 2 * zp;
+                p.gears.i1.module = module;
+                p.gears.i2.module = module;
+                p.gears.i1.bore_radius = bore;
+                p.gears.pressure_angle = pressure_deg.to_radians();
+                p.gears.dedendum_coefficient = dedendum;
+                p.crack = Some(Crack::from_mm_deg(q_mm, nu_deg));
+                let outcome = std::panic::catch_unwind(|| {
+                    ValidParams::new(p.clone())
+                        .and_then(|p| TrainStiffness::new(&p))
+                        .map(|t| t.meshes().map(|m| m.mesh_stiffness(phase)))
+                });
+                prop_assert!(outcome.is_ok(), "panicked for {:?}", p.gears);
+                if let Ok(Ok(k)) = outcome {
+                    accepted.fetch_add(1, Ordering::Relaxed);
+                    for v in k {
+                        prop_assert!(v.is_finite() && v > 0.0, "k = {} for {:?}", v, p.gears);
+                    }
                 }
-            }
-        }
+                Ok(())
+            },
+        );
+        result.unwrap();
+        let accepted = accepted.into_inner();
+        eprintln!("{accepted} of {CASES} arbitrary parameter sets passed validation");
+        assert!(
+            accepted >= CASES as usize / 10,
+            "only {accepted} of {CASES} cases passed validation"
+        );
     }
 }
 

@@ -9,6 +9,9 @@ use geartrain::params::{Coupling, FrictionModel, GearTrainParams, Ports};
 use geartrain::solver::{DenseStep, SolverParams};
 use geartrain::tables::build_tables;
 use nalgebra::SVector;
+#[path = "common/valid.rs"]
+mod valid_params;
+use valid_params::valid;
 
 /// The motor speed of the paper's rig: 40 Hz [rad/s] (MODEL.md §2.2).
 const SPEED: f64 = 80.0 * std::f64::consts::PI;
@@ -21,13 +24,21 @@ const GAUSS: [(f64, f64); 3] = [
 ];
 
 fn simulator(params: &GearTrainParams, ports: Ports, solver: SolverParams) -> PortSimulator {
-    let tables = build_tables(params).expect("tables");
+    let tables = build_tables(&valid(params)).expect("tables");
     let inputs = PortInputs {
         input_speed: SPEED,
         input_torque: params.operating.input_torque,
         output_torque: params.operating.output_torque,
     };
-    PortSimulator::new(params, Arc::clone(&tables), ports, inputs, SPEED, solver).expect("model")
+    PortSimulator::new(
+        &valid(params),
+        Arc::clone(&tables),
+        ports,
+        inputs,
+        SPEED,
+        solver,
+    )
+    .expect("model")
 }
 
 /// ∫ f(y(τ)) dt [f's unit × s] over `tau_end` (τ = ω_e t), Gauss–Legendre on every accepted step's interpolant.

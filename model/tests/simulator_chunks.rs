@@ -3,6 +3,9 @@
 
 use geartrain::dynamics::{Inputs, Simulator, default_solver_params};
 use geartrain::params::GearTrainParams;
+#[path = "common/valid.rs"]
+mod valid_params;
+use valid_params::valid;
 
 /// Communication step of the FMU runs [s].
 const DT: f64 = 1e-4;
@@ -10,7 +13,7 @@ const DT: f64 = 1e-4;
 /// The paper case at Ω_I = `omega` from the static solution at τ = 0.
 fn paper_case(omega: f64) -> Simulator<21> {
     let params = GearTrainParams::default();
-    let mut sim = Simulator::<21>::new(&params, omega, default_solver_params()).unwrap();
+    let mut sim = Simulator::<21>::new(&valid(&params), omega, default_solver_params()).unwrap();
     sim.set_inputs(Inputs {
         omega,
         input_torque: 6.5,

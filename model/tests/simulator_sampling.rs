@@ -8,13 +8,16 @@ use geartrain::dynamics::Simulator;
 use geartrain::params::GearTrainParams;
 use geartrain::solver::SolverParams;
 use std::f64::consts::TAU;
+#[path = "common/valid.rs"]
+mod valid_params;
+use valid_params::valid;
 
 const SECTIONS: usize = 100;
 
 /// (τ, u_I) at every grid point k·T reached by advancing case B at Ω_I = `omega` to each `ends` in turn.
 fn sections(omega: f64, ends: &[f64]) -> Vec<(f64, f64)> {
     let params = case_params(&GearTrainParams::default(), ReferenceCase::B);
-    let mut sim = Simulator::<21>::new(&params, omega, SolverParams::default()).unwrap();
+    let mut sim = Simulator::<21>::new(&valid(&params), omega, SolverParams::default()).unwrap();
     let mut points = Vec::new();
     for &end in ends {
         sim.advance_sampled(end, 0.0, TAU / omega, |tau, y| points.push((tau, y[0])))

@@ -9,6 +9,9 @@ use geartrain::analysis::intervals::ReferenceCase;
 use geartrain::params::GearTrainParams;
 use geartrain::solver::{DormandPrince, NoObserver, Side, SolverParams, System};
 use nalgebra::SVector;
+#[path = "common/valid.rs"]
+mod valid_params;
+use valid_params::valid;
 
 type V3 = SVector<f64, 3>;
 
@@ -123,7 +126,7 @@ const CASE_B_START_0_18: [f64; STATE] = [
 #[test]
 fn case_b_point_0_18_runs_through() {
     let params = case_params(&GearTrainParams::default(), ReferenceCase::B);
-    let point = GearPoint::new(&params).unwrap();
+    let point = GearPoint::new(&valid(&params)).unwrap();
     // the sweep's value: 0.01 + 17 · 0.01
     let omega = 0.01 + 17.0 * 0.01;
     let start = SVector::<f64, STATE>::from_column_slice(&CASE_B_START_0_18);

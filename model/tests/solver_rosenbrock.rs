@@ -10,6 +10,9 @@ use geartrain::solver::{
 };
 use geartrain::tables::build_tables;
 use nalgebra::{SMatrix, SVector};
+#[path = "common/valid.rs"]
+mod valid_params;
+use valid_params::valid;
 
 type V2 = SVector<f64, 2>;
 
@@ -174,8 +177,8 @@ fn coefficients_satisfy_the_order_conditions() {
 #[test]
 fn gear_jacobian_matches_differences() {
     let params = GearTrainParams::default();
-    let tables = build_tables(&params).unwrap();
-    let mut model = FourPlanetModel::new(&params, tables).unwrap();
+    let tables = build_tables(&valid(&params)).unwrap();
+    let mut model = FourPlanetModel::new(&valid(&params), tables).unwrap();
     let mut inputs = *model.inputs();
     inputs.omega = 0.7;
     model.set_inputs(inputs).unwrap();

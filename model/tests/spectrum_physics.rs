@@ -9,6 +9,9 @@ use geartrain::dynamics::Simulator;
 use geartrain::params::GearTrainParams;
 use geartrain::solver::SolverParams;
 use std::f64::consts::TAU;
+#[path = "common/valid.rs"]
+mod valid_params;
+use valid_params::valid;
 
 /// Transient discarded before the window [mesh periods].
 const TRANSIENT_PERIODS: f64 = 200.0;
@@ -19,7 +22,7 @@ const SAMPLES_PER_PERIOD: f64 = 16.0;
 /// The identified MODEL.md §5 lines of u_I for `case` at Ω_I = `omega`.
 fn lines(case: ReferenceCase, omega: f64) -> Vec<IdentifiedLine> {
     let params = case_params(&GearTrainParams::default(), case);
-    let mut sim = Simulator::<21>::new(&params, omega, SolverParams::default()).unwrap();
+    let mut sim = Simulator::<21>::new(&valid(&params), omega, SolverParams::default()).unwrap();
     let period = TAU / omega;
     let dt = period / SAMPLES_PER_PERIOD;
     sim.advance_to(TRANSIENT_PERIODS * period).unwrap();

@@ -7,6 +7,9 @@ use geartrain::stiffness::quadrature::{GaussLegendre, Quadrature, adaptive_gauss
 use geartrain::stiffness::tooth::tooth_compliance;
 use geartrain::stiffness::{Elastic, MeshStiffness, TrainStiffness};
 use proptest::prelude::*;
+#[path = "common/valid.rs"]
+mod valid_params;
+use valid_params::valid;
 
 const POINTS: usize = 400;
 
@@ -63,7 +66,7 @@ fn assert_rel(what: &str, got: f64, expected: f64, tol: f64) {
 fn train(convention: FoundationConvention) -> TrainStiffness {
     let mut p = GearTrainParams::default();
     p.options.foundation = convention;
-    TrainStiffness::new(&p).expect("default parameters")
+    TrainStiffness::new(&valid(&p)).expect("default parameters")
 }
 
 #[test]
@@ -327,7 +330,7 @@ fn varied_params(
     module_mm: f64,
     bore_fraction: f64,
     width_mm: f64,
-) -> Option<GearTrainParams> {
+) -> Option<geartrain::valid::ValidParams> {
     let mut p = GearTrainParams::default();
     for (g, z) in [(&mut p.gears.i1, z1), (&mut p.gears.i2, z2)] {
         g.teeth = z;
@@ -336,7 +339,7 @@ fn varied_params(
         let root = g.pitch_radius() - 1.25 * g.module;
         g.bore_radius = bore_fraction * root;
     }
-    p.validate().ok().map(|_| p)
+    geartrain::valid::ValidParams::new(p).ok()
 }
 
 proptest! {

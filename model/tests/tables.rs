@@ -6,8 +6,12 @@ use geartrain::params::{
 };
 use geartrain::tables::{MeshId, MeshTable, build_tables, build_tables_uncached, pair_contacts};
 use geartrain::tribology::{contact_compliance, effective_radius, hertz_half_width};
+use geartrain::valid::ValidParams;
 use proptest::prelude::*;
 use std::sync::Arc;
+#[path = "common/valid.rs"]
+mod valid_params;
+use valid_params::valid;
 
 fn rel(a: f64, b: f64) -> f64 {
     ((a - b) / b).abs()
@@ -38,7 +42,7 @@ fn k_range(t: &MeshTable) -> (f64, f64) {
 
 #[test]
 fn healthy_tables_match_model_section_6() {
-    let t = build_tables(&params(ThermalMode::Off, None)).unwrap();
+    let t = build_tables(&valid(&params(ThermalMode::Off, None))).unwrap();
     let i = t.mesh(MeshId::I);
     // MODEL.md §6: stage I k_avg 3.46e8, k_amp 8.40e7 N/m, phase −2.34 rad (cos form, t = 0 at pair entry).
     close("k_avg,I", i.k_avg, 3.46e8, 0.01);
@@ -70,7 +74,7 @@ fn healthy_tables_match_model_section_6() {
 
 #[test]
 fn derived_groups_match_model() {
-    let t = build_tables(&params(ThermalMode::Off, None)).unwrap();
+    let t = build_tables(&valid(&params(ThermalMode::Off, None))).unwrap();
     let d = &t.derived;
     // MODEL.md §6 / §4.10: ω_e = 3736 rad/s with m_a1 = 24.78 kg (healthy, no flash).
     close("omega_e", d.omega_e, 3736.0, 0.01);
@@ -102,7 +106,10 @@ fn derived_groups_match_model() {
     close("m_eq,I = m_a1", d.equivalent_mass[0], d.m_a1, 1e-12);
     let mut gear = params(ThermalMode::Off, None);
     gear.options.damping_mass = DampingMass::Gear;
-    assert_eq!(build_tables(&gear).unwrap().derived.damping, d.damping_gear);
+    assert_eq!(
+        build_tables(&valid(&gear)).unwrap().derived.damping,
+        d.damping_gear
+    );
     // MODEL.md §12: static mesh forces 318.0, 883.4, 1064.8 N (each planet mesh).
     close("F_I", d.static_force[0], 318.0, 0.001);
     close("F_II", d.static_force[1], 883.4, 0.001);
@@ -135,7 +142,7 @@ fn derived_groups_match_model() {
 
 #[test]
 fn stage_i_tribology_along_the_path() {
-    let contacts = pair_contacts(&params(ThermalMode::M1, None), MeshId::I).unwrap();
+    let contacts = pair_contacts(&valid(&params(ThermalMode::M1, None)), MeshId::I).unwrap();
     let range = |f: &dyn Fn(&geartrain::tables::contact::PairContact) -> f64| {
         contacts
             .iter()
@@ -184,10 +191,10 @@ fn stage_i_tribology_along_the_path() {
 
 #[test]
 fn flash_modes_reduce_stiffness_as_model_says() {
-    let healthy = build_tables(&params(ThermalMode::Off, None)).unwrap();
+    let healthy = build_tables(&valid(&params(ThermalMode::Off, None))).unwrap();
     let k0 = healthy.mesh(MeshId::I).k_avg;
-    let m1 = build_tables(&params(ThermalMode::M1, None)).unwrap();
-    let m2 = build_tables(&params(ThermalMode::M2, None)).unwrap();
+    let m1 = build_tables(&valid(&params(ThermalMode::M1, None))).unwrap();
+    let m2 = build_tables(&valid(&params(ThermalMode::M2, None))).unwrap();
     // MODEL.md §4.5 / §6: stage I k_avg with flash M1 3.35e8 (−3.2 %), M2 1.07e8 (−69 %), M2 k_amp 1.1e7.
     close("k_avg M1", m1.mesh(MeshId::I).k_avg, 3.35e8, 0.01);
     close("k_avg M2", m2.mesh(MeshId::I).k_avg, 1.07e8, 0.01);
@@ -230,12 +237,12 @@ fn flash_modes_reduce_stiffness_as_model_says() {
 
 #[test]
 fn thermal_mode_m3_kappa_and_additive_law() {
-    let k0 = build_tables(&params(ThermalMode::Off, None))
+    let k0 = build_tables(&valid(&params(ThermalMode::Off, None)))
         .unwrap()
         .mesh(MeshId::I)
         .k_avg;
     // MODEL.md §4.5 table: M3 ("contact + base circle") reduces the stage-I k_avg by 97 %.
-    let m3 = build_tables(&params(ThermalMode::M3, None)).unwrap();
+    let m3 = build_tables(&valid(&params(ThermalMode::M3, None))).unwrap();
     close(
         "k_avg M3 / healthy",
         m3.mesh(MeshId::I).k_avg / k0,
@@ -245,7 +252,7 @@ fn thermal_mode_m3_kappa_and_additive_law() {
     // κ_th = 0 switches the thermal deformation off: k_sum = k_t (eq. (21) is proportional to κ_th).
     let mut zero = params(ThermalMode::M2, None);
     zero.options.kappa_th = 0.0;
-    let t = build_tables(&zero).unwrap();
+    let t = build_tables(&valid(&zero)).unwrap();
     assert!(
         t.meshes
             .iter()
@@ -254,19 +261,21 @@ fn thermal_mode_m3_kappa_and_additive_law() {
     // A larger κ_th deforms more and lowers k_sum further.
     let mut double = params(ThermalMode::M1, None);
     double.options.kappa_th = 2.0;
-    let m1 = build_tables(&params(ThermalMode::M1, None)).unwrap();
-    assert!(build_tables(&double).unwrap().mesh(MeshId::I).k_avg < m1.mesh(MeshId::I).k_avg);
+    let m1 = build_tables(&valid(&params(ThermalMode::M1, None))).unwrap();
+    assert!(
+        build_tables(&valid(&double)).unwrap().mesh(MeshId::I).k_avg < m1.mesh(MeshId::I).k_avg
+    );
     // The additive reading of eq. (1) (A1) raises the stiffness above k_t, which contradicts the paper.
     let mut additive = params(ThermalMode::M2, None);
     additive.options.combination = CombinationLaw::Additive;
-    let a = build_tables(&additive).unwrap();
+    let a = build_tables(&valid(&additive)).unwrap();
     assert!(a.mesh(MeshId::I).rows().iter().all(|r| r.k_sum >= r.k_t));
     assert!(a.mesh(MeshId::I).k_avg > k0);
 }
 
 #[test]
 fn cracked_stage_i_spans_one_revolution() {
-    let cracked = build_tables(&params(ThermalMode::Off, Some(1.0))).unwrap();
+    let cracked = build_tables(&valid(&params(ThermalMode::Off, Some(1.0)))).unwrap();
     let i = cracked.mesh(MeshId::I);
     let healthy = cracked
         .stage_i_healthy
@@ -291,11 +300,11 @@ fn cracked_stage_i_spans_one_revolution() {
     assert!(cracked.crack_deviation(0.85) < -1e7);
     // MODEL.md §6: minima 2.05e8 (q = 0.5 mm) and 1.69e8 (q = 1.5 mm); with flash M2 at q = 1.0 mm: k_avg
     // 1.069e8, minimum 8.59e7 N/m.
-    let q05 = build_tables(&params(ThermalMode::Off, Some(0.5))).unwrap();
+    let q05 = build_tables(&valid(&params(ThermalMode::Off, Some(0.5)))).unwrap();
     close("k_min q=0.5", k_range(q05.mesh(MeshId::I)).0, 2.05e8, 0.01);
-    let q15 = build_tables(&params(ThermalMode::Off, Some(1.5))).unwrap();
+    let q15 = build_tables(&valid(&params(ThermalMode::Off, Some(1.5)))).unwrap();
     close("k_min q=1.5", k_range(q15.mesh(MeshId::I)).0, 1.69e8, 0.01);
-    let m2 = build_tables(&params(ThermalMode::M2, Some(1.0))).unwrap();
+    let m2 = build_tables(&valid(&params(ThermalMode::M2, Some(1.0)))).unwrap();
     close("k_avg crack+M2", m2.mesh(MeshId::I).k_avg, 1.069e8, 0.01);
     close(
         "k_min crack+M2",
@@ -311,29 +320,30 @@ fn cracked_stage_i_spans_one_revolution() {
 #[test]
 fn tables_are_cached_by_value_and_reject_bad_input() {
     let p = params(ThermalMode::M1, Some(1.0));
-    let a = build_tables(&p).unwrap();
-    let b = build_tables(&p.clone()).unwrap();
+    let a = build_tables(&valid(&p)).unwrap();
+    let b = build_tables(&valid(&p)).unwrap();
     assert!(Arc::ptr_eq(&a, &b), "same parameter value, same tables");
     // The cache does not change the result.
-    assert_eq!(*a, build_tables_uncached(&p).unwrap());
+    assert_eq!(*a, build_tables_uncached(&valid(&p)).unwrap());
     let mut other = p.clone();
     other.crack = Some(Crack::from_mm_deg(0.5, 70.0));
-    assert!(!Arc::ptr_eq(&a, &build_tables(&other).unwrap()));
+    assert!(!Arc::ptr_eq(&a, &build_tables(&valid(&other)).unwrap()));
     let mut bad = p.clone();
     bad.operating.input_torque = f64::NAN;
-    let err = build_tables(&bad).unwrap_err().to_string();
+    // the one validation rejects them before any table is built
+    let err = ValidParams::new(bad).unwrap_err().to_string();
     assert!(err.contains("operating.input_torque"), "{err}");
     let mut past = p;
     past.crack = Some(Crack::from_mm_deg(2.0, 70.0));
-    assert!(build_tables(&past).is_err());
+    assert!(ValidParams::new(past).is_err());
 }
 
 #[test]
 fn load_shared_arms_equal_the_tracked_pair_in_single_contact() {
-    let paper = build_tables(&params(ThermalMode::M1, None)).unwrap();
+    let paper = build_tables(&valid(&params(ThermalMode::M1, None))).unwrap();
     let mut p = params(ThermalMode::M1, None);
     p.options.friction_arm = FrictionArm::LoadShared;
-    let shared = build_tables(&p).unwrap();
+    let shared = build_tables(&valid(&p)).unwrap();
     let (a, b) = (paper.mesh(MeshId::I), shared.mesh(MeshId::I));
     for (r, (x, y)) in a.rows().iter().zip(b.rows()).enumerate() {
         let phase = a.phase_of_row(r);
@@ -348,7 +358,7 @@ fn load_shared_arms_equal_the_tracked_pair_in_single_contact() {
 
 #[test]
 fn tracked_pair_friction_follows_eqs_39_to_41() {
-    let t = build_tables(&params(ThermalMode::M1, None)).unwrap();
+    let t = build_tables(&valid(&params(ThermalMode::M1, None))).unwrap();
     let i = t.mesh(MeshId::I);
     // MODEL.md §3: s_A = 3.337 mm, s_P = 7.439 mm, N1N2 = 33.090 mm, p_b = 4.428 mm.
     close(
@@ -381,7 +391,7 @@ proptest! {
 
     #[test]
     fn lookup_is_periodic_and_interpolates_rows(phase in -100.0f64..100.0, shift in -3i32..3, row in 0usize..11600) {
-        let t = build_tables(&params(ThermalMode::M1, Some(1.0))).unwrap();
+        let t = build_tables(&valid(&params(ThermalMode::M1, Some(1.0)))).unwrap();
         for m in &t.meshes {
             let period = m.period_cycles();
             let a = m.sample(phase);
@@ -403,7 +413,7 @@ proptest! {
         let mode = if m2 { ThermalMode::M2 } else { ThermalMode::M1 };
         let mut p = params(mode, Some(q));
         p.options.kappa_th = kappa;
-        let t = build_tables(&p).unwrap();
+        let t = build_tables(&valid(&p)).unwrap();
         let healthy = t.stage_i_healthy.as_ref().unwrap();
         let mu_max = p.lubricant.mu_max;
         for m in &t.meshes {

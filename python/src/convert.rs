@@ -5,6 +5,7 @@
 use geartrain::analysis::cases::{case_params as apply_case, parse_case};
 use geartrain::analysis::intervals::ReferenceCase;
 use geartrain::params::GearTrainParams;
+use geartrain::valid::ValidParams;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
@@ -129,9 +130,9 @@ fn merge_dict(base: &mut toml::Table, given: &Bound<'_, PyDict>, path: &str) -> 
 
 /// The parameter set given from Python: a dict of the fields that differ from the defaults (or a complete one,
 /// as [`params_to_dict`] gives it), merged over the defaults and validated. `None` is the default set.
-pub fn params_of(params: Option<&Bound<'_, PyAny>>) -> PyResult<GearTrainParams> {
+pub fn params_of(params: Option<&Bound<'_, PyAny>>) -> PyResult<ValidParams> {
     let Some(obj) = params.filter(|p| !p.is_none()) else {
-        return Ok(GearTrainParams::default());
+        return ValidParams::new(GearTrainParams::default()).map_err(value_error);
     };
     let given = obj.cast::<PyDict>().map_err(|_| {
         value_error(format!(
@@ -149,8 +150,7 @@ pub fn params_of(params: Option<&Bound<'_, PyAny>>) -> PyResult<GearTrainParams>
             .map_err(|e: toml::de::Error| {
                 value_error(format!("parameter set could not be parsed: {e}"))
             })?;
-    params.validate().map_err(value_error)?;
-    Ok(params)
+    ValidParams::new(params).map_err(value_error)
 }
 
 fn default_table() -> PyResult<toml::Table> {

@@ -109,7 +109,7 @@ pub fn state_blob(data: &[u8]) {
 }
 
 /// `GearTrainParams::load` on arbitrary text as a `.toml` and as a `.json` file (first byte: which): a parameter set
-/// that passed `validate()` or an error. The file lives in the temporary directory (one per process and thread,
+/// that passed `check_fields()` or an error. The file lives in the temporary directory (one per process and thread,
 /// rewritten on every input), so the text is read through the same path as the FMU and the CLI read it.
 pub fn params_file(data: &[u8]) {
     let Some((&which, text)) = data.split_first() else {
@@ -123,8 +123,9 @@ pub fn params_file(data: &[u8]) {
     ));
     std::fs::write(&path, text).expect("the temporary directory is writable");
     if let Ok(p) = GearTrainParams::load(&path) {
-        // What loads is valid, and saving and loading it again gives the same set.
-        p.validate().expect("load() returns only validated sets");
+        // What loads has every field in range, and saving and loading it again gives the same set.
+        p.check_fields()
+            .expect("load() returns only field-checked sets");
         p.save(&path).expect("save");
         assert_eq!(GearTrainParams::load(&path).expect("reload"), p);
     }

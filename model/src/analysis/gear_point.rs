@@ -7,9 +7,9 @@ use super::operating_point::{
 };
 use crate::dynamics::{DynamicsError, FourPlanetModel, Inputs};
 use crate::math;
-use crate::params::GearTrainParams;
 use crate::solver::stability::{jacobian, step_limit};
 use crate::tables::build_tables;
+use crate::valid::ValidParams;
 use nalgebra::SVector;
 use std::f64::consts::PI;
 use thiserror::Error;
@@ -71,7 +71,7 @@ pub struct GearPoint {
 
 impl GearPoint {
     /// Builds the tables (cached) and the model of `params`.
-    pub fn new(params: &GearTrainParams) -> Result<Self, GearPointError> {
+    pub fn new(params: &ValidParams) -> Result<Self, GearPointError> {
         let tables = build_tables(params).map_err(DynamicsError::from)?;
         let model = FourPlanetModel::new(params, tables)?;
         let linear = linearised(&model)?;

@@ -16,10 +16,11 @@ use super::coupling::{Forcing, FrictionProducts, InverseMasses, accelerations};
 use super::cycles::{floor, sin_cos_cycles};
 use super::error::DynamicsError;
 use super::lookup::{COLUMNS, JumpTable, Limit};
-use crate::params::{CarrierFriction, GearTrainParams, StiffnessRepresentation};
+use crate::params::{CarrierFriction, StiffnessRepresentation};
 use crate::solver::{Side, System};
 use crate::tables::derived::{BaseRadii, Derived, Inertias};
 use crate::tables::{MeshSample, TrainTables};
+use crate::valid::ValidParams;
 
 /// The inputs that may change between integration calls.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -269,9 +270,8 @@ impl<const S: usize> GearTrainModel<S> {
     const LAYOUT_OK: () = assert!(S >= 9 && (S - 5) % 4 == 0, "state dimension must be 4N + 5");
 
     /// The model of `params` with the tables built from them (`crate::tables::build_tables`).
-    pub fn new(params: &GearTrainParams, tables: Arc<TrainTables>) -> Result<Self, DynamicsError> {
+    pub fn new(params: &ValidParams, tables: Arc<TrainTables>) -> Result<Self, DynamicsError> {
         let () = Self::LAYOUT_OK;
-        params.validate()?;
         if params.gears.planets as usize != Self::PLANETS {
             return Err(DynamicsError::PlanetCount {
                 params: params.gears.planets,

@@ -25,10 +25,11 @@ use super::lookup::Limit;
 use super::model::{FourPlanetModel, Inputs, MeshTerms, dead_zone};
 use super::outputs::Outputs;
 use super::simulator::{advance_guarded, reset_checked};
-use crate::params::{Coupling, GearTrainParams, Ports};
+use crate::params::{Coupling, Ports};
 use crate::solver::{DormandPrince, Side, SolverParams, StepObserver, System};
 use crate::tables::TrainTables;
 use crate::tables::derived::{BaseRadii, Inertias};
+use crate::valid::ValidParams;
 
 /// Relative coordinates of the four-planet train.
 const M: usize = FourPlanetModel::COORDS;
@@ -102,7 +103,7 @@ impl PortsModel {
 
     /// The model of `params` with `ports` (a coupled mode: `speed_torque` or `torque_torque`).
     pub fn new(
-        params: &GearTrainParams,
+        params: &ValidParams,
         tables: Arc<TrainTables>,
         ports: Ports,
     ) -> Result<Self, DynamicsError> {
@@ -482,7 +483,7 @@ pub struct PortSimulator {
 impl PortSimulator {
     /// A simulation at `inputs`, started from [`PortsModel::initial_state`] at input speed `speed` [rad/s], τ = 0.
     pub fn new(
-        params: &GearTrainParams,
+        params: &ValidParams,
         tables: Arc<TrainTables>,
         ports: Ports,
         inputs: PortInputs,

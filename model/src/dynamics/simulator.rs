@@ -21,9 +21,9 @@ use super::error::DynamicsError;
 use super::model::{DEFAULT_DIVERGENCE_BOUND, GearTrainModel, Inputs};
 use super::outputs::Outputs;
 use super::static_solution::StaticSolution;
-use crate::params::GearTrainParams;
 use crate::solver::{Advance, DenseStep, DormandPrince, SolverParams, Stats, StepObserver, System};
 use crate::tables::{TrainTables, build_tables};
+use crate::valid::ValidParams;
 
 /// Relative (to the sample spacing) distance within which a grid time counts as the interval's end point in
 /// [`Simulator::advance_sampled`].
@@ -59,7 +59,7 @@ impl<const S: usize> Simulator<S> {
     /// A simulation of `params` (tables built or taken from the cache) at Ω_I = `omega`, started from the static
     /// solution at τ = 0.
     pub fn new(
-        params: &GearTrainParams,
+        params: &ValidParams,
         omega: f64,
         solver: SolverParams,
     ) -> Result<Self, DynamicsError> {
@@ -69,7 +69,7 @@ impl<const S: usize> Simulator<S> {
 
     /// As [`Simulator::new`] with tables already built for `params`.
     pub fn with_tables(
-        params: &GearTrainParams,
+        params: &ValidParams,
         tables: Arc<TrainTables>,
         omega: f64,
         solver: SolverParams,

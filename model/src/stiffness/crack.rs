@@ -3,7 +3,7 @@
 //! [`super::tooth::tooth_compliance`] with the cracked sections of eqs (9)–(12).
 
 use crate::geometry::{GearGeometry, half_thickness_ratio};
-use crate::params::{Crack, ParamError, crack_tip_distance};
+use crate::params::{Crack, ParamError};
 
 /// The two cases of the paper's eqs (9)–(12).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -30,7 +30,7 @@ pub struct CrackedTooth {
 impl CrackedTooth {
     /// Checks h_c ≥ 0 and solves for α_c.
     pub fn new(gear: &GearGeometry, crack: Crack) -> Result<Self, ParamError> {
-        let h_c = crack_tip_distance(gear, crack)?;
+        let h_c = gear.crack_tip_distance(crack)?;
         let h_r = gear.tip_half_thickness;
         let alpha_c = (h_c >= h_r).then(|| solve_alpha_c(gear, h_c));
         Ok(Self {

@@ -18,8 +18,9 @@ pub mod quadrature;
 pub mod ring;
 pub mod tooth;
 
-use crate::geometry::{ContactPair, GearGeometry, GearKind, MeshGeometry, TrainGeometry};
-use crate::params::{FoundationConvention, GearTrainParams, Material, ParamError};
+use crate::geometry::{ContactPair, GearGeometry, GearKind, MeshGeometry};
+use crate::params::{FoundationConvention, Material, ParamError};
+use crate::valid::ValidParams;
 use crack::CrackedTooth;
 use foundation::SainsotCoefficients;
 use quadrature::Quadrature;
@@ -304,9 +305,9 @@ pub struct TrainStiffness {
 }
 
 impl TrainStiffness {
-    /// Validates the parameters and builds the four mesh stiffness models.
-    pub fn new(params: &GearTrainParams) -> Result<Self, ParamError> {
-        let geometry = TrainGeometry::new(params)?;
+    /// The four mesh stiffness models of `params`.
+    pub fn new(params: &ValidParams) -> Result<Self, ParamError> {
+        let geometry = params.geometry();
         let elastic = Elastic::from(&params.material);
         let convention = params.options.foundation;
         let crack = params

@@ -10,6 +10,7 @@ use crate::geometry::TrainGeometry;
 use crate::params::{GearTrainParams, ParamError};
 use crate::stiffness::{MeshStiffness, TrainStiffness};
 use crate::tribology::TrainSpeeds;
+use crate::valid::ValidParams;
 use rayon::prelude::*;
 
 /// Healthy per-pair stiffness of one mesh on its grid.
@@ -135,9 +136,9 @@ pub fn assemble(
     }
 }
 
-/// Builds the tables of `params` without any cache (validates first).
-pub fn build_tables_uncached(params: &GearTrainParams) -> Result<TrainTables, ParamError> {
-    let geometry = TrainGeometry::new(params)?;
+/// Builds the tables of `params` without any cache.
+pub fn build_tables_uncached(params: &ValidParams) -> Result<TrainTables, ParamError> {
+    let geometry = params.geometry();
     let stiffness = TrainStiffness::new(params)?;
     let healthy = healthy_meshes(&stiffness, params.options.points_per_cycle);
     let cracked = stiffness
@@ -145,26 +146,26 @@ pub fn build_tables_uncached(params: &GearTrainParams) -> Result<TrainTables, Pa
         .crack
         .is_some()
         .then(|| cracked_stage_i(&stiffness.stage_i, &healthy[0].grid));
-    Ok(assemble(params, &geometry, &healthy, cracked.as_ref()))
+    Ok(assemble(params, geometry, &healthy, cracked.as_ref()))
 }
 
 /// Every in-contact pair of one healthy mesh period of mesh `id` as (s [m], state), in grid order (row k, then
-/// pair slot m): together the pairs cover the whole path of contact [s_A, s_E] (validates first).
+/// pair slot m): together the pairs cover the whole path of contact [s_A, s_E].
 pub fn pair_contacts(
-    params: &GearTrainParams,
+    params: &ValidParams,
     id: MeshId,
 ) -> Result<Vec<(f64, PairContact)>, ParamError> {
-    let geometry = TrainGeometry::new(params)?;
+    let geometry = params.geometry();
     let stiffness = TrainStiffness::new(params)?;
     let j = id as usize;
     let mesh = stiffness.meshes()[j];
     let grid = PhaseGrid::new(&mesh.mesh, params.options.points_per_cycle);
     let k_t = PairStiffness::evaluate(&grid, |p| mesh.pair_stiffness(p.s, false));
-    let models = contact_models(params, &geometry);
+    let models = contact_models(params, geometry);
     let inputs = RowInputs {
         grid: &grid,
         model: &models[j],
-        force: static_forces(params, &geometry)[j],
+        force: static_forces(params, geometry)[j],
         arm: params.options.friction_arm,
     };
     let mut pairs = Vec::new();

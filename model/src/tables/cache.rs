@@ -5,9 +5,9 @@
 use super::TrainTables;
 use super::build::{HealthyMesh, assemble, cracked_stage_i, healthy_meshes};
 use super::grid::PairStiffness;
-use crate::geometry::TrainGeometry;
 use crate::params::{GearTrainParams, Lubricant, Operating, Options, ParamError};
 use crate::stiffness::TrainStiffness;
+use crate::valid::ValidParams;
 use std::sync::{Arc, Mutex};
 
 /// A small least-recently-used list of (key, value) pairs.
@@ -82,12 +82,13 @@ fn healthy_key(params: &GearTrainParams) -> GearTrainParams {
 }
 
 /// Cached [`super::build_tables`].
-pub fn tables(params: &GearTrainParams) -> Result<Arc<TrainTables>, ParamError> {
+pub fn tables(valid: &ValidParams) -> Result<Arc<TrainTables>, ParamError> {
+    let params = valid.params();
     if let Some(t) = TABLES.lock().unwrap_or_else(|e| e.into_inner()).get(params) {
         return Ok(t);
     }
-    let geometry = TrainGeometry::new(params)?;
-    let stiffness = TrainStiffness::new(params)?;
+    let geometry = valid.geometry();
+    let stiffness = TrainStiffness::new(valid)?;
     let key = healthy_key(params);
     let healthy = get_or_insert(&HEALTHY, key.clone(), || {
         healthy_meshes(&stiffness, params.options.points_per_cycle)
@@ -101,7 +102,7 @@ pub fn tables(params: &GearTrainParams) -> Result<Arc<TrainTables>, ParamError> 
             cracked_stage_i(&stiffness.stage_i, &healthy[0].grid)
         })
     });
-    let tables = Arc::new(assemble(params, &geometry, &healthy, cracked.as_deref()));
+    let tables = Arc::new(assemble(params, geometry, &healthy, cracked.as_deref()));
     TABLES
         .lock()
         .unwrap_or_else(|e| e.into_inner())
