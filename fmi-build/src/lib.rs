@@ -15,6 +15,26 @@ use std::path::{Path, PathBuf};
 /// `$OUT_DIR/model_description.rs`, which the crate includes after `use fmi::description::*;`. A broken rule
 /// ends the build with one line per rule and the file to edit.
 pub fn build(xml: &str) {
+    build_with(xml, &[]);
+}
+
+/// An enumeration type of the model description bound to a Rust enum of the model, so that the two cannot drift
+/// apart: the generated `<type>_from_code(i32) -> Option<Enum>` and `<type>_code(Enum) -> Option<i32>` match every
+/// item to the variant of the same name (the item name in CamelCase: `benedict_kelley` → `BenedictKelley`,
+/// `m1` → `M1`), the second exhaustively over the enum. An item without a variant, or a variant that is neither
+/// an item nor listed in `outside`, fails to compile.
+#[derive(Debug, Clone, Copy)]
+pub struct EnumBinding<'a> {
+    /// The `<SimpleType name>` of the enumeration.
+    pub type_name: &'a str,
+    /// The Rust path of the enum, e.g. `geartrain::params::ThermalMode`.
+    pub rust_enum: &'a str,
+    /// The enum's variants the type does not list (`<type>_code` gives `None` for them).
+    pub outside: &'a [&'a str],
+}
+
+/// [`build`], with the enumeration types in `bindings` bound to the model's enums.
+pub fn build_with(xml: &str, bindings: &[EnumBinding]) {
     println!("cargo:rerun-if-changed={xml}");
     let fail = |lines: Vec<String>| -> ! {
         eprintln!("error: {xml} breaks {} FMI 2.0 rule(s):", lines.len());
@@ -28,7 +48,8 @@ pub fn build(xml: &str) {
         std::process::exit(1);
     };
     let checked = read_and_check(Path::new(xml)).unwrap_or_else(|e| fail(e));
-    let code = generate(&checked);
+    let mut code = generate(&checked);
+    code.push_str(&generate_bindings(&checked, bindings).unwrap_or_else(|e| fail(e)));
     let out_dir =
         PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR for build scripts"));
     let path = out_dir.join("model_description.rs");
@@ -1249,4 +1270,87 @@ pub fn generate(d: &CheckedDescription) -> String {
          log_categories: LOG_CATEGORIES, variables: VARIABLES }};"
     );
     out
+}
+
+/// The variant name of an enumeration item: its `_`-separated words, each with a capital first letter.
+pub fn variant_name(item: &str) -> String {
+    item.split('_')
+        .map(|word| {
+            let mut chars = word.chars();
+            chars.next().map_or(String::new(), |first| {
+                first.to_ascii_uppercase().to_string() + chars.as_str()
+            })
+        })
+        .collect()
+}
+
+/// The snake-case function stem of an enumeration type: `FrictionModel` → `friction_model`.
+fn snake_name(type_name: &str) -> String {
+    enum_const_name(type_name, "")
+        .trim_end_matches('_')
+        .to_ascii_lowercase()
+}
+
+/// The code of [`EnumBinding`]s: per bound type the two conversions and the list of its codes for messages
+/// (`<TYPE>_CODES`, e.g. `"1 = m1, 2 = m2, 3 = m3"`). `Err` names a binding whose type is not declared.
+pub fn generate_bindings(
+    d: &CheckedDescription,
+    bindings: &[EnumBinding],
+) -> Result<String, Vec<String>> {
+    let mut out = String::new();
+    let w = &mut out;
+    let mut errors = Vec::new();
+    for b in bindings {
+        let Some((_, items)) = d.enumerations.iter().find(|(t, _)| t == b.type_name) else {
+            errors.push(format!(
+                "enumeration \"{}\" is bound to {} but not declared in <TypeDefinitions>",
+                b.type_name, b.rust_enum
+            ));
+            continue;
+        };
+        let stem = snake_name(b.type_name);
+        let e = b.rust_enum;
+        let codes = items
+            .iter()
+            .map(|(item, value, _)| format!("{value} = {item}"))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let _ = writeln!(
+            w,
+            "/// The items of `{}` as the message of a wrong code lists them.",
+            b.type_name
+        );
+        let _ = writeln!(
+            w,
+            "pub const {}_CODES: &str = {};",
+            stem.to_ascii_uppercase(),
+            rust_string(&codes)
+        );
+        let _ = writeln!(w, "/// The `{}` item of `code` as `{e}`.", b.type_name);
+        let _ = writeln!(w, "pub fn {stem}_from_code(code: i32) -> Option<{e}> {{");
+        let _ = writeln!(w, "    match code {{");
+        for (item, value, _) in items {
+            let _ = writeln!(w, "        {value} => Some({e}::{}),", variant_name(item));
+        }
+        let _ = writeln!(w, "        _ => None,\n    }}\n}}");
+        let _ = writeln!(
+            w,
+            "/// The `{}` code of `value` (`None` for a variant the type does not list).",
+            b.type_name
+        );
+        let _ = writeln!(w, "pub fn {stem}_code(value: {e}) -> Option<i32> {{");
+        let _ = writeln!(w, "    match value {{");
+        for (item, value, _) in items {
+            let _ = writeln!(w, "        {e}::{} => Some({value}),", variant_name(item));
+        }
+        for variant in b.outside {
+            let _ = writeln!(w, "        {e}::{variant} => None,");
+        }
+        let _ = writeln!(w, "    }}\n}}");
+    }
+    if errors.is_empty() {
+        Ok(out)
+    } else {
+        Err(errors)
+    }
 }

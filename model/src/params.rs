@@ -506,6 +506,71 @@ pub enum FrictionModel {
     Off,
 }
 
+/// The friction law of a [`FrictionModel`] without its coefficient: the switch the FMU's `friction_model`
+/// enumeration (its items are these serde names, checked by the FMU's build) and the command line set, beside a
+/// separate coefficient μ for the constant law.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+#[cfg_attr(
+    feature = "clap",
+    derive(clap::ValueEnum),
+    value(rename_all = "snake_case")
+)]
+pub enum FrictionLaw {
+    /// Benedict–Kelley with the clamps of `Lubricant`.
+    BenedictKelley,
+    /// A constant coefficient μ.
+    Constant,
+    /// No friction.
+    Off,
+}
+
+impl FrictionLaw {
+    /// Every law, in declaration order.
+    pub const ALL: [FrictionLaw; 3] = [
+        FrictionLaw::BenedictKelley,
+        FrictionLaw::Constant,
+        FrictionLaw::Off,
+    ];
+
+    /// The serde name (`benedict_kelley`, `constant`, `off`).
+    pub fn name(self) -> &'static str {
+        match self {
+            FrictionLaw::BenedictKelley => "benedict_kelley",
+            FrictionLaw::Constant => "constant",
+            FrictionLaw::Off => "off",
+        }
+    }
+
+    /// The friction model of this law; `mu` [-] is the coefficient of the constant law (unused otherwise).
+    pub fn with_mu(self, mu: f64) -> FrictionModel {
+        match self {
+            FrictionLaw::BenedictKelley => FrictionModel::BenedictKelley,
+            FrictionLaw::Constant => FrictionModel::Constant(mu),
+            FrictionLaw::Off => FrictionModel::Off,
+        }
+    }
+}
+
+impl FrictionModel {
+    /// The law of this model.
+    pub fn law(self) -> FrictionLaw {
+        match self {
+            FrictionModel::BenedictKelley => FrictionLaw::BenedictKelley,
+            FrictionModel::Constant(_) => FrictionLaw::Constant,
+            FrictionModel::Off => FrictionLaw::Off,
+        }
+    }
+
+    /// The coefficient of the constant law, `None` for the other laws.
+    pub fn constant_mu(self) -> Option<f64> {
+        match self {
+            FrictionModel::Constant(mu) => Some(mu),
+            _ => None,
+        }
+    }
+}
+
 /// How the mesh stiffness enters the dynamics (A13).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
