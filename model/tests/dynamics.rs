@@ -99,6 +99,11 @@ fn static_deflection_under_input_torque_is_force_over_mean_stiffness() {
     let deflection = out.meshes[0].x - params.operating.half_backlash[0];
     let expected = f_i / table_i.k_avg;
     println!("x_I − b_I = {deflection:e} m, F_I/k_avg = {expected:e} m (MODEL.md §6: 0.92 μm)");
+    // the published deflection itself, not only the implementation's F_I / k_avg
+    assert!(
+        (deflection * 1e6 - 0.92).abs() < 0.01,
+        "{deflection:e} m against MODEL.md §6's 0.92 μm"
+    );
     assert!(
         (deflection - expected).abs() < 1e-4 * expected,
         "{deflection:e} vs {expected:e}"

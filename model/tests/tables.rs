@@ -312,9 +312,15 @@ fn cracked_stage_i_spans_one_revolution() {
         8.59e7,
         0.01,
     );
-    // ω_e follows the k_avg of the case being run (MODEL.md A18).
-    let expected = (i.k_avg / cracked.derived.m_a1).sqrt();
-    close("omega_e cracked", cracked.derived.omega_e, expected, 1e-12);
+    // ω_e follows the k_avg of the case being run (MODEL.md A18): ω_e ∝ √k_avg,I with the same m_a1, so the
+    // 0.2–0.8 % drop of k_avg above lowers the healthy 3736 rad/s (MODEL.md §6) by a factor √0.992 … √0.998.
+    let healthy_run = build_tables(&valid(&params(ThermalMode::Off, None))).unwrap();
+    close("omega_e healthy", healthy_run.derived.omega_e, 3736.0, 0.01);
+    let factor = cracked.derived.omega_e / healthy_run.derived.omega_e;
+    assert!(
+        (0.992f64.sqrt()..=0.998f64.sqrt()).contains(&factor),
+        "ω_e cracked / healthy = {factor}"
+    );
 }
 
 #[test]
