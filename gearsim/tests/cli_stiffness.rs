@@ -1,21 +1,8 @@
 //! `gearsim stiffness` and `gearsim figures` end to end: the summary keys other tools read, the files written, and
 //! bad input giving a clear message with exit code 2.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn gearsim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_gearsim"))
-        .args(args)
-        .output()
-        .expect("gearsim runs")
-}
-
-fn scratch_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("geartrain-cli-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    dir
-}
+mod common;
+use common::{gearsim, rel, scratch};
 
 fn summary_of(args: &[&str]) -> serde_json::Value {
     let out = gearsim(args);
@@ -25,10 +12,6 @@ fn summary_of(args: &[&str]) -> serde_json::Value {
         String::from_utf8_lossy(&out.stderr)
     );
     serde_json::from_slice(&out.stdout).expect("summary is JSON")
-}
-
-fn rel(a: f64, b: f64) -> f64 {
-    ((a - b) / b).abs()
 }
 
 #[test]
@@ -74,7 +57,7 @@ fn summary_has_the_published_keys() {
 
 #[test]
 fn stiffness_writes_csv_json_and_png() {
-    let dir = scratch_dir("stiffness");
+    let dir = scratch("stiffness");
     let dir_str = dir.to_str().unwrap();
     let out = gearsim(&[
         "stiffness",
@@ -121,7 +104,7 @@ fn stiffness_writes_csv_json_and_png() {
 
 #[test]
 fn figures_write_png_and_csv() {
-    let dir = scratch_dir("figures");
+    let dir = scratch("figures");
     let out = gearsim(&["figures", "--out", dir.to_str().unwrap()]);
     assert!(
         out.status.success(),
@@ -192,7 +175,7 @@ fn bad_input_gives_a_clear_message_and_exit_code_2() {
 
 #[test]
 fn unwritable_output_folder_gives_exit_code_2() {
-    let dir = scratch_dir("unwritable");
+    let dir = scratch("unwritable");
     std::fs::create_dir_all(&dir).unwrap();
     // a folder below a regular file cannot be created
     let file = dir.join("a-file");

@@ -9,9 +9,9 @@ mod valid_params;
 use geartrain::valid::ValidParams;
 use valid_params::valid;
 
-fn rel(a: f64, b: f64) -> f64 {
-    ((a - b) / b).abs()
-}
+#[path = "common/numbers.rs"]
+mod numbers;
+use numbers::rel;
 
 #[test]
 fn defaults_are_table_1() {

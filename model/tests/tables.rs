@@ -13,9 +13,9 @@ use std::sync::Arc;
 mod valid_params;
 use valid_params::valid;
 
-fn rel(a: f64, b: f64) -> f64 {
-    ((a - b) / b).abs()
-}
+#[path = "common/numbers.rs"]
+mod numbers;
+use numbers::rel;
 
 /// Asserts |value − expected| ≤ tol · |expected| with a readable message.
 fn close(what: &str, value: f64, expected: f64, tol: f64) {

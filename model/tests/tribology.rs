@@ -32,9 +32,9 @@ fn default_friction() -> BenedictKelley {
     }
 }
 
-fn rel(a: f64, b: f64) -> f64 {
-    ((a - b) / b).abs()
-}
+#[path = "common/numbers.rs"]
+mod numbers;
+use numbers::rel;
 
 /// Table 1 tooth numbers of I1, I2, II1, II2, s, p, r (MODEL.md §2.1).
 const TEETH: [u32; 7] = [29, 100, 36, 90, 28, 36, 100];
