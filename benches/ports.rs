@@ -56,8 +56,8 @@ fn run(coupling: i32) -> (f64, f64, f64) {
     // phi, w, tau of the input flange, then of the output flange (the facade's output order).
     let flange: Vec<usize> = geartrain::cosim::GLOBAL_OUTPUTS
         .iter()
-        .filter(|n| n.contains("_shaft."))
-        .map(|n| slot(n))
+        .filter(|o| o.name.contains("_shaft."))
+        .map(|o| slot(o.name))
         .collect();
     let mut values = vec![0.0; outputs.len()];
     let (mut work_in, mut work_out, mut phi0) = (0.0, 0.0, [0.0; 2]);

@@ -115,11 +115,11 @@ fn outputs_of_the_xml_and_of_the_facade_are_the_same() {
         .collect();
     let mut facade = BTreeSet::new();
     for g in cosim::GLOBAL_OUTPUTS {
-        facade.insert(g.to_string());
+        facade.insert(g.name.to_string());
     }
     for q in cosim::MESH_QUANTITIES {
         for m in cosim::MESHES {
-            facade.insert(format!("{q}_{m}"));
+            facade.insert(format!("{}_{m}", q.name));
         }
     }
     for m in cosim::MESHES {
@@ -143,6 +143,32 @@ fn outputs_of_the_xml_and_of_the_facade_are_the_same() {
         .filter_map(|v| cosim::real_output_slot(v.name))
         .collect();
     assert_eq!(slots.len(), cosim::N_REAL_OUTPUTS);
+}
+
+/// Every real output of the facade's table has the unit the model description declares for it: the table row
+/// ties name, unit and value, so the units check that each row reads a quantity of the declared kind.
+#[test]
+fn output_units_of_the_xml_and_of_the_facade_are_the_same() {
+    let xml_unit = |name: &str| {
+        VARIABLES
+            .iter()
+            .find(|v| v.name == name)
+            .map(|v| v.unit)
+            .unwrap_or_else(|| panic!("{name} is not in modelDescription.xml"))
+    };
+    let mut checked = 0;
+    for g in cosim::GLOBAL_OUTPUTS {
+        assert_eq!(xml_unit(g.name), g.unit, "unit of {}", g.name);
+        checked += 1;
+    }
+    for q in cosim::MESH_QUANTITIES {
+        for m in cosim::MESHES {
+            let name = format!("{}_{m}", q.name);
+            assert_eq!(xml_unit(&name), q.unit, "unit of {name}");
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, cosim::N_REAL_OUTPUTS);
 }
 
 /// A value different from the current one, inside the variable's range.
