@@ -21,7 +21,8 @@ use clap::Args;
 use geartrain::analysis::cases::Variant;
 use geartrain::analysis::classify::{Regime, RegimeFamily};
 use geartrain::analysis::gear_point::GearPoint;
-use geartrain::analysis::intervals::{RegimeInterval, reference_intervals};
+use geartrain::analysis::intervals::{ReferenceCase, RegimeInterval, reference_intervals};
+use geartrain::analysis::observations::{PaperObservation, SIDEBAND_LABELS, paper_observations};
 use geartrain::analysis::operating_point::LyapunovMode;
 use geartrain::analysis::spectrum::{
     GEAR_TRAIN_LINES, IdentifiedLine, LineCriteria, VISIBLE_FRACTION, Window, amplitude_spectrum,
@@ -195,101 +196,6 @@ impl Progress {
     }
 }
 
-/// A row of the MODEL.md §7 tables for Figs 7 and 12: Ω, the paper's state, the lines it shows, and whether the
-/// paper says "only" these lines.
-struct Observation {
-    omega: f64,
-    regime: RegimeFamily,
-    lines: &'static [&'static str],
-    only: bool,
-}
-
-const FIG7: [Observation; 7] = [
-    Observation {
-        omega: 0.62,
-        regime: RegimeFamily::Chaotic,
-        lines: &["f_I", "f_II", "f_I-f_II"],
-        only: false,
-    },
-    Observation {
-        omega: 0.8,
-        regime: RegimeFamily::QuasiPeriodic,
-        lines: &["f_I", "f_I-f_II"],
-        only: false,
-    },
-    Observation {
-        omega: 1.08,
-        regime: RegimeFamily::TwoTQuasiPeriodic,
-        lines: &["f_I", "f_I/2"],
-        only: false,
-    },
-    Observation {
-        omega: 1.13,
-        regime: RegimeFamily::TwoTQuasiPeriodic,
-        lines: &["f_I/2"],
-        only: false,
-    },
-    Observation {
-        omega: 1.5,
-        regime: RegimeFamily::Chaotic,
-        lines: &["f_I"],
-        only: false,
-    },
-    Observation {
-        omega: 1.78,
-        regime: RegimeFamily::TwoTQuasiPeriodic,
-        lines: &["f_I", "f_I/2"],
-        only: false,
-    },
-    Observation {
-        omega: 2.1,
-        regime: RegimeFamily::QuasiPeriodic,
-        lines: &["f_I"],
-        only: true,
-    },
-];
-
-const FIG12: [Observation; 6] = [
-    Observation {
-        omega: 0.6,
-        regime: RegimeFamily::Chaotic,
-        lines: &["f_I", "f_II", "f_I-f_II", "f_I-f_d", "f_I+f_d"],
-        only: false,
-    },
-    Observation {
-        omega: 0.9,
-        regime: RegimeFamily::QuasiPeriodic,
-        lines: &["f_I"],
-        only: false,
-    },
-    Observation {
-        omega: 1.0,
-        regime: RegimeFamily::TwoTQuasiPeriodic,
-        lines: &["f_I", "f_I/2"],
-        only: false,
-    },
-    Observation {
-        omega: 1.7,
-        regime: RegimeFamily::Chaotic,
-        lines: &["f_I"],
-        only: false,
-    },
-    Observation {
-        omega: 1.85,
-        regime: RegimeFamily::TwoTQuasiPeriodic,
-        lines: &["f_I", "f_I/2"],
-        only: false,
-    },
-    Observation {
-        omega: 2.0,
-        regime: RegimeFamily::QuasiPeriodic,
-        lines: &["f_I"],
-        only: true,
-    },
-];
-
-/// The fault sidebands, whose verdicts come from a resolved companion window (see [`aligned_u_lines`]).
-const SIDEBAND_LABELS: [&str; 2] = ["f_I-f_d", "f_I+f_d"];
 /// The Ω_I of the paper's sideband observation (MODEL.md §7, Fig. 12: case C at 0.6 shows f_I ± f_d).
 const SIDEBAND_OMEGA: f64 = 0.6;
 
@@ -508,11 +414,17 @@ fn paper_sections(
 
     write_interval_tables(report, &sweeps);
     write_trends(report, &sweeps, plan.cases.step);
-    write_observations(report, "Fig. 7 (case B)", &FIG7, &singles["fig7"], None);
+    write_observations(
+        report,
+        "Fig. 7 (case B)",
+        paper_observations(ReferenceCase::B),
+        &singles["fig7"],
+        None,
+    );
     write_observations(
         report,
         "Fig. 12 (case C)",
-        &FIG12,
+        paper_observations(ReferenceCase::C),
         &singles["fig12"],
         Some(&sidebands.cracked),
     );
@@ -532,8 +444,8 @@ fn single_points(
 ) -> Result<SinglePoints, CliError> {
     let mut singles = SinglePoints::new();
     for (case, fig, table) in [
-        (CaseArg::B, "fig7", &FIG7[..]),
-        (CaseArg::C, "fig12", &FIG12[..]),
+        (CaseArg::B, "fig7", paper_observations(ReferenceCase::B)),
+        (CaseArg::C, "fig12", paper_observations(ReferenceCase::C)),
     ] {
         let sub = prepare_dir(&dir.join(fig))?;
         let params = load_case_params(args.params.as_deref(), case, &CrackArgs::default())?;
@@ -824,7 +736,7 @@ fn find_line<'a>(lines: &'a [IdentifiedLine], label: &str) -> Option<&'a Identif
 fn write_observations(
     report: &mut String,
     title: &str,
-    table: &[Observation],
+    table: &[PaperObservation],
     results: &[(f64, Result<SimulateSummary, String>)],
     sidebands: Option<&Result<Vec<IdentifiedLine>, String>>,
 ) {

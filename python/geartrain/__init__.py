@@ -32,6 +32,7 @@ __all__ = [
     "mesh_tables",
     "modal",
     "omega_range",
+    "paper_observations",
     "params_from_toml",
     "reference_intervals",
     "run_point",
@@ -174,6 +175,13 @@ def modal(params: Params | None = None) -> dict[str, Any]:
 def reference_intervals(case: str) -> list[dict[str, Any]]:
     """The paper's regime intervals in Ω_I for case ``A``, ``B`` or ``C`` (MODEL.md §7)."""
     return _native.reference_intervals(case)
+
+
+def paper_observations(case: str) -> list[dict[str, Any]]:
+    """The paper's single-point observations of case ``B`` (Fig. 7) or ``C`` (Fig. 12), none for ``A``
+    (MODEL.md §7): ``omega``, the paper's ``regime`` family, the spectral ``lines`` it shows, and ``only`` when
+    the paper says no other line is visible."""
+    return _native.paper_observations(case)
 
 
 def compare_with_paper(omegas: Sequence[float], regimes: Sequence[str], case: str) -> dict[str, Any]:

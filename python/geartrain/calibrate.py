@@ -30,16 +30,10 @@ from .studies_cli import add_window_options, make_study, run_command, run_study,
 
 MISSING_BOUNDARY = 0.5
 
-# The paper's single-point observations (MODEL.md §7, Fig. 7 = case B, Fig. 12 = case C): Omega_I, state, lines
-# (the table of `gearsim reproduce`'s comparison; the sidebands f_I ± f_d need its companion window, left out here).
-OBSERVATIONS = {
-    "B": [(0.62, "chaotic", ["f_I", "f_II", "f_I-f_II"]), (0.8, "quasi-periodic", ["f_I", "f_I-f_II"]),
-          (1.08, "2T-quasi-periodic", ["f_I", "f_I/2"]), (1.13, "2T-quasi-periodic", ["f_I/2"]),
-          (1.5, "chaotic", ["f_I"]), (1.78, "2T-quasi-periodic", ["f_I", "f_I/2"]), (2.1, "quasi-periodic", ["f_I"])],
-    "C": [(0.6, "chaotic", ["f_I", "f_II", "f_I-f_II"]), (0.9, "quasi-periodic", ["f_I"]),
-          (1.0, "2T-quasi-periodic", ["f_I", "f_I/2"]), (1.7, "chaotic", ["f_I"]),
-          (1.85, "2T-quasi-periodic", ["f_I", "f_I/2"]), (2.0, "quasi-periodic", ["f_I"])],
-}
+# The paper's single-point observations are geartrain.paper_observations (the table `gearsim reproduce` judges
+# too). The sidebands f_I ± f_d need reproduce's longer companion window, so they are left out here.
+SIDEBANDS = ("f_I-f_d", "f_I+f_d")
+OBSERVED_CASES = ("B", "C")
 
 STEPS = {"te_scale": 0.125, "operating.damping_ratio": 0.01, "backlash_scale": 0.25}
 
@@ -99,9 +93,11 @@ def observations(client, values: dict[str, Any], transient: int, periods: int) -
     from . import study_params
 
     jobs = []
-    for case, rows in OBSERVATIONS.items():
+    for case in OBSERVED_CASES:
         params = study_params.with_values(geartrain.case_params(case), values)
-        for omega, state, lines in rows:
+        for row in geartrain.paper_observations(case):
+            omega, state = row["omega"], row["regime"]
+            lines = [label for label in row["lines"] if label not in SIDEBANDS]
             future = client.submit(geartrain.run_point, params, omega, transient_periods=transient, periods=periods,
                                    pure=False)
             jobs.append((case, omega, state, lines, future))
@@ -120,11 +116,15 @@ def main(argv: list[str] | None = None) -> int:
     add_window_options(parser, step=0.05, transient=50, periods=400)
     parser.add_argument("--screening", help="a geartrain.sensitivity folder whose case-A runs seed the search")
     parser.add_argument("--rounds", type=int, default=1, help="rounds of the coordinate search")
+    parser.add_argument("--comparison", help="a comparison.md of `gearsim reproduce` (e.g. results/paper/"
+                        "comparison.md) that gets the calibration's summary as its own section, replaced on a rerun")
     args = parser.parse_args(argv)
     try:
         omegas, window = window_of(args)
         if args.rounds < 0:
             raise SpecError(f"--rounds = {args.rounds} is outside the allowed range >= 0")
+        if args.comparison and not os.path.isfile(args.comparison):
+            raise SpecError(f"--comparison {args.comparison}: no such file (run `gearsim reproduce` first)")
     except SpecError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
@@ -242,8 +242,31 @@ def write_report(args, omegas, evaluated, default_a, best_a, default_obj, best_o
         json.dump({"best": best, "objective_a": {"default": default_obj, "calibrated": best_obj},
                    "held_out": {"default": held_default, "calibrated": held_best}, "observations": score,
                    "improves": improves, "cpu_seconds": cpu}, fh, indent=2, default=str)
+    if args.comparison:
+        summary = lines[2:lines.index("\nBoundaries (ours − paper; – no counterpart):\n")]
+        verdict = next(x for x in lines if x.startswith("**Verdict"))
+        add_section(args.comparison, ["## Fidelity calibration (python -m geartrain.calibrate)\n",
+                                      lines[1], *summary, "", verdict,
+                                      f"The whole report: {os.path.join(args.out, 'calibration.md')}."])
     print(f"calibration: {args.out}/calibration.md (held-out {'improves' if improves else 'does not improve'})",
           file=sys.stderr)
+
+
+CALIBRATION_BEGIN = "<!-- calibration: begin -->"
+CALIBRATION_END = "<!-- calibration: end -->"
+
+
+def add_section(path: str, section: list[str]) -> None:
+    """Puts ``section`` between the calibration markers of ``path``, replacing an earlier calibration's."""
+    with open(path, encoding="utf-8") as fh:
+        text = fh.read()
+    if CALIBRATION_BEGIN in text and CALIBRATION_END in text:
+        head, rest = text.split(CALIBRATION_BEGIN, 1)
+        tail = rest.split(CALIBRATION_END, 1)[1]
+    else:
+        head, tail = text.rstrip("\n") + "\n\n", "\n"
+    with open(path, "w", encoding="utf-8") as fh:
+        fh.write(head + CALIBRATION_BEGIN + "\n" + "\n".join(section) + "\n" + CALIBRATION_END + tail)
 
 
 if __name__ == "__main__":

@@ -6,6 +6,7 @@ use geartrain::analysis::classify::Regime;
 use geartrain::analysis::intervals::{
     RegimeInterval, compare_intervals, merge_intervals, reference_intervals as paper_intervals,
 };
+use geartrain::analysis::observations::paper_observations as observations_of;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
@@ -28,6 +29,20 @@ fn interval_list<'py>(
 #[pyfunction]
 pub fn reference_intervals<'py>(py: Python<'py>, case: &str) -> PyResult<Bound<'py, PyList>> {
     interval_list(py, &paper_intervals(case_of(case)?))
+}
+
+#[pyfunction]
+pub fn paper_observations<'py>(py: Python<'py>, case: &str) -> PyResult<Bound<'py, PyList>> {
+    let list = PyList::empty(py);
+    for o in observations_of(case_of(case)?) {
+        let d = PyDict::new(py);
+        d.set_item("omega", o.omega)?;
+        d.set_item("regime", o.regime.to_string())?;
+        d.set_item("lines", o.lines.to_vec())?;
+        d.set_item("only", o.only)?;
+        list.append(d)?;
+    }
+    Ok(list)
 }
 
 #[pyfunction]

@@ -26,5 +26,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(modal::modal, m)?)?;
     m.add_function(wrap_pyfunction!(intervals::compare_with_paper, m)?)?;
     m.add_function(wrap_pyfunction!(intervals::reference_intervals, m)?)?;
+    m.add_function(wrap_pyfunction!(intervals::paper_observations, m)?)?;
     Ok(())
 }

@@ -7,6 +7,7 @@
 //! * [`sweep`]: parallel bifurcation sweeps with warm-start continuation, streamed to a sink;
 //! * [`intervals`]: regime intervals and their comparison with MODEL.md §7;
 //! * [`cases`]: the paper cases A, B, C as parameter sets;
+//! * [`observations`]: the paper's single-point observations of Figs 7 and 12;
 //! * [`operating_point`]: one Ω point of any forced system: section, locked test, Lyapunov, regime.
 
 pub mod cases;
@@ -15,6 +16,7 @@ pub mod gear_point;
 pub mod gear_sweep;
 pub mod intervals;
 pub mod lyapunov;
+pub mod observations;
 pub mod operating_point;
 pub mod poincare;
 pub mod spectrum;
