@@ -7,7 +7,8 @@ workers, peak memory per worker, and the wall time extrapolated to a 64-core clu
 1. the first --speedup-sweeps sweeps of the spec on 1 worker, then on 2 workers (fresh folders, same tasks);
 2. the whole spec (>= 10^4 points for the default spec) on 2 workers.
 Wall times on a shared machine are noisy: the CPU time of the tasks is printed beside them. The 64-core figure is
-max(total task CPU time / 64, the longest task) — the study's work spread perfectly, bounded by its critical path.
+max(total task CPU time / 64, the longest task's CPU time) — the study's work spread perfectly, bounded by its
+critical path; CPU times, because a task's wall time on a shared machine measures the other load too.
 """
 
 import argparse
@@ -42,6 +43,7 @@ def run(study, out, workers):
         "task_cpu_s": float(tasks["task_cpu_seconds"].sum()),
         "cpu_ms_per_point": 1e3 * float(tasks["task_cpu_seconds"].sum()) / len(points),
         "longest_task_s": float(tasks["task_seconds"].max()),
+        "longest_task_cpu_s": float(tasks["task_cpu_seconds"].max()),
         "worker_peak_rss_mib": summary["worker_peak_rss_mib"],
         "failed_or_diverged": summary["failed_or_diverged"],
     }
@@ -58,7 +60,7 @@ def main():
     one = run(small, os.path.join(args.out, "speedup_1"), 1)
     two = run(small, os.path.join(args.out, "speedup_2"), 2)
     full = run(study, os.path.join(args.out, "full"), 2)
-    t64 = max(full["task_cpu_s"] / 64, full["longest_task_s"])
+    t64 = max(full["task_cpu_s"] / 64, full["longest_task_cpu_s"])
     report = {
         "spec": args.spec,
         "periods": f"{study.window.transient_periods} + {study.window.periods} mesh periods per point",
