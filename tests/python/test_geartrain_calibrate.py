@@ -37,3 +37,20 @@ def test_a_missing_comparison_file_exits_2_before_any_work(tmp_path):
     assert r.returncode == 2
     assert "--comparison" in r.stderr and "nope.md" in r.stderr
     assert not out.exists()
+
+
+def test_a_tiny_calibration_puts_its_summary_into_comparison_md(tmp_path):
+    # three Omega_I values, 4 + 8 mesh periods, no search round: the pipeline, not the fidelity
+    comparison = tmp_path / "comparison.md"
+    comparison.write_text("# Comparison\n\nour intervals\n", encoding="utf-8")
+    out = tmp_path / "cal"
+    r = subprocess.run([sys.executable, "-m", "geartrain.calibrate", "--out", str(out), "--rounds", "0",
+                        "--omega-start", "0.8", "--omega-stop", "0.9", "--omega-step", "0.05",
+                        "--transient-periods", "4", "--periods", "8", "--no-progress", "--workers", "2",
+                        "--comparison", str(comparison)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    text = comparison.read_text(encoding="utf-8")
+    section = text.split(CALIBRATION_BEGIN, 1)[1].split(CALIBRATION_END, 1)[0]
+    assert "| A | searched |" in section and "| B | held out |" in section and "| C | held out |" in section
+    assert "**Verdict: the held-out figures" in section
+    assert (out / "calibration.md").is_file() and (out / "calibration.png").is_file()
