@@ -16,6 +16,7 @@ use geartrain::analysis::intervals::{
     IntervalComparison, ReferenceCase, RegimeInterval, compare_intervals, merge_intervals,
     reference_intervals,
 };
+use geartrain::analysis::operating_point::TransientMode;
 use geartrain::analysis::sweep::{Direction, ParameterRange, SweepParams};
 use serde::Serialize;
 use std::io::BufRead;
@@ -51,6 +52,11 @@ pub struct BifurcationArgs {
     /// Mesh periods discarded per point (MODEL.md §5: 400).
     #[arg(long, default_value_t = 400)]
     pub transient_periods: u64,
+    /// Discard the whole transient at every point. By default a point that continues from an
+    /// excitation-locked one first tries a short transient (the slowest linear mode decayed by 1e-5) and keeps
+    /// it only if the kept window passes the classifier's locked test; diagnostics.csv records the periods.
+    #[arg(long)]
+    pub full_transient: bool,
     /// Mesh periods sectioned per point (MODEL.md §5: 400).
     #[arg(long, default_value_t = 400)]
     pub periods: u64,
@@ -76,16 +82,30 @@ pub struct SweepWindow {
     pub transient_periods: u64,
     pub periods: u64,
     pub divergence_bound: f64,
+    /// [`TransientMode::Auto`]: short-first after a locked point; [`TransientMode::Full`]: always
+    /// `transient_periods`.
+    pub transient: TransientMode,
 }
 
 impl SweepWindow {
-    /// MODEL.md §5: `periods` transient + `periods` kept (400 in the paper); bound 1e3.
-    pub fn paper(periods: u64) -> Self {
+    /// MODEL.md §5: `periods` transient + `periods` kept (400 in the paper); bound 1e3; the transient short-first
+    /// unless `full_transient`.
+    pub fn paper(periods: u64, full_transient: bool) -> Self {
         Self {
             transient_periods: periods,
             periods,
             divergence_bound: 1e3,
+            transient: transient_mode(full_transient),
         }
+    }
+}
+
+/// The transient of `--full-transient` (or not).
+pub fn transient_mode(full_transient: bool) -> TransientMode {
+    if full_transient {
+        TransientMode::Full
+    } else {
+        TransientMode::Auto
     }
 }
 
@@ -152,6 +172,7 @@ pub fn run(args: &BifurcationArgs) -> Result<(), CliError> {
             transient_periods: args.transient_periods,
             periods: args.periods,
             divergence_bound: args.divergence_bound,
+            transient: transient_mode(args.full_transient),
         },
         args.case.reference(),
         &args.omega,
@@ -198,6 +219,7 @@ pub fn bifurcation_to_dir(
             s.transient_periods = window.transient_periods;
             s.kept_periods = window.periods;
             s.divergence_bound = window.divergence_bound;
+            s.transient = window.transient;
             s
         },
         |sample| {

@@ -4,7 +4,7 @@
 //! intervals beside MODEL.md §7 with the boundary differences, the §7 observations checked one by one, and the
 //! model variants of the fidelity study (case B with one switch changed, `variants.rs`).
 
-use crate::bifurcation::IntervalsFile;
+use crate::bifurcation::{IntervalsFile, SweepWindow};
 use crate::case_arg::{CaseArg, CrackArgs, load_case_params, load_params, reference_name};
 use crate::cli_error::{CliError, invalid};
 use crate::experiment::{
@@ -52,6 +52,11 @@ pub struct ReproduceArgs {
     /// Mesh periods discarded and kept per point (MODEL.md §5: 400 each).
     #[arg(long, default_value_t = 400)]
     pub periods: u64,
+    /// Discard the whole transient at every point of the case sweeps (as `gearsim bifurcation
+    /// --full-transient`); by default a point after a locked one tries a short transient first. The model
+    /// variants always discard the whole transient.
+    #[arg(long)]
+    pub full_transient: bool,
     /// Parameter file (TOML or JSON) the cases are applied to.
     #[arg(long)]
     pub params: Option<PathBuf>,
@@ -167,6 +172,9 @@ impl Plan {
         }
         if args.variants_only {
             flags.push_str(" --variants-only");
+        }
+        if args.full_transient {
+            flags.push_str(" --full-transient");
         }
         flags
     }
@@ -484,7 +492,7 @@ fn paper_sections(
             Direction::Up,
             &omegas,
             &omega_text,
-            args.periods,
+            &SweepWindow::paper(args.periods, args.full_transient),
             case.reference(),
             &sub,
             &title,

@@ -33,7 +33,7 @@ pub fn sweep_to_dir(
     direction: Direction,
     omegas: &[f64],
     omega_text: &str,
-    periods: u64,
+    window: &SweepWindow,
     case: ReferenceCase,
     dir: &Path,
     title: &str,
@@ -49,15 +49,7 @@ pub fn sweep_to_dir(
     };
     progress.note(&format!("{title}, {} points", omegas.len()));
     bifurcation_to_dir(
-        &point,
-        omegas,
-        &sweep,
-        &SweepWindow::paper(periods),
-        case,
-        omega_text,
-        dir,
-        title,
-        &scales,
+        &point, omegas, &sweep, window, case, omega_text, dir, title, &scales,
     )
     .inspect(|file| {
         progress.note(&format!(
@@ -72,6 +64,8 @@ pub fn sweep_to_dir(
 }
 
 /// Sweeps every [`Variant`] over `omegas` into `dir/variants/<name>/`; the results in [`Variant::ALL`] order.
+/// The variants discard the full transient at every point: the short-first transient was checked on the
+/// regime intervals of cases A, B and C only.
 pub fn sweep_variants(
     base: &GearTrainParams,
     omegas: &[f64],
@@ -94,7 +88,7 @@ pub fn sweep_variants(
             variant.direction(),
             omegas,
             omega_text,
-            periods,
+            &SweepWindow::paper(periods, true),
             ReferenceCase::B,
             &sub,
             &title,

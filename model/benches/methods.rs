@@ -7,7 +7,8 @@
 //!   CPU / threads (the wall time of an idle machine), RHS calls, and every point whose regime differs.
 //!
 //! Variants: `dopri5` = Dormand–Prince 5(4) capped at its stability limit, full transient (today's default);
-//! `ros34pw2` = Rosenbrock–W ROS34PW2 with the analytic Jacobian; `auto+short` = the method chosen from the
+//! `dop853` = DOP853 capped at its own stability limit, full transient, the same tolerances (and at rtol 1.5e-7,
+//! where its sample error comes close to that of Dormand–Prince at 1e-6); `ros34pw2` = Rosenbrock–W ROS34PW2 with the analytic Jacobian; `auto+short` = the method chosen from the
 //! stiffness ratio (`Method::Auto`) and the transient tried short first (`TransientMode::Auto`).
 //!
 //! `cargo bench --bench methods`. Environment: `POINTS` (comma-separated Ω, default 0.01,0.05,0.2,0.62,1.5,2.4),
@@ -69,11 +70,25 @@ struct Variant {
     transient: TransientMode,
 }
 
-const VARIANTS: [Variant; 3] = [
+const VARIANTS: [Variant; 5] = [
     Variant {
         name: "dopri5",
         method: Method::DormandPrince,
         rtol: 1e-6,
+        transient: TransientMode::Full,
+    },
+    Variant {
+        name: "dop853",
+        method: Method::Dop853,
+        rtol: 1e-6,
+        transient: TransientMode::Full,
+    },
+    // At rtol 1e-6 the samples of DOP853 come out 4-6 times less accurate than those of Dormand-Prince: this is
+    // about the tolerance at which its error matches.
+    Variant {
+        name: "dop853 1.5e-7",
+        method: Method::Dop853,
+        rtol: 1.5e-7,
         transient: TransientMode::Full,
     },
     Variant {
@@ -131,9 +146,10 @@ fn main() {
         .unwrap_or_else(|| vec![0.01, 0.05, 0.2, 0.62, 1.5, 2.4]);
     let reference_skip = env_or("REFERENCE_SKIP", 0) == 1;
     println!(
-        "case B; stability limit of Dormand-Prince {:.4} tau, slowest linear decay {:.4e} /tau; \
-         auto takes ros34pw2 where T_I / h_stable > {}",
+        "case B; stability limit of Dormand-Prince {:.4} tau, of DOP853 {:.4} tau, slowest linear decay \
+         {:.4e} /tau; auto takes ros34pw2 where T_I / h_stable > {}",
         point.stable_step().unwrap_or(f64::NAN),
+        point.dop853_stable_step().unwrap_or(f64::NAN),
         point.slowest_decay().unwrap_or(f64::NAN),
         geartrain::analysis::gear_point::ROSENBROCK_STIFFNESS_RATIO
     );

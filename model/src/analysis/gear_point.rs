@@ -8,7 +8,7 @@ use super::operating_point::{
 use crate::dynamics::{DynamicsError, FourPlanetModel, Inputs};
 use crate::math;
 use crate::params::GearTrainParams;
-use crate::solver::stability::{jacobian, step_limit};
+use crate::solver::stability::{dop853_step_limit, jacobian, step_limit};
 use crate::tables::build_tables;
 use nalgebra::SVector;
 use std::f64::consts::PI;
@@ -65,6 +65,8 @@ pub struct GearPoint {
     model: FourPlanetModel,
     /// Dormand–Prince's linear stability limit of the train [τ] (see [`GearPoint::stable_step`]).
     stable_step: Option<f64>,
+    /// DOP853's (see [`GearPoint::dop853_stable_step`]).
+    dop853_stable_step: Option<f64>,
     /// The decay rate of the least damped linear mode [1/τ] (see [`GearPoint::slowest_decay`]).
     slowest_decay: Option<f64>,
 }
@@ -78,6 +80,7 @@ impl GearPoint {
         Ok(Self {
             model,
             stable_step: linear.stable_step,
+            dop853_stable_step: linear.dop853_stable_step,
             slowest_decay: linear.slowest_decay,
         })
     }
@@ -87,6 +90,12 @@ impl GearPoint {
     /// §12). [`GearPoint::run`] caps the step there unless the settings set `h_max`.
     pub fn stable_step(&self) -> Option<f64> {
         self.stable_step
+    }
+
+    /// DOP853's linear stability limit [τ], as [`GearPoint::stable_step`] (about twice as long, at twice the
+    /// stages per step).
+    pub fn dop853_stable_step(&self) -> Option<f64> {
+        self.dop853_stable_step
     }
 
     /// The smallest −Re λ over the eigenvalues λ of the train linearised about its static solution at the same
@@ -150,8 +159,9 @@ impl GearPoint {
     }
 
     /// Runs Ω_I = `omega` from `start` at τ = 0 with `settings`: [`Method::Auto`] and [`TransientMode::Auto`]
-    /// are resolved here ([`GearPoint::method_for`], [`GearPoint::short_transient`]); Dormand–Prince steps are
-    /// capped at [`GearPoint::stable_step`] unless the settings set `h_max`.
+    /// are resolved here ([`GearPoint::method_for`], [`GearPoint::short_transient`]); explicit steps are
+    /// capped at their stability limit ([`GearPoint::stable_step`],
+    /// [`GearPoint::dop853_stable_step`]) unless the settings set `h_max`.
     pub fn run(
         &self,
         omega: f64,
@@ -168,8 +178,12 @@ impl GearPoint {
                 .short_transient(omega)
                 .map_or(TransientMode::Full, TransientMode::TryShort);
         }
-        if resolved.method == Method::DormandPrince && resolved.solver.h_max.is_none() {
-            resolved.solver.h_max = self.stable_step;
+        if resolved.solver.h_max.is_none() {
+            resolved.solver.h_max = match resolved.method {
+                Method::DormandPrince => self.stable_step,
+                Method::Dop853 => self.dop853_stable_step,
+                _ => None,
+            };
         }
         Ok(run_point(&model, *start, &gear_layout(), &resolved)?)
     }
@@ -188,14 +202,16 @@ impl GearPoint {
 /// What the linearisation about the static solution tells.
 struct Linearised {
     stable_step: Option<f64>,
+    dop853_stable_step: Option<f64>,
     slowest_decay: Option<f64>,
 }
 
-/// Dormand–Prince's stability limit and the slowest decay of `model` linearised about its static solution: the
+/// Dormand–Prince's and DOP853's stability limits and the slowest decay of `model` linearised about its static solution: the
 /// smallest of each over [`STABILITY_PHASES`] mesh phases.
 fn linearised(model: &FourPlanetModel) -> Result<Linearised, DynamicsError> {
     let state = model.static_solution()?.state;
     let mut stable_step: Option<f64> = None;
+    let mut dop853_stable_step: Option<f64> = None;
     let mut slowest_decay: Option<f64> = None;
     for k in 0..STABILITY_PHASES {
         let mut y = state;
@@ -207,6 +223,9 @@ fn linearised(model: &FourPlanetModel) -> Result<Linearised, DynamicsError> {
             if let Some(h) = step_limit(*l) {
                 stable_step = Some(stable_step.map_or(h, |s| s.min(h)));
             }
+            if let Some(h) = dop853_step_limit(*l) {
+                dop853_stable_step = Some(dop853_stable_step.map_or(h, |s| s.min(h)));
+            }
             // no vibration: the phase's zero eigenvalue and the three neutral directions of the ten relative
             // coordinates (seven elastic modes for four planets, MODEL.md §12), zero up to round-off
             if l.norm() > 1e-3 && l.re < 0.0 {
@@ -217,6 +236,7 @@ fn linearised(model: &FourPlanetModel) -> Result<Linearised, DynamicsError> {
     }
     Ok(Linearised {
         stable_step,
+        dop853_stable_step,
         slowest_decay,
     })
 }

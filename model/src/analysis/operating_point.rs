@@ -10,8 +10,8 @@
 use super::classify::{Classification, ClassifierParams, Regime, classify, locked_ratio};
 use super::lyapunov::{LyapunovError, LyapunovParams, Trajectory, largest_exponent};
 use crate::solver::{
-    Advance, DenseStep, Dopri5, Integrator, Ros34Pw2, Scheme, SolverError, SolverParams, Stats,
-    StepObserver, System,
+    Advance, DenseStep, Dop853, Dopri5, Integrator, Ros34Pw2, Scheme, SolverError, SolverParams,
+    Stats, StepObserver, System,
 };
 use nalgebra::SVector;
 use std::ops::ControlFlow;
@@ -53,6 +53,8 @@ pub enum Method {
     DormandPrince,
     /// ROS34PW2 (linearly implicit, L-stable): for stiff, stability-bound points.
     Rosenbrock,
+    /// DOP853 (explicit, order 8): for accuracy-bound points at tight tolerances.
+    Dop853,
     /// Chosen per point by the caller that knows the system's stiffness (`GearPoint::run`: from the stiffness
     /// ratio); [`run_point`] itself takes Dormand–Prince.
     Auto,
@@ -63,6 +65,7 @@ impl std::fmt::Display for Method {
         f.write_str(match self {
             Method::DormandPrince => "dopri5",
             Method::Rosenbrock => "ros34pw2",
+            Method::Dop853 => "dop853",
             Method::Auto => "auto",
         })
     }
@@ -329,6 +332,9 @@ pub fn run_point<const N: usize, S: System<N> + ?Sized>(
         Method::Rosenbrock => {
             run_with::<N, S, Ros34Pw2<N>>(system, y0, layout, settings, transient_periods)
         }
+        Method::Dop853 => {
+            run_with::<N, S, Dop853<N>>(system, y0, layout, settings, transient_periods)
+        }
         Method::DormandPrince | Method::Auto => {
             run_with::<N, S, Dopri5<N>>(system, y0, layout, settings, transient_periods)
         }
@@ -377,8 +383,8 @@ fn run_with<const N: usize, S: System<N> + ?Sized, M: Scheme<N>>(
 ) -> Result<PointRun<N>, PointError> {
     let period = settings.period;
     let method = match settings.method {
-        Method::Rosenbrock => Method::Rosenbrock,
-        _ => Method::DormandPrince,
+        Method::Auto => Method::DormandPrince,
+        chosen => chosen,
     };
     let mut solver = Integrator::<N, M>::new(settings.solver.clone(), 0.0, y0)?;
     let t_transient = transient_periods as f64 * period;

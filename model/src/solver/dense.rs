@@ -1,18 +1,25 @@
-//! Dense output: the 4th-order continuous extension of Dormand–Prince 5(4) over one accepted step.
+//! Dense output over one accepted step: the continuous extensions of Hairer's codes (`CONTD5` of `dopri5.f`,
+//! order 4; `CONTD8` of `dop853.f`, order 7) in their common nested form.
 
 use nalgebra::SVector;
 
-/// The interpolant of one accepted step from `t0` to `t0 + h` (coefficients as in `CONTD5` of `dopri5.f`).
+/// Most coefficients of an interpolant (`CONTD8`: y0 and seven more).
+pub const MAX_COEFFICIENTS: usize = 8;
+
+/// The interpolant of one accepted step from `t0` to `t0 + h`.
 ///
-/// `y(t0 + θh) = r0 + θ (r1 + (1−θ) (r2 + θ (r3 + (1−θ) r4)))`, θ ∈ [0, 1]. It matches the step's end points and
-/// the derivatives there; the local error of the interpolant is O(h^5).
+/// `y(t0 + θh) = r0 + θ (r1 + (1−θ) (r2 + θ (r3 + (1−θ) (r4 + …))))`, θ ∈ [0, 1], over the first `len`
+/// coefficients: 5 for Dormand–Prince 5(4) (local error O(h^5)), 8 for DOP853 (O(h^8)). It matches the step's
+/// end points and the derivatives there.
 #[derive(Clone, Debug)]
 pub struct DenseStep<const N: usize> {
     /// Start of the step.
     pub t0: f64,
     /// Length of the step (> 0).
     pub h: f64,
-    pub(crate) r: [SVector<f64, N>; 5],
+    pub(crate) r: [SVector<f64, N>; MAX_COEFFICIENTS],
+    /// Number of coefficients in use.
+    pub(crate) len: usize,
 }
 
 impl<const N: usize> DenseStep<N> {
@@ -20,7 +27,8 @@ impl<const N: usize> DenseStep<N> {
         Self {
             t0: 0.0,
             h: 0.0,
-            r: [SVector::zeros(); 5],
+            r: [SVector::zeros(); MAX_COEFFICIENTS],
+            len: 1,
         }
     }
 
@@ -56,9 +64,15 @@ impl<const N: usize> DenseStep<N> {
         self.component_at(i, theta, 1.0 - theta)
     }
 
+    /// From the innermost coefficient out: θ follows an even index, 1 − θ an odd one.
     #[inline]
     fn component_at(&self, i: usize, theta: f64, theta1: f64) -> f64 {
         let r = &self.r;
-        r[0][i] + theta * (r[1][i] + theta1 * (r[2][i] + theta * (r[3][i] + theta1 * r[4][i])))
+        let mut acc = r[self.len - 1][i];
+        for k in (0..self.len - 1).rev() {
+            let factor = if k % 2 == 0 { theta } else { theta1 };
+            acc = r[k][i] + factor * acc;
+        }
+        acc
     }
 }

@@ -85,6 +85,7 @@ impl<const N: usize> Scheme<N> for Dopri5<N> {
         let h = trial.h;
         d.t0 = trial.t;
         d.h = h;
+        d.len = 5;
         for i in 0..N {
             let y0 = trial.y[i];
             let y1 = self.y_new[i];

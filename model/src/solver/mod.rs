@@ -1,10 +1,11 @@
 //! One-step integration with PI step control, dense output, step boundaries and event location: Dormand–Prince
-//! 5(4) with FSAL (explicit) and the Rosenbrock–W method ROS34PW2 (linearly implicit, L-stable), both under the
-//! same step loop ([`Integrator`]).
+//! 5(4) and DOP853 with FSAL (explicit) and the Rosenbrock–W method ROS34PW2 (linearly implicit, L-stable), all
+//! under the same step loop ([`Integrator`]).
 //!
 //! * [`System`]: the ODE y' = f(t, y) over `SVector<f64, N>`, optionally with step boundaries (times the solver
 //!   must not step over, e.g. known kinks of f) and scalar event functions (kinks located from the dense output).
-//! * [`DormandPrince`] = [`Integrator`] with [`Dopri5`]; [`Rosenbrock`] = with [`Ros34Pw2`]. The whole state (t, y, the FSAL derivative, the proposed step, the
+//! * [`DormandPrince`] = [`Integrator`] with [`Dopri5`]; [`Dop853Integrator`] = with [`Dop853`];
+//!   [`Rosenbrock`] = with [`Ros34Pw2`]. The whole state (t, y, the FSAL derivative, the proposed step, the
 //!   controller memory, the counters) is `Clone` and serde-serialisable: a restored copy continues bit for bit
 //!   like the original.
 //! * [`StepObserver`]: receives every accepted step with its [`DenseStep`] interpolant (for samples at exact
@@ -12,6 +13,8 @@
 
 pub mod controller;
 pub mod dense;
+pub mod dop853;
+pub mod dop853_tableau;
 pub mod dopri5;
 pub mod error;
 pub mod events;
@@ -29,6 +32,7 @@ use serde::{Deserialize, Serialize};
 
 pub use controller::PiController;
 pub use dense::DenseStep;
+pub use dop853::Dop853;
 pub use dopri5::Dopri5;
 pub use error::SolverError;
 pub use integrator::Integrator;
@@ -38,6 +42,9 @@ pub use stats::Stats;
 
 /// Dormand–Prince 5(4) under the common step loop: the integrator of the simulator, the FMU and the sweeps.
 pub type DormandPrince<const N: usize> = Integrator<N, Dopri5<N>>;
+
+/// DOP853 (Dormand–Prince 8(5,3)) under the common step loop: for accuracy-bound problems at tight tolerances.
+pub type Dop853Integrator<const N: usize> = Integrator<N, Dop853<N>>;
 
 /// The L-stable Rosenbrock–W method ROS34PW2 under the common step loop (stiff, stability-bound problems).
 pub type Rosenbrock<const N: usize> = Integrator<N, Ros34Pw2<N>>;

@@ -327,6 +327,7 @@ impl<const N: usize> Scheme<N> for Ros34Pw2<N> {
         stats.n_function += 1;
         d.t0 = trial.t;
         d.h = h;
+        d.len = 5;
         for i in 0..N {
             let dy = self.y_new[i] - trial.y[i];
             let r2 = h * trial.f[i] - dy;

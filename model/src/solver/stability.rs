@@ -1,5 +1,5 @@
-//! The linear stability limit of Dormand–Prince 5(4): the largest step an explicit integration of a stiff,
-//! lightly damped mode can take before its numerical amplification exceeds one.
+//! The linear stability limit of Dormand–Prince 5(4) (and of DOP853): the largest step an explicit integration
+//! of a stiff, lightly damped mode can take before its numerical amplification exceeds one.
 //!
 //! For y' = λy one step multiplies y by the stability polynomial R(hλ) = 1 + hλ bᵀ(I − hλA)⁻¹𝟙, computed here from
 //! the tableau itself. Along the ray of an eigenvalue λ (Re λ < 0) the step is stable up to the first h with
@@ -9,7 +9,7 @@
 
 use nalgebra::{Complex, DMatrix, SMatrix, SVector};
 
-use super::{System, tableau};
+use super::{System, dop853_tableau, tableau};
 
 /// Coefficients c_k of R(z) = Σ c_k z^k (k = 0 … STAGES − 1): c_0 = 1, c_{k+1} = bᵀ A^k 𝟙.
 pub fn stability_coefficients() -> [f64; tableau::STAGES] {
@@ -30,8 +30,31 @@ pub fn stability_coefficients() -> [f64; tableau::STAGES] {
 
 /// |R(z)| of the propagated (5th-order) solution.
 pub fn amplification(z: Complex<f64>) -> f64 {
-    let c = stability_coefficients();
-    c.iter()
+    polynomial_norm(&stability_coefficients(), z)
+}
+
+/// Coefficients of the stability polynomial of DOP853 (degree 12; the Taylor terms of e^z to z^8), from its
+/// tableau as for Dormand–Prince.
+pub fn dop853_stability_coefficients() -> [f64; 13] {
+    const S: usize = 12;
+    let mut coeffs = [0.0; S + 1];
+    coeffs[0] = 1.0;
+    let mut v = [1.0; S];
+    for c in coeffs.iter_mut().skip(1) {
+        *c = (0..S).map(|i| dop853_tableau::B[i] * v[i]).sum();
+        let mut next = [0.0; S];
+        for (i, n) in next.iter_mut().enumerate() {
+            *n = (0..i).map(|j| dop853_tableau::A[i][j] * v[j]).sum();
+        }
+        v = next;
+    }
+    coeffs
+}
+
+/// |R(z)| of the polynomial with coefficients `coeffs` (lowest first).
+fn polynomial_norm(coeffs: &[f64], z: Complex<f64>) -> f64 {
+    coeffs
+        .iter()
         .rev()
         .fold(Complex::new(0.0, 0.0), |acc, &ck| acc * z + ck)
         .norm()
@@ -40,16 +63,27 @@ pub fn amplification(z: Complex<f64>) -> f64 {
 /// The largest h with |R(h'λ)| ≤ 1 for every h' in (0, h]; `None` if λ is not damped (Re λ ≥ 0: no step
 /// makes such a mode decay, so it sets no limit) or is zero.
 pub fn step_limit(lambda: Complex<f64>) -> Option<f64> {
+    // the boundary of the region lies within |z| < 6 for this pair
+    step_limit_of(&stability_coefficients(), 6.0, lambda)
+}
+
+/// As [`step_limit`] for DOP853 (its region lies within |z| < 10).
+pub fn dop853_step_limit(lambda: Complex<f64>) -> Option<f64> {
+    step_limit_of(&dop853_stability_coefficients(), 10.0, lambda)
+}
+
+/// The limit along the ray of λ for the stability polynomial `coeffs`, whose region lies within |z| < `reach`.
+fn step_limit_of(coeffs: &[f64], reach: f64, lambda: Complex<f64>) -> Option<f64> {
     let size = lambda.norm();
     if !(size > 0.0 && size.is_finite()) || lambda.re >= -1e-12 * size {
         return None;
     }
     let dir = lambda / size;
-    let unstable = |x: f64| amplification(dir * x) > 1.0;
-    // |R| stays below 1 from 0 up to the boundary of the region (which lies within |z| < 6 for this pair)
+    let unstable = |x: f64| polynomial_norm(coeffs, dir * x) > 1.0;
+    // |R| stays below 1 from 0 up to the boundary of the region
     let step = 1e-3;
     let mut x = step;
-    while x < 6.0 && !unstable(x) {
+    while x < reach && !unstable(x) {
         x += step;
     }
     let (mut lo, mut hi) = (x - step, x);
@@ -126,6 +160,28 @@ mod tests {
         assert!((h10 * 10.0 - h).abs() < 1e-9);
         assert_eq!(step_limit(Complex::new(0.0, 1.0)), None);
         assert_eq!(step_limit(Complex::new(0.1, 1.0)), None);
+    }
+
+    /// R(z) of DOP853 agrees with e^z to z^8 (order 8) and not at z^9; its region reaches further along the
+    /// negative real axis than DOPRI5's (at about twice the stages per step).
+    #[test]
+    fn dop853_polynomial_and_limit() {
+        let c = dop853_stability_coefficients();
+        let mut factorial = 1.0;
+        for (k, &ck) in c.iter().enumerate().take(9) {
+            if k > 0 {
+                factorial *= k as f64;
+            }
+            assert!(
+                (ck - 1.0 / factorial).abs() < 1e-13 / factorial,
+                "c_{k} = {ck}"
+            );
+        }
+        assert!((c[9] * 362880.0 - 1.0).abs() > 1e-3, "not of order 9");
+        let h = dop853_step_limit(Complex::new(-1.0, 0.0)).expect("damped");
+        let h5 = step_limit(Complex::new(-1.0, 0.0)).expect("damped");
+        println!("real-axis limits: DOP853 {h}, DOPRI5 {h5}");
+        assert!(h > 1.5 * h5 && h < 10.0, "{h} vs {h5}");
     }
 
     /// An explicit integration of a lightly damped oscillator just below the limit decays, just above it grows.
