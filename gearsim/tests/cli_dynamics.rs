@@ -1,7 +1,7 @@
 //! The analysis subcommands of `gearsim`: bad input exits with code 2 and a message naming the argument, its
 //! value and the allowed range; a diverged run exits with code 2 after writing its samples so far; `--case`
 //! takes A|B|C in either case; a small simulate run writes its files, a short sweep writes
-//! points/regimes/intervals; a coarse `reproduce` writes the model variants table (numbers that agree with each
+//! points/regimes/intervals and records the transient each point discarded; a coarse `reproduce` writes the model variants table (numbers that agree with each
 //! variant's intervals.json) and the variants' files. Runs are kept short (few Ω points, short windows).
 
 use geartrain::analysis::cases::Variant;
@@ -269,6 +269,55 @@ fn short_sweep_writes_points_regimes_and_intervals() {
             .is_some_and(|a| !a.is_empty())
     );
     assert!(out.join("bifurcation.png").is_file());
+}
+
+/// (regime, transient periods) of every row of a sweep's diagnostics.csv.
+fn regimes_and_transients(dir: &Path) -> Vec<(String, u64)> {
+    let text = std::fs::read_to_string(dir.join("diagnostics.csv")).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let column = |name| header.iter().position(|h| *h == name).unwrap();
+    let (regime, transient) = (column("regime"), column("transient_periods"));
+    lines
+        .map(|row| {
+            let cols: Vec<&str> = row.split(',').collect();
+            (cols[regime].to_string(), cols[transient].parse().unwrap())
+        })
+        .collect()
+}
+
+/// By default a sweep point after a locked one (here every point: case B at high Ω is quasi-periodic and
+/// locked) keeps a short transient, recorded in diagnostics.csv; `--full-transient` discards the whole one; the
+/// regimes agree.
+#[test]
+fn sweeps_keep_a_short_transient_after_locked_points_unless_told_not_to() {
+    let out = scratch("short-transient");
+    let sweep = |dir: &Path, extra: &[&str]| {
+        let mut args = vec![
+            "bifurcation",
+            "--case",
+            "B",
+            "--omega",
+            "2.3:2.5:0.1",
+            "--transient-periods",
+            "150",
+            "--periods",
+            "150",
+            "--out",
+            dir.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        let o = gearsim(&args);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        regimes_and_transients(dir)
+    };
+    let short = sweep(&out.join("default"), &[]);
+    let full = sweep(&out.join("full"), &["--full-transient"]);
+    assert_eq!(short.len(), 3);
+    assert!(full.iter().all(|(_, t)| *t == 150), "{full:?}");
+    assert!(short.iter().all(|(_, t)| *t < 150), "{short:?}");
+    let regimes = |rows: &[(String, u64)]| rows.iter().map(|r| r.0.clone()).collect::<Vec<_>>();
+    assert_eq!(regimes(&short), regimes(&full));
 }
 
 /// The τ and the sample count a "diverged" message states.

@@ -729,6 +729,32 @@ mod operating_point {
         assert!(worst < 1e-6, "sections differ by {worst:e}");
     }
 
+    /// DOP853 labels the periodic Duffing point as Dormand–Prince does, with sections that agree to the
+    /// tolerance.
+    #[test]
+    fn dop853_point_agrees_with_dormand_prince() {
+        let periodic = PERIODIC;
+        let dp = run_point(
+            &periodic,
+            SVector::from([0.1, 0.0]),
+            &LAYOUT,
+            &settings(1.2),
+        )
+        .expect("dopri5");
+        let mut s = settings(1.2);
+        s.method = Method::Dop853;
+        let high = run_point(&periodic, SVector::from([0.1, 0.0]), &LAYOUT, &s).expect("dop853");
+        assert_eq!(high.method, Method::Dop853);
+        assert_eq!(high.regime, Regime::Periodic(1));
+        let worst = dp
+            .sections
+            .iter()
+            .zip(&high.sections)
+            .map(|(a, b)| (a[0] - b[0]).abs().max((a[1] - b[1]).abs()))
+            .fold(0.0, f64::max);
+        assert!(worst < 1e-5, "sections differ by {worst:e}");
+    }
+
     /// x'' = x: grows like e^t and must trip the divergence guard.
     struct Unstable;
     impl System<2> for Unstable {
@@ -783,6 +809,23 @@ fn paper_cases_set_flash_and_crack() {
     }
     assert_eq!(parse_case("c"), Some(ReferenceCase::C));
     assert_eq!(parse_case("D"), None);
+}
+
+/// The short-first transient is offered to the healthy train (from its slowest linear decay) and never to a
+/// cracked one, whose excitation repeats only after 11 600 T_I (MODEL.md §5).
+#[test]
+fn short_transient_is_for_the_uncracked_train_only() {
+    use geartrain::analysis::cases::case_params;
+    use geartrain::analysis::gear_point::GearPoint;
+    use geartrain::params::GearTrainParams;
+    let base = GearTrainParams::default();
+    let healthy = GearPoint::new(&case_params(&base, ReferenceCase::B)).expect("case B");
+    let cracked = GearPoint::new(&case_params(&base, ReferenceCase::C)).expect("case C");
+    let short = healthy
+        .short_transient(1.0)
+        .expect("a short transient for case B");
+    assert!((10..400).contains(&short), "{short} periods");
+    assert_eq!(cracked.short_transient(1.0), None);
 }
 
 #[test]

@@ -67,6 +67,8 @@ pub struct GearPoint {
     stable_step: Option<f64>,
     /// DOP853's (see [`GearPoint::dop853_stable_step`]).
     dop853_stable_step: Option<f64>,
+    /// A cracked pinion tooth (see [`GearPoint::short_transient`]).
+    cracked: bool,
     /// The decay rate of the least damped linear mode [1/τ] (see [`GearPoint::slowest_decay`]).
     slowest_decay: Option<f64>,
 }
@@ -81,6 +83,7 @@ impl GearPoint {
             model,
             stable_step: linear.stable_step,
             dop853_stable_step: linear.dop853_stable_step,
+            cracked: params.crack.is_some(),
             slowest_decay: linear.slowest_decay,
         })
     }
@@ -118,8 +121,14 @@ impl GearPoint {
     }
 
     /// The short transient [`TransientMode::Auto`] tries first at Ω_I = `omega` [periods]: the slowest mode
-    /// decays by [`SHORT_TRANSIENT_DECAY`], at least [`MIN_SHORT_TRANSIENT`] periods.
+    /// decays by [`SHORT_TRANSIENT_DECAY`], at least [`MIN_SHORT_TRANSIENT`] periods. `None` (the full
+    /// transient) with a cracked tooth: its excitation repeats only after 11 600 T_I (MODEL.md §5), so the locked
+    /// test over the 400 kept periods cannot tell a converged response; measured on case C at Ω step 0.01 the
+    /// short try moved the QP → 2T boundary (Ω_I = 0.84, exponent −0.003) for a gain of 1.2× only.
     pub fn short_transient(&self, omega: f64) -> Option<u64> {
+        if self.cracked {
+            return None;
+        }
         let sigma = self.slowest_decay?;
         let tau = math::ln(1.0 / SHORT_TRANSIENT_DECAY) / sigma;
         Some(((tau * omega / (2.0 * PI)).ceil() as u64).max(MIN_SHORT_TRANSIENT))
