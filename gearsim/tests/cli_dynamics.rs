@@ -288,7 +288,8 @@ fn regimes_and_transients(dir: &Path) -> Vec<(String, u64)> {
 
 /// By default a sweep point after a locked one (here every point: case B at high Ω is quasi-periodic and
 /// locked) keeps a short transient, recorded in diagnostics.csv; `--full-transient` discards the whole one; the
-/// regimes agree.
+/// regimes agree. The paper's 400 + 400 periods: the locked test needs the 400 T after which the excitation
+/// repeats.
 #[test]
 fn sweeps_keep_a_short_transient_after_locked_points_unless_told_not_to() {
     let out = scratch("short-transient");
@@ -299,10 +300,6 @@ fn sweeps_keep_a_short_transient_after_locked_points_unless_told_not_to() {
             "B",
             "--omega",
             "2.3:2.5:0.1",
-            "--transient-periods",
-            "150",
-            "--periods",
-            "150",
             "--out",
             dir.to_str().unwrap(),
         ];
@@ -314,8 +311,8 @@ fn sweeps_keep_a_short_transient_after_locked_points_unless_told_not_to() {
     let short = sweep(&out.join("default"), &[]);
     let full = sweep(&out.join("full"), &["--full-transient"]);
     assert_eq!(short.len(), 3);
-    assert!(full.iter().all(|(_, t)| *t == 150), "{full:?}");
-    assert!(short.iter().all(|(_, t)| *t < 150), "{short:?}");
+    assert!(full.iter().all(|(_, t)| *t == 400), "{full:?}");
+    assert!(short.iter().all(|(_, t)| *t < 400), "{short:?}");
     let regimes = |rows: &[(String, u64)]| rows.iter().map(|r| r.0.clone()).collect::<Vec<_>>();
     assert_eq!(regimes(&short), regimes(&full));
 }

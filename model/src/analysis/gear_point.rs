@@ -113,6 +113,8 @@ impl GearPoint {
     }
 
     /// The method [`Method::Auto`] runs at Ω_I = `omega`: Rosenbrock above [`ROSENBROCK_STIFFNESS_RATIO`].
+    /// Never [`Method::Dop853`]: on case B it saves at most 10 % CPU at the same tolerances with 4–6× the
+    /// Poincaré-sample error, and loses at equal error (MODEL.md §11).
     pub fn method_for(&self, omega: f64) -> Method {
         match self.stiffness_ratio(omega) {
             Some(r) if r > ROSENBROCK_STIFFNESS_RATIO => Method::Rosenbrock,
