@@ -4,7 +4,7 @@
 //! intervals beside MODEL.md §7 with the boundary differences, the §7 observations checked one by one, and the
 //! model variants of the fidelity study (case B with one switch changed, `variants.rs`).
 
-use crate::bifurcation::IntervalsFile;
+use crate::bifurcation::{IntervalsFile, SweepWindow};
 use crate::case_arg::{CaseArg, CrackArgs, load_case_params, load_params, reference_name};
 use crate::cli_error::{CliError, invalid};
 use crate::experiment::{
@@ -21,7 +21,8 @@ use clap::Args;
 use geartrain::analysis::cases::Variant;
 use geartrain::analysis::classify::{Regime, RegimeFamily};
 use geartrain::analysis::gear_point::GearPoint;
-use geartrain::analysis::intervals::{RegimeInterval, reference_intervals};
+use geartrain::analysis::intervals::{ReferenceCase, RegimeInterval, reference_intervals};
+use geartrain::analysis::observations::{PaperObservation, SIDEBAND_LABELS, paper_observations};
 use geartrain::analysis::operating_point::LyapunovMode;
 use geartrain::analysis::spectrum::{
     GEAR_TRAIN_LINES, IdentifiedLine, LineCriteria, VISIBLE_FRACTION, Window, amplitude_spectrum,
@@ -53,6 +54,11 @@ pub struct ReproduceArgs {
     /// Mesh periods discarded and kept per point (MODEL.md §5: 400 each).
     #[arg(long, default_value_t = 400)]
     pub periods: u64,
+    /// Discard the whole transient at every point of the case sweeps (as `gearsim bifurcation
+    /// --full-transient`); by default a point after a locked one tries a short transient first. The model
+    /// variants always discard the whole transient.
+    #[arg(long)]
+    pub full_transient: bool,
     /// Parameter file (TOML or JSON) the cases are applied to.
     #[arg(long)]
     pub params: Option<PathBuf>,
@@ -169,6 +175,9 @@ impl Plan {
         if args.variants_only {
             flags.push_str(" --variants-only");
         }
+        if args.full_transient {
+            flags.push_str(" --full-transient");
+        }
         flags
     }
 }
@@ -196,101 +205,6 @@ impl Progress {
     }
 }
 
-/// A row of the MODEL.md §7 tables for Figs 7 and 12: Ω, the paper's state, the lines it shows, and whether the
-/// paper says "only" these lines.
-struct Observation {
-    omega: f64,
-    regime: RegimeFamily,
-    lines: &'static [&'static str],
-    only: bool,
-}
-
-const FIG7: [Observation; 7] = [
-    Observation {
-        omega: 0.62,
-        regime: RegimeFamily::Chaotic,
-        lines: &["f_I", "f_II", "f_I-f_II"],
-        only: false,
-    },
-    Observation {
-        omega: 0.8,
-        regime: RegimeFamily::QuasiPeriodic,
-        lines: &["f_I", "f_I-f_II"],
-        only: false,
-    },
-    Observation {
-        omega: 1.08,
-        regime: RegimeFamily::TwoTQuasiPeriodic,
-        lines: &["f_I", "f_I/2"],
-        only: false,
-    },
-    Observation {
-        omega: 1.13,
-        regime: RegimeFamily::TwoTQuasiPeriodic,
-        lines: &["f_I/2"],
-        only: false,
-    },
-    Observation {
-        omega: 1.5,
-        regime: RegimeFamily::Chaotic,
-        lines: &["f_I"],
-        only: false,
-    },
-    Observation {
-        omega: 1.78,
-        regime: RegimeFamily::TwoTQuasiPeriodic,
-        lines: &["f_I", "f_I/2"],
-        only: false,
-    },
-    Observation {
-        omega: 2.1,
-        regime: RegimeFamily::QuasiPeriodic,
-        lines: &["f_I"],
-        only: true,
-    },
-];
-
-const FIG12: [Observation; 6] = [
-    Observation {
-        omega: 0.6,
-        regime: RegimeFamily::Chaotic,
-        lines: &["f_I", "f_II", "f_I-f_II", "f_I-f_d", "f_I+f_d"],
-        only: false,
-    },
-    Observation {
-        omega: 0.9,
-        regime: RegimeFamily::QuasiPeriodic,
-        lines: &["f_I"],
-        only: false,
-    },
-    Observation {
-        omega: 1.0,
-        regime: RegimeFamily::TwoTQuasiPeriodic,
-        lines: &["f_I", "f_I/2"],
-        only: false,
-    },
-    Observation {
-        omega: 1.7,
-        regime: RegimeFamily::Chaotic,
-        lines: &["f_I"],
-        only: false,
-    },
-    Observation {
-        omega: 1.85,
-        regime: RegimeFamily::TwoTQuasiPeriodic,
-        lines: &["f_I", "f_I/2"],
-        only: false,
-    },
-    Observation {
-        omega: 2.0,
-        regime: RegimeFamily::QuasiPeriodic,
-        lines: &["f_I"],
-        only: true,
-    },
-];
-
-/// The fault sidebands, whose verdicts come from a resolved companion window (see [`aligned_u_lines`]).
-const SIDEBAND_LABELS: [&str; 2] = ["f_I-f_d", "f_I+f_d"];
 /// The Ω_I of the paper's sideband observation (MODEL.md §7, Fig. 12: case C at 0.6 shows f_I ± f_d).
 const SIDEBAND_OMEGA: f64 = 0.6;
 
@@ -485,7 +399,7 @@ fn paper_sections(
             Direction::Up,
             &omegas,
             &omega_text,
-            args.periods,
+            &SweepWindow::paper(args.periods, args.full_transient),
             case.reference(),
             &sub,
             &title,
@@ -509,11 +423,17 @@ fn paper_sections(
 
     write_interval_tables(report, &sweeps);
     write_trends(report, &sweeps, plan.cases.step);
-    write_observations(report, "Fig. 7 (case B)", &FIG7, &singles["fig7"], None);
+    write_observations(
+        report,
+        "Fig. 7 (case B)",
+        paper_observations(ReferenceCase::B),
+        &singles["fig7"],
+        None,
+    );
     write_observations(
         report,
         "Fig. 12 (case C)",
-        &FIG12,
+        paper_observations(ReferenceCase::C),
         &singles["fig12"],
         Some(&sidebands.cracked),
     );
@@ -533,8 +453,8 @@ fn single_points(
 ) -> Result<SinglePoints, CliError> {
     let mut singles = SinglePoints::new();
     for (case, fig, table) in [
-        (CaseArg::B, "fig7", &FIG7[..]),
-        (CaseArg::C, "fig12", &FIG12[..]),
+        (CaseArg::B, "fig7", paper_observations(ReferenceCase::B)),
+        (CaseArg::C, "fig12", paper_observations(ReferenceCase::C)),
     ] {
         let sub = prepare_dir(&dir.join(fig))?;
         let params = load_case_params(args.params.as_deref(), case, &CrackArgs::default())?;
@@ -824,7 +744,7 @@ fn find_line<'a>(lines: &'a [IdentifiedLine], label: &str) -> Option<&'a Identif
 fn write_observations(
     report: &mut String,
     title: &str,
-    table: &[Observation],
+    table: &[PaperObservation],
     results: &[(f64, Result<SimulateSummary, String>)],
     sidebands: Option<&Result<Vec<IdentifiedLine>, String>>,
 ) {
