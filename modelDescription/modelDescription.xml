@@ -122,44 +122,44 @@
       description="Tooth friction model (MODEL.md section 4.4)">
       <Enumeration declaredType="FrictionModel" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="damping_ratio" valueReference="101" causality="parameter" variability="fixed"
-      description="Mesh damping ratio xi of eq. (36)">
+    <ScalarVariable name="damping_ratio" valueReference="101" causality="parameter" variability="tunable"
+      description="Mesh damping ratio xi of eq. (36); tunable: a change between steps takes effect at the next step">
       <Real unit="1" min="0" max="1" start="0.07"/>
     </ScalarVariable>
-    <ScalarVariable name="backlash.I" valueReference="102" causality="parameter" variability="fixed"
-      description="Half backlash b_I of stage I">
+    <ScalarVariable name="backlash.I" valueReference="102" causality="parameter" variability="tunable"
+      description="Half backlash b_I of stage I, also the length scale p of the dimensionless outputs dte_*; tunable (x and dx/dt stay continuous)">
       <Real unit="m" displayUnit="um" min="0" start="5e-06"/>
     </ScalarVariable>
-    <ScalarVariable name="backlash.II" valueReference="103" causality="parameter" variability="fixed"
+    <ScalarVariable name="backlash.II" valueReference="103" causality="parameter" variability="tunable"
       description="Half backlash b_II of stage II">
       <Real unit="m" displayUnit="um" min="0" start="5e-06"/>
     </ScalarVariable>
-    <ScalarVariable name="backlash.sp" valueReference="104" causality="parameter" variability="fixed"
+    <ScalarVariable name="backlash.sp" valueReference="104" causality="parameter" variability="tunable"
       description="Half backlash of the sun-planet meshes">
       <Real unit="m" displayUnit="um" min="0" start="2e-06"/>
     </ScalarVariable>
-    <ScalarVariable name="backlash.rp" valueReference="105" causality="parameter" variability="fixed"
+    <ScalarVariable name="backlash.rp" valueReference="105" causality="parameter" variability="tunable"
       description="Half backlash of the ring-planet meshes">
       <Real unit="m" displayUnit="um" min="0" start="2e-06"/>
     </ScalarVariable>
-    <ScalarVariable name="te_amplitude.I" valueReference="106" causality="parameter" variability="fixed"
+    <ScalarVariable name="te_amplitude.I" valueReference="106" causality="parameter" variability="tunable"
       description="Static transmission error amplitude e_amp of stage I, eq. (35)">
       <Real unit="m" displayUnit="um" min="0" start="2e-06"/>
     </ScalarVariable>
-    <ScalarVariable name="te_amplitude.II" valueReference="109" causality="parameter" variability="fixed"
+    <ScalarVariable name="te_amplitude.II" valueReference="109" causality="parameter" variability="tunable"
       description="Static transmission error amplitude of stage II, eq. (35)">
       <Real unit="m" displayUnit="um" min="0" start="2e-06"/>
     </ScalarVariable>
-    <ScalarVariable name="te_amplitude.sp" valueReference="110" causality="parameter" variability="fixed"
+    <ScalarVariable name="te_amplitude.sp" valueReference="110" causality="parameter" variability="tunable"
       description="Static transmission error amplitude of the sun-planet meshes, eq. (35)">
       <Real unit="m" displayUnit="um" min="0" start="2e-06"/>
     </ScalarVariable>
-    <ScalarVariable name="te_amplitude.rp" valueReference="111" causality="parameter" variability="fixed"
+    <ScalarVariable name="te_amplitude.rp" valueReference="111" causality="parameter" variability="tunable"
       description="Static transmission error amplitude of the ring-planet meshes, eq. (35)">
       <Real unit="m" displayUnit="um" min="0" start="2e-06"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.mu_constant" valueReference="112" causality="parameter" variability="fixed"
-      description="Friction coefficient used when friction_model = constant">
+    <ScalarVariable name="friction.mu_constant" valueReference="112" causality="parameter" variability="tunable"
+      description="Friction coefficient used when friction_model = constant; tunable: a change rebuilds the mesh tables (mu enters the flash temperature and the flash stiffness)">
       <Real unit="1" min="0" max="1" start="0.06"/>
     </ScalarVariable>
     <ScalarVariable name="solver.rtol" valueReference="107" causality="parameter" variability="tunable"

@@ -13,25 +13,25 @@ fn fixed_parameters_cannot_be_set_after_initialization() {
     let fmu = Fmu::new("fixed");
     // Before initialisation and in initialisation mode a fixed parameter may be set.
     assert_eq!(
-        fmu.set_real(&[vr("damping_ratio")], &[0.05]),
+        fmu.set_integer(&[vr("friction_model")], &[2]),
         fmi2Status::fmi2OK
     );
     fmu.initialize();
-    assert_eq!(fmu.get_real(&[vr("damping_ratio")]).unwrap(), [0.05]);
+    assert_eq!(fmu.get_integer(&[vr("friction_model")]).unwrap(), [2]);
     assert_eq!(
-        fmu.set_real(&[vr("damping_ratio")], &[0.1]),
+        fmu.set_integer(&[vr("friction_model")], &[3]),
         fmi2Status::fmi2Error
     );
     assert!(
         fmu.last_error()
-            .contains("fixed parameter \"damping_ratio\" cannot be set after initialization"),
+            .contains("fixed parameter \"friction_model\" cannot be set after initialization"),
         "{}",
         fmu.last_error()
     );
     assert_eq!(fmu.set_boolean(&[vr("flash")], &[0]), fmi2Status::fmi2Error);
     assert_eq!(
-        fmu.get_real(&[vr("damping_ratio")]).unwrap(),
-        [0.05],
+        fmu.get_integer(&[vr("friction_model")]).unwrap(),
+        [2],
         "a rejected set changes nothing"
     );
     // A tunable parameter may be set at a communication point.

@@ -155,6 +155,28 @@ pub struct Overrides {
     pub te_amplitude: [Option<f64>; 4],
 }
 
+/// The physics parameters that may change between steps (the FMU's tunable parameters).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Tunables {
+    /// Damping ratio ξ [-].
+    pub damping_ratio: f64,
+    /// Half backlash per mesh type I, II, s–p, r–p [m].
+    pub half_backlash: [f64; 4],
+    /// Transmission-error amplitude per mesh type I, II, s–p, r–p [m].
+    pub te_amplitude: [f64; 4],
+    /// Friction coefficient of the constant friction law [-] (no effect with another law).
+    pub mu_constant: f64,
+}
+
+/// What a change of the tunable parameters did.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct ParameterChange {
+    /// A parameter in use changed.
+    pub changed: bool,
+    /// The table rows were rebuilt (μ of the constant law changed), not only the derived groups.
+    pub rows_rebuilt: bool,
+}
+
 /// Integrator settings.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SolverSettings {
@@ -579,31 +601,7 @@ impl CoSimulation {
         if crack_changed {
             let mut params = self.params.clone();
             params.crack = inputs.crack();
-            params.validate()?;
-            let tables = build_tables(&params)?;
-            let old_omega_e = self.omega_e();
-            let (tau, mut y) = (self.sim.tau(), *self.sim.state());
-            let mut next = Self::assemble(
-                params,
-                tables,
-                *inputs,
-                self.excitation,
-                self.solver,
-                self.time,
-            )?;
-            // State layout y = [u, u̇, φ_I] (ARCHITECTURE.md "dynamics"): u = x/p and φ_I keep their values, u̇ =
-            // ẋ/(p ω_e) is rescaled so that the physical velocity ẋ is continuous.
-            let scale = old_omega_e / next.omega_e();
-            let n = FourPlanetModel::COORDS;
-            for i in n..2 * n {
-                y[i] *= scale;
-            }
-            next.sim
-                .reset(tau, y)
-                .map_err(|e| CoSimError::Parameters(e.to_string()))?;
-            next.t_origin = self.time;
-            next.tau_origin = tau;
-            *self = next;
+            self.replace_parameters(params, *inputs)?;
         } else {
             let next = dynamics_inputs(
                 inputs,
@@ -620,6 +618,81 @@ impl CoSimulation {
         Ok(InputChange {
             tables_rebuilt: crack_changed,
         })
+    }
+
+    /// The tunable physics parameters in use.
+    pub fn tunables(&self) -> Tunables {
+        let e = self.effective_parameters();
+        Tunables {
+            damping_ratio: e.damping_ratio,
+            half_backlash: e.half_backlash,
+            te_amplitude: e.te_amplitude,
+            mu_constant: e.mu_constant,
+        }
+    }
+
+    /// Change the tunable physics parameters between steps; the physical state (x, ẋ, mesh phase) is carried
+    /// over. The damping ratio, the backlash and the transmission-error amplitudes keep the table rows (only the
+    /// derived groups change); μ of the constant friction law enters the rows (friction, flash temperature, flash
+    /// stiffness), so its change rebuilds them. `mu_constant` has no effect unless the friction law is constant.
+    /// A rejected change (a value outside the parameter ranges) changes nothing.
+    pub fn set_tunables(&mut self, tunables: &Tunables) -> Result<ParameterChange, CoSimError> {
+        let mut params = self.params.clone();
+        params.operating.damping_ratio = tunables.damping_ratio;
+        params.operating.half_backlash = tunables.half_backlash;
+        params.operating.te_amplitude = tunables.te_amplitude;
+        if let FrictionModel::Constant(_) = params.options.friction {
+            params.options.friction = FrictionModel::Constant(tunables.mu_constant);
+        }
+        if params == self.params {
+            return Ok(ParameterChange::default());
+        }
+        let rows_rebuilt = params.options.friction != self.params.options.friction;
+        self.replace_parameters(params, self.inputs)?;
+        Ok(ParameterChange {
+            changed: true,
+            rows_rebuilt,
+        })
+    }
+
+    /// Continue with other parameters from the current time: new tables (cached by value), the physical state
+    /// carried over. State layout y = [u, u̇, φ_I] (ARCHITECTURE.md "dynamics"): u = x/p and u̇ = ẋ/(p ω_e) are
+    /// rescaled so that x and ẋ stay continuous when p = b_I or ω_e change; φ_I keeps its value and τ continues
+    /// from where it was, with the new scale from then on. On an error nothing has changed.
+    fn replace_parameters(
+        &mut self,
+        params: GearTrainParams,
+        inputs: Inputs,
+    ) -> Result<(), CoSimError> {
+        params.validate()?;
+        let tables = build_tables(&params)?;
+        let old_p = self.sim.model().constants().length_scale;
+        let old_omega_e = self.omega_e();
+        let (tau, mut y) = (self.sim.tau(), *self.sim.state());
+        let mut next = Self::assemble(
+            params,
+            tables,
+            inputs,
+            self.excitation,
+            self.solver,
+            self.time,
+        )?;
+        let new_p = next.sim.model().constants().length_scale;
+        let n = FourPlanetModel::COORDS;
+        // Each factor is exactly 1 when its scale is unchanged, so a crack change (same p) rescales only u̇.
+        let length_scale = old_p / new_p;
+        let velocity_scale = length_scale * (old_omega_e / next.omega_e());
+        for i in 0..n {
+            y[i] *= length_scale;
+            y[n + i] *= velocity_scale;
+        }
+        next.sim
+            .reset(tau, y)
+            .map_err(|e| CoSimError::Parameters(e.to_string()))?;
+        next.t_origin = self.time;
+        next.tau_origin = tau;
+        *self = next;
+        Ok(())
     }
 
     /// Replace the integrator settings: a new integrator continues from the current state (its step-size

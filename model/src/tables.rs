@@ -184,6 +184,20 @@ impl TrainTables {
         &self.meshes[id as usize]
     }
 
+    /// The same rows with the derived groups of `params` (whose rows must be these: only the damping ratio, the
+    /// backlash and the transmission-error amplitudes may differ from the parameters the rows were built with).
+    pub(crate) fn with_derived(
+        &self,
+        params: &GearTrainParams,
+        geometry: &crate::geometry::TrainGeometry,
+    ) -> TrainTables {
+        TrainTables {
+            meshes: self.meshes.clone(),
+            stage_i_healthy: self.stage_i_healthy.clone(),
+            derived: derived::derive(params, geometry, self.meshes.each_ref().map(|t| t.k_avg)),
+        }
+    }
+
     /// Crack deviation Δk_crack = k_sum,crack − k_sum,healthy of stage I at phase φ_I [N/m] (A13); 0 when healthy.
     pub fn crack_deviation(&self, phase_cycles: f64) -> f64 {
         match &self.stage_i_healthy {

@@ -204,6 +204,10 @@ pub struct Pending {
     pub inputs: bool,
     /// A tunable solver parameter changed at a communication point.
     pub solver: bool,
+    /// A tunable physics parameter (damping, backlash, transmission error, constant μ) changed at a
+    /// communication point.
+    #[serde(default)]
+    pub physics: bool,
 }
 
 /// One FMU instance (`fmi2Component` points to a `Box<ModelInstance>`).
@@ -520,15 +524,68 @@ impl ModelInstance {
             self.store.set(i, value(k));
             match (self.state, VARIABLES[i].causality) {
                 (ModelState::StepComplete, Causality::Input) => self.pending.inputs = true,
-                (ModelState::StepComplete, _) => self.pending.solver = true,
+                (ModelState::StepComplete, _) if VARIABLES[i].name.starts_with("solver.") => {
+                    self.pending.solver = true
+                }
+                (ModelState::StepComplete, _) => self.pending.physics = true,
                 _ => self.pending.rebuild = true,
             }
         }
         Ok(Fmi2Res::OK)
     }
 
+    /// Hand the tunable physics parameters set since the last step to the co-simulation, and log what changed.
+    fn apply_tunables(&mut self) -> Fmi2Result {
+        if self.pending.physics {
+            let tunables = self.store.tunables();
+            let Some(cosim) = self.cosim.as_mut() else {
+                return self.error("fmi2DoStep: the model was not set up");
+            };
+            let in_use = cosim.tunables();
+            match cosim.set_tunables(&tunables) {
+                Ok(change) => {
+                    let message = match (change.changed, change.rows_rebuilt) {
+                        (false, _) => format!(
+                            "t = {} s: tunable parameters set to the values in use{}; nothing changes",
+                            self.time,
+                            if tunables.mu_constant != in_use.mu_constant {
+                                " (friction.mu_constant acts only with friction_model = constant)"
+                            } else {
+                                ""
+                            }
+                        ),
+                        (true, rebuilt) => format!(
+                            "t = {} s: tunable parameters changed to damping_ratio = {}, backlash = {:?} m, \
+                             te_amplitude = {:?} m, friction.mu_constant = {}; {}",
+                            self.time,
+                            tunables.damping_ratio,
+                            tunables.half_backlash,
+                            tunables.te_amplitude,
+                            tunables.mu_constant,
+                            if rebuilt {
+                                "mesh tables rebuilt (mu enters the friction and flash temperature rows)"
+                            } else {
+                                "damping, backlash and excitation groups updated, table rows kept"
+                            }
+                        ),
+                    };
+                    self.event(&message);
+                }
+                Err(e) => {
+                    return self.error(&format!(
+                        "fmi2DoStep: tunable parameters rejected at t = {} s: {e}",
+                        self.time
+                    ));
+                }
+            }
+            self.pending.physics = false;
+        }
+        Ok(Fmi2Res::OK)
+    }
+
     /// Hand the inputs and tunable parameters set since the last step to the co-simulation.
     fn apply_pending(&mut self) -> Fmi2Result {
+        self.apply_tunables()?;
         let Some(cosim) = self.cosim.as_mut() else {
             return self.error("fmi2DoStep: the model was not set up");
         };

@@ -4,7 +4,7 @@
 use super::description::*;
 use geartrain::cosim::{
     self, Configuration, EffectiveParameters, Excitation, FrictionChoice, Inputs, Outputs,
-    Overrides, SolverSettings, ThermalChoice,
+    Overrides, SolverSettings, ThermalChoice, Tunables,
 };
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -83,6 +83,20 @@ impl VariableIndex {
         self.outputs[i]
     }
 }
+
+/// The value references of `backlash.*` and `te_amplitude.*`, in the mesh order I, II, s–p, r–p.
+const BACKLASH: [u32; 4] = [
+    VR_BACKLASH_I,
+    VR_BACKLASH_II,
+    VR_BACKLASH_SP,
+    VR_BACKLASH_RP,
+];
+const TE_AMPLITUDE: [u32; 4] = [
+    VR_TE_AMPLITUDE_I,
+    VR_TE_AMPLITUDE_II,
+    VR_TE_AMPLITUDE_SP,
+    VR_TE_AMPLITUDE_RP,
+];
 
 /// One value of any FMI type.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -200,6 +214,16 @@ impl VariableStore {
         }
     }
 
+    /// The tunable physics parameters as stored.
+    pub fn tunables(&self) -> Tunables {
+        Tunables {
+            damping_ratio: self.real(VR_DAMPING_RATIO),
+            half_backlash: BACKLASH.map(|vr| self.real(vr)),
+            te_amplitude: TE_AMPLITUDE.map(|vr| self.real(vr)),
+            mu_constant: self.real(VR_FRICTION_MU_CONSTANT),
+        }
+    }
+
     /// The integrator settings: `solver.rtol` = 0 means "the tolerance of `fmi2SetupExperiment`", and without
     /// one the `<DefaultExperiment>` tolerance.
     pub fn solver(&self, experiment_tolerance: Option<f64>) -> SolverSettings {
@@ -272,20 +296,8 @@ impl VariableStore {
                 .then_some(friction),
             mu_constant: self.real_override(VR_FRICTION_MU_CONSTANT),
             damping_ratio: self.real_override(VR_DAMPING_RATIO),
-            half_backlash: [
-                VR_BACKLASH_I,
-                VR_BACKLASH_II,
-                VR_BACKLASH_SP,
-                VR_BACKLASH_RP,
-            ]
-            .map(|vr| self.real_override(vr)),
-            te_amplitude: [
-                VR_TE_AMPLITUDE_I,
-                VR_TE_AMPLITUDE_II,
-                VR_TE_AMPLITUDE_SP,
-                VR_TE_AMPLITUDE_RP,
-            ]
-            .map(|vr| self.real_override(vr)),
+            half_backlash: BACKLASH.map(|vr| self.real_override(vr)),
+            te_amplitude: TE_AMPLITUDE.map(|vr| self.real_override(vr)),
         };
         Ok(Configuration {
             params_file,
@@ -325,26 +337,10 @@ impl VariableStore {
             Kind::Real,
             Value::Real(effective.damping_ratio),
         );
-        for (vr, x) in [
-            VR_BACKLASH_I,
-            VR_BACKLASH_II,
-            VR_BACKLASH_SP,
-            VR_BACKLASH_RP,
-        ]
-        .into_iter()
-        .zip(effective.half_backlash)
-        {
+        for (vr, x) in BACKLASH.into_iter().zip(effective.half_backlash) {
             put(vr, Kind::Real, Value::Real(x));
         }
-        for (vr, x) in [
-            VR_TE_AMPLITUDE_I,
-            VR_TE_AMPLITUDE_II,
-            VR_TE_AMPLITUDE_SP,
-            VR_TE_AMPLITUDE_RP,
-        ]
-        .into_iter()
-        .zip(effective.te_amplitude)
-        {
+        for (vr, x) in TE_AMPLITUDE.into_iter().zip(effective.te_amplitude) {
             put(vr, Kind::Real, Value::Real(x));
         }
     }

@@ -266,8 +266,8 @@ def test_setting_a_fixed_parameter_after_initialization_is_rejected(slave, messa
     initialized(slave)
     rejected(
         messages,
-        lambda: slave.setReal([vr["damping_ratio"]], [0.1]),
-        'fixed parameter "damping_ratio" cannot be set after initialization',
+        lambda: slave.setInteger([vr["friction_model"]], [2]),
+        'fixed parameter "friction_model" cannot be set after initialization',
     )
 
 

@@ -1,6 +1,7 @@
 //! Process-wide caches keyed by parameter value: whole tables, the healthy per-pair stiffnesses (which depend only
 //! on geometry, elasticity, foundation convention and grid size) and the cracked tooth's per-pair stiffnesses.
-//! A crack change therefore recomputes only the cracked tooth; a flash or friction change only the tribology.
+//! A crack change therefore recomputes only the cracked tooth; a flash or friction change only the tribology; a
+//! change of the damping ratio, the backlash or the transmission-error amplitudes only the derived groups.
 
 use super::TrainTables;
 use super::build::{HealthyMesh, assemble, cracked_stage_i, healthy_meshes};
@@ -30,6 +31,15 @@ impl<V> Lru<V> {
         let value = Arc::clone(&entry.1);
         self.entries.push(entry);
         Some(value)
+    }
+
+    /// The most recently used value whose key satisfies `matches`.
+    fn find(&self, matches: impl Fn(&GearTrainParams) -> bool) -> Option<Arc<V>> {
+        self.entries
+            .iter()
+            .rev()
+            .find(|(k, _)| matches(k))
+            .map(|(_, v)| Arc::clone(v))
     }
 
     fn insert(&mut self, key: GearTrainParams, value: Arc<V>) {
@@ -81,12 +91,36 @@ fn healthy_key(params: &GearTrainParams) -> GearTrainParams {
     }
 }
 
+/// The part of `params` the table rows depend on: the damping ratio, the half backlash and the transmission-error
+/// amplitudes enter only the derived groups (derived.rs), so parameter sets that differ only there share rows.
+fn rows_key(params: &GearTrainParams) -> GearTrainParams {
+    let mut key = params.clone();
+    let nominal = Operating::default();
+    key.operating.damping_ratio = nominal.damping_ratio;
+    key.operating.half_backlash = nominal.half_backlash;
+    key.operating.te_amplitude = nominal.te_amplitude;
+    key
+}
+
 /// Cached [`super::build_tables`].
 pub fn tables(params: &GearTrainParams) -> Result<Arc<TrainTables>, ParamError> {
     if let Some(t) = TABLES.lock().unwrap_or_else(|e| e.into_inner()).get(params) {
         return Ok(t);
     }
     let geometry = TrainGeometry::new(params)?;
+    let key = rows_key(params);
+    let same_rows = TABLES
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .find(|k| rows_key(k) == key);
+    if let Some(rows) = same_rows {
+        let tables = Arc::new(rows.with_derived(params, &geometry));
+        TABLES
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .insert(params.clone(), Arc::clone(&tables));
+        return Ok(tables);
+    }
     let stiffness = TrainStiffness::new(params)?;
     let key = healthy_key(params);
     let healthy = get_or_insert(&HEALTHY, key.clone(), || {
