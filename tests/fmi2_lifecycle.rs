@@ -86,8 +86,27 @@ fn instantiate_captures_errors() {
         log.iter().any(|l| l.message.contains("not a file URI")),
         "{log:?}"
     );
-    // A percent-encoded location is fine.
-    assert!(Fmu::try_new("a", GUID, 1, Some("file:///tmp/with%20space/resources")).is_ok());
+    // A percent-encoded location of an existing folder is fine.
+    let dir = std::env::temp_dir().join(format!("geartrain lifecycle {}", std::process::id()));
+    std::fs::create_dir_all(dir.join("resources")).unwrap();
+    let uri = format!(
+        "file://{}/resources",
+        dir.display().to_string().replace(' ', "%20")
+    );
+    assert!(Fmu::try_new("a", GUID, 1, Some(&uri)).is_ok());
+    // A location whose folder is missing (an archive extracted without resources/) → NULL, saying which folder.
+    std::fs::remove_dir(dir.join("resources")).unwrap();
+    let log = Fmu::try_new("a", GUID, 1, Some(&uri))
+        .err()
+        .expect("a missing resources folder is rejected");
+    assert!(
+        log.iter().any(|l| l.status == fmi2Status::fmi2Error
+            && l.message.contains("resources folder")
+            && l.message.contains("does not exist")
+            && l.message.contains(&uri)),
+        "{log:?}"
+    );
+    std::fs::remove_dir(&dir).unwrap();
     unsafe {
         let guid = CString::new(GUID).unwrap();
         let name = CString::new("n").unwrap();

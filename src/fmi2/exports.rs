@@ -9,7 +9,7 @@ use super::boundary::{dispatch, ffi_boundary, try_slice, try_slice_mut};
 use super::description::{GUID, Kind, MODEL_IDENTIFIER};
 use super::instance::{Call, ModelInstance, SavedState};
 use super::logger::Logger;
-use super::resources::resource_directory;
+use super::resources::existing_resource_directory;
 use super::state::{deserialize, serialize};
 use super::status::{Fmi2Error, Fmi2Res, Fmi2Result};
 use super::sys::*;
@@ -65,7 +65,8 @@ pub unsafe extern "C" fn fmi2_set_debug_logging(
 }
 
 /// `fmi2Instantiate`: returns a new instance (a `Box`, released by `fmi2FreeInstance`), or NULL after logging why:
-/// NULL name/GUID/callbacks, a GUID that is not this model's, `fmi2ModelExchange`, a bad resource location.
+/// NULL name/GUID/callbacks, a GUID that is not this model's, `fmi2ModelExchange`, a bad resource location or one
+/// whose folder does not exist.
 /// All strings are copied.
 #[unsafe(export_name = "fmi2Instantiate")]
 pub unsafe extern "C" fn fmi2_instantiate(
@@ -113,10 +114,11 @@ pub unsafe extern "C" fn fmi2_instantiate(
             }
             Some(_) => {}
         }
-        let resources = match resource_directory(copy_string(fmu_resource_location).as_deref()) {
-            Ok(dir) => dir,
-            Err(message) => return fail(message),
-        };
+        let resources =
+            match existing_resource_directory(copy_string(fmu_resource_location).as_deref()) {
+                Ok(dir) => dir,
+                Err(message) => return fail(message),
+            };
         match ModelInstance::new(&name, resources, logger) {
             Ok(instance) => Box::into_raw(Box::new(instance)) as fmi2Component,
             Err(message) => {

@@ -74,6 +74,23 @@ pub fn resource_directory(location: Option<&str>) -> Result<Option<PathBuf>, Str
     }
 }
 
+/// [`resource_directory`], and the directory must exist: a location that names a missing folder (an archive
+/// extracted without its `resources/`, a moved directory) is an error at instantiation, not later at a parameter file.
+pub fn existing_resource_directory(location: Option<&str>) -> Result<Option<PathBuf>, String> {
+    let directory = resource_directory(location)?;
+    if let Some(dir) = &directory
+        && !dir.is_dir()
+    {
+        return Err(format!(
+            "the resources folder {} named by fmuResourceLocation \"{}\" does not exist; extract the whole FMU \
+             archive (it contains resources/) and pass the location of its resources folder",
+            dir.display(),
+            location.unwrap_or_default().trim()
+        ));
+    }
+    Ok(directory)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
