@@ -82,6 +82,19 @@ pub struct SimpleType {
     pub name: String,
     #[serde(rename = "Enumeration", default)]
     pub enumeration: Option<EnumerationType>,
+    #[serde(rename = "Real", default)]
+    pub real: Option<RealType>,
+}
+
+/// `<SimpleType><Real quantity unit displayUnit/></SimpleType>`: a physical quantity with its unit.
+#[derive(Debug, Deserialize)]
+pub struct RealType {
+    #[serde(rename = "@quantity", default)]
+    pub quantity: Option<String>,
+    #[serde(rename = "@unit", default)]
+    pub unit: Option<String>,
+    #[serde(rename = "@displayUnit", default)]
+    pub display_unit: Option<String>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -435,6 +448,7 @@ pub fn check(md: &ModelDescription) -> Result<CheckedDescription, Vec<String>> {
     // Enumeration types.
     let mut enumerations = Vec::new();
     let mut enum_values: BTreeMap<&str, BTreeSet<i32>> = BTreeMap::new();
+    let mut real_types: BTreeMap<&str, &RealType> = BTreeMap::new();
     for st in md.type_definitions.iter().flat_map(|t| &t.simple_types) {
         match &st.enumeration {
             Some(e) => {
@@ -465,10 +479,36 @@ pub fn check(md: &ModelDescription) -> Result<CheckedDescription, Vec<String>> {
                 enum_values.insert(st.name.as_str(), values);
                 enumerations.push((st.name.clone(), items));
             }
-            None => errors.push(format!(
-                "<SimpleType name=\"{}\">: only Enumeration types are supported by the generator",
-                st.name
-            )),
+            None => match &st.real {
+                Some(real) => {
+                    match (&real.unit, &real.quantity) {
+                        (Some(unit), Some(_)) => {
+                            if !units.contains_key(unit.as_str()) {
+                                errors.push(format!(
+                                    "<SimpleType name=\"{}\">: unit \"{unit}\" is not declared in <UnitDefinitions>",
+                                    st.name
+                                ));
+                            } else if let Some(d) = &real.display_unit
+                                && !units[unit.as_str()].contains(d.as_str())
+                            {
+                                errors.push(format!(
+                                    "<SimpleType name=\"{}\">: displayUnit \"{d}\" is not declared under unit \"{unit}\"",
+                                    st.name
+                                ));
+                            }
+                        }
+                        _ => errors.push(format!(
+                            "<SimpleType name=\"{}\">: a Real type needs a quantity and a unit",
+                            st.name
+                        )),
+                    }
+                    real_types.insert(st.name.as_str(), real);
+                }
+                None => errors.push(format!(
+                    "<SimpleType name=\"{}\">: only Enumeration and Real types are supported by the generator",
+                    st.name
+                )),
+            },
         }
     }
 
@@ -592,6 +632,28 @@ pub fn check(md: &ModelDescription) -> Result<CheckedDescription, Vec<String>> {
             ))),
             _ => {}
         }
+        let mut attributes = attributes;
+        if base_type == BaseType::Real
+            && let Some(t) = &attributes.declared_type
+        {
+            match real_types.get(t.as_str()) {
+                None => errors.push(err(format!(
+                    "declaredType \"{t}\" is not a Real <SimpleType>"
+                ))),
+                Some(real) => match (&attributes.unit, &real.unit) {
+                    (Some(own), Some(typed)) if own != typed => errors.push(err(format!(
+                        "unit \"{own}\" differs from the unit \"{typed}\" of its declaredType \"{t}\""
+                    ))),
+                    (None, Some(typed)) => {
+                        attributes.unit = Some(typed.clone());
+                        if attributes.display_unit.is_none() {
+                            attributes.display_unit = real.display_unit.clone();
+                        }
+                    }
+                    _ => {}
+                },
+            }
+        }
         if let Some(unit) = &attributes.unit {
             match units.get(unit.as_str()) {
                 None => errors.push(err(format!(
@@ -634,9 +696,11 @@ pub fn check(md: &ModelDescription) -> Result<CheckedDescription, Vec<String>> {
                     }
                 }
             }
-        } else if let Some(t) = &attributes.declared_type {
+        } else if let Some(t) = &attributes.declared_type
+            && base_type != BaseType::Real
+        {
             errors.push(err(format!(
-                "declaredType \"{t}\" is only supported on Enumeration variables"
+                "declaredType \"{t}\" is only supported on Enumeration and Real variables"
             )));
         }
         let mut bounds = [None, None, None];

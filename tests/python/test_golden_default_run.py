@@ -27,7 +27,12 @@ def test_default_run_matches_the_recording(fmu_path):
         str(fmu_path), fmi_type="CoSimulation", stop_time=STOP, output_interval=H, output=names[1:]
     )
     assert len(result) == round(STOP / H) + 1
-    recorded = result[::RECORD_EVERY]
+    assert_matches_recording(result[::RECORD_EVERY], names, golden)
+
+
+def assert_matches_recording(recorded, names, golden):
+    """Every column of an FMPy result on the recording's time grid equals the recording within RTOL (on the
+    column's floor); a column that is zero throughout stays exactly zero."""
     assert len(recorded) == len(golden)
     assert np.array_equal(np.asarray(recorded["time"]), golden[:, 0])
     worst = (0.0, "")

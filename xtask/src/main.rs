@@ -4,21 +4,22 @@
 //! does. It runs `cargo build --release --lib --message-format=json`, takes the cdylib's path from the
 //! `compiler-artifact` message, and writes the archive:
 //!
-//! ```text
-//! modelDescription.xml
-//! binaries/linux64/<modelIdentifier>.so     (no "lib" prefix)
-//! documentation/index.html                  (every variable, generated from the XML)
-//! resources/README.txt                      (how params_file finds files here)
-//! ```
+//! `binaries/linux64/<modelIdentifier>.so` (no "lib" prefix) and everything else the archive holds
+//! (`fmu_contents.rs`), reproducibly (`archive.rs`: one timestamp, fixed order and permissions).
 
+mod archive;
+mod documentation;
+mod fmu_contents;
+mod licenses;
+mod metadata;
 #[path = "../../build/model_description.rs"]
 #[allow(dead_code)]
 mod model_description;
+mod params_doc;
 
-use std::io::{BufRead, BufReader, Write};
+use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, Stdio};
-use zip::write::SimpleFileOptions;
 
 const XML: &str = "modelDescription/modelDescription.xml";
 
@@ -97,98 +98,6 @@ fn build_cdylib(root: &Path) -> Result<PathBuf, String> {
     cdylib.ok_or_else(|| "cargo reported no cdylib artifact (.so) for package geartrain".into())
 }
 
-fn html_escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
-/// `documentation/index.html`: one table row per variable, straight from the checked model description.
-fn documentation(d: &model_description::CheckedDescription) -> String {
-    let mut html = String::new();
-    html.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>GearTrain FMU</title>\n");
-    html.push_str(
-        "<style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}td,th{border:1px solid #999;\
-         padding:2px 6px;text-align:left;vertical-align:top}th{background:#eee}</style></head>\n<body>\n",
-    );
-    html.push_str(&format!(
-        "<h1>{} (FMI 2.0 Co-Simulation)</h1>\n",
-        html_escape(&d.model_name)
-    ));
-    html.push_str(&format!(
-        "<p>GUID <code>{}</code>, model identifier <code>{}</code>. Torsional model of a two-stage spur + \
-         4-planet gear train with a cracked tooth on I1 and flash-temperature mesh stiffness. The FMU time is in \
-         seconds; internally the dimensionless time is &tau; = &omega;<sub>e</sub> t. Inputs are held over each \
-         communication step; the internal Dormand&ndash;Prince integrator reaches exactly t + h. A change of a \
-         crack input rebuilds the mesh tables. An integrator failure returns fmi2Discard with the last good state \
-         kept (fmi2GetRealStatus(fmi2LastSuccessfulTime)).</p>\n",
-        html_escape(&d.guid),
-        html_escape(&d.model_identifier)
-    ));
-    html.push_str(
-        "<p><code>params_file</code> loads a full parameter set (TOML or JSON); a relative path is taken from the \
-         FMU's <code>resources/</code> directory. Parameters set explicitly override the file; the loads, the \
-         excitation and the crack always come from the inputs.</p>\n",
-    );
-    html.push_str(&format!(
-        "<h2>Variables ({})</h2>\n<table>\n",
-        d.variables.len()
-    ));
-    html.push_str(
-        "<tr><th>#</th><th>name</th><th>value reference</th><th>type</th><th>causality</th><th>variability</th>\
-         <th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n",
-    );
-    for v in &d.variables {
-        let a = &v.attributes;
-        let opt = |x: &Option<String>| html_escape(x.as_deref().unwrap_or(""));
-        let ty = match &a.declared_type {
-            Some(t) => format!("{:?} ({t})", v.base_type),
-            None => format!("{:?}", v.base_type),
-        };
-        let unit = match (&a.unit, &a.display_unit) {
-            (Some(u), Some(d)) => format!("{u} (display {d})"),
-            (Some(u), None) => u.clone(),
-            _ => String::new(),
-        };
-        html.push_str(&format!(
-            "<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>\
-             <td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-            v.index,
-            html_escape(&v.name),
-            v.value_reference,
-            html_escape(&ty),
-            html_escape(&v.causality),
-            html_escape(&v.variability),
-            html_escape(&unit),
-            opt(&a.start),
-            opt(&a.min),
-            opt(&a.max),
-            html_escape(&v.description)
-        ));
-    }
-    html.push_str("</table>\n");
-    for (name, items) in &d.enumerations {
-        html.push_str(&format!(
-            "<h3>Enumeration {}</h3>\n<ul>\n",
-            html_escape(name)
-        ));
-        for (item, value, description) in items {
-            html.push_str(&format!(
-                "<li><code>{value}</code> {}: {}</li>\n",
-                html_escape(item),
-                html_escape(description)
-            ));
-        }
-        html.push_str("</ul>\n");
-    }
-    html.push_str("</body>\n</html>\n");
-    html
-}
-
-const RESOURCES_README: &str = "Files placed here can be named in the params_file parameter by a relative path.\n\
-A parameter file is the TOML or JSON form of GearTrainParams (MODEL.md section 2); missing fields take the paper's values.\n";
-
 fn package_fmu() -> Result<PathBuf, String> {
     let root = workspace_root();
     let xml =
@@ -205,26 +114,21 @@ fn package_fmu() -> Result<PathBuf, String> {
     std::fs::create_dir_all(&out_dir)
         .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
     let fmu = out_dir.join(format!("{}.fmu", checked.model_identifier));
-    let file =
-        std::fs::File::create(&fmu).map_err(|e| format!("cannot create {}: {e}", fmu.display()))?;
-    let mut zip = zip::ZipWriter::new(file);
-    let options = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-    let docs = documentation(&checked);
-    let entries: [(String, &[u8]); 4] = [
-        ("modelDescription.xml".into(), xml.as_bytes()),
-        (
-            format!("binaries/linux64/{}.so", checked.model_identifier),
-            &binary,
-        ),
-        ("documentation/index.html".into(), docs.as_bytes()),
-        ("resources/README.txt".into(), RESOURCES_README.as_bytes()),
-    ];
-    for (name, bytes) in entries {
-        zip.start_file(name.as_str(), options)
-            .map_err(|e| format!("zip {name}: {e}"))?;
-        zip.write_all(bytes)
-            .map_err(|e| format!("zip {name}: {e}"))?;
-    }
-    zip.finish().map_err(|e| format!("zip: {e}"))?;
+    let epoch = archive::source_date_epoch(&root)?;
+    let release = fmu_contents::release(&root, epoch)?;
+    let binaries = vec![(
+        format!("binaries/linux64/{}.so", checked.model_identifier),
+        binary,
+    )];
+    let entries = fmu_contents::entries(
+        &root,
+        &out_dir,
+        &xml,
+        &checked,
+        &release,
+        &["x86_64-unknown-linux-gnu"],
+        binaries,
+    )?;
+    archive::write_zip(&fmu, &entries, epoch)?;
     Ok(fmu)
 }

@@ -6,6 +6,7 @@
 pub mod axes;
 pub mod bifurcation;
 pub mod campbell;
+pub mod layout;
 pub mod lines;
 pub mod response;
 pub mod spectrum;
