@@ -53,7 +53,7 @@
     <SimpleType name="Length"><Real quantity="Length" unit="m"/></SimpleType>
     <SimpleType name="Velocity"><Real quantity="Velocity" unit="m/s"/></SimpleType>
     <SimpleType name="Force"><Real quantity="Force" unit="N"/></SimpleType>
-    <SimpleType name="Stiffness"><Real quantity="TranslationalSpringConstant" unit="N/m" displayUnit="N/um"/></SimpleType>
+    <SimpleType name="Stiffness"><Real quantity="Stiffness" unit="N/m" displayUnit="N/um"/></SimpleType>
     <SimpleType name="ThermodynamicTemperature"><Real quantity="ThermodynamicTemperature" unit="K" displayUnit="degC"/></SimpleType>
     <SimpleType name="TemperatureDifference"><Real quantity="TemperatureDifference" unit="K"/></SimpleType>
     <SimpleType name="Frequency"><Real quantity="Frequency" unit="Hz"/></SimpleType>

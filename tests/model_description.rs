@@ -240,13 +240,38 @@ fn checker_names_the_variable_of_a_broken_rule() {
     );
     // Undeclared unit.
     let e = errors_after(
-        r#"<Real unit="rad/s" min="0" start="251"#,
-        r#"<Real unit="rpm" min="0" start="251"#,
+        r#"<Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm" min="0" start="251"#,
+        r#"<Real unit="rad/min" min="0" start="251"#,
     );
     assert!(
-        e.contains("\"w_in\"") && e.contains("unit \"rpm\" is not declared"),
+        e.contains("\"w_in\"") && e.contains("unit \"rad/min\" is not declared"),
         "{e}"
     );
+    // Real types: a declaredType that is no Real type, a unit that differs from its declaredType's, a type's
+    // display unit that is not declared under its unit.
+    let w_in =
+        r#"<Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm" min="0" start="251"#;
+    let stiffness = r#"<Real quantity="Stiffness" unit="N/m" displayUnit="N/um"/>"#;
+    for (from, to, expected) in [
+        (
+            w_in,
+            w_in.replace("AngularVelocity", "Speed"),
+            "\"w_in\" (index 4): declaredType \"Speed\" is not a Real <SimpleType>",
+        ),
+        (
+            w_in,
+            w_in.replace("AngularVelocity", "Torque"),
+            "unit \"rad/s\" differs from the unit \"N.m\" of its declaredType \"Torque\"",
+        ),
+        (
+            stiffness,
+            stiffness.replace("N/um", "kN/mm"),
+            "<SimpleType name=\"Stiffness\">: displayUnit \"kN/mm\" is not declared under unit \"N/m\"",
+        ),
+    ] {
+        let e = errors_after(from, &to);
+        assert!(e.contains(expected), "{e}");
+    }
     // A start value on a calculated output.
     let e = errors_after(
         r#"description="Dimensionless time tau integrated so far">
