@@ -29,7 +29,7 @@ pub fn draw_layout(
     let bottom = y3 - r_r.max(r_ii2) - 0.02;
     let side_width = (top - bottom) * 0.9;
 
-    let root = BitMapBackend::new(path, (width, height)).into_drawing_area();
+    let root = super::bitmap(path, (width, height)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
     let (side, front) = root.split_horizontally((width as f64 * 0.58) as u32);
     let side = side
