@@ -196,10 +196,20 @@ impl Package<'_> {
         }
         match &fmu.contents {
             Contents::Own(contents) => entries.extend(contents(self.root, self.work_dir, checked)?),
-            Contents::VariableList { about } => entries.push((
-                "documentation/index.html".to_string(),
-                documentation::variable_list_html(checked, about).into_bytes(),
-            )),
+            Contents::VariableList { about } => entries.extend([
+                (
+                    "documentation/index.html".to_string(),
+                    documentation::variable_list_html(checked, about).into_bytes(),
+                ),
+                // fmi2Instantiate refuses a resource location whose folder is missing, and importers pass one.
+                (
+                    "resources/README.txt".to_string(),
+                    format!(
+                        "{id} reads no files; this folder is the one its resource location names.\n"
+                    )
+                    .into_bytes(),
+                ),
+            ]),
         }
         let targets: Vec<&str> = self.platforms.iter().map(|p| p.rust_target()).collect();
         let crates = licenses::collect(self.root, fmu.package, &targets)?;
