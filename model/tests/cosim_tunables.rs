@@ -6,12 +6,16 @@ use geartrain::cosim::{
     SolverSettings, Tunables, real_output_slot,
 };
 use geartrain::dynamics::model::dead_zone;
-use geartrain::params::GearTrainParams;
+use geartrain::params::{Coupling, GearTrainParams, Ports};
 use geartrain::tables::{build_tables, build_tables_uncached};
 
 const H: f64 = 1e-4;
 
 fn configuration(overrides: Overrides) -> Configuration {
+    coupled(overrides, Coupling::Prescribed)
+}
+
+fn coupled(overrides: Overrides, coupling: Coupling) -> Configuration {
     Configuration {
         params_file: None,
         excitation: Excitation::Omega,
@@ -20,6 +24,10 @@ fn configuration(overrides: Overrides) -> Configuration {
             rtol: 1e-6,
             atol: 1e-9,
             max_steps: 1_000_000,
+        },
+        ports: Ports {
+            coupling,
+            ..Ports::default()
         },
     }
 }

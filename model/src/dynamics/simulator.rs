@@ -22,7 +22,7 @@ use super::model::{DEFAULT_DIVERGENCE_BOUND, GearTrainModel, Inputs};
 use super::outputs::Outputs;
 use super::static_solution::StaticSolution;
 use crate::params::GearTrainParams;
-use crate::solver::{Advance, DenseStep, DormandPrince, SolverParams, Stats, StepObserver};
+use crate::solver::{Advance, DenseStep, DormandPrince, SolverParams, Stats, StepObserver, System};
 use crate::tables::{TrainTables, build_tables};
 
 /// Relative (to the sample spacing) distance within which a grid time counts as the interval's end point in
@@ -149,15 +149,7 @@ impl<const S: usize> Simulator<S> {
 
     /// Restarts at time `tau` from state `y` (e.g. the static solution, or a warm start from another run).
     pub fn reset(&mut self, tau: f64, y: SVector<f64, S>) -> Result<(), DynamicsError> {
-        if !tau.is_finite() || y.iter().any(|v| !v.is_finite()) {
-            return Err(DynamicsError::Input {
-                name: "state",
-                value: f64::NAN,
-                allowed: "finite τ and y",
-            });
-        }
-        self.solver.reset_state(tau, y);
-        Ok(())
+        reset_checked(&mut self.solver, tau, y)
     }
 
     /// Integrates to exactly `tau_end`.
@@ -172,25 +164,14 @@ impl<const S: usize> Simulator<S> {
         tau_end: f64,
         observer: &mut O,
     ) -> Result<(), DynamicsError> {
-        let bound = self.divergence_bound;
-        let mut diverged: Option<f64> = None;
-        let mut guard = |step: &DenseStep<S>, y: &SVector<f64, S>| {
-            let norm = GearTrainModel::<S>::displacement_norm(y);
-            if norm > bound {
-                diverged = Some(norm);
-                return ControlFlow::Break(());
-            }
-            observer.on_step(step, y)
-        };
-        let outcome = self.solver.advance_to(&self.model, tau_end, &mut guard)?;
-        if let (Advance::Stopped { t }, Some(value)) = (outcome, diverged) {
-            return Err(DynamicsError::Diverged {
-                tau: t,
-                value,
-                bound,
-            });
-        }
-        Ok(())
+        advance_guarded(
+            &mut self.solver,
+            &self.model,
+            tau_end,
+            self.divergence_bound,
+            GearTrainModel::<S>::displacement_norm,
+            observer,
+        )
     }
 
     /// Integrates to exactly `tau_end` and calls `sample(τ_k, y(τ_k))` at every τ_k = origin + k·spacing with
@@ -253,4 +234,51 @@ impl<const S: usize> Simulator<S> {
         self.divergence_bound = state.divergence_bound;
         Ok(())
     }
+}
+
+/// Integrates `system` to exactly `tau_end`, stopping with [`DynamicsError::Diverged`] after the first accepted step
+/// whose `norm` exceeds `bound` (the solver then stays where it stopped).
+pub(crate) fn advance_guarded<const N: usize, Y: System<N>, O: StepObserver<N> + ?Sized>(
+    solver: &mut DormandPrince<N>,
+    system: &Y,
+    tau_end: f64,
+    bound: f64,
+    norm: impl Fn(&SVector<f64, N>) -> f64,
+    observer: &mut O,
+) -> Result<(), DynamicsError> {
+    let mut diverged: Option<f64> = None;
+    let mut guard = |step: &DenseStep<N>, y: &SVector<f64, N>| {
+        let value = norm(y);
+        if value > bound {
+            diverged = Some(value);
+            return ControlFlow::Break(());
+        }
+        observer.on_step(step, y)
+    };
+    let outcome = solver.advance_to(system, tau_end, &mut guard)?;
+    if let (Advance::Stopped { t }, Some(value)) = (outcome, diverged) {
+        return Err(DynamicsError::Diverged {
+            tau: t,
+            value,
+            bound,
+        });
+    }
+    Ok(())
+}
+
+/// Restarts `solver` at `tau` from `y`, both finite.
+pub(crate) fn reset_checked<const N: usize>(
+    solver: &mut DormandPrince<N>,
+    tau: f64,
+    y: SVector<f64, N>,
+) -> Result<(), DynamicsError> {
+    if !tau.is_finite() || y.iter().any(|v| !v.is_finite()) {
+        return Err(DynamicsError::Input {
+            name: "state",
+            value: f64::NAN,
+            allowed: "finite τ and y",
+        });
+    }
+    solver.reset_state(tau, y);
+    Ok(())
 }
