@@ -143,3 +143,40 @@ fn a_rejected_tunable_value_fails_the_step_naming_it_and_keeps_the_state() {
     );
     assert_eq!(fmu.get_real(&[vr("tau")]).unwrap(), time_before);
 }
+
+#[test]
+fn coupled_modes_take_a_tunable_change_at_the_next_step_and_log_it() {
+    // coupling = 2 (speed_torque) and 3 (torque_torque); H is below the port-shaft step limit.
+    for coupling in [2, 3] {
+        let start = |name: &str| {
+            let fmu = Fmu::new(name);
+            assert_eq!(
+                fmu.set_integer(&[vr("coupling")], &[coupling]),
+                fmi2Status::fmi2OK
+            );
+            fmu.initialize();
+            trajectory(&fmu, 0.0, H, 5);
+            fmu
+        };
+        let (reference, fmu) = (start("reference"), start("tuned"));
+        let before = trajectory(&reference, 5.0 * H, H, 1);
+        assert_eq!(
+            fmu.set_real(&[vr("damping_ratio"), vr("backlash.I")], &[0.14, 4e-6]),
+            fmi2Status::fmi2OK
+        );
+        fmu.clear_log();
+        let after = trajectory(&fmu, 5.0 * H, H, 1);
+        assert_ne!(
+            after, before,
+            "coupling {coupling}: the step after the change differs"
+        );
+        assert_eq!(fmu.get_real(&[vr("backlash.I")]).unwrap(), [4e-6]);
+        let log = events(&fmu);
+        assert!(
+            log.iter()
+                .any(|m| m.contains("tunable parameters changed")
+                    && m.contains("damping_ratio = 0.14")),
+            "coupling {coupling}: {log:?}"
+        );
+    }
+}

@@ -1,5 +1,6 @@
 //! The tunable physics parameters of the co-simulation facade: a change between steps takes effect at once, keeps
-//! the physical state continuous, reuses the table rows where it can, and survives a snapshot round trip.
+//! the physical state continuous, reuses the table rows where it can, and survives a snapshot round trip, in every
+//! coupling mode.
 
 use geartrain::cosim::{
     CoSimulation, Configuration, Excitation, FrictionChoice, Inputs, Overrides, Snapshot,
@@ -206,6 +207,141 @@ fn a_changed_state_survives_the_byte_round_trip() {
     let bytes = c.snapshot().to_bytes();
     let mut restored = CoSimulation::from_snapshot(&Snapshot::from_bytes(&bytes).unwrap());
     assert_eq!(restored.tunables(), t);
+    for k in 12..=20 {
+        c.advance_to(k as f64 * H).unwrap();
+        restored.advance_to(k as f64 * H).unwrap();
+    }
+    assert_eq!(
+        c.outputs(),
+        restored.outputs(),
+        "bit-identical continuation"
+    );
+}
+
+/// The paper's operating point in a coupled mode: w_in = 251.3 rad/s (the input speed of Ω_I = 1.5 is irrelevant
+/// there), advanced over `steps` communication steps (H is below the port-shaft step limit).
+fn running_coupled(coupling: Coupling, steps: usize) -> CoSimulation {
+    let inputs = Inputs {
+        shaft_speed: 251.32741228718345,
+        ..paper_inputs()
+    };
+    let mut c = CoSimulation::new(&coupled(Overrides::default(), coupling), &inputs, 0.0).unwrap();
+    assert!(c.max_communication_step().unwrap() > H);
+    for k in 1..=steps {
+        c.advance_to(k as f64 * H).unwrap();
+    }
+    c
+}
+
+const FLANGES: [&str; 6] = [
+    "input_shaft.phi",
+    "input_shaft.w",
+    "input_shaft.tau",
+    "output_shaft.phi",
+    "output_shaft.w",
+    "output_shaft.tau",
+];
+
+#[test]
+fn coupled_modes_take_damping_and_backlash_changes_with_a_continuous_state() {
+    for coupling in [Coupling::SpeedTorque, Coupling::TorqueTorque] {
+        let mut c = running_coupled(coupling, 20);
+        let mut reference = c.clone();
+        let names = ["x_I", "xdot_I", "x_rp2", "Omega_I"];
+        let before: Vec<f64> = names
+            .iter()
+            .chain(&FLANGES)
+            .map(|n| output(&mut c, n))
+            .collect();
+        let u = output(&mut c, "dte_I");
+        let t = Tunables {
+            damping_ratio: 0.14,
+            half_backlash: [4e-6, 5e-6, 2e-6, 2e-6],
+            ..c.tunables()
+        };
+        let change = c.set_tunables(&t).unwrap();
+        assert!(change.changed && !change.rows_rebuilt, "{coupling:?}");
+        // p = b_I changes from 5 to 4 μm and ξ doubles: the displacements, the speeds per unit τ and the shaft
+        // twists are rescaled, so every physical quantity is where it was; only u = x / p grows by 5/4.
+        for (name, b) in names.iter().chain(&FLANGES).zip(&before) {
+            let a = output(&mut c, name);
+            assert!(
+                (a - b).abs() <= 1e-12 * b.abs(),
+                "{coupling:?} {name}: {b} -> {a}"
+            );
+        }
+        assert!(
+            (output(&mut c, "dte_I") / u - 1.25).abs() < 1e-12,
+            "{coupling:?}"
+        );
+        c.advance_to(21.0 * H).unwrap();
+        reference.advance_to(21.0 * H).unwrap();
+        let (a, b) = (output(&mut c, "x_I"), output(&mut reference, "x_I"));
+        assert!(
+            (a - b).abs() > 1e-3 * b.abs(),
+            "{coupling:?}: the change acts ({a} vs {b})"
+        );
+    }
+}
+
+#[test]
+fn coupled_modes_take_transmission_error_and_friction_changes() {
+    for coupling in [Coupling::SpeedTorque, Coupling::TorqueTorque] {
+        let mut c = running_coupled(coupling, 10);
+        let mut reference = c.clone();
+        let t = Tunables {
+            te_amplitude: [0.0; 4],
+            ..c.tunables()
+        };
+        c.set_tunables(&t).unwrap();
+        assert_eq!(c.tunables(), t);
+        // The state (x, ẋ) is kept; the flange angles are not compared: the carrier's angle contains e(t).
+        for name in ["x_I", "xdot_I", "input_shaft.w", "output_shaft.w"] {
+            assert_eq!(
+                output(&mut c, name),
+                output(&mut reference, name),
+                "{coupling:?} {name}"
+            );
+        }
+        c.advance_to(11.0 * H).unwrap();
+        reference.advance_to(11.0 * H).unwrap();
+        let (a, b) = (output(&mut c, "x_I"), output(&mut reference, "x_I"));
+        assert!((a - b).abs() > 1e-3 * b.abs(), "{coupling:?}: {a} vs {b}");
+    }
+    let overrides = Overrides {
+        friction: Some(FrictionChoice::Constant),
+        ..Overrides::default()
+    };
+    let inputs = Inputs {
+        shaft_speed: 251.32741228718345,
+        ..paper_inputs()
+    };
+    let mut c =
+        CoSimulation::new(&coupled(overrides, Coupling::SpeedTorque), &inputs, 0.0).unwrap();
+    c.advance_to(H).unwrap();
+    let t = Tunables {
+        mu_constant: 0.1,
+        ..c.tunables()
+    };
+    assert!(c.set_tunables(&t).unwrap().rows_rebuilt);
+    assert_eq!(output(&mut c, "mu_I"), 0.1);
+    c.advance_to(2.0 * H).unwrap();
+}
+
+#[test]
+fn a_coupled_change_survives_the_byte_round_trip() {
+    let mut c = running_coupled(Coupling::TorqueTorque, 10);
+    let t = Tunables {
+        damping_ratio: 0.05,
+        half_backlash: [6e-6, 5e-6, 2e-6, 3e-6],
+        ..c.tunables()
+    };
+    c.set_tunables(&t).unwrap();
+    c.advance_to(11.0 * H).unwrap();
+    let mut restored =
+        CoSimulation::from_snapshot(&Snapshot::from_bytes(&c.snapshot().to_bytes()).unwrap());
+    assert_eq!(restored.tunables(), t);
+    assert_eq!(restored.ports().coupling, Coupling::TorqueTorque);
     for k in 12..=20 {
         c.advance_to(k as f64 * H).unwrap();
         restored.advance_to(k as f64 * H).unwrap();
