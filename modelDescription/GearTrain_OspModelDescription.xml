@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="utf-8" ?>
 <!-- OSP-IS 1.0 description of the GearTrain FMU: its two angular mechanical ports in the causality of
-     coupling = speed_torque (documentation/index.html, model section 14.4). At the input flange the neighbour (a speed-controlled motor) sets
+     coupling = speed_torque (model documentation §14.4, in documentation/index.html). At the input flange the neighbour (a speed-controlled motor) sets
      the angular velocity w_in and reads the reaction torque input_shaft.tau; at the output flange the neighbour (the
      load) sets the torque T_out and reads the angular velocity output_shaft.w. Power into the gearbox at the input
      and out of it at the output is positive. -->

@@ -196,23 +196,23 @@
       <Integer min="1" start="1000000"/>
     </ScalarVariable>
     <ScalarVariable name="coupling" valueReference="5" causality="parameter" variability="fixed"
-      description="How the gearbox is bonded to its neighbours (documentation/index.html, model section 14.1): 1 = prescribed (the paper's model: Omega or w_in, T_in, T_out), 2 = speed_torque (input flange takes w_in and returns the reaction torque, output flange takes T_out and returns speed and angle), 3 = torque_torque (both flanges take torques T_in, T_out; w_in is the start speed). An Integer, not an Enumeration, so that libcosim can set it">
+      description="How the gearbox is bonded to its neighbours (model documentation §14.1, in documentation/index.html): 1 = prescribed (the paper's model: Omega or w_in, T_in, T_out), 2 = speed_torque (input flange takes w_in and returns the reaction torque, output flange takes T_out and returns speed and angle), 3 = torque_torque (both flanges take torques T_in, T_out; w_in is the start speed). An Integer, not an Enumeration, so that libcosim can set it">
       <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="input_shaft.stiffness" valueReference="113" causality="parameter" variability="fixed"
-      description="Torsional stiffness of the input port shaft between the input flange and I1, &gt; 0 (default: Table 1 I1 shaft, solid steel, r = 5 mm, L = 0.1 m; documentation/index.html, model section 14.3)">
+      description="Torsional stiffness of the input port shaft between the input flange and I1, &gt; 0 (default: Table 1 I1 shaft, solid steel, r = 5 mm, L = 0.1 m; model documentation §14.3)">
       <Real declaredType="RotationalStiffness" unit="N.m/rad" start="777.846257980165"/>
     </ScalarVariable>
     <ScalarVariable name="input_shaft.damping" valueReference="114" causality="parameter" variability="fixed"
-      description="Torsional damping of the input port shaft, &gt; 0 (default 2 zeta sqrt(k J_f), zeta = 0.07; documentation/index.html, model section 14.3)">
+      description="Torsional damping of the input port shaft, &gt; 0 (default 2 zeta sqrt(k J_f), zeta = 0.07; model documentation §14.3)">
       <Real declaredType="RotationalDamping" unit="N.m.s/rad" start="0.0024237883672831445"/>
     </ScalarVariable>
     <ScalarVariable name="output_shaft.stiffness" valueReference="115" causality="parameter" variability="fixed"
-      description="Torsional stiffness of the output port shaft between the carrier and the output flange, &gt; 0 (default: solid steel, r = 15 mm assumed, L = 0.1 m; documentation/index.html, model section 14.3)">
+      description="Torsional stiffness of the output port shaft between the carrier and the output flange, &gt; 0 (default: solid steel, r = 15 mm assumed, L = 0.1 m; model documentation §14.3)">
       <Real declaredType="RotationalStiffness" unit="N.m/rad" start="63005.54689639336"/>
     </ScalarVariable>
     <ScalarVariable name="output_shaft.damping" valueReference="116" causality="parameter" variability="fixed"
-      description="Torsional damping of the output port shaft, &gt; 0 (default 2 zeta sqrt(k J_f), zeta = 0.07; documentation/index.html, model section 14.3)">
+      description="Torsional damping of the output port shaft, &gt; 0 (default 2 zeta sqrt(k J_f), zeta = 0.07; model documentation §14.3)">
       <Real declaredType="RotationalDamping" unit="N.m.s/rad" start="0.1963268577499347"/>
     </ScalarVariable>
     <ScalarVariable name="x_I" valueReference="1000" causality="output" variability="continuous"

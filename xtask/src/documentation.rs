@@ -385,7 +385,19 @@ pub fn index_html(d: &CheckedDescription, keys: &[Key], model_doc: &ModelDoc) ->
          <code>sp4</code> (sun&ndash;planet n), <code>rp1</code>&hellip;<code>rp4</code> (ring&ndash;planet n). \
          Angular accelerations <code>alpha.*</code> are positive in the direction the input drives each body.</li>\n\
          <li>Temperatures: <code>T_flash_j</code> is a rise [K]; <code>T_contact_j</code> an absolute temperature \
-         [K] (display unit degC).</li>\n</ul>\n<p>Inputs:</p>\n<table>\n",
+         [K] (display unit degC).</li>\n\
+         <li>Flanges, in every coupling mode: <code>input_shaft.phi</code>, <code>input_shaft.w</code>, \
+         <code>input_shaft.tau</code> at the input flange and <code>output_shaft.phi</code>, \
+         <code>output_shaft.w</code>, <code>output_shaft.tau</code> at the output flange. Power into the gearbox at \
+         the input (tau w) and out of it at the output (tau w) is positive. In <code>prescribed</code> they are the \
+         nominal kinematics and the mesh reaction torques. In <code>speed_torque</code> the input flange takes \
+         <code>w_in</code> and returns <code>input_shaft.tau</code>, the output flange takes <code>T_out</code> and \
+         returns <code>output_shaft.w</code> and <code>output_shaft.phi</code>; <code>input_shaft.w</code> and \
+         <code>input_shaft.tau</code> follow a newly set <code>w_in</code> at once, the only direct feedthrough \
+         (declared in the model structure). In <code>torque_torque</code> both flanges take torques \
+         (<code>T_in</code>, <code>T_out</code>) and <code>w_in</code> is only the start speed. \
+         <code>GearTrain_OspModelDescription.xml</code> declares the two OSP angular mechanical ports of \
+         <code>speed_torque</code> (<a href=\"#model-14.4\">&sect;14.4</a>).</li>\n</ul>\n<p>Inputs:</p>\n<table>\n",
     );
     h.push_str(VARIABLE_HEADER);
     for v in d.variables.iter().filter(|v| v.causality == "input") {
@@ -395,7 +407,8 @@ pub fn index_html(d: &CheckedDescription, keys: &[Key], model_doc: &ModelDoc) ->
         enumeration or Boolean parameters:</p>\n<ul>\n");
     for v in d.variables.iter().filter(|v| {
         v.causality == "parameter"
-            && matches!(v.base_type, BaseType::Enumeration | BaseType::Boolean)
+            && (matches!(v.base_type, BaseType::Enumeration | BaseType::Boolean)
+                || v.name == "coupling")
     }) {
         h.push_str(&format!(
             "<li><code>{}</code> ({}, default {}): {}",
@@ -426,7 +439,11 @@ pub fn index_html(d: &CheckedDescription, keys: &[Key], model_doc: &ModelDoc) ->
          change takes effect at the next <code>fmi2DoStep</code> and is logged (category <code>logEvents</code>). \
          The damping ratio, the backlash and the transmission-error amplitudes keep the mesh tables; \
          <code>friction.mu_constant</code> rebuilds their friction and flash-temperature rows. A change of \
-         <code>crack.length</code> or <code>crack.angle</code> rebuilds the mesh tables.</p>\n",
+         <code>crack.length</code> or <code>crack.angle</code> rebuilds the mesh tables. All of this holds in \
+         every coupling mode: the physical state (displacements, speeds, shaft twists) carries over. In \
+         <code>speed_torque</code> and <code>torque_torque</code> a communication step may span at most a tenth of \
+         the period of the faster port-shaft mode; a longer step returns fmi2Discard naming the limit \
+         (<a href=\"#model-14.7\">&sect;14.7</a>).</p>\n",
     );
     h.push_str(&format!(
         "<h2 id=\"example\">FMPy example</h2>\n<pre><code>{}</code></pre>\n",
@@ -456,7 +473,11 @@ pub fn index_html(d: &CheckedDescription, keys: &[Key], model_doc: &ModelDoc) ->
     }
     h.push_str("</table>\n");
     push_enumerations(&mut h, d, link);
-    h.push_str("<h2 id=\"model-documentation\">Model documentation</h2>\n");
+    h.push_str(
+        "<h2 id=\"model-documentation\">Model documentation</h2>\n<p>The model as implemented, rendered from \
+         the GearTrain source repository. Where it names source files (<code>model/src/&hellip;</code>, \
+         <code>tests/&hellip;</code>), those belong to the repository and are not part of this FMU.</p>\n",
+    );
     h.push_str(&model_doc.html);
     h.push_str("</body>\n</html>\n");
     h
