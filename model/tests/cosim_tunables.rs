@@ -3,8 +3,8 @@
 //! coupling mode.
 
 use geartrain::cosim::{
-    CoSimulation, Configuration, Excitation, FrictionChoice, Inputs, Overrides, Snapshot,
-    SolverSettings, Tunables, real_output_slot,
+    CoSimulation, Configuration, Excitation, FrictionChoice, GLOBAL_OUTPUTS, Inputs, Overrides,
+    Snapshot, SolverSettings, Tunables, real_output_slot,
 };
 use geartrain::dynamics::model::dead_zone;
 use geartrain::params::{Coupling, GearTrainParams, Ports};
@@ -204,9 +204,14 @@ fn a_changed_state_survives_the_byte_round_trip() {
     };
     c.set_tunables(&t).unwrap();
     c.advance_to(11.0 * H).unwrap();
+    let restored = continue_after_round_trip(&mut c);
+    assert_eq!(restored.tunables(), t);
+}
+
+/// `c` and its copy through the byte form, both advanced from step 11 to 20: they continue bit for bit.
+fn continue_after_round_trip(c: &mut CoSimulation) -> CoSimulation {
     let bytes = c.snapshot().to_bytes();
     let mut restored = CoSimulation::from_snapshot(&Snapshot::from_bytes(&bytes).unwrap());
-    assert_eq!(restored.tunables(), t);
     for k in 12..=20 {
         c.advance_to(k as f64 * H).unwrap();
         restored.advance_to(k as f64 * H).unwrap();
@@ -216,6 +221,7 @@ fn a_changed_state_survives_the_byte_round_trip() {
         restored.outputs(),
         "bit-identical continuation"
     );
+    restored
 }
 
 /// The paper's operating point in a coupled mode: w_in = 251.3 rad/s (the input speed of Ω_I = 1.5 is irrelevant
@@ -233,14 +239,13 @@ fn running_coupled(coupling: Coupling, steps: usize) -> CoSimulation {
     c
 }
 
-const FLANGES: [&str; 6] = [
-    "input_shaft.phi",
-    "input_shaft.w",
-    "input_shaft.tau",
-    "output_shaft.phi",
-    "output_shaft.w",
-    "output_shaft.tau",
-];
+/// The flange outputs (`input_shaft.*`, `output_shaft.*`).
+fn flanges() -> Vec<&'static str> {
+    GLOBAL_OUTPUTS
+        .into_iter()
+        .filter(|n| n.contains("_shaft."))
+        .collect()
+}
 
 #[test]
 fn coupled_modes_take_damping_and_backlash_changes_with_a_continuous_state() {
@@ -250,7 +255,7 @@ fn coupled_modes_take_damping_and_backlash_changes_with_a_continuous_state() {
         let names = ["x_I", "xdot_I", "x_rp2", "Omega_I"];
         let before: Vec<f64> = names
             .iter()
-            .chain(&FLANGES)
+            .chain(&flanges())
             .map(|n| output(&mut c, n))
             .collect();
         let u = output(&mut c, "dte_I");
@@ -263,7 +268,7 @@ fn coupled_modes_take_damping_and_backlash_changes_with_a_continuous_state() {
         assert!(change.changed && !change.rows_rebuilt, "{coupling:?}");
         // p = b_I changes from 5 to 4 μm and ξ doubles: the displacements, the speeds per unit τ and the shaft
         // twists are rescaled, so every physical quantity is where it was; only u = x / p grows by 5/4.
-        for (name, b) in names.iter().chain(&FLANGES).zip(&before) {
+        for (name, b) in names.iter().chain(&flanges()).zip(&before) {
             let a = output(&mut c, name);
             assert!(
                 (a - b).abs() <= 1e-12 * b.abs(),
@@ -338,17 +343,7 @@ fn a_coupled_change_survives_the_byte_round_trip() {
     };
     c.set_tunables(&t).unwrap();
     c.advance_to(11.0 * H).unwrap();
-    let mut restored =
-        CoSimulation::from_snapshot(&Snapshot::from_bytes(&c.snapshot().to_bytes()).unwrap());
+    let restored = continue_after_round_trip(&mut c);
     assert_eq!(restored.tunables(), t);
     assert_eq!(restored.ports().coupling, Coupling::TorqueTorque);
-    for k in 12..=20 {
-        c.advance_to(k as f64 * H).unwrap();
-        restored.advance_to(k as f64 * H).unwrap();
-    }
-    assert_eq!(
-        c.outputs(),
-        restored.outputs(),
-        "bit-identical continuation"
-    );
 }
