@@ -91,10 +91,7 @@ fn instantiate_captures_errors() {
     // A percent-encoded location of an existing folder is fine.
     let dir = std::env::temp_dir().join(format!("geartrain lifecycle {}", std::process::id()));
     std::fs::create_dir_all(dir.join("resources")).unwrap();
-    let uri = format!(
-        "file://{}/resources",
-        dir.display().to_string().replace(' ', "%20")
-    );
+    let uri = fmi2_support::file_uri(&dir.join("resources"));
     assert!(Fmu::try_new("a", GUID, 1, Some(&uri)).is_ok());
     // A location whose folder is missing (an archive extracted without resources/) → NULL, saying which folder.
     std::fs::remove_dir(dir.join("resources")).unwrap();

@@ -19,7 +19,7 @@ fn with_file(test: &str, contents: &str) -> (Fmu, PathBuf) {
     let resources = dir.join("resources");
     std::fs::create_dir_all(&resources).unwrap();
     std::fs::write(resources.join("case.toml"), contents).unwrap();
-    let uri = format!("file://{}", resources.display());
+    let uri = fmi2_support::file_uri(&resources);
     let fmu = Fmu::try_new(test, GUID, 1, Some(&uri)).expect("instantiated");
     let name = CString::new("case.toml").unwrap();
     let vrs = [vr("params_file")];

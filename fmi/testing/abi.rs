@@ -12,6 +12,18 @@ use fmi::sys::*;
 use std::ffi::{CStr, CString, c_char, c_void};
 use std::sync::Mutex;
 
+/// The `file:` URI of the folder `path` as an importer passes it: forward slashes, spaces and `%` percent-encoded,
+/// and on Windows the drive after a third slash (`file:///C:/dir`).
+pub fn file_uri(path: &std::path::Path) -> String {
+    let text = path.display().to_string().replace('\\', "/");
+    let encoded = text.replace('%', "%25").replace(' ', "%20");
+    if encoded.starts_with('/') {
+        format!("file://{encoded}")
+    } else {
+        format!("file:///{encoded}")
+    }
+}
+
 /// One message the FMU logged.
 #[derive(Debug, Clone)]
 pub struct LogLine {
