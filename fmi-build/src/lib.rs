@@ -139,6 +139,19 @@ pub struct SimpleType {
     pub name: String,
     #[serde(rename = "Enumeration", default)]
     pub enumeration: Option<EnumerationType>,
+    #[serde(rename = "Real", default)]
+    pub real: Option<RealType>,
+}
+
+/// `<SimpleType><Real quantity unit displayUnit/></SimpleType>`: a physical quantity with its unit.
+#[derive(Debug, Deserialize)]
+pub struct RealType {
+    #[serde(rename = "@quantity", default)]
+    pub quantity: Option<String>,
+    #[serde(rename = "@unit", default)]
+    pub unit: Option<String>,
+    #[serde(rename = "@displayUnit", default)]
+    pub display_unit: Option<String>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -422,8 +435,9 @@ pub fn check(md: &ModelDescription) -> Result<CheckedDescription, Vec<String>> {
     check_default_experiment(md, &mut errors);
     let units = declared_units(md, &mut errors);
     let enumerations = declared_enumerations(md, &mut errors);
+    let real_types = declared_real_types(md, &units, &mut errors);
     let log_categories = declared_log_categories(md, &mut errors);
-    let variables = check_variables(md, &units, &enumerations, &mut errors);
+    let variables = check_variables(md, &units, &enumerations, &real_types, &mut errors);
     check_model_structure(md, &variables, &mut errors);
 
     if !errors.is_empty() {
@@ -548,10 +562,12 @@ fn declared_enumerations<'a>(
     };
     for st in md.type_definitions.iter().flat_map(|t| &t.simple_types) {
         let Some(e) = &st.enumeration else {
-            errors.push(format!(
-                "<SimpleType name=\"{}\">: only Enumeration types are supported by the generator",
-                st.name
-            ));
+            if st.real.is_none() {
+                errors.push(format!(
+                    "<SimpleType name=\"{}\">: only Enumeration and Real types are supported by the generator",
+                    st.name
+                ));
+            }
             continue;
         };
         let mut values = BTreeSet::new();
@@ -584,6 +600,48 @@ fn declared_enumerations<'a>(
     enumerations
 }
 
+/// Real type name → its `<Real>` element, from `<TypeDefinitions>`.
+type RealTypes<'a> = BTreeMap<&'a str, &'a RealType>;
+
+/// The Real types of `<TypeDefinitions>`: each has a quantity and a declared unit, and its display unit is declared
+/// under that unit.
+fn declared_real_types<'a>(
+    md: &'a ModelDescription,
+    units: &Units<'_>,
+    errors: &mut Vec<String>,
+) -> RealTypes<'a> {
+    let mut real_types = RealTypes::new();
+    for st in md.type_definitions.iter().flat_map(|t| &t.simple_types) {
+        let Some(real) = &st.real else {
+            continue;
+        };
+        match (&real.unit, &real.quantity) {
+            (Some(unit), Some(_)) => match units.get(unit.as_str()) {
+                None => errors.push(format!(
+                    "<SimpleType name=\"{}\">: unit \"{unit}\" is not declared in <UnitDefinitions>",
+                    st.name
+                )),
+                Some(displays) => {
+                    if let Some(d) = &real.display_unit
+                        && !displays.contains(d.as_str())
+                    {
+                        errors.push(format!(
+                            "<SimpleType name=\"{}\">: displayUnit \"{d}\" is not declared under unit \"{unit}\"",
+                            st.name
+                        ));
+                    }
+                }
+            },
+            _ => errors.push(format!(
+                "<SimpleType name=\"{}\">: a Real type needs a quantity and a unit",
+                st.name
+            )),
+        }
+        real_types.insert(st.name.as_str(), real);
+    }
+    real_types
+}
+
 /// The `<LogCategories>` names (at least one).
 fn declared_log_categories(md: &ModelDescription, errors: &mut Vec<String>) -> Vec<String> {
     let log_categories: Vec<String> = md
@@ -611,6 +669,7 @@ fn check_variables(
     md: &ModelDescription,
     units: &Units<'_>,
     enumerations: &Enumerations<'_>,
+    real_types: &RealTypes<'_>,
     errors: &mut Vec<String>,
 ) -> Vec<CheckedVariable> {
     let mut claimed = Claimed::default();
@@ -619,7 +678,8 @@ fn check_variables(
         let index = i + 1;
         let name = v.name.as_str();
         let mut problems = Vec::new();
-        let checked = check_variable(v, index, &mut claimed, units, enumerations, &mut problems);
+        let types = (units, enumerations, real_types);
+        let checked = check_variable(v, index, &mut claimed, types, &mut problems);
         errors.extend(
             problems
                 .into_iter()
@@ -636,8 +696,7 @@ fn check_variable<'a>(
     v: &'a ScalarVariable,
     index: usize,
     claimed: &mut Claimed<'a>,
-    units: &Units<'_>,
-    enumerations: &Enumerations<'_>,
+    (units, enumerations, real_types): (&Units<'_>, &Enumerations<'_>, &RealTypes<'_>),
     problems: &mut Vec<String>,
 ) -> Option<CheckedVariable> {
     check_name(&v.name, claimed, problems);
@@ -646,6 +705,7 @@ fn check_variable<'a>(
     let (causality, variability) = causality_and_variability(v, base_type, problems)?;
     let initial = resolve_initial(v, &causality, &variability, problems)?;
     check_start_presence(&attributes, &causality, initial.as_deref(), problems);
+    let attributes = inherit_real_type(attributes, base_type, real_types, problems);
     check_unit(&attributes, base_type, units, problems);
     check_enumeration_type(&attributes, base_type, enumerations, problems);
     check_bounds(&attributes, base_type, problems);
@@ -808,6 +868,39 @@ fn check_start_presence(
     }
 }
 
+/// A Real with a declaredType names a Real type, has no unit other than the type's, and inherits its unit and
+/// display unit when it gives none.
+fn inherit_real_type(
+    mut attributes: TypeAttributes,
+    base_type: BaseType,
+    real_types: &RealTypes<'_>,
+    problems: &mut Vec<String>,
+) -> TypeAttributes {
+    let Some(t) = attributes
+        .declared_type
+        .as_deref()
+        .filter(|_| base_type == BaseType::Real)
+    else {
+        return attributes;
+    };
+    match real_types.get(t) {
+        None => problems.push(format!("declaredType \"{t}\" is not a Real <SimpleType>")),
+        Some(real) => match (&attributes.unit, &real.unit) {
+            (Some(own), Some(typed)) if own != typed => problems.push(format!(
+                "unit \"{own}\" differs from the unit \"{typed}\" of its declaredType \"{t}\""
+            )),
+            (None, Some(typed)) => {
+                attributes.unit = Some(typed.clone());
+                if attributes.display_unit.is_none() {
+                    attributes.display_unit = real.display_unit.clone();
+                }
+            }
+            _ => {}
+        },
+    }
+    attributes
+}
+
 /// A declared unit (every Real has one) and a display unit declared under it.
 fn check_unit(
     attributes: &TypeAttributes,
@@ -837,8 +930,8 @@ fn check_unit(
     }
 }
 
-/// An Enumeration names its enumeration type and starts at one of its items; no other variable has a
-/// declaredType.
+/// An Enumeration names its enumeration type and starts at one of its items; no variable but an Enumeration or a
+/// Real has a declaredType.
 fn check_enumeration_type(
     attributes: &TypeAttributes,
     base_type: BaseType,
@@ -863,9 +956,11 @@ fn check_enumeration_type(
                 }
             }
         }
-    } else if let Some(t) = &attributes.declared_type {
+    } else if let Some(t) = &attributes.declared_type
+        && base_type != BaseType::Real
+    {
         problems.push(format!(
-            "declaredType \"{t}\" is only supported on Enumeration variables"
+            "declaredType \"{t}\" is only supported on Enumeration and Real variables"
         ));
     }
 }

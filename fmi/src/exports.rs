@@ -14,7 +14,7 @@ use crate::description::Kind;
 use crate::instance::{Call, ModelInstance, SavedState};
 use crate::logger::Logger;
 use crate::model::Model;
-use crate::resources::resource_directory;
+use crate::resources::existing_resource_directory;
 use crate::state::{deserialize, serialize};
 use crate::status::{Fmi2Error, Fmi2Res, Fmi2Result};
 use crate::sys::*;
@@ -72,7 +72,8 @@ pub unsafe fn set_debug_logging<M: Model>(
 }
 
 /// `fmi2Instantiate`: returns a new instance (a `Box`, released by `fmi2FreeInstance`), or NULL after logging why:
-/// NULL name/GUID/callbacks, a GUID that is not this model's, `fmi2ModelExchange`, a bad resource location.
+/// NULL name/GUID/callbacks, a GUID that is not this model's, `fmi2ModelExchange`, a bad resource location or one
+/// whose folder does not exist.
 /// All strings are copied.
 pub unsafe fn instantiate<M: Model>(
     instance_name: fmi2String,
@@ -135,7 +136,7 @@ pub unsafe fn instantiate<M: Model>(
             Err(ArgumentError::Null) => None,
             Err(e) => return fail(format!("fmuResourceLocation {e}")),
         };
-        let resources = match resource_directory(location.as_deref()) {
+        let resources = match existing_resource_directory(location.as_deref()) {
             Ok(dir) => dir,
             Err(message) => return fail(message),
         };
