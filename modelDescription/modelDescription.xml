@@ -83,9 +83,9 @@
     </SimpleType>
     <SimpleType name="ThermalMode">
       <Enumeration>
-        <Item name="M1" value="1" description="Thermal deformation mode M1: the temperature change is the flash temperature"/>
-        <Item name="M2" value="2" description="Mode M2: the contact temperature minus the initial surface temperature"/>
-        <Item name="M3" value="3" description="Mode M3: as M2 plus the base-circle deformation"/>
+        <Item name="m1" value="1" description="Thermal deformation mode M1: the temperature change is the flash temperature"/>
+        <Item name="m2" value="2" description="Mode M2: the contact temperature minus the initial surface temperature"/>
+        <Item name="m3" value="3" description="Mode M3: as M2 plus the base-circle deformation"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>

@@ -171,6 +171,47 @@ fn output_units_of_the_xml_and_of_the_facade_are_the_same() {
     assert_eq!(checked, cosim::N_REAL_OUTPUTS);
 }
 
+/// The enumeration items of the switches are the serde names of the model's enums (what a parameter file and the
+/// command line say), and every code converts back to itself: the conversions are generated from the XML and
+/// match the enums exhaustively, so an item or a variant added on one side only does not compile.
+#[test]
+fn switch_items_are_the_names_of_the_model_enums() {
+    use geartrain_fmu::fmi2::description::*;
+    let items = |type_name: &str| -> Vec<(i32, String)> {
+        let md = checked();
+        let (_, items) = md
+            .enumerations
+            .iter()
+            .find(|(t, _)| t == type_name)
+            .unwrap_or_else(|| panic!("{type_name} is declared"))
+            .clone();
+        items
+            .into_iter()
+            .map(|(name, code, _)| (code, name))
+            .collect()
+    };
+    let thermal = items("ThermalMode");
+    assert_eq!(
+        thermal.len(),
+        3,
+        "every flash mode, no `off` (that is `flash`)"
+    );
+    for (code, name) in thermal {
+        let mode = thermal_mode_from_code(code).expect("an item");
+        assert_eq!(mode.name(), name);
+        assert_eq!(thermal_mode_code(mode), Some(code));
+    }
+    assert_eq!(thermal_mode_code(geartrain::params::ThermalMode::Off), None);
+    let friction = items("FrictionModel");
+    assert_eq!(friction.len(), geartrain::params::FrictionLaw::ALL.len());
+    for (code, name) in friction {
+        let law = friction_model_from_code(code).expect("an item");
+        assert_eq!(law.name(), name);
+        assert_eq!(friction_model_code(law), Some(code));
+    }
+    assert_eq!(thermal_mode_from_code(4), None);
+}
+
 /// A value different from the current one, inside the variable's range.
 fn changed(v: &generated::VariableInfo, current: &Value) -> Value {
     match current {

@@ -19,7 +19,7 @@ use crate::dynamics::{
     PortSimulatorState, Simulator, SimulatorState,
 };
 use crate::params::{
-    Coupling, Crack, FrictionModel, GearTrainParams, ParamError, Ports, ThermalMode,
+    Coupling, Crack, FrictionLaw, FrictionModel, GearTrainParams, ParamError, Ports, ThermalMode,
 };
 use crate::solver::SolverParams;
 use crate::tables::{TrainTables, build_tables};
@@ -188,29 +188,16 @@ pub enum Excitation {
     ShaftSpeed,
 }
 
-/// Thermal profile-deformation mode when flash temperature is on (MODEL.md §4.5).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum ThermalChoice {
-    M1,
-    M2,
-    M3,
-}
-
-/// Friction model (MODEL.md §4.4).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum FrictionChoice {
-    BenedictKelley,
-    Constant,
-    Off,
-}
-
 /// Parameter values that override the base parameter set; `None` keeps the base (file or paper) value.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Overrides {
+    /// Flash temperature on or off (off: [`ThermalMode::Off`]).
     pub flash: Option<bool>,
-    pub thermal_mode: Option<ThermalChoice>,
-    pub friction: Option<FrictionChoice>,
-    /// Friction coefficient used with [`FrictionChoice::Constant`] [-].
+    /// The thermal mode when flash temperature is on (MODEL.md §4.5).
+    pub thermal_mode: Option<ThermalMode>,
+    /// The friction law (MODEL.md §4.4).
+    pub friction: Option<FrictionLaw>,
+    /// Friction coefficient used with [`FrictionLaw::Constant`] [-].
     pub mu_constant: Option<f64>,
     /// Damping ratio ξ [-].
     pub damping_ratio: Option<f64>,
@@ -269,8 +256,9 @@ pub struct Configuration {
 #[derive(Debug, Clone, PartialEq)]
 pub struct EffectiveParameters {
     pub flash: bool,
-    pub thermal_mode: ThermalChoice,
-    pub friction: FrictionChoice,
+    /// The thermal mode with flash temperature on (the default M1 when flash is off).
+    pub thermal_mode: ThermalMode,
+    pub friction: FrictionLaw,
     pub mu_constant: f64,
     pub damping_ratio: f64,
     pub half_backlash: [f64; 4],
@@ -401,34 +389,15 @@ fn base_parameters(configuration: &Configuration) -> Result<GearTrainParams, CoS
         None => GearTrainParams::default(),
     };
     let o = &configuration.overrides;
-    match o.flash {
-        Some(false) => p.options.thermal_mode = ThermalMode::Off,
-        Some(true) | None => {
-            let flash_on = o.flash == Some(true) || p.options.thermal_mode != ThermalMode::Off;
-            if flash_on {
-                p.options.thermal_mode = match (o.thermal_mode, p.options.thermal_mode) {
-                    (Some(ThermalChoice::M1), _) => ThermalMode::M1,
-                    (Some(ThermalChoice::M2), _) => ThermalMode::M2,
-                    (Some(ThermalChoice::M3), _) => ThermalMode::M3,
-                    (None, ThermalMode::Off) => ThermalMode::M1,
-                    (None, mode) => mode,
-                };
-            }
-        }
-    }
-    let base_mu = match p.options.friction {
-        FrictionModel::Constant(mu) => mu,
-        _ => DEFAULT_MU_CONSTANT,
-    };
-    let mu = o.mu_constant.unwrap_or(base_mu);
-    p.options.friction = match (o.friction, p.options.friction) {
-        (Some(FrictionChoice::BenedictKelley), _) => FrictionModel::BenedictKelley,
-        (Some(FrictionChoice::Constant), _) | (None, FrictionModel::Constant(_)) => {
-            FrictionModel::Constant(mu)
-        }
-        (Some(FrictionChoice::Off), _) => FrictionModel::Off,
-        (None, model) => model,
-    };
+    let base = p.options.clone();
+    let flash = o.flash.unwrap_or(base.thermal_mode != ThermalMode::Off);
+    p.options.thermal_mode = o
+        .thermal_mode
+        .unwrap_or(base.thermal_mode)
+        .with_flash(flash);
+    let base_mu = base.friction.constant_mu().unwrap_or(DEFAULT_MU_CONSTANT);
+    let law = o.friction.unwrap_or(base.friction.law());
+    p.options.friction = law.with_mu(o.mu_constant.unwrap_or(base_mu));
     if let Some(xi) = o.damping_ratio {
         p.operating.damping_ratio = xi;
     }
@@ -444,22 +413,13 @@ fn base_parameters(configuration: &Configuration) -> Result<GearTrainParams, CoS
 }
 
 fn effective_parameters(p: &GearTrainParams, ports: Ports) -> EffectiveParameters {
-    let (flash, thermal_mode) = match p.options.thermal_mode {
-        ThermalMode::Off => (false, ThermalChoice::M1),
-        ThermalMode::M1 => (true, ThermalChoice::M1),
-        ThermalMode::M2 => (true, ThermalChoice::M2),
-        ThermalMode::M3 => (true, ThermalChoice::M3),
-    };
-    let (friction, mu_constant) = match p.options.friction {
-        FrictionModel::BenedictKelley => (FrictionChoice::BenedictKelley, DEFAULT_MU_CONSTANT),
-        FrictionModel::Constant(mu) => (FrictionChoice::Constant, mu),
-        FrictionModel::Off => (FrictionChoice::Off, DEFAULT_MU_CONSTANT),
-    };
+    let mode = p.options.thermal_mode;
+    let friction = p.options.friction;
     EffectiveParameters {
-        flash,
-        thermal_mode,
-        friction,
-        mu_constant,
+        flash: mode != ThermalMode::Off,
+        thermal_mode: mode.with_flash(true),
+        friction: friction.law(),
+        mu_constant: friction.constant_mu().unwrap_or(DEFAULT_MU_CONSTANT),
         damping_ratio: p.operating.damping_ratio,
         half_backlash: p.operating.half_backlash,
         te_amplitude: p.operating.te_amplitude,

@@ -3,11 +3,11 @@
 //! coupling mode.
 
 use geartrain::cosim::{
-    CoSimulation, Configuration, Excitation, FrictionChoice, GLOBAL_OUTPUTS, Inputs, Overrides,
-    Snapshot, SolverSettings, Tunables, real_output_slot,
+    CoSimulation, Configuration, Excitation, GLOBAL_OUTPUTS, Inputs, Overrides, Snapshot,
+    SolverSettings, Tunables, real_output_slot,
 };
 use geartrain::dynamics::model::dead_zone;
-use geartrain::params::{Coupling, GearTrainParams, Ports};
+use geartrain::params::{Coupling, FrictionLaw, GearTrainParams, Ports};
 use geartrain::tables::{build_tables, build_tables_uncached};
 #[path = "common/valid.rs"]
 mod valid_params;
@@ -158,7 +158,7 @@ fn a_transmission_error_change_takes_effect_at_the_next_step() {
 #[test]
 fn a_constant_friction_change_rebuilds_the_rows() {
     let overrides = Overrides {
-        friction: Some(FrictionChoice::Constant),
+        friction: Some(FrictionLaw::Constant),
         ..Overrides::default()
     };
     let mut c = running(overrides, 10);
@@ -319,7 +319,7 @@ fn coupled_modes_take_transmission_error_and_friction_changes() {
         assert!((a - b).abs() > 1e-3 * b.abs(), "{coupling:?}: {a} vs {b}");
     }
     let overrides = Overrides {
-        friction: Some(FrictionChoice::Constant),
+        friction: Some(FrictionLaw::Constant),
         ..Overrides::default()
     };
     let inputs = Inputs {

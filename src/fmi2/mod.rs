@@ -1,5 +1,6 @@
 //! GearTrain's FMI 2.0 Co-Simulation ABI on the generic layer of the `fmi` crate: the only module that touches FMI
-//! types. It calls only [`geartrain::cosim`]; no physics type appears in the layer.
+//! types. It calls only [`geartrain::cosim`] and names the switch enums of [`geartrain::params`] (the conversions
+//! generated from the enumeration types); no other physics type appears in the layer.
 //!
 //! ```text
 //! importer ──► exports.rs   fmi::export_fmi2!(GearTrainSlave)   the 34 fmi2* symbols (trampolines)

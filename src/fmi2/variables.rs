@@ -5,8 +5,7 @@
 use super::description::*;
 use super::slave::GearTrainSlave;
 use geartrain::cosim::{
-    self, Configuration, EffectiveParameters, Excitation, FrictionChoice, Inputs, Outputs,
-    Overrides, SolverSettings, ThermalChoice, Tunables,
+    self, Configuration, EffectiveParameters, Inputs, Outputs, Overrides, SolverSettings, Tunables,
 };
 use geartrain::params::{Coupling, Ports};
 use std::path::{Path, PathBuf};
@@ -144,35 +143,25 @@ impl GearTrainValues for VariableStore {
                 })
             }
         };
-        let excitation = match self.integer(VR_EXCITATION_INPUT) {
-            EXCITATION_INPUT_OMEGA => Excitation::Omega,
-            EXCITATION_INPUT_SHAFT_SPEED => Excitation::ShaftSpeed,
-            other => {
-                return Err(format!(
-                    "excitation_input = {other} is not an item of ExcitationInput (1, 2)"
-                ));
-            }
-        };
-        let thermal = match self.integer(VR_THERMAL_MODE) {
-            THERMAL_MODE_M1 => ThermalChoice::M1,
-            THERMAL_MODE_M2 => ThermalChoice::M2,
-            THERMAL_MODE_M3 => ThermalChoice::M3,
-            other => {
-                return Err(format!(
-                    "thermal_mode = {other} is not an item of ThermalMode (1, 2, 3)"
-                ));
-            }
-        };
-        let friction = match self.integer(VR_FRICTION_MODEL) {
-            FRICTION_MODEL_BENEDICT_KELLEY => FrictionChoice::BenedictKelley,
-            FRICTION_MODEL_CONSTANT => FrictionChoice::Constant,
-            FRICTION_MODEL_OFF => FrictionChoice::Off,
-            other => {
-                return Err(format!(
-                    "friction_model = {other} is not an item of FrictionModel (1, 2, 3)"
-                ));
-            }
-        };
+        let excitation = enumeration_item(
+            self.integer(VR_EXCITATION_INPUT),
+            excitation_input_from_code,
+            (
+                "excitation_input",
+                "ExcitationInput",
+                EXCITATION_INPUT_CODES,
+            ),
+        )?;
+        let thermal = enumeration_item(
+            self.integer(VR_THERMAL_MODE),
+            thermal_mode_from_code,
+            ("thermal_mode", "ThermalMode", THERMAL_MODE_CODES),
+        )?;
+        let friction = enumeration_item(
+            self.integer(VR_FRICTION_MODEL),
+            friction_model_from_code,
+            ("friction_model", "FrictionModel", FRICTION_MODEL_CODES),
+        )?;
         let overrides = Overrides {
             flash: self
                 .explicit(VR_FLASH, Kind::Boolean)
@@ -236,18 +225,13 @@ impl GearTrainValues for VariableStore {
             self.replace(VariableStore::position(vr, kind), value);
         };
         put(VR_FLASH, Kind::Boolean, Value::Boolean(effective.flash));
-        let thermal = match effective.thermal_mode {
-            ThermalChoice::M1 => THERMAL_MODE_M1,
-            ThermalChoice::M2 => THERMAL_MODE_M2,
-            ThermalChoice::M3 => THERMAL_MODE_M3,
-        };
-        put(VR_THERMAL_MODE, Kind::Integer, Value::Integer(thermal));
-        let friction = match effective.friction {
-            FrictionChoice::BenedictKelley => FRICTION_MODEL_BENEDICT_KELLEY,
-            FrictionChoice::Constant => FRICTION_MODEL_CONSTANT,
-            FrictionChoice::Off => FRICTION_MODEL_OFF,
-        };
-        put(VR_FRICTION_MODEL, Kind::Integer, Value::Integer(friction));
+        // the effective mode is a flash mode, always an item
+        if let Some(thermal) = thermal_mode_code(effective.thermal_mode) {
+            put(VR_THERMAL_MODE, Kind::Integer, Value::Integer(thermal));
+        }
+        if let Some(friction) = friction_model_code(effective.friction) {
+            put(VR_FRICTION_MODEL, Kind::Integer, Value::Integer(friction));
+        }
         put(
             VR_FRICTION_MU_CONSTANT,
             Kind::Real,
@@ -280,7 +264,9 @@ impl GearTrainValues for VariableStore {
 pub fn output_value(outputs: &Outputs, slot: OutputSlot) -> Value {
     match slot {
         OutputSlot::Real(k) => Value::Real(outputs.real[k]),
-        OutputSlot::Contact(m) => Value::Integer(outputs.contact[m] as i32),
+        OutputSlot::Contact(m) => {
+            Value::Integer(contact_state_code(outputs.contact[m]).unwrap_or(0))
+        }
     }
 }
 
@@ -307,4 +293,15 @@ pub fn check_strictly_positive(v: &VariableInfo, value: &Value) -> Result<(), St
         }
         _ => Ok(()),
     }
+}
+
+/// The model's value of an Enumeration variable's `code`, through the conversion generated from its type (build.rs);
+/// `variable` is (variable name, type name, its codes) for the message of a code that is no item.
+fn enumeration_item<T>(
+    code: i32,
+    convert: fn(i32) -> Option<T>,
+    variable: (&str, &str, &str),
+) -> Result<T, String> {
+    let (name, type_name, codes) = variable;
+    convert(code).ok_or_else(|| format!("{name} = {code} is not an item of {type_name} ({codes})"))
 }
