@@ -22,7 +22,7 @@ fn main() {
             },
             EnumBinding {
                 type_name: "FrictionModel",
-                rust_enum: "geartrain::params::FrictionLaw",
+                rust_enum: "geartrain::params::FrictionKind",
                 outside: &[],
             },
             EnumBinding {

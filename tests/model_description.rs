@@ -203,7 +203,7 @@ fn switch_items_are_the_names_of_the_model_enums() {
     }
     assert_eq!(thermal_mode_code(geartrain::params::ThermalMode::Off), None);
     let friction = items("FrictionModel");
-    assert_eq!(friction.len(), geartrain::params::FrictionLaw::ALL.len());
+    assert_eq!(friction.len(), geartrain::params::FrictionKind::ALL.len());
     for (code, name) in friction {
         let law = friction_model_from_code(code).expect("an item");
         assert_eq!(law.name(), name);

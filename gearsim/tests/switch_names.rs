@@ -2,7 +2,7 @@
 //! of the model) are its serde names, in the order and number of the switch's `ALL`.
 
 use clap::ValueEnum;
-use geartrain::params::{FrictionLaw, FrictionModel, ThermalMode};
+use geartrain::params::{FrictionKind, FrictionModel, ThermalMode};
 
 #[test]
 fn thermal_mode_has_one_name_in_files_and_on_the_command_line() {
@@ -20,16 +20,16 @@ fn thermal_mode_has_one_name_in_files_and_on_the_command_line() {
 
 #[test]
 fn friction_law_has_one_name_and_round_trips_its_model() {
-    assert_eq!(FrictionLaw::value_variants(), FrictionLaw::ALL.as_slice());
-    let names: Vec<&str> = FrictionLaw::ALL.iter().map(|l| l.name()).collect();
+    assert_eq!(FrictionKind::value_variants(), FrictionKind::ALL.as_slice());
+    let names: Vec<&str> = FrictionKind::ALL.iter().map(|l| l.name()).collect();
     assert_eq!(names, ["benedict_kelley", "constant", "off"]);
-    for law in FrictionLaw::ALL {
+    for law in FrictionKind::ALL {
         assert_eq!(law.to_possible_value().unwrap().get_name(), law.name());
         assert_eq!(serde_json::to_value(law).unwrap(), law.name());
-        assert_eq!(law.with_mu(0.05).law(), law);
+        assert_eq!(law.with_mu(0.05).kind(), law);
     }
     assert_eq!(
-        FrictionLaw::Constant.with_mu(0.05),
+        FrictionKind::Constant.with_mu(0.05),
         FrictionModel::Constant(0.05)
     );
     assert_eq!(FrictionModel::Constant(0.05).constant_mu(), Some(0.05));

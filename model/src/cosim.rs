@@ -19,7 +19,7 @@ use crate::dynamics::{
     PortSimulatorState, Simulator, SimulatorState,
 };
 use crate::params::{
-    Coupling, Crack, FrictionLaw, FrictionModel, GearTrainParams, ParamError, Ports, ThermalMode,
+    Coupling, Crack, FrictionKind, FrictionModel, GearTrainParams, ParamError, Ports, ThermalMode,
 };
 use crate::solver::SolverParams;
 use crate::tables::{TrainTables, build_tables};
@@ -196,8 +196,8 @@ pub struct Overrides {
     /// The thermal mode when flash temperature is on (MODEL.md §4.5).
     pub thermal_mode: Option<ThermalMode>,
     /// The friction law (MODEL.md §4.4).
-    pub friction: Option<FrictionLaw>,
-    /// Friction coefficient used with [`FrictionLaw::Constant`] [-].
+    pub friction: Option<FrictionKind>,
+    /// Friction coefficient used with [`FrictionKind::Constant`] [-].
     pub mu_constant: Option<f64>,
     /// Damping ratio ξ [-].
     pub damping_ratio: Option<f64>,
@@ -258,7 +258,7 @@ pub struct EffectiveParameters {
     pub flash: bool,
     /// The thermal mode with flash temperature on (the default M1 when flash is off).
     pub thermal_mode: ThermalMode,
-    pub friction: FrictionLaw,
+    pub friction: FrictionKind,
     pub mu_constant: f64,
     pub damping_ratio: f64,
     pub half_backlash: [f64; 4],
@@ -396,7 +396,7 @@ fn base_parameters(configuration: &Configuration) -> Result<GearTrainParams, CoS
         .unwrap_or(base.thermal_mode)
         .with_flash(flash);
     let base_mu = base.friction.constant_mu().unwrap_or(DEFAULT_MU_CONSTANT);
-    let law = o.friction.unwrap_or(base.friction.law());
+    let law = o.friction.unwrap_or(base.friction.kind());
     p.options.friction = law.with_mu(o.mu_constant.unwrap_or(base_mu));
     if let Some(xi) = o.damping_ratio {
         p.operating.damping_ratio = xi;
@@ -418,7 +418,7 @@ fn effective_parameters(p: &GearTrainParams, ports: Ports) -> EffectiveParameter
     EffectiveParameters {
         flash: mode != ThermalMode::Off,
         thermal_mode: mode.with_flash(true),
-        friction: friction.law(),
+        friction: friction.kind(),
         mu_constant: friction.constant_mu().unwrap_or(DEFAULT_MU_CONSTANT),
         damping_ratio: p.operating.damping_ratio,
         half_backlash: p.operating.half_backlash,

@@ -506,9 +506,9 @@ pub enum FrictionModel {
     Off,
 }
 
-/// The friction law of a [`FrictionModel`] without its coefficient: the switch the FMU's `friction_model`
-/// enumeration (its items are these serde names, checked by the FMU's build) and the command line set, beside a
-/// separate coefficient μ for the constant law.
+/// The kind of a [`FrictionModel`] without its coefficient: the switch the FMU's `friction_model` enumeration
+/// (its items are these serde names, checked by the FMU's build) and the command line set, beside a separate
+/// coefficient μ for the constant law. (`tribology::FrictionLaw` is the law with its coefficients, as evaluated.)
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 #[cfg_attr(
@@ -516,7 +516,7 @@ pub enum FrictionModel {
     derive(clap::ValueEnum),
     value(rename_all = "snake_case")
 )]
-pub enum FrictionLaw {
+pub enum FrictionKind {
     /// Benedict–Kelley with the clamps of `Lubricant`.
     BenedictKelley,
     /// A constant coefficient μ.
@@ -525,40 +525,40 @@ pub enum FrictionLaw {
     Off,
 }
 
-impl FrictionLaw {
+impl FrictionKind {
     /// Every law, in declaration order.
-    pub const ALL: [FrictionLaw; 3] = [
-        FrictionLaw::BenedictKelley,
-        FrictionLaw::Constant,
-        FrictionLaw::Off,
+    pub const ALL: [FrictionKind; 3] = [
+        FrictionKind::BenedictKelley,
+        FrictionKind::Constant,
+        FrictionKind::Off,
     ];
 
     /// The serde name (`benedict_kelley`, `constant`, `off`).
     pub fn name(self) -> &'static str {
         match self {
-            FrictionLaw::BenedictKelley => "benedict_kelley",
-            FrictionLaw::Constant => "constant",
-            FrictionLaw::Off => "off",
+            FrictionKind::BenedictKelley => "benedict_kelley",
+            FrictionKind::Constant => "constant",
+            FrictionKind::Off => "off",
         }
     }
 
     /// The friction model of this law; `mu` [-] is the coefficient of the constant law (unused otherwise).
     pub fn with_mu(self, mu: f64) -> FrictionModel {
         match self {
-            FrictionLaw::BenedictKelley => FrictionModel::BenedictKelley,
-            FrictionLaw::Constant => FrictionModel::Constant(mu),
-            FrictionLaw::Off => FrictionModel::Off,
+            FrictionKind::BenedictKelley => FrictionModel::BenedictKelley,
+            FrictionKind::Constant => FrictionModel::Constant(mu),
+            FrictionKind::Off => FrictionModel::Off,
         }
     }
 }
 
 impl FrictionModel {
-    /// The law of this model.
-    pub fn law(self) -> FrictionLaw {
+    /// The kind of this model.
+    pub fn kind(self) -> FrictionKind {
         match self {
-            FrictionModel::BenedictKelley => FrictionLaw::BenedictKelley,
-            FrictionModel::Constant(_) => FrictionLaw::Constant,
-            FrictionModel::Off => FrictionLaw::Off,
+            FrictionModel::BenedictKelley => FrictionKind::BenedictKelley,
+            FrictionModel::Constant(_) => FrictionKind::Constant,
+            FrictionModel::Off => FrictionKind::Off,
         }
     }
 

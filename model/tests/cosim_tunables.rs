@@ -7,7 +7,7 @@ use geartrain::cosim::{
     SolverSettings, Tunables, real_output_slot,
 };
 use geartrain::dynamics::model::dead_zone;
-use geartrain::params::{Coupling, FrictionLaw, GearTrainParams, Ports};
+use geartrain::params::{Coupling, FrictionKind, GearTrainParams, Ports};
 use geartrain::tables::{build_tables, build_tables_uncached};
 #[path = "common/valid.rs"]
 mod valid_params;
@@ -158,7 +158,7 @@ fn a_transmission_error_change_takes_effect_at_the_next_step() {
 #[test]
 fn a_constant_friction_change_rebuilds_the_rows() {
     let overrides = Overrides {
-        friction: Some(FrictionLaw::Constant),
+        friction: Some(FrictionKind::Constant),
         ..Overrides::default()
     };
     let mut c = running(overrides, 10);
@@ -319,7 +319,7 @@ fn coupled_modes_take_transmission_error_and_friction_changes() {
         assert!((a - b).abs() > 1e-3 * b.abs(), "{coupling:?}: {a} vs {b}");
     }
     let overrides = Overrides {
-        friction: Some(FrictionLaw::Constant),
+        friction: Some(FrictionKind::Constant),
         ..Overrides::default()
     };
     let inputs = Inputs {
