@@ -16,6 +16,7 @@ use std::path::{Path, PathBuf};
 /// ends the build with one line per rule and the file to edit.
 pub fn build(xml: &str) {
     println!("cargo:rerun-if-changed={xml}");
+    reproducible_dll();
     let fail = |lines: Vec<String>| -> ! {
         eprintln!("error: {xml} breaks {} FMI 2.0 rule(s):", lines.len());
         for line in &lines {
@@ -34,6 +35,15 @@ pub fn build(xml: &str) {
     let path = out_dir.join("model_description.rs");
     std::fs::write(&path, code)
         .unwrap_or_else(|e| fail(vec![format!("cannot write {}: {e}", path.display())]));
+}
+
+/// A win64 DLL linked by GNU ld carries the link time in its PE header and export directory; without it two builds
+/// of one commit give the same bytes (the packaging's strip writes the source time into the header).
+fn reproducible_dll() {
+    let var = |name: &str| std::env::var(name).unwrap_or_default();
+    if var("CARGO_CFG_TARGET_OS") == "windows" && var("CARGO_CFG_TARGET_ENV") == "gnu" {
+        println!("cargo:rustc-cdylib-link-arg=-Wl,--no-insert-timestamp");
+    }
 }
 
 /// Read, parse and check one `modelDescription.xml`; `Err` lists every broken rule.

@@ -150,8 +150,16 @@ def test_every_crate_of_the_binaries_has_its_licence_texts(model):
     assert archive[f"{own}/LICENSE-APACHE"] == (REPO / "LICENSE-APACHE").read_bytes()
 
 
+# The source file of each FMU crate whose modification time makes cargo compile and link that crate again.
+CRATE_ROOTS = {"GearTrain": "src/lib.rs", "Motor": "fmus/motor/src/lib.rs", "Load": "fmus/load/src/lib.rs"}
+
+
 def test_two_builds_of_one_commit_give_the_same_bytes(fmu_path):
     first = {model: packaged_fmu(model).read_bytes() for model in MODELS}
+    # A second build, not only a second packaging: the FMU crates are compiled and linked again on every platform
+    # (a linker or strip that wrote the current time into a binary would show here).
+    for source in CRATE_ROOTS.values():
+        os.utime(REPO / source)
     repackage(fmu_path)
     for model in MODELS:
         assert packaged_fmu(model).read_bytes() == first[model], model

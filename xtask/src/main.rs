@@ -125,7 +125,13 @@ fn package_fmus(platforms: &[Platform]) -> Result<Vec<PathBuf>, String> {
             std::fs::remove_file(&path)
                 .map_err(|e| format!("cannot remove {}: {e}", path.display()))?;
         }
-        let built = platforms::build_all(&root, fmu.package, platforms, &out_dir.join("stripped"))?;
+        let built = platforms::build_all(
+            &root,
+            fmu.package,
+            platforms,
+            &out_dir.join("stripped"),
+            epoch,
+        )?;
         for binary in &built {
             eprintln!(
                 "xtask: {} {} stripped {} (with debug info: {})",

@@ -196,8 +196,9 @@ impl Platform {
         })
     }
 
-    /// Write a copy of `library` without debug info and symbol table to `out` (the dynamic exports stay).
-    pub fn strip(self, library: &Path, out: &Path) -> Result<(), String> {
+    /// Write a copy of `library` without debug info and symbol table to `out` (the dynamic exports stay). The PE
+    /// header gets the time stamp `epoch` (binutils' strip writes the current time otherwise).
+    pub fn strip(self, library: &Path, out: &Path, epoch: i64) -> Result<(), String> {
         let tool = match self {
             Platform::Linux64 => "strip",
             Platform::Win64 => MINGW_STRIP,
@@ -207,6 +208,7 @@ impl Platform {
                 .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
         }
         let status = Command::new(tool)
+            .env("SOURCE_DATE_EPOCH", epoch.to_string())
             .arg("--strip-all")
             .arg("-o")
             .arg(out)
@@ -227,6 +229,7 @@ pub fn build_all(
     package: &str,
     platforms: &[Platform],
     stripped_dir: &Path,
+    epoch: i64,
 ) -> Result<Vec<Binary>, String> {
     let missing: Vec<String> = platforms
         .iter()
@@ -251,7 +254,7 @@ pub fn build_all(
             .file_name()
             .ok_or("the library path has no file name")?;
         let stripped = stripped_dir.join(platform.fmi_name()).join(name);
-        platform.strip(&unstripped, &stripped)?;
+        platform.strip(&unstripped, &stripped, epoch)?;
         binaries.push(Binary {
             platform,
             unstripped,
