@@ -8,7 +8,9 @@ use super::variables::{
 use fmi::instance::Pending;
 use fmi::model::{Context, Model, StepFailure};
 use fmi::variables::Value;
-use geartrain::cosim::{CoSimError, CoSimulation, InputChange, Snapshot};
+use geartrain::cosim::{
+    CoSimError, CoSimulation, InputChange, ParameterChange, Snapshot, Tunables,
+};
 
 /// One running GearTrain model: the co-simulation and where each output variable reads its value.
 pub struct GearTrainSlave {
@@ -60,6 +62,12 @@ impl Model for GearTrainSlave {
             cosim
                 .set_solver(solver)
                 .map_err(|e| format!("solver parameters rejected: {e}"))?;
+            let tunables = store.tunables();
+            let in_use = cosim.tunables();
+            let change = cosim.set_tunables(&tunables).map_err(|e| {
+                format!("tunable parameters rejected at t = {} s: {e}", context.time)
+            })?;
+            context.event(&tunables_message(context.time, &tunables, &in_use, change));
             pending.tunables = false;
         }
         if pending.inputs {
@@ -127,4 +135,33 @@ impl Model for GearTrainSlave {
     fn snapshot_from_bytes(bytes: &[u8]) -> Result<Snapshot, String> {
         Snapshot::from_bytes(bytes).map_err(|e| e.to_string())
     }
+}
+
+/// What a change of the tunable parameters did, for the log.
+fn tunables_message(
+    time: f64,
+    tunables: &Tunables,
+    in_use: &Tunables,
+    change: ParameterChange,
+) -> String {
+    if !change.changed {
+        let note = if tunables.mu_constant != in_use.mu_constant {
+            " (friction.mu_constant acts only with friction_model = constant)"
+        } else {
+            ""
+        };
+        return format!(
+            "t = {time} s: tunable parameters set to the values in use{note}; nothing changes"
+        );
+    }
+    let effect = if change.rows_rebuilt {
+        "mesh tables rebuilt (mu enters the friction and flash temperature rows)"
+    } else {
+        "damping, backlash and excitation groups updated, table rows kept"
+    };
+    format!(
+        "t = {time} s: tunable parameters changed to damping_ratio = {}, backlash = {:?} m, te_amplitude = {:?} m, \
+         friction.mu_constant = {}; {effect}",
+        tunables.damping_ratio, tunables.half_backlash, tunables.te_amplitude, tunables.mu_constant
+    )
 }

@@ -6,7 +6,7 @@ use super::description::*;
 use super::slave::GearTrainSlave;
 use geartrain::cosim::{
     self, Configuration, EffectiveParameters, Excitation, FrictionChoice, Inputs, Outputs,
-    Overrides, SolverSettings, ThermalChoice,
+    Overrides, SolverSettings, ThermalChoice, Tunables,
 };
 use geartrain::params::{Coupling, Ports};
 use std::path::{Path, PathBuf};
@@ -56,10 +56,26 @@ impl OutputSlots {
     }
 }
 
+/// The value references of `backlash.*` and `te_amplitude.*`, in the mesh order I, II, s–p, r–p.
+const BACKLASH: [u32; 4] = [
+    VR_BACKLASH_I,
+    VR_BACKLASH_II,
+    VR_BACKLASH_SP,
+    VR_BACKLASH_RP,
+];
+const TE_AMPLITUDE: [u32; 4] = [
+    VR_TE_AMPLITUDE_I,
+    VR_TE_AMPLITUDE_II,
+    VR_TE_AMPLITUDE_SP,
+    VR_TE_AMPLITUDE_RP,
+];
+
 /// GearTrain's view of the stored values.
 pub trait GearTrainValues {
     /// The co-simulation inputs.
     fn inputs(&self) -> Inputs;
+    /// The tunable physics parameters as stored.
+    fn tunables(&self) -> Tunables;
     /// The integrator settings.
     fn solver(&self, experiment_tolerance: Option<f64>) -> SolverSettings;
     /// The configuration of a new co-simulation.
@@ -84,6 +100,16 @@ impl GearTrainValues for VariableStore {
             shaft_speed: self.real(VR_W_IN),
             crack_length: self.real(VR_CRACK_LENGTH),
             crack_angle: self.real(VR_CRACK_ANGLE),
+        }
+    }
+
+    /// The tunable physics parameters as stored.
+    fn tunables(&self) -> Tunables {
+        Tunables {
+            damping_ratio: self.real(VR_DAMPING_RATIO),
+            half_backlash: BACKLASH.map(|vr| self.real(vr)),
+            te_amplitude: TE_AMPLITUDE.map(|vr| self.real(vr)),
+            mu_constant: self.real(VR_FRICTION_MU_CONSTANT),
         }
     }
 
@@ -159,20 +185,8 @@ impl GearTrainValues for VariableStore {
                 .then_some(friction),
             mu_constant: self.real_override(VR_FRICTION_MU_CONSTANT),
             damping_ratio: self.real_override(VR_DAMPING_RATIO),
-            half_backlash: [
-                VR_BACKLASH_I,
-                VR_BACKLASH_II,
-                VR_BACKLASH_SP,
-                VR_BACKLASH_RP,
-            ]
-            .map(|vr| self.real_override(vr)),
-            te_amplitude: [
-                VR_TE_AMPLITUDE_I,
-                VR_TE_AMPLITUDE_II,
-                VR_TE_AMPLITUDE_SP,
-                VR_TE_AMPLITUDE_RP,
-            ]
-            .map(|vr| self.real_override(vr)),
+            half_backlash: BACKLASH.map(|vr| self.real_override(vr)),
+            te_amplitude: TE_AMPLITUDE.map(|vr| self.real_override(vr)),
         };
         Ok(Configuration {
             params_file,
@@ -253,26 +267,10 @@ impl GearTrainValues for VariableStore {
         ] {
             put(vr, Kind::Real, Value::Real(x));
         }
-        for (vr, x) in [
-            VR_BACKLASH_I,
-            VR_BACKLASH_II,
-            VR_BACKLASH_SP,
-            VR_BACKLASH_RP,
-        ]
-        .into_iter()
-        .zip(effective.half_backlash)
-        {
+        for (vr, x) in BACKLASH.into_iter().zip(effective.half_backlash) {
             put(vr, Kind::Real, Value::Real(x));
         }
-        for (vr, x) in [
-            VR_TE_AMPLITUDE_I,
-            VR_TE_AMPLITUDE_II,
-            VR_TE_AMPLITUDE_SP,
-            VR_TE_AMPLITUDE_RP,
-        ]
-        .into_iter()
-        .zip(effective.te_amplitude)
-        {
+        for (vr, x) in TE_AMPLITUDE.into_iter().zip(effective.te_amplitude) {
             put(vr, Kind::Real, Value::Real(x));
         }
     }
