@@ -19,7 +19,8 @@ use crate::dynamics::{
     PortSimulatorState, Simulator, SimulatorState,
 };
 use crate::params::{
-    Coupling, Crack, FrictionModel, GearTrainParams, ParamError, Ports, ThermalMode,
+    CarrierFriction, Coupling, Crack, FrictionModel, GearTrainParams, ParamError, Ports,
+    ThermalMode,
 };
 use crate::solver::SolverParams;
 use crate::tables::{TrainTables, build_tables};
@@ -360,6 +361,11 @@ fn base_parameters(configuration: &Configuration) -> Result<GearTrainParams, CoS
     };
     if let Some(xi) = o.damping_ratio {
         p.operating.damping_ratio = xi;
+    }
+    // A drivetrain component must not create energy: without the carrier term the planetary friction produces
+    // ≈ 9 W at the rig's operating point, an efficiency of 1.005 (MODEL.md §12 item 1, §14.6).
+    if configuration.ports.coupling != Coupling::Prescribed {
+        p.options.carrier_friction = CarrierFriction::Consistent;
     }
     for j in 0..4 {
         if let Some(b) = o.half_backlash[j] {

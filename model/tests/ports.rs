@@ -120,16 +120,42 @@ fn energy_balance_without_losses() {
     }
 }
 
-/// Everything on (Benedict–Kelley friction, mesh damping, transmission error, flash stiffness M1), speed_torque
-/// at the rig's 40 Hz and the paper's 265 N m: the mean efficiency ∫P_out / ∫P_in over 0.05–0.15 s lies in
-/// (0.9, 1), and the flange speed ratio equals the kinematic ratio (within the twist of the lightly damped
-/// train-on-input-shaft mode, ≈ 5e-4 rad over 25 rad of input rotation).
+/// The efficiency of the coupled gearbox with everything on (`consistent` carrier friction, as the FMU's coupled
+/// modes use), at the rig's 40 Hz and the paper's 265 N m: tests/python/test_ports.py compares the FMU with it.
+/// Provenance: `cargo test -p geartrain --release --test ports -- --nocapture` (MODEL.md §14.6).
+const EFFICIENCY: f64 = 0.9585;
+
+/// The efficiency over a window from the energy balance: η = W_out / (W_in − ΔE) = W_out / (W_out + losses), with
+/// W = ∫P dt at the flanges and ΔE the change of the stored energy. The raw ratio W_out / W_in is off by ΔE / W_in,
+/// and ΔE is not small: the train on the input shaft (≈ 18 Hz, ζ ≈ 2e-4, MODEL.md §14.3) rings for tens of
+/// seconds and exchanges ±4 J with the source. Returns (η, raw ratio, mean input torque [N m]).
+fn efficiency_over(sim: &mut PortSimulator, t0: f64, t1: f64) -> (f64, f64, f64) {
+    let we = sim.model().train().constants().omega_e;
+    sim.advance_to(we * t0).expect("run-in");
+    let e0 = sim.model().stored_energy(sim.state());
+    let model = sim.model().clone();
+    let w = integrate(sim, we * t1, |y| {
+        let (p_in, p_out) = model.port_power(y);
+        vec![p_in, p_out]
+    });
+    let e1 = sim.model().stored_energy(sim.state());
+    (
+        w[1] / (w[0] - (e1 - e0)),
+        w[1] / w[0],
+        w[0] / ((t1 - t0) * SPEED),
+    )
+}
+
+/// Everything on (Benedict–Kelley friction, mesh damping, transmission error, flash stiffness M1), speed_torque at
+/// the rig's 40 Hz and the paper's 265 N m. With `consistent` carrier friction the efficiency lies in (0.9, 1), is
+/// the same in every window, and the raw W_out / W_in of a 1 s window (what a master sees at the flanges) lies
+/// within 0.005 of it. With `paper` carrier friction the planetary friction creates energy: η > 1 (the omission
+/// of MODEL.md §12 item 1). The flange speed ratio equals the kinematic ratio (within the twist of the input-shaft
+/// mode, ≈ 5e-4 rad over 25 rad of input rotation).
 #[test]
 fn efficiency_and_speed_ratio_with_everything_on() {
-    for carrier in [
-        geartrain::params::CarrierFriction::Paper,
-        geartrain::params::CarrierFriction::Consistent,
-    ] {
+    use geartrain::params::CarrierFriction;
+    for carrier in [CarrierFriction::Consistent, CarrierFriction::Paper] {
         let mut params = GearTrainParams::default();
         params.options.carrier_friction = carrier;
         let ports = Ports {
@@ -137,28 +163,41 @@ fn efficiency_and_speed_ratio_with_everything_on() {
             ..Ports::default()
         };
         let mut sim = simulator(&params, ports, SolverParams::default());
-        let we = sim.model().train().constants().omega_e;
-        sim.advance_to(we * 0.05).expect("run-in");
         let start = sim.model().flanges(sim.state());
-        let model = sim.model().clone();
-        let sums = integrate(&mut sim, we * 0.15, |y| {
-            let (p_in, p_out) = model.port_power(y);
-            vec![p_in, p_out]
-        });
+        let windows = [(0.05, 0.15), (0.15, 0.25), (0.25, 1.25)];
+        let figures: Vec<_> = windows
+            .iter()
+            .map(|&(t0, t1)| efficiency_over(&mut sim, t0, t1))
+            .collect();
         let end = sim.model().flanges(sim.state());
-        let efficiency = sums[1] / sums[0];
         let ratio = (end.input_angle - start.input_angle) / (end.output_angle - start.output_angle);
         let kinematic = sim.model().kinematic_ratio();
+        for (&(t0, t1), (eta, raw, torque)) in windows.iter().zip(&figures) {
+            eprintln!(
+                "carrier friction {carrier:?}, {t0}–{t1} s: efficiency {eta:.6} (raw W_out/W_in {raw:.6}), mean \
+                 input torque {torque:.4} N m"
+            );
+        }
         eprintln!(
-            "carrier friction {carrier:?}: mean efficiency {efficiency:.6}, speed ratio {ratio:.9} against the \
-             kinematic {kinematic:.9} (relative {:.2e}); mean input torque {:.4} N m",
-            ratio / kinematic - 1.0,
-            sums[0] / (0.1 * SPEED)
+            "carrier friction {carrier:?}: speed ratio {ratio:.9} against the kinematic {kinematic:.9} (relative \
+             {:.2e})",
+            ratio / kinematic - 1.0
         );
-        assert!(
-            efficiency > 0.9 && efficiency < 1.0,
-            "efficiency {efficiency}"
-        );
+        let eta: Vec<f64> = figures.iter().map(|f| f.0).collect();
+        let spread = eta.iter().fold(0.0_f64, |m, e| m.max((e - eta[0]).abs()));
+        assert!(spread < 1e-3, "{carrier:?}: efficiency by window {eta:?}");
+        match carrier {
+            CarrierFriction::Consistent => {
+                assert!(eta.iter().all(|e| *e > 0.9 && *e < 1.0), "{eta:?}");
+                assert!(
+                    (eta[2] - EFFICIENCY).abs() < 5e-4,
+                    "{eta:?} vs {EFFICIENCY}"
+                );
+                let raw = figures[2].1;
+                assert!((raw - EFFICIENCY).abs() < 5e-3, "raw {raw} vs {EFFICIENCY}");
+            }
+            CarrierFriction::Paper => assert!(eta.iter().all(|e| *e > 1.0 && *e < 1.01), "{eta:?}"),
+        }
         assert!(
             (ratio / kinematic - 1.0).abs() < 2e-4,
             "speed ratio {ratio} vs {kinematic}"

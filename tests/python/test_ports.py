@@ -94,3 +94,39 @@ def test_libcosim_runs_speed_torque_with_driven_flanges(fmu_path, model_descript
     assert abs(w_out * RATIO / W_IN - 1) < 0.05, w_out * RATIO / W_IN
     # The reaction torque carries the load referred to the input (plus losses and the speed change's inertia).
     assert tau_in > 0
+
+
+# The library's efficiency of the coupled gearbox with everything on at 40 Hz and 265 N m, from the energy balance
+# (model/tests/ports.rs `EFFICIENCY`, `cargo test -p geartrain --release --test ports -- --nocapture`).
+LIBRARY_EFFICIENCY = 0.9585
+# A master sees only the flanges: over a 1 s window the raw W_out / W_in differs from the energy-balance value by the
+# stored energy the lightly damped input-shaft mode exchanges (±4 J of ≈ 1 760 J, MODEL.md section 14.6).
+EFFICIENCY_TOLERANCE = 5e-3
+
+
+def test_speed_torque_efficiency_equals_the_library(model_description, unzipdir, vr):
+    """FMPy drives GearTrain in speed_torque at the rig's 40 Hz and 265 N m; the mean efficiency P_out / P_in at the
+    flanges over 0.25–1.25 s lies in (0.9, 1) and equals the library's within EFFICIENCY_TOLERANCE."""
+    fmu = FMU2Slave(
+        guid=model_description.guid, unzipDirectory=str(unzipdir), modelIdentifier="GearTrain", instanceName="eta"
+    )
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.setInteger([vr["coupling"]], [SPEED_TORQUE])
+    fmu.setReal([vr["w_in"], vr["T_out"]], [W_IN, 265.0])
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    names = ["input_shaft.tau", "input_shaft.w", "output_shaft.w"]
+    start, stop = 0.25, 1.25
+    rows = []
+    for k in range(round(stop / H)):
+        fmu.doStep(k * H, H)
+        if (k + 1) * H > start + 1e-9:
+            rows.append(fmu.getReal([vr[n] for n in names]))
+    fmu.terminate()
+    fmu.freeInstance()
+    tau_in, w_in, w_out = np.array(rows).T
+    efficiency = np.mean(265.0 * w_out) / np.mean(tau_in * w_in)
+    print(f"FMU efficiency {efficiency:.6f} (library {LIBRARY_EFFICIENCY}); speed ratio {np.mean(w_in) / np.mean(w_out):.6f}")
+    assert 0.9 < efficiency < 1.0
+    assert abs(efficiency - LIBRARY_EFFICIENCY) < EFFICIENCY_TOLERANCE
