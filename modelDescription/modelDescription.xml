@@ -96,8 +96,8 @@
       <Real unit="1" min="0" max="10" start="1.5"/>
     </ScalarVariable>
     <ScalarVariable name="w_in" valueReference="4" causality="input" variability="continuous"
-      description="Input shaft speed; drives the excitation when excitation_input = shaft_speed: Omega_I = z_I1 * w_in / omega_e">
-      <Real unit="rad/s" min="0" start="251.32741228718345"/>
+      description="Input shaft speed. prescribed: drives the excitation when excitation_input = shaft_speed (Omega_I = z_I1 * w_in / omega_e), &gt;= 0; speed_torque: the input flange speed, either sign; torque_torque: the start speed">
+      <Real unit="rad/s" start="251.32741228718345"/>
     </ScalarVariable>
     <ScalarVariable name="crack.length" valueReference="5" causality="input" variability="discrete"
       description="Crack length q on one tooth of I1 (0 = healthy); a change rebuilds the mesh tables">
@@ -196,8 +196,8 @@
       <Real unit="N.m/rad" start="63005.54689639336"/>
     </ScalarVariable>
     <ScalarVariable name="output_shaft.damping" valueReference="116" causality="parameter" variability="fixed"
-      description="Torsional damping of the output port shaft, &gt; 0 (default 2 zeta sqrt(k J_f), zeta = 0.07; MODEL.md section 14.3)">
-      <Real unit="N.m.s/rad" start="0.1963268577499347"/>
+      description="Torsional damping of the output port shaft, &gt; 0 (default 2 zeta sqrt(k J_f), zeta = 0.7, J_f = 0.0202 kg.m2 with the output coupling hub; MODEL.md section 14.3)">
+      <Real unit="N.m.s/rad" start="49.987036280985166"/>
     </ScalarVariable>
     <ScalarVariable name="x_I" valueReference="1000" causality="output" variability="continuous"
       description="Relative mesh displacement x_I along the line of action (positive = compression) [stage I (I1-I2)]">

@@ -243,6 +243,38 @@ fn nan_flange_inputs_change_nothing() {
     }
 }
 
+/// A drive can reverse: in `speed_torque` a negative `w_in` (as a master passes from standstill, or a reversing
+/// drive) is a legal input, at the start and during the run, and the train follows it; in `prescribed` the paper's
+/// model turns forward only and a negative `w_in` is fmi2Error naming the value and the range.
+#[test]
+fn speed_torque_takes_a_speed_of_either_sign() {
+    let fmu = started(2);
+    assert_eq!(fmu.set_real(&[vr("w_in")], &[-0.0127]), fmi2Status::fmi2OK);
+    fmu.initialize();
+    let h = 1e-4;
+    for k in 0..50 {
+        let w = -0.0127 - 20.0 * k as f64 / 50.0;
+        assert_eq!(fmu.set_real(&[vr("w_in")], &[w]), fmi2Status::fmi2OK);
+        assert_eq!(fmu.do_step(k as f64 * h, h), fmi2Status::fmi2OK, "{w}");
+    }
+    let v = fmu
+        .get_real(&[vr("input_shaft.w"), vr("output_shaft.w")])
+        .unwrap();
+    assert!(v.iter().all(|x| x.is_finite()), "{v:?}");
+    assert!(v[0] < -19.0 && v[1] < 0.0, "the train reverses: {v:?}");
+
+    let prescribed = started(1);
+    prescribed.initialize();
+    // The input is checked where it is applied: at the next step.
+    assert_eq!(
+        prescribed.set_real(&[vr("w_in")], &[-1.0]),
+        fmi2Status::fmi2OK
+    );
+    assert_eq!(prescribed.do_step(0.0, 1e-4), fmi2Status::fmi2Error);
+    let e = prescribed.last_error();
+    assert!(e.contains("`w_in` = -1") && e.contains("[0, inf)"), "{e}");
+}
+
 /// A communication step longer than a tenth of the input-shaft mode's period (MODEL.md §14.7) is discarded with
 /// the reason; the last good state stays, and a shorter step from there continues.
 #[test]

@@ -2,7 +2,7 @@
 communication step in libcosim and in the FMPy master (simulated time / process CPU time, median of 3 runs, side by
 side), and the efficiency and speed ratio seen in the system in steady operation.
 
-    .venv/bin/python examples/drivetrain/figures.py [--stop 3.2]
+    .venv/bin/python examples/drivetrain/figures.py [--stop 4.5]
 """
 
 import argparse
@@ -15,7 +15,7 @@ import run
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--stop", type=float, default=3.2, help="simulated time per run [s]")
+    parser.add_argument("--stop", type=float, default=4.5, help="simulated time per run [s]")
     parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args(argv)
     run_up = 2.0

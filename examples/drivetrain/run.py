@@ -6,7 +6,8 @@ fixed-step algorithm: every FMU steps from the outputs of the others at the star
     cargo xtask fmu --platform linux64 && scripts/python-env.sh
     .venv/bin/python examples/drivetrain/run.py [--short] [--out results/drivetrain]
 
-The motor runs up to 40 Hz in 2 s, then holds it (to 4.5 s; --short: 3.2 s); the last second is the steady window, healthy and cracked
+The motor runs up to 40 Hz in 2 s from standstill, then holds it (to 6 s; --short: 4.5 s); the last second is the steady
+window, healthy and cracked
 (crack.length = 1.0 mm). Writes per case `<case>.csv` (both masters' signals), `<case>_signals.png` (motor speed and
 torque, gearbox output speed, stage-I mesh force, contact temperature), `spectra.png` (the motor current proxy in
 steady operation, healthy against cracked, f_d and its harmonics, f_I and f_I +- f_d marked), `order_map.png` (the
@@ -54,8 +55,10 @@ SIGNALS = [
 
 
 def scenario(short):
-    """(run-up duration, stop time) [s] of the rig: run-up to motor 40 Hz, then steady."""
-    return (2.0, 3.2) if short else (2.0, 4.5)
+    """(run-up duration, stop time) [s] of the rig: run-up to motor 40 Hz, then steady. The last second is analysed;
+    it starts 1.5 s (short) or 3 s after the run-up, when the drive's own 16 Hz mode (the train on the input shaft
+    under the speed loop, damping ratio 0.026, decay rate 2.6 1/s; README) has decayed below the crack's lines."""
+    return (2.0, 4.5) if short else (2.0, 6.0)
 
 
 def read_ssd(path=SSD):
@@ -88,17 +91,13 @@ def write_ssp(out):
 
 
 W_SET = 2 * np.pi * 40  # [rad/s], the motor set-point (Motor's default)
-W_START = 5.0  # [rad/s]: GearTrain's w_in is >= 0, and from standstill the first reaction torque turns the rotor back
 
 
 def case_values(run_up, crack):
-    """Start values beyond the system structures' own: the run-up duration, a start on the ramp at W_START (the
-    ramp starts before t = 0 so that it passes W_START at t = 0) and the crack."""
+    """Start values beyond the system structures' own: the run-up duration and the crack. The motor starts from
+    standstill (its ramp from t = 0), and GearTrain's start speed w_in comes from the motor through the connection."""
     return {
         ("motor", "setpoint.run_up_duration"): run_up,
-        ("motor", "setpoint.run_up_start"): -run_up * W_START / W_SET,
-        ("motor", "shaft.w_start"): W_START,
-        ("gearbox", "w_in"): W_START,
         ("gearbox", "crack.length"): crack,
     }
 
@@ -205,7 +204,8 @@ STEADY = 1.0  # [s], the steady window at the end of a run (1 Hz resolution)
 
 
 def steady(run, run_up):
-    """The steady window: the last STEADY seconds (after the run-up and the catch-up under the torque limit)."""
+    """The steady window: the last STEADY seconds (after the run-up, the catch-up under the torque limit and the
+    decay of the drive's 16 Hz mode; see scenario)."""
     return run["t"] > run["t"][-1] - STEADY
 
 
@@ -217,11 +217,13 @@ def amplitude_spectrum(x, dt):
     return np.fft.rfftfreq(len(x), dt), spec
 
 
-def line_ratio(f, spec, f0, neighbours=20, guard=2):
-    """The project's line-presence rule at f0: the local peak (bin nearest f0 +- guard bins) over the median of the
-    +-neighbours bins around it without the peak's +-guard bins. >= 10 counts as a line."""
+def line_ratio(f, spec, f0, neighbours=20, guard=2, search=1):
+    """The project's line-presence rule at f0: the local peak (bin nearest f0 +- search bins) over the median of the
+    +-neighbours bins around it without the peak's +-guard bins. >= 10 counts as a line. The search stays within
+    the Hann main lobe of a line at f0 (+-1 bin; f0 is known to far below a bin from the mean speed): +-2 bins would
+    take the skirt of a neighbouring line, e.g. the 11th planetary mesh harmonic 3.5 Hz below f_I - f_d."""
     i = int(np.argmin(np.abs(f - f0)))
-    lo, hi = max(i - guard, 0), i + guard + 1
+    lo, hi = max(i - search, 0), i + search + 1
     peak = lo + int(np.argmax(spec[lo:hi]))
     around = np.r_[spec[max(peak - neighbours, 0) : max(peak - guard, 0)], spec[peak + guard + 1 : peak + neighbours + 1]]
     return spec[peak] / np.median(around), f[peak]
@@ -357,7 +359,7 @@ def plot_order_map(path, run, run_up, modes, signal="F_I", window_s=0.05):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--short", action="store_true", help="stop at 3.2 s instead of 4.5 s")
+    parser.add_argument("--short", action="store_true", help="stop at 4.5 s instead of 6 s")
     parser.add_argument("--out", default=str(REPO / "results" / "drivetrain"))
     args = parser.parse_args(argv)
     for fmu in ["Motor.fmu", "GearTrain.fmu", "Load.fmu"]:

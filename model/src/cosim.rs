@@ -259,9 +259,10 @@ impl From<ParamError> for CoSimError {
 }
 
 impl Inputs {
-    /// Finite values and the ranges of the model: Ω ≥ 0, shaft speed ≥ 0, crack length ≥ 0, crack angle in
-    /// (0, π/2) when there is a crack.
-    pub fn validate(&self) -> Result<(), CoSimError> {
+    /// Finite values and the ranges of the model: Ω ≥ 0, crack length ≥ 0, crack angle in (0, π/2) when there is
+    /// a crack, and in `prescribed` shaft speed ≥ 0 (the paper's model turns forward only). A coupled mode takes a
+    /// speed of either sign: a drive can reverse, and a master may pass a small negative speed from standstill.
+    pub fn validate(&self, coupling: Coupling) -> Result<(), CoSimError> {
         let fields = [
             ("T_in", self.input_torque),
             ("T_out", self.output_torque),
@@ -280,8 +281,8 @@ impl Inputs {
             (
                 "w_in",
                 self.shaft_speed,
-                self.shaft_speed >= 0.0,
-                "[0, inf) rad/s",
+                coupling != Coupling::Prescribed || self.shaft_speed >= 0.0,
+                "[0, inf) rad/s in coupling = prescribed",
             ),
             (
                 "crack.length",
@@ -637,7 +638,7 @@ impl CoSimulation {
         inputs: &Inputs,
         start_time: f64,
     ) -> Result<Self, CoSimError> {
-        inputs.validate()?;
+        inputs.validate(configuration.ports.coupling)?;
         configuration.ports.validate()?;
         let mut params = base_parameters(configuration)?;
         params.crack = inputs.crack();
@@ -772,7 +773,7 @@ impl CoSimulation {
     /// Replace the inputs (held until the next change). A crack change rebuilds the tables (cached by value) and
     /// carries the physical state over; a rejected change (e.g. a crack past the tooth centre line) changes nothing.
     pub fn set_inputs(&mut self, inputs: &Inputs) -> Result<InputChange, CoSimError> {
-        inputs.validate()?;
+        inputs.validate(self.ports.coupling)?;
         let crack_changed = inputs.crack() != self.params.crack;
         if crack_changed {
             let mut params = self.params.clone();

@@ -1291,6 +1291,17 @@ pub const PORT_SHAFT_LENGTH: f64 = 0.1;
 pub const CARRIER_SHAFT_RADIUS: f64 = 0.015;
 /// The damping ratio of a port shaft on its flange, eq. (36) applied to the shaft (MODEL.md §14.3) [-].
 pub const PORT_SHAFT_DAMPING_RATIO: f64 = 0.07;
+/// The output flange carries the hub of the coupling to the driven machine, taken as a solid steel disc of this
+/// radius and length [m] (a flange coupling half for the 30 mm carrier shaft, J = 0.0202 kg m²; MODEL.md §14.3).
+/// A neighbour that returns a torque with a damping d in the flange speed, exchanged explicitly at a step h, is
+/// stable for d h ≲ J_fo (§14.7); the shaft's own inertia alone (3.1e-5 kg m²) would limit d to 0.3 N m s/rad at
+/// h = 1e-4 s.
+pub const OUTPUT_HUB_RADIUS: f64 = 0.08;
+pub const OUTPUT_HUB_LENGTH: f64 = 0.04;
+/// The damping ratio of the output port element (carrier shaft and coupling hub) on its flange mode (281 Hz)
+/// [-]: an interface mode, damped so that it settles within a communication step of up to 1 ms (decay rate
+/// ζ ω = 1 235 1/s) and the explicit exchange with a damped neighbour stays stable (MODEL.md §14.3, §14.7).
+pub const OUTPUT_PORT_DAMPING_RATIO: f64 = 0.7;
 
 impl Material {
     /// Shear modulus G = E / (2 (1 + ν)) [Pa].
@@ -1300,15 +1311,16 @@ impl Material {
 }
 
 impl Shaft {
-    /// A solid shaft of `radius` and `length` of `material`: k = G π r⁴ / (2 L), and c = 2 ζ √(k J_f) with the
-    /// flange inertia J_f of [`Ports::flange_inertia`] and ζ = [`PORT_SHAFT_DAMPING_RATIO`] (MODEL.md §14.3).
-    pub fn solid(radius: f64, length: f64, material: &Material) -> Self {
+    /// A solid shaft of `radius` and `length` of `material` whose flange carries `hub` [kg m²]: k = G π r⁴ / (2 L),
+    /// and c = 2 ζ √(k J_f) with the flange inertia J_f of [`Ports::flange_inertia`] and the damping ratio `zeta`
+    /// (MODEL.md §14.3).
+    pub fn solid(radius: f64, length: f64, material: &Material, hub: f64, zeta: f64) -> Self {
         let stiffness =
             material.shear_modulus() * std::f64::consts::PI * radius.powi(4) / (2.0 * length);
-        let flange = flange_inertia(stiffness, length, material);
+        let flange = flange_inertia(stiffness, length, material) + hub;
         Shaft {
             stiffness,
-            damping: 2.0 * PORT_SHAFT_DAMPING_RATIO * (stiffness * flange).sqrt(),
+            damping: 2.0 * zeta * (stiffness * flange).sqrt(),
         }
     }
 }
@@ -1316,6 +1328,11 @@ impl Shaft {
 /// Half the own inertia ρ J_p L of a solid shaft of stiffness k = G J_p / L: J_f = ρ L² k / (2 G) [kg m²].
 fn flange_inertia(stiffness: f64, length: f64, material: &Material) -> f64 {
     material.density * length * length * stiffness / (2.0 * material.shear_modulus())
+}
+
+/// The inertia of the output coupling hub ([`OUTPUT_HUB_RADIUS`], [`OUTPUT_HUB_LENGTH`]) of `material` [kg m²].
+pub fn output_hub_inertia(material: &Material) -> f64 {
+    0.5 * material.density * std::f64::consts::PI * OUTPUT_HUB_RADIUS.powi(4) * OUTPUT_HUB_LENGTH
 }
 
 impl Default for Ports {
@@ -1326,8 +1343,20 @@ impl Default for Ports {
         let radius_in = Gears::default().i1.bore_radius;
         Ports {
             coupling: Coupling::Prescribed,
-            input_shaft: Shaft::solid(radius_in, PORT_SHAFT_LENGTH, &material),
-            output_shaft: Shaft::solid(CARRIER_SHAFT_RADIUS, PORT_SHAFT_LENGTH, &material),
+            input_shaft: Shaft::solid(
+                radius_in,
+                PORT_SHAFT_LENGTH,
+                &material,
+                0.0,
+                PORT_SHAFT_DAMPING_RATIO,
+            ),
+            output_shaft: Shaft::solid(
+                CARRIER_SHAFT_RADIUS,
+                PORT_SHAFT_LENGTH,
+                &material,
+                output_hub_inertia(&material),
+                OUTPUT_PORT_DAMPING_RATIO,
+            ),
             shaft_length: PORT_SHAFT_LENGTH,
         }
     }
@@ -1343,9 +1372,13 @@ impl Ports {
         check_range("shaft_length", self.shaft_length, 0.0, true, 10.0, false)
     }
 
-    /// The flange inertias [input, output] of `material` [kg m²].
+    /// The flange inertias [input, output] of `material` [kg m²]: half of each shaft's own inertia, and the
+    /// coupling hub at the output.
     pub fn flange_inertia(&self, material: &Material) -> [f64; 2] {
-        [self.input_shaft, self.output_shaft]
-            .map(|s| flange_inertia(s.stiffness, self.shaft_length, material))
+        let half = |s: &Shaft| flange_inertia(s.stiffness, self.shaft_length, material);
+        [
+            half(&self.input_shaft),
+            half(&self.output_shaft) + output_hub_inertia(material),
+        ]
     }
 }

@@ -206,7 +206,8 @@ fn efficiency_and_speed_ratio_with_everything_on() {
 }
 
 /// The default port shafts are the Table 1 solid steel shafts of MODEL.md §14.3: k = G π r⁴ / (2L) with
-/// G = E / (2(1 + ν)) = 79.23 GPa, L = 0.1 m, r = 5 mm (I1) and 15 mm (carrier), and c = 2 ζ √(k J_f).
+/// G = E / (2(1 + ν)) = 79.23 GPa, L = 0.1 m, r = 5 mm (I1) and 15 mm (carrier), and c = 2 ζ √(k J_f) with
+/// ζ = 0.07 at the input and 0.7 at the output (whose flange carries the coupling hub).
 #[test]
 fn default_shafts_follow_the_derivation() {
     let ports = Ports::default();
@@ -219,11 +220,15 @@ fn default_shafts_follow_the_derivation() {
     assert!((ports.output_shaft.stiffness - 63005.5).abs() < 0.1);
     let material = geartrain::params::Material::default();
     let [jf_in, jf_out] = ports.flange_inertia(&material);
-    // Half of ρ J_p L.
+    // Half of ρ J_p L; at the output plus the coupling hub, a steel disc r = 80 mm, 40 mm long: ½ ρ π r⁴ t.
     let half_own = |r: f64| 0.5 * 7850.0 * std::f64::consts::PI * r.powi(4) / 2.0 * 0.1;
+    let hub = 0.5 * 7850.0 * std::f64::consts::PI * 0.08_f64.powi(4) * 0.04;
     assert!((jf_in / half_own(0.005) - 1.0).abs() < 1e-12);
-    assert!((jf_out / half_own(0.015) - 1.0).abs() < 1e-12);
+    assert!((jf_out / (half_own(0.015) + hub) - 1.0).abs() < 1e-12);
+    assert!((jf_out - 0.020234).abs() < 1e-6, "{jf_out}");
     assert!((ports.input_shaft.damping / (0.14 * (k(0.005) * jf_in).sqrt()) - 1.0).abs() < 1e-12);
+    // The output element is damped at ζ = 0.7 on its flange mode (MODEL.md §14.3).
+    assert!((ports.output_shaft.damping / (1.4 * (k(0.015) * jf_out).sqrt()) - 1.0).abs() < 1e-12);
     assert_eq!(ports.validate(), Ok(()));
     let mut bad = ports;
     bad.output_shaft.damping = 0.0;

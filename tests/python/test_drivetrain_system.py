@@ -82,13 +82,13 @@ def test_ten_times_the_default_step_stays_stable(healthy):
 
 
 def test_crack_shows_in_the_motor_current(healthy, cracked):
-    """Line presence (peak >= 10x the median of +-20 neighbouring bins without the peak's +-2): the cracked current
-    carries 2 f_d and 3 f_d and the sidebands f_I +- f_d, the healthy one none of them. Measured with the short run
-    (1 s steady window, 1 Hz bins): the cracked f_d itself stands only about 2x above its floor, so f_d alone is not
-    asserted (README of examples/drivetrain)."""
+    """Line presence (peak within +-1 bin of the line >= 10x the median of +-20 neighbouring bins without the peak's
+    +-2): the cracked current carries f_d, 2 f_d, 3 f_d and the sidebands f_I +- f_d, the healthy one none of them.
+    The steady window (the last second of the short run) starts 1.5 s after the run-up, when the drive's own 16 Hz
+    mode has decayed below the crack's lines (README of examples/drivetrain)."""
     lines = {case: {label: ratio for label, _, ratio, _ in run.line_table(r, RUN_UP)} for case, r in
              [("healthy", healthy), ("cracked", cracked)]}
-    for label in ["2f_d", "3f_d", "f_I - f_d", "f_I + f_d"]:
-        assert lines["cracked"][label] >= 10, (label, lines)
+    print(lines)
     for label in ["1f_d", "2f_d", "3f_d", "f_I - f_d", "f_I + f_d"]:
+        assert lines["cracked"][label] >= 10, (label, lines)
         assert lines["healthy"][label] < 10, (label, lines)

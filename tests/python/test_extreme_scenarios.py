@@ -1,6 +1,8 @@
 """Extreme but legal scenarios through FMPy's low-level FMU2Slave, stepped as a master steps: an Omega ramp over the
 whole input range, a reversal of the input torque, a crack growing to its largest admissible length during the run,
-integrator tolerances from 1e-12 to 1e-2 and communication steps from 1e-7 s to 1 s.
+integrator tolerances from 1e-12 to 1e-2 and communication steps from 1e-7 s to 1 s; in the coupled modes
+(MODEL.md section 14) a speed ramp from standstill (speed_torque), an input torque step (torque_torque) and
+communication steps up to and beyond the port-shaft limit (both modes).
 
 Each scenario must run without a crash; a step may return fmi2Discard only with a reason in the log and the last
 good state kept (finite outputs at fmi2LastSuccessfulTime), and the positions and velocities must be continuous
@@ -23,7 +25,9 @@ OUTCOMES = []
 class Run:
     """One instance stepped at fixed communication steps; records the outputs after every step."""
 
-    def __init__(self, model_description, unzipdir, messages, start_values=None, tolerance=None, stop=None):
+    def __init__(
+        self, model_description, unzipdir, messages, start_values=None, tolerance=None, stop=None, coupling=None
+    ):
         self.vr = {v.name: v.valueReference for v in model_description.modelVariables}
         self.messages = messages
         self.fmu = FMU2Slave(
@@ -34,6 +38,8 @@ class Run:
         )
         self.fmu.instantiate(callbacks=messages.callbacks, loggingOn=True)
         self.fmu.setupExperiment(tolerance=tolerance, startTime=0.0, stopTime=stop)
+        if coupling is not None:
+            self.fmu.setInteger([self.vr["coupling"]], [coupling])
         self.fmu.enterInitializationMode()
         for name, value in (start_values or {}).items():
             self.fmu.setReal([self.vr[name]], [value])
@@ -44,6 +50,9 @@ class Run:
 
     def outputs(self):
         return np.array(self.fmu.getReal([self.vr[n] for n in OUTPUTS]))
+
+    def real(self, name):
+        return self.fmu.getReal([self.vr[name]])[0]
 
     def set(self, **inputs):
         for name, value in inputs.items():
@@ -187,6 +196,61 @@ def test_communication_steps_from_1e_7_to_1_s(run, h, steps):
             break
     outcome = r.finish(f"communication step {h:g} s x {steps}")
     assert r.discard is None, outcome
+
+
+SPEED_TORQUE, TORQUE_TORQUE = 2, 3
+W_RIG = 80 * math.pi  # [rad/s], the rig's 40 Hz
+KINEMATIC = (100 / 29) * (90 / 36) * (1 + 100 / 28)
+
+
+def test_speed_torque_ramp_from_standstill(run):
+    """speed_torque: w_in ramps 0 -> 40 Hz over 0.2 s (the start of a run-up, much faster than the rig's 2 s); the
+    train follows: at the end the output turns at the kinematic ratio within the shaft vibration."""
+    r = run(start_values={"w_in": 0.0}, coupling=SPEED_TORQUE)
+    n, h = 2000, 1e-4
+    for k in range(1, n + 1):
+        w = W_RIG * k / n
+        if k % 500 == 0:
+            r.continuous_change(w_in=w)
+        else:
+            r.set(w_in=w)
+        assert r.step(h), r.messages.last_error()
+    for _ in range(200):
+        assert r.step(h), r.messages.last_error()
+    ratio = r.real("input_shaft.w") / r.real("output_shaft.w")
+    outcome = r.finish(f"speed_torque: w_in ramp 0 -> {W_RIG:.2f} rad/s over {n} steps of {h} s; w_in/w_out {ratio:.3f}")
+    assert abs(ratio / KINEMATIC - 1) < 0.05, outcome
+
+
+def test_torque_torque_input_torque_step(run):
+    """torque_torque at 40 Hz and T_out = 265 N m: T_in steps from 7 to 10 N m. The train speeds up at about
+    (T_in - T_out / (i eta)) / J_in, J_in = 0.069 kg m^2 (the train referred to the input); over 0.05 s within a
+    factor 2 of that (the input-shaft mode rings on top)."""
+    r = run(start_values={"w_in": W_RIG, "T_in": 7.0, "T_out": 265.0}, coupling=TORQUE_TORQUE)
+    h = 1e-4
+    for _ in range(100):
+        assert r.step(h), r.messages.last_error()
+    w0 = r.real("input_shaft.w")
+    r.continuous_change(T_in=10.0)
+    for _ in range(500):
+        assert r.step(h), r.messages.last_error()
+    gain = r.real("input_shaft.w") - w0
+    expected = (10.0 - 265.0 / (KINEMATIC * 0.9585)) / 0.069 * 0.05
+    outcome = r.finish(f"torque_torque: T_in step 7 -> 10 N m; speed gain {gain:.3f} rad/s in 0.05 s (~{expected:.3f})")
+    assert 0.5 * expected < gain < 2 * expected, outcome
+
+
+@pytest.mark.parametrize("coupling", [SPEED_TORQUE, TORQUE_TORQUE])
+def test_coupled_modes_take_steps_up_to_the_port_limit(run, coupling):
+    """Communication steps of 5 ms (just inside the port-shaft limit of 5.3 ms, MODEL.md section 14.7) run; 10 ms
+    is discarded with the reason and the last good state kept."""
+    r = run(start_values={"w_in": W_RIG, "T_in": 6.9, "T_out": 265.0}, coupling=coupling)
+    for _ in range(20):
+        assert r.step(5e-3), r.messages.last_error()
+    assert not r.step(1e-2)
+    mode = {SPEED_TORQUE: "speed_torque", TORQUE_TORQUE: "torque_torque"}[coupling]
+    outcome = r.finish(f"{mode}: 20 steps of 5 ms, then one of 10 ms")
+    assert "communication step" in r.discard[1] and "port-shaft mode" in r.discard[1], outcome
 
 
 def test_zz_print_outcomes():

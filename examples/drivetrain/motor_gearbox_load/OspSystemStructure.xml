@@ -19,11 +19,7 @@
         <InitialValue variable="coupling"><Integer value="2"/></InitialValue>
       </InitialValues>
     </Simulator>
-    <Simulator name="load" source="../../../target/fmu/Load.fmu">
-      <InitialValues>
-        <InitialValue variable="coupling.damping"><Real value="0.5"/></InitialValue>
-      </InitialValues>
-    </Simulator>
+    <Simulator name="load" source="../../../target/fmu/Load.fmu"/>
   </Simulators>
   <Connections>
     <VariableGroupConnection>
