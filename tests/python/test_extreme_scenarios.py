@@ -205,7 +205,8 @@ KINEMATIC = (100 / 29) * (90 / 36) * (1 + 100 / 28)
 
 def test_speed_torque_ramp_from_standstill(run):
     """speed_torque: w_in ramps 0 -> 40 Hz over 0.2 s (the start of a run-up, much faster than the rig's 2 s); the
-    train follows: at the end the output turns at the kinematic ratio within the shaft vibration."""
+    train follows: over the next 60 ms (one period of the train on the input shaft, which the ramp's end sets
+    ringing with about 0.1 rad of twist) the output turns at the kinematic ratio within 2 %."""
     r = run(start_values={"w_in": 0.0}, coupling=SPEED_TORQUE)
     n, h = 2000, 1e-4
     for k in range(1, n + 1):
@@ -215,11 +216,12 @@ def test_speed_torque_ramp_from_standstill(run):
         else:
             r.set(w_in=w)
         assert r.step(h), r.messages.last_error()
-    for _ in range(200):
+    start = [r.real("input_shaft.phi"), r.real("output_shaft.phi")]
+    for _ in range(600):
         assert r.step(h), r.messages.last_error()
-    ratio = r.real("input_shaft.w") / r.real("output_shaft.w")
+    ratio = (r.real("input_shaft.phi") - start[0]) / (r.real("output_shaft.phi") - start[1])
     outcome = r.finish(f"speed_torque: w_in ramp 0 -> {W_RIG:.2f} rad/s over {n} steps of {h} s; w_in/w_out {ratio:.3f}")
-    assert abs(ratio / KINEMATIC - 1) < 0.05, outcome
+    assert abs(ratio / KINEMATIC - 1) < 0.02, outcome
 
 
 def test_torque_torque_input_torque_step(run):

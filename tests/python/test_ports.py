@@ -130,3 +130,22 @@ def test_speed_torque_efficiency_equals_the_library(model_description, unzipdir,
     print(f"FMU efficiency {efficiency:.6f} (library {LIBRARY_EFFICIENCY}); speed ratio {np.mean(w_in) / np.mean(w_out):.6f}")
     assert 0.9 < efficiency < 1.0
     assert abs(efficiency - LIBRARY_EFFICIENCY) < EFFICIENCY_TOLERANCE
+
+
+def test_libcosim_cannot_set_an_enumeration_so_coupling_is_an_integer(fmu_path, model_description):
+    """Why `coupling` is an Integer (MODEL.md section 14.1): libcosim 0.0.6 drops every Enumeration variable when it
+    loads an FMU (friction_model is not in its variable list) and refuses it also as an integer value reference,
+    as an initial value and through the override manipulator. If this starts to pass, coupling can become an
+    Enumeration."""
+    md = {v.name: v for v in model_description.modelVariables}
+    assert md["friction_model"].type == "Enumeration" and md["coupling"].type == "Integer"
+    execution = CosimExecution.from_step_size(step_size=round(H * NS))
+    train = execution.add_local_slave(CosimLocalSlave(fmu_path=str(fmu_path), instance_name="gearbox"))
+    listed = {v.name.decode() for v in execution.slave_variables(train)}
+    assert "coupling" in listed and "friction_model" not in listed
+    enum_vr = md["friction_model"].valueReference
+    assert not execution.integer_initial_value(train, enum_vr, 2)
+    override = CosimManipulator.create_override()
+    assert execution.add_manipulator(manipulator=override)
+    assert not override.slave_integer_values(train, [enum_vr], [2])
+    assert execution.integer_initial_value(train, md["coupling"].valueReference, SPEED_TORQUE)
