@@ -239,8 +239,8 @@ fn checker_names_the_variable_of_a_broken_rule() {
     );
     // Undeclared unit.
     let e = errors_after(
-        r#"<Real unit="rad/s" min="0" start="251"#,
-        r#"<Real unit="rpm" min="0" start="251"#,
+        r#"<Real unit="rad/s" start="251"#,
+        r#"<Real unit="rpm" start="251"#,
     );
     assert!(
         e.contains("\"w_in\"") && e.contains("unit \"rpm\" is not declared"),
