@@ -172,6 +172,28 @@ pub struct Overrides {
     pub te_amplitude: [Option<f64>; 4],
 }
 
+/// The physics parameters that may change between steps (the FMU's tunable parameters).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Tunables {
+    /// Damping ratio ξ [-].
+    pub damping_ratio: f64,
+    /// Half backlash per mesh type I, II, s–p, r–p [m].
+    pub half_backlash: [f64; 4],
+    /// Transmission-error amplitude per mesh type I, II, s–p, r–p [m].
+    pub te_amplitude: [f64; 4],
+    /// Friction coefficient of the constant friction law [-] (no effect with another law).
+    pub mu_constant: f64,
+}
+
+/// What a change of the tunable parameters did.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct ParameterChange {
+    /// A parameter in use changed.
+    pub changed: bool,
+    /// The table rows were rebuilt (μ of the constant law changed), not only the derived groups.
+    pub rows_rebuilt: bool,
+}
+
 /// Integrator settings.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SolverSettings {
@@ -443,16 +465,29 @@ impl Engine {
         }
     }
 
-    /// The state with its velocities (u̇ and, in the ports model, Ω_I and the flange speeds) multiplied by
-    /// `scale` = ω_e,old / ω_e,new, so that the physical speeds stay continuous across a table rebuild.
-    fn rescaled_state(&self, scale: f64) -> Vec<f64> {
+    /// The length scale p = b_I of the dimensionless displacements [m].
+    fn length_scale(&self) -> f64 {
+        match self {
+            Engine::Prescribed(sim) => sim.model().constants().length_scale,
+            Engine::Ports(sim) => sim.model().train().constants().length_scale,
+        }
+    }
+
+    /// The state for new scales: u = x/p multiplied by `length` = p_old / p_new, u̇ by `length · speed`, and the
+    /// ports model's speeds per unit τ (Ω_I, the flange speeds) by `speed` = ω_e,old / ω_e,new, so that x, ẋ and the
+    /// physical speeds stay continuous across a table rebuild.
+    fn rescaled_state(&self, length: f64, speed: f64) -> Vec<f64> {
         let n = FourPlanetModel::COORDS;
         let (mut y, speeds): (Vec<f64>, &[usize]) = match self {
             Engine::Prescribed(sim) => (sim.state().iter().copied().collect(), &[]),
             Engine::Ports(sim) => (sim.state().iter().copied().collect(), &[21, 23, 25]),
         };
-        for i in (n..2 * n).chain(speeds.iter().copied()) {
-            y[i] *= scale;
+        for i in 0..n {
+            y[i] *= length;
+            y[n + i] *= length * speed;
+        }
+        for &i in speeds {
+            y[i] *= speed;
         }
         y
     }
@@ -778,28 +813,7 @@ impl CoSimulation {
         if crack_changed {
             let mut params = self.params.clone();
             params.crack = inputs.crack();
-            params.validate()?;
-            let tables = build_tables(&params)?;
-            let old_omega_e = self.omega_e();
-            let tau = self.engine.tau();
-            let mut next = Self::assemble(
-                params,
-                tables,
-                self.ports,
-                *inputs,
-                self.excitation,
-                self.solver,
-                self.time,
-            )?;
-            // u = x/p, the phase and the twists keep their values; the dimensionless speeds are rescaled so that
-            // the physical ones are continuous.
-            let y = self.engine.rescaled_state(old_omega_e / next.omega_e());
-            next.engine
-                .reset(tau, &y)
-                .map_err(|e| CoSimError::Parameters(e.to_string()))?;
-            next.t_origin = self.time;
-            next.tau_origin = tau;
-            *self = next;
+            self.replace_parameters(params, *inputs)?;
         } else {
             let bad = |e: DynamicsError| CoSimError::Parameters(e.to_string());
             match &mut self.engine {
@@ -822,13 +836,85 @@ impl CoSimulation {
         })
     }
 
+    /// The tunable physics parameters in use.
+    pub fn tunables(&self) -> Tunables {
+        let e = self.effective_parameters();
+        Tunables {
+            damping_ratio: e.damping_ratio,
+            half_backlash: e.half_backlash,
+            te_amplitude: e.te_amplitude,
+            mu_constant: e.mu_constant,
+        }
+    }
+
+    /// Change the tunable physics parameters between steps; the physical state (x, ẋ, mesh phase) is carried
+    /// over. The damping ratio, the backlash and the transmission-error amplitudes keep the table rows (only the
+    /// derived groups change); μ of the constant friction law enters the rows (friction, flash temperature, flash
+    /// stiffness), so its change rebuilds them. `mu_constant` has no effect unless the friction law is constant.
+    /// A rejected change (a value outside the parameter ranges) changes nothing.
+    pub fn set_tunables(&mut self, tunables: &Tunables) -> Result<ParameterChange, CoSimError> {
+        let mut params = self.params.clone();
+        params.operating.damping_ratio = tunables.damping_ratio;
+        params.operating.half_backlash = tunables.half_backlash;
+        params.operating.te_amplitude = tunables.te_amplitude;
+        if let FrictionModel::Constant(_) = params.options.friction {
+            params.options.friction = FrictionModel::Constant(tunables.mu_constant);
+        }
+        if params == self.params {
+            return Ok(ParameterChange::default());
+        }
+        let rows_rebuilt = params.options.friction != self.params.options.friction;
+        self.replace_parameters(params, self.inputs)?;
+        Ok(ParameterChange {
+            changed: true,
+            rows_rebuilt,
+        })
+    }
+
+    /// Continue with other parameters from the current time: new tables (cached by value), the physical state
+    /// carried over, in every coupling mode. u = x/p and u̇ = ẋ/(p ω_e) are rescaled so that x and ẋ stay
+    /// continuous when p = b_I or ω_e change, and the speeds per unit τ (Ω_I and the flange speeds of the ports
+    /// model) so that the physical speeds do; the phase and the shaft twists keep their values and τ continues
+    /// from where it was, with the new scale from then on. On an error nothing has changed.
+    fn replace_parameters(
+        &mut self,
+        params: GearTrainParams,
+        inputs: Inputs,
+    ) -> Result<(), CoSimError> {
+        params.validate()?;
+        let tables = build_tables(&params)?;
+        let (old_p, old_omega_e) = (self.engine.length_scale(), self.omega_e());
+        let tau = self.engine.tau();
+        let mut next = Self::assemble(
+            params,
+            tables,
+            self.ports,
+            inputs,
+            self.excitation,
+            self.solver,
+            self.time,
+        )?;
+        // Each factor is exactly 1 when its scale is unchanged, so a crack change (same p) rescales only speeds.
+        let y = self.engine.rescaled_state(
+            old_p / next.engine.length_scale(),
+            old_omega_e / next.omega_e(),
+        );
+        next.engine
+            .reset(tau, &y)
+            .map_err(|e| CoSimError::Parameters(e.to_string()))?;
+        next.t_origin = self.time;
+        next.tau_origin = tau;
+        *self = next;
+        Ok(())
+    }
+
     /// Replace the integrator settings: a new integrator continues from the current state (its step-size
     /// controller starts afresh).
     pub fn set_solver(&mut self, solver: SolverSettings) -> Result<(), CoSimError> {
         if solver == self.solver {
             return Ok(());
         }
-        let (tau, y) = (self.engine.tau(), self.engine.rescaled_state(1.0));
+        let (tau, y) = (self.engine.tau(), self.engine.rescaled_state(1.0, 1.0));
         let mut next = Self::assemble(
             self.params.clone(),
             self.tables.clone(),

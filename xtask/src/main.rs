@@ -6,27 +6,34 @@
 //! a stripped copy goes into the archive:
 //!
 //! ```text
-//! modelDescription.xml
-//! <modelIdentifier>_OspModelDescription.xml  (when the crate has one; also copied beside the .fmu for libcosim)
+//! modelDescription.xml                      (with the release attributes stamped in: metadata.rs)
 //! binaries/linux64/<modelIdentifier>.so     (no "lib" prefix; glibc 2.17)
 //! binaries/win64/<modelIdentifier>.dll
-//! documentation/index.html                  (every variable, generated from the XML)
-//! resources/README.txt                      (GearTrain: how params_file finds files here)
+//! <modelIdentifier>_OspModelDescription.xml  (when the crate has one; also copied beside the .fmu for libcosim)
+//! ...                                       (the FMU's own contents, fmus.rs: GearTrain's in fmu_contents.rs;
+//!                                            the others get documentation/index.html listing every variable)
+//! documentation/licenses/...                (the licence texts of every crate in the binaries: licenses.rs)
 //! ```
+//!
+//! The archive is reproducible (`archive.rs`: one timestamp from the commit, fixed order and permissions).
 //!
 //! Without `--platform` every platform is built, and a missing toolchain fails the command before anything is
 //! built; `--platform linux64` (repeatable) packages only the platforms named.
 
+mod archive;
+mod documentation;
+mod fmu_contents;
 mod fmus;
+mod licenses;
+mod metadata;
+mod params_doc;
 mod platforms;
 
 use fmi_build as model_description;
-use fmus::{FMUS, Fmu};
+use fmus::{Contents, FMUS, Fmu};
 use platforms::{Binary, Platform};
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use zip::write::SimpleFileOptions;
 
 const USAGE: &str = "usage: cargo xtask fmu [--platform linux64|win64]...    (build the release cdylibs for the \
                      platforms, every one by default, and write target/fmu/<Model>.fmu for GearTrain, Motor, Load)";
@@ -83,89 +90,6 @@ fn parse_platforms(args: &[String]) -> Result<Vec<Platform>, String> {
     Ok(platforms)
 }
 
-fn html_escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
-/// `documentation/index.html`: one table row per variable, straight from the checked model description.
-fn documentation(d: &model_description::CheckedDescription, fmu: &Fmu) -> String {
-    let mut html = String::new();
-    html.push_str(&format!(
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>{} FMU</title>\n",
-        html_escape(&d.model_name)
-    ));
-    html.push_str(
-        "<style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}td,th{border:1px solid #999;\
-         padding:2px 6px;text-align:left;vertical-align:top}th{background:#eee}</style></head>\n<body>\n",
-    );
-    html.push_str(&format!(
-        "<h1>{} (FMI 2.0 Co-Simulation)</h1>\n",
-        html_escape(&d.model_name)
-    ));
-    html.push_str(&format!(
-        "<p>GUID <code>{}</code>, model identifier <code>{}</code>.</p>\n",
-        html_escape(&d.guid),
-        html_escape(&d.model_identifier)
-    ));
-    html.push_str(fmu.about);
-    html.push_str(&format!(
-        "<h2>Variables ({})</h2>\n<table>\n",
-        d.variables.len()
-    ));
-    html.push_str(
-        "<tr><th>#</th><th>name</th><th>value reference</th><th>type</th><th>causality</th><th>variability</th>\
-         <th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n",
-    );
-    for v in &d.variables {
-        let a = &v.attributes;
-        let opt = |x: &Option<String>| html_escape(x.as_deref().unwrap_or(""));
-        let ty = match &a.declared_type {
-            Some(t) => format!("{:?} ({t})", v.base_type),
-            None => format!("{:?}", v.base_type),
-        };
-        let unit = match (&a.unit, &a.display_unit) {
-            (Some(u), Some(d)) => format!("{u} (display {d})"),
-            (Some(u), None) => u.clone(),
-            _ => String::new(),
-        };
-        html.push_str(&format!(
-            "<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>\
-             <td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-            v.index,
-            html_escape(&v.name),
-            v.value_reference,
-            html_escape(&ty),
-            html_escape(&v.causality),
-            html_escape(&v.variability),
-            html_escape(&unit),
-            opt(&a.start),
-            opt(&a.min),
-            opt(&a.max),
-            html_escape(&v.description)
-        ));
-    }
-    html.push_str("</table>\n");
-    for (name, items) in &d.enumerations {
-        html.push_str(&format!(
-            "<h3>Enumeration {}</h3>\n<ul>\n",
-            html_escape(name)
-        ));
-        for (item, value, description) in items {
-            html.push_str(&format!(
-                "<li><code>{value}</code> {}: {}</li>\n",
-                html_escape(item),
-                html_escape(description)
-            ));
-        }
-        html.push_str("</ul>\n");
-    }
-    html.push_str("</body>\n</html>\n");
-    html
-}
-
 /// Build every FMU of the table for `platforms` and write its archive; returns the archives' paths.
 fn package_fmus(platforms: &[Platform]) -> Result<Vec<PathBuf>, String> {
     let root = workspace_root();
@@ -192,6 +116,7 @@ fn package_fmus(platforms: &[Platform]) -> Result<Vec<PathBuf>, String> {
     let out_dir = target_dir.join("fmu");
     std::fs::create_dir_all(&out_dir)
         .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
+    let epoch = archive::source_date_epoch(&root)?;
     let mut paths = Vec::new();
     for (fmu, d) in FMUS.iter().zip(&checked) {
         let path = out_dir.join(format!("{}.fmu", fmu.model_identifier));
@@ -200,7 +125,13 @@ fn package_fmus(platforms: &[Platform]) -> Result<Vec<PathBuf>, String> {
             std::fs::remove_file(&path)
                 .map_err(|e| format!("cannot remove {}: {e}", path.display()))?;
         }
-        let built = platforms::build_all(&root, fmu.package, platforms, &out_dir.join("stripped"))?;
+        let built = platforms::build_all(
+            &root,
+            fmu.package,
+            platforms,
+            &out_dir.join("stripped"),
+            epoch,
+        )?;
         for binary in &built {
             eprintln!(
                 "xtask: {} {} stripped {} (with debug info: {})",
@@ -210,7 +141,16 @@ fn package_fmus(platforms: &[Platform]) -> Result<Vec<PathBuf>, String> {
                 binary.unstripped.display()
             );
         }
-        paths.push(package_fmu(&root, &path, fmu, d, &built)?);
+        let work_dir = out_dir.join(fmu.model_identifier);
+        std::fs::create_dir_all(&work_dir)
+            .map_err(|e| format!("cannot create {}: {e}", work_dir.display()))?;
+        let package = Package {
+            root: &root,
+            work_dir: &work_dir,
+            epoch,
+            platforms,
+        };
+        paths.push(package.write(&path, fmu, d, &built)?);
     }
     Ok(paths)
 }
@@ -220,57 +160,71 @@ fn read(path: &Path) -> Result<Vec<u8>, String> {
     std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))
 }
 
-/// Write the archive `path` (and the OSP description beside it, where libcosim looks for it).
-fn package_fmu(
-    root: &Path,
-    path: &Path,
-    fmu: &Fmu,
-    checked: &model_description::CheckedDescription,
-    binaries: &[Binary],
-) -> Result<PathBuf, String> {
-    let id = fmu.model_identifier;
-    let md_dir = root.join(fmu.model_description_dir);
-    let xml = read(&md_dir.join("modelDescription.xml"))?;
-    let mut libraries = Vec::new();
-    for binary in binaries {
-        libraries.push((binary.platform.archive_path(id), read(&binary.stripped)?));
-    }
-    let osp_name = format!("{id}_OspModelDescription.xml");
-    let osp = md_dir.join(&osp_name);
-    let osp = if osp.exists() {
-        Some(read(&osp)?)
-    } else {
-        None
-    };
-    let docs = documentation(checked, fmu);
+/// What every archive of one packaging run shares.
+struct Package<'a> {
+    root: &'a Path,
+    /// Where generated files of this FMU go before they are archived.
+    work_dir: &'a Path,
+    /// The source time (SOURCE_DATE_EPOCH or the commit date) of every entry and of `generationDateAndTime`.
+    epoch: i64,
+    platforms: &'a [Platform],
+}
 
-    let mut entries: Vec<(String, &[u8])> = vec![("modelDescription.xml".into(), &xml)];
-    entries.extend(
-        libraries
-            .iter()
-            .map(|(name, bytes)| (name.clone(), bytes.as_slice())),
-    );
-    entries.push(("documentation/index.html".into(), docs.as_bytes()));
-    if let Some(osp) = &osp {
-        entries.push((osp_name.clone(), osp));
-        let beside = path.with_file_name(&osp_name);
-        std::fs::write(&beside, osp)
-            .map_err(|e| format!("cannot write {}: {e}", beside.display()))?;
+impl Package<'_> {
+    /// Write the archive `path` (and the OSP description beside it, where libcosim looks for it).
+    fn write(
+        &self,
+        path: &Path,
+        fmu: &Fmu,
+        checked: &model_description::CheckedDescription,
+        binaries: &[Binary],
+    ) -> Result<PathBuf, String> {
+        let id = fmu.model_identifier;
+        let md_dir = self.root.join(fmu.model_description_dir);
+        let xml = String::from_utf8(read(&md_dir.join("modelDescription.xml"))?)
+            .map_err(|e| format!("{}: {e}", md_dir.display()))?;
+        let release = metadata::release(&self.root.join(fmu.package_dir), id, self.epoch)?;
+        let mut entries = vec![(
+            "modelDescription.xml".to_string(),
+            metadata::stamp(&xml, &release)?.into_bytes(),
+        )];
+        for binary in binaries {
+            entries.push((binary.platform.archive_path(id), read(&binary.stripped)?));
+        }
+        let osp_name = format!("{id}_OspModelDescription.xml");
+        let osp = md_dir.join(&osp_name);
+        if osp.exists() {
+            let osp = read(&osp)?;
+            let beside = path.with_file_name(&osp_name);
+            std::fs::write(&beside, &osp)
+                .map_err(|e| format!("cannot write {}: {e}", beside.display()))?;
+            entries.push((osp_name, osp));
+        }
+        match &fmu.contents {
+            Contents::Own(contents) => entries.extend(contents(self.root, self.work_dir, checked)?),
+            Contents::VariableList { about } => entries.extend([
+                (
+                    "documentation/index.html".to_string(),
+                    documentation::variable_list_html(checked, about).into_bytes(),
+                ),
+                // fmi2Instantiate refuses a resource location whose folder is missing, and importers pass one.
+                (
+                    "resources/README.txt".to_string(),
+                    format!(
+                        "{id} reads no files; this folder is the one its resource location names.\n"
+                    )
+                    .into_bytes(),
+                ),
+            ]),
+        }
+        let targets: Vec<&str> = self.platforms.iter().map(|p| p.rust_target()).collect();
+        let crates = licenses::collect(self.root, fmu.package, &targets)?;
+        eprintln!(
+            "xtask: {id} links {} crates; their licence texts go into documentation/licenses/",
+            crates.len()
+        );
+        entries.extend(licenses::entries(&crates, fmu.package, id));
+        archive::write_zip(path, &entries, self.epoch)?;
+        Ok(path.to_path_buf())
     }
-    if let Some(readme) = fmu.resources_readme {
-        entries.push(("resources/README.txt".into(), readme.as_bytes()));
-    }
-
-    let file = std::fs::File::create(path)
-        .map_err(|e| format!("cannot create {}: {e}", path.display()))?;
-    let mut zip = zip::ZipWriter::new(file);
-    let options = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-    for (name, bytes) in entries {
-        zip.start_file(name.as_str(), options)
-            .map_err(|e| format!("zip {name}: {e}"))?;
-        zip.write_all(bytes)
-            .map_err(|e| format!("zip {name}: {e}"))?;
-    }
-    zip.finish().map_err(|e| format!("zip: {e}"))?;
-    Ok(path.to_path_buf())
 }
