@@ -248,8 +248,7 @@ fn checker_names_the_variable_of_a_broken_rule() {
     );
     // Real types: a declaredType that is no Real type, a unit that differs from its declaredType's, a type's
     // display unit that is not declared under its unit.
-    let w_in =
-        r#"<Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm" min="0" start="251"#;
+    let w_in = r#"<Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm" start="251"#;
     let stiffness = r#"<Real quantity="Stiffness" unit="N/m" displayUnit="N/um"/>"#;
     for (from, to, expected) in [
         (
