@@ -306,8 +306,8 @@ fn checker_names_the_variable_of_a_broken_rule() {
     );
     // Undeclared unit.
     let e = errors_after(
-        r#"<Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm" min="0" start="251"#,
-        r#"<Real unit="rad/min" min="0" start="251"#,
+        r#"<Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm" start="251"#,
+        r#"<Real unit="rad/min" start="251"#,
     );
     assert!(
         e.contains("\"w_in\"") && e.contains("unit \"rad/min\" is not declared"),
@@ -315,8 +315,7 @@ fn checker_names_the_variable_of_a_broken_rule() {
     );
     // Real types: a declaredType that is no Real type, a unit that differs from its declaredType's, a type's
     // display unit that is not declared under its unit.
-    let w_in =
-        r#"<Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm" min="0" start="251"#;
+    let w_in = r#"<Real declaredType="AngularVelocity" unit="rad/s" displayUnit="rpm" start="251"#;
     let stiffness = r#"<Real quantity="Stiffness" unit="N/m" displayUnit="N/um"/>"#;
     for (from, to, expected) in [
         (

@@ -131,16 +131,42 @@ fn energy_balance_without_losses() {
     }
 }
 
-/// Everything on (Benedict–Kelley friction, mesh damping, transmission error, flash stiffness M1), speed_torque
-/// at the rig's 40 Hz and the paper's 265 N m: the mean efficiency ∫P_out / ∫P_in over 0.05–0.15 s lies in
-/// (0.9, 1), and the flange speed ratio equals the kinematic ratio (within the twist of the lightly damped
-/// train-on-input-shaft mode, ≈ 5e-4 rad over 25 rad of input rotation).
+/// The efficiency of the coupled gearbox with everything on (`consistent` carrier friction, as the FMU's coupled
+/// modes use), at the rig's 40 Hz and the paper's 265 N m: tests/python/test_ports.py compares the FMU with it.
+/// Provenance: `cargo test -p geartrain --release --test ports -- --nocapture` (MODEL.md §14.6).
+const EFFICIENCY: f64 = 0.9585;
+
+/// The efficiency over a window from the energy balance: η = W_out / (W_in − ΔE) = W_out / (W_out + losses), with
+/// W = ∫P dt at the flanges and ΔE the change of the stored energy. The raw ratio W_out / W_in is off by ΔE / W_in,
+/// and ΔE is not small: the train on the input shaft (≈ 18 Hz, ζ ≈ 2e-4, MODEL.md §14.3) rings for tens of
+/// seconds and exchanges ±4 J with the source. Returns (η, raw ratio, mean input torque [N m]).
+fn efficiency_over(sim: &mut PortSimulator, t0: f64, t1: f64) -> (f64, f64, f64) {
+    let we = sim.model().train().constants().omega_e;
+    sim.advance_to(we * t0).expect("run-in");
+    let e0 = sim.model().stored_energy(sim.state());
+    let model = sim.model().clone();
+    let w = integrate(sim, we * t1, |y| {
+        let (p_in, p_out) = model.port_power(y);
+        vec![p_in, p_out]
+    });
+    let e1 = sim.model().stored_energy(sim.state());
+    (
+        w[1] / (w[0] - (e1 - e0)),
+        w[1] / w[0],
+        w[0] / ((t1 - t0) * SPEED),
+    )
+}
+
+/// Everything on (Benedict–Kelley friction, mesh damping, transmission error, flash stiffness M1), speed_torque at
+/// the rig's 40 Hz and the paper's 265 N m. With `consistent` carrier friction the efficiency lies in (0.9, 1), is
+/// the same in every window, and the raw W_out / W_in of a 1 s window (what a master sees at the flanges) lies
+/// within 0.005 of it. With `paper` carrier friction the planetary friction creates energy: η > 1 (the omission
+/// of MODEL.md §12 item 1). The flange speed ratio equals the kinematic ratio (within the twist of the input-shaft
+/// mode, ≈ 5e-4 rad over 25 rad of input rotation).
 #[test]
 fn efficiency_and_speed_ratio_with_everything_on() {
-    for carrier in [
-        geartrain::params::CarrierFriction::Paper,
-        geartrain::params::CarrierFriction::Consistent,
-    ] {
+    use geartrain::params::CarrierFriction;
+    for carrier in [CarrierFriction::Consistent, CarrierFriction::Paper] {
         let mut params = GearTrainParams::default();
         params.options.carrier_friction = carrier;
         let ports = Ports {
@@ -148,28 +174,41 @@ fn efficiency_and_speed_ratio_with_everything_on() {
             ..Ports::default()
         };
         let mut sim = simulator(&params, ports, SolverParams::default());
-        let we = sim.model().train().constants().omega_e;
-        sim.advance_to(we * 0.05).expect("run-in");
         let start = sim.model().flanges(sim.state());
-        let model = sim.model().clone();
-        let sums = integrate(&mut sim, we * 0.15, |y| {
-            let (p_in, p_out) = model.port_power(y);
-            vec![p_in, p_out]
-        });
+        let windows = [(0.05, 0.15), (0.15, 0.25), (0.25, 1.25)];
+        let figures: Vec<_> = windows
+            .iter()
+            .map(|&(t0, t1)| efficiency_over(&mut sim, t0, t1))
+            .collect();
         let end = sim.model().flanges(sim.state());
-        let efficiency = sums[1] / sums[0];
         let ratio = (end.input_angle - start.input_angle) / (end.output_angle - start.output_angle);
         let kinematic = sim.model().kinematic_ratio();
+        for (&(t0, t1), (eta, raw, torque)) in windows.iter().zip(&figures) {
+            eprintln!(
+                "carrier friction {carrier:?}, {t0}–{t1} s: efficiency {eta:.6} (raw W_out/W_in {raw:.6}), mean \
+                 input torque {torque:.4} N m"
+            );
+        }
         eprintln!(
-            "carrier friction {carrier:?}: mean efficiency {efficiency:.6}, speed ratio {ratio:.9} against the \
-             kinematic {kinematic:.9} (relative {:.2e}); mean input torque {:.4} N m",
-            ratio / kinematic - 1.0,
-            sums[0] / (0.1 * SPEED)
+            "carrier friction {carrier:?}: speed ratio {ratio:.9} against the kinematic {kinematic:.9} (relative \
+             {:.2e})",
+            ratio / kinematic - 1.0
         );
-        assert!(
-            efficiency > 0.9 && efficiency < 1.0,
-            "efficiency {efficiency}"
-        );
+        let eta: Vec<f64> = figures.iter().map(|f| f.0).collect();
+        let spread = eta.iter().fold(0.0_f64, |m, e| m.max((e - eta[0]).abs()));
+        assert!(spread < 1e-3, "{carrier:?}: efficiency by window {eta:?}");
+        match carrier {
+            CarrierFriction::Consistent => {
+                assert!(eta.iter().all(|e| *e > 0.9 && *e < 1.0), "{eta:?}");
+                assert!(
+                    (eta[2] - EFFICIENCY).abs() < 5e-4,
+                    "{eta:?} vs {EFFICIENCY}"
+                );
+                let raw = figures[2].1;
+                assert!((raw - EFFICIENCY).abs() < 5e-3, "raw {raw} vs {EFFICIENCY}");
+            }
+            CarrierFriction::Paper => assert!(eta.iter().all(|e| *e > 1.0 && *e < 1.01), "{eta:?}"),
+        }
         assert!(
             (ratio / kinematic - 1.0).abs() < 2e-4,
             "speed ratio {ratio} vs {kinematic}"
@@ -178,7 +217,8 @@ fn efficiency_and_speed_ratio_with_everything_on() {
 }
 
 /// The default port shafts are the Table 1 solid steel shafts of MODEL.md §14.3: k = G π r⁴ / (2L) with
-/// G = E / (2(1 + ν)) = 79.23 GPa, L = 0.1 m, r = 5 mm (I1) and 15 mm (carrier), and c = 2 ζ √(k J_f).
+/// G = E / (2(1 + ν)) = 79.23 GPa, L = 0.1 m, r = 5 mm (I1) and 15 mm (carrier), and c = 2 ζ √(k J_f) with
+/// ζ = 0.07 at the input and 0.7 at the output (whose flange carries the coupling hub).
 #[test]
 fn default_shafts_follow_the_derivation() {
     let ports = Ports::default();
@@ -191,11 +231,15 @@ fn default_shafts_follow_the_derivation() {
     assert!((ports.output_shaft.stiffness - 63005.5).abs() < 0.1);
     let material = geartrain::params::Material::default();
     let [jf_in, jf_out] = ports.flange_inertia(&material);
-    // Half of ρ J_p L.
+    // Half of ρ J_p L; at the output plus the coupling hub, a steel disc r = 80 mm, 40 mm long: ½ ρ π r⁴ t.
     let half_own = |r: f64| 0.5 * 7850.0 * std::f64::consts::PI * r.powi(4) / 2.0 * 0.1;
+    let hub = 0.5 * 7850.0 * std::f64::consts::PI * 0.08_f64.powi(4) * 0.04;
     assert!((jf_in / half_own(0.005) - 1.0).abs() < 1e-12);
-    assert!((jf_out / half_own(0.015) - 1.0).abs() < 1e-12);
+    assert!((jf_out / (half_own(0.015) + hub) - 1.0).abs() < 1e-12);
+    assert!((jf_out - 0.020234).abs() < 1e-6, "{jf_out}");
     assert!((ports.input_shaft.damping / (0.14 * (k(0.005) * jf_in).sqrt()) - 1.0).abs() < 1e-12);
+    // The output element is damped at ζ = 0.7 on its flange mode (MODEL.md §14.3).
+    assert!((ports.output_shaft.damping / (1.4 * (k(0.015) * jf_out).sqrt()) - 1.0).abs() < 1e-12);
     assert_eq!(ports.validate(), Ok(()));
     let mut bad = ports;
     bad.output_shaft.damping = 0.0;
