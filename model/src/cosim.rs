@@ -19,8 +19,8 @@ use crate::dynamics::{
     PortSimulatorState, Simulator, SimulatorState,
 };
 use crate::params::{
-    CarrierFriction, Coupling, Crack, FrictionKind, FrictionModel, GearTrainParams, ParamError, Ports,
-    ThermalMode,
+    CarrierFriction, Coupling, Crack, FrictionKind, FrictionModel, GearTrainParams, ParamError,
+    Ports, ThermalMode,
 };
 use crate::solver::SolverParams;
 use crate::tables::{TrainTables, build_tables};
