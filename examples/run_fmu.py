@@ -1,7 +1,7 @@
 """Run the paper case through the packaged FMU with FMPy and draw its plots.
 
     cargo xtask fmu
-    python3 -m venv .venv && .venv/bin/pip install -r tests/python/requirements.txt
+    python3 -m venv .venv && .venv/bin/pip install -r examples/requirements.txt
     .venv/bin/python examples/run_fmu.py [--omega 1.2] [--crack-length 0.001] [--periods 800] [--out results/fmu]
 
 The FMU runs 0 … N·T with T = 2π/(Ω ω_e) the stage-I mesh period, sampled 32 times per period (MODEL.md §5: the

@@ -1,16 +1,25 @@
 #!/usr/bin/env bash
-# Creates .venv (once), installs the pinned Python packages (the FMU tests, the FMU example, the SciPy benchmark
-# peer: tests/python/requirements.txt; the geartrain package's studies and its build tool: python/requirements.txt),
-# then builds the geartrain Python package (python/: PyO3 + maturin, an abi3 wheel in target/wheels/) and installs
-# it. Everything after this runs offline.
+# Creates .venv (once) and installs the pinned Python packages into it; everything after this runs offline.
+#   scripts/python-env.sh             the tests' packages (tests/python/requirements.txt, which includes the
+#                                     examples' examples/requirements.txt), the geartrain package's studies and its
+#                                     build tool (python/requirements.txt), then builds the geartrain Python package
+#                                     (python/: PyO3 + maturin, an abi3 wheel in target/wheels/) and installs it
+#   scripts/python-env.sh --examples  only what the examples import (FMPy, libcosimpy, numpy, matplotlib): the main job
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ ! -x .venv/bin/python ]; then
     python3 -m venv .venv
 fi
-.venv/bin/python -m pip install --quiet --disable-pip-version-check \
-    -r tests/python/requirements.txt -r python/requirements.txt
+pip_install() { .venv/bin/python -m pip install --quiet --disable-pip-version-check "$@"; }
+case "${1:-}" in
+    --examples)
+        pip_install -r examples/requirements.txt
+        exit 0
+        ;;
+    "") ;;
+    *) echo "usage: scripts/python-env.sh [--examples]" >&2; exit 2 ;;
+esac
+pip_install -r tests/python/requirements.txt -r python/requirements.txt
 rm -f target/wheels/geartrain-*.whl
 .venv/bin/maturin build --quiet --release --manifest-path python/Cargo.toml --out target/wheels
-.venv/bin/python -m pip install --quiet --disable-pip-version-check --no-deps --force-reinstall \
-    target/wheels/geartrain-*.whl
+pip_install --no-deps --force-reinstall target/wheels/geartrain-*.whl

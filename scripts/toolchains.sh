@@ -6,8 +6,15 @@
 #          and wine 8.0 to run the win64 tests
 # Debian's packages come from the distribution's archive; their upstream versions are checked below and a
 # different one fails here, by name. Needs root or sudo for apt-get.
+#   scripts/toolchains.sh            both platforms
+#   scripts/toolchains.sh --linux64  linux64 only (no apt-get): the main job
 set -euo pipefail
 cd "$(dirname "$0")/.."
+case "${1:-}" in
+    --linux64) platforms=linux64 ;;
+    "") platforms=all ;;
+    *) echo "usage: scripts/toolchains.sh [--linux64]" >&2; exit 2 ;;
+esac
 
 ZIGLANG=0.17.0
 CARGO_ZIGBUILD=0.24.0
@@ -30,28 +37,30 @@ apt_get() {
     return 1
 }
 
-missing=()
-for package in "${APT_PACKAGES[@]}"; do
-    if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
-        missing+=("$package")
+if [ "$platforms" = all ]; then
+    missing=()
+    for package in "${APT_PACKAGES[@]}"; do
+        if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+            missing+=("$package")
+        fi
+    done
+    if [ ${#missing[@]} -gt 0 ]; then
+        echo "toolchains.sh: installing ${missing[*]}" >&2
+        apt_get update
+        apt_get install -y --no-install-recommends "${missing[@]}"
     fi
-done
-if [ ${#missing[@]} -gt 0 ]; then
-    echo "toolchains.sh: installing ${missing[*]}" >&2
-    apt_get update
-    apt_get install -y --no-install-recommends "${missing[@]}"
-fi
 
-check_version() { # what, command output, expected prefix
-    case "$2" in
-        "$3"*) ;;
-        *) echo "toolchains.sh: $1 is \"$2\", the builds need $3" >&2; exit 1 ;;
-    esac
-}
-check_version /usr/bin/rustc "$(/usr/bin/rustc --version)" "rustc 1.96."
-check_version /usr/bin/cargo "$(/usr/bin/cargo --version)" "cargo 1.96."
-check_version wine "$(wine --version 2>/dev/null)" "wine-8.0"
-[ -d /usr/lib/rustlib/src/rust/library/std ] || { echo "toolchains.sh: rust-web-src left no std sources" >&2; exit 1; }
+    check_version() { # what, command output, expected prefix
+        case "$2" in
+            "$3"*) ;;
+            *) echo "toolchains.sh: $1 is \"$2\", the builds need $3" >&2; exit 1 ;;
+        esac
+    }
+    check_version /usr/bin/rustc "$(/usr/bin/rustc --version)" "rustc 1.96."
+    check_version /usr/bin/cargo "$(/usr/bin/cargo --version)" "cargo 1.96."
+    check_version wine "$(wine --version 2>/dev/null)" "wine-8.0"
+    [ -d /usr/lib/rustlib/src/rust/library/std ] || { echo "toolchains.sh: rust-web-src left no std sources" >&2; exit 1; }
+fi
 
 if [ ! -x .venv/bin/python ]; then
     python3 -m venv .venv
