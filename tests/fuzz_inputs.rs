@@ -2,14 +2,18 @@
 //! (tests/fuzz_entry/mod.rs), with inputs shaped like the real ones so that they get past the first checks: state
 //! blobs (raw, edited real blobs, reframed parts), TOML and JSON parameter files built from real keys and hostile
 //! values, `params_file` strings (paths to devices, missing files, long and non-UTF-8 text) and the real model
-//! description with random byte edits. A property fails on any panic. `GEARTRAIN_FUZZ_CASES` (default 300) sets the
-//! cases per target; libFuzzer with AddressSanitizer runs the same functions in scripts/fuzz.sh.
+//! description with random byte edits. A property fails on any panic, and also when too few inputs got through
+//! every check (then the inputs no longer reach the code past the first refusal). `GEARTRAIN_FUZZ_CASES` (default
+//! 300) sets the cases per target; libFuzzer with AddressSanitizer runs the same functions in scripts/fuzz.sh.
 
 #[path = "fuzz_entry/mod.rs"]
 mod fuzz_entry;
+use fuzz_entry::Outcome;
 use geartrain_fmu::fmi2 as fmu_under_test;
 
 use proptest::prelude::*;
+use proptest::test_runner::TestRunner;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 fn config() -> ProptestConfig {
     let cases = std::env::var("GEARTRAIN_FUZZ_CASES")
@@ -87,64 +91,125 @@ fn json_text() -> impl Strategy<Value = String> {
     })
 }
 
-proptest! {
-    #![proptest_config(config())]
+// The least share of inputs [%] that must get through every check. Logged (two runs of 1 000 cases each): state
+// blobs 9.4 %, TOML files 17.4 %, JSON files 18.4 %, params_file strings 15.3 %, model descriptions 14.3 %; at the
+// default 300 cases each floor is more than four standard deviations below its mean (the seeds are random).
+const MIN_STATE_BLOB: usize = 2;
+const MIN_TOML: usize = 8;
+const MIN_JSON: usize = 8;
+const MIN_SET_STRING: usize = 5;
+const MIN_MODEL_DESCRIPTION: usize = 6;
 
-    #[test]
-    fn state_blob_decoder_never_panics(
-        mode in 0u8..3,
-        rest in prop::collection::vec(any::<u8>(), 0..2048),
-    ) {
+/// Runs `entry` on `config().cases` inputs drawn from `strategy` (a panic fails the test, with the input proptest
+/// shrank it to) and checks that at least `min_accepted` of every 100 inputs got through every check.
+fn fuzz<S: Strategy>(
+    name: &str,
+    strategy: S,
+    min_accepted: usize,
+    entry: impl Fn(S::Value) -> Outcome,
+) {
+    let config = config();
+    let cases = config.cases as usize;
+    let accepted = AtomicUsize::new(0);
+    TestRunner::new(config)
+        .run(&strategy, |input| {
+            if entry(input) == Outcome::Accepted {
+                accepted.fetch_add(1, Ordering::Relaxed);
+            }
+            Ok(())
+        })
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
+    let accepted = accepted.into_inner();
+    println!("{name}: {accepted} of {cases} inputs accepted");
+    assert!(
+        100 * accepted >= min_accepted * cases,
+        "{name}: only {accepted} of {cases} inputs got through every check (at least {min_accepted} %)"
+    );
+}
+
+#[test]
+fn state_blob_decoder_never_panics() {
+    let strategy = (0u8..3, prop::collection::vec(any::<u8>(), 0..2048));
+    fuzz("state blob", strategy, MIN_STATE_BLOB, |(mode, rest)| {
         let mut data = vec![mode];
         data.extend(rest);
-        fuzz_entry::state_blob(&data);
-    }
+        fuzz_entry::state_blob(&data)
+    });
+}
 
-    #[test]
-    fn toml_parameter_files_never_panic(lines in prop::collection::vec(toml_line(), 0..6)) {
+#[test]
+fn toml_parameter_files_never_panic() {
+    let strategy = prop::collection::vec(toml_line(), 0..6);
+    fuzz("TOML parameter file", strategy, MIN_TOML, |lines| {
         let mut data = vec![b'0'];
         data.extend(lines.concat().into_bytes());
-        fuzz_entry::params_file(&data);
-    }
+        fuzz_entry::params_file(&data)
+    });
+}
 
-    #[test]
-    fn json_parameter_files_never_panic(text in json_text(), cut in any::<prop::sample::Index>()) {
+#[test]
+fn json_parameter_files_never_panic() {
+    let strategy = (json_text(), any::<prop::sample::Index>());
+    fuzz("JSON parameter file", strategy, MIN_JSON, |(text, cut)| {
         let mut data = vec![b'1'];
         let bytes = text.into_bytes();
         // Sometimes truncated: an unterminated document.
-        let end = if bytes.is_empty() || cut.index(4) > 0 { bytes.len() } else { cut.index(bytes.len()) };
+        let end = if bytes.is_empty() || cut.index(4) > 0 {
+            bytes.len()
+        } else {
+            cut.index(bytes.len())
+        };
         data.extend(&bytes[..end]);
-        fuzz_entry::params_file(&data);
-    }
+        fuzz_entry::params_file(&data)
+    });
+}
 
-    #[test]
-    fn set_string_values_never_panic(
-        value in prop_oneof![
-            Just(b"/dev/zero".to_vec()),
-            Just(b"/dev/stdin".to_vec()),
-            Just(b"/proc/self/status".to_vec()),
-            Just(b"/".to_vec()),
-            "[a-z/._ %]{0,40}".prop_map(String::into_bytes),
-            prop::collection::vec(any::<u8>(), 0..300),
-        ],
-    ) {
-        fuzz_entry::set_string(&value);
-    }
+#[test]
+fn set_string_values_never_panic() {
+    // A real parameter file, which the model must accept.
+    let valid_file =
+        std::env::temp_dir().join(format!("geartrain-fuzz-valid-{}.toml", std::process::id()));
+    std::fs::write(&valid_file, "[operating]\ninput_torque = 10.0\n").unwrap();
+    let strategy = prop_oneof![
+        Just(valid_file.to_str().unwrap().as_bytes().to_vec()),
+        Just(b"/dev/zero".to_vec()),
+        Just(b"/dev/stdin".to_vec()),
+        Just(b"/proc/self/status".to_vec()),
+        Just(b"/".to_vec()),
+        "[a-z/._ %]{0,40}".prop_map(String::into_bytes),
+        prop::collection::vec(any::<u8>(), 0..300),
+    ];
+    fuzz("params_file string", strategy, MIN_SET_STRING, |value| {
+        fuzz_entry::set_string(&value)
+    });
+}
 
-    #[test]
-    fn model_description_checker_never_panics(
-        edits in prop::collection::vec((any::<prop::sample::Index>(), any::<u8>(), 0u8..3), 1..8),
-    ) {
-        let mut xml = std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/modelDescription.xml"))
-            .unwrap();
-        for (at, byte, op) in edits {
-            let i = at.index(xml.len());
-            match op {
-                0 => xml[i] = byte,
-                1 => { xml.remove(i); }
-                _ => xml.insert(i, byte),
+#[test]
+fn model_description_checker_never_panics() {
+    let xml = std::fs::read(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/modelDescription/modelDescription.xml"
+    ))
+    .unwrap();
+    // From no edit (the real description) to seven.
+    let strategy = prop::collection::vec((any::<prop::sample::Index>(), any::<u8>(), 0u8..3), 0..8);
+    fuzz(
+        "model description",
+        strategy,
+        MIN_MODEL_DESCRIPTION,
+        |edits| {
+            let mut xml = xml.clone();
+            for (at, byte, op) in edits {
+                let i = at.index(xml.len());
+                match op {
+                    0 => xml[i] = byte,
+                    1 => {
+                        xml.remove(i);
+                    }
+                    _ => xml.insert(i, byte),
+                }
             }
-        }
-        fuzz_entry::model_description(&xml);
-    }
+            fuzz_entry::model_description(&xml)
+        },
+    );
 }

@@ -5,4 +5,6 @@
 mod fuzz_entry;
 use geartrain_fmu::fmi2 as fmu_under_test;
 
-libfuzzer_sys::fuzz_target!(|data: &[u8]| fuzz_entry::set_string(data));
+libfuzzer_sys::fuzz_target!(|data: &[u8]| {
+    let _ = fuzz_entry::set_string(data);
+});

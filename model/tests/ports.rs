@@ -216,30 +216,40 @@ fn efficiency_and_speed_ratio_with_everything_on() {
     }
 }
 
-/// The default port shafts are the Table 1 solid steel shafts of MODEL.md §14.3: k = G π r⁴ / (2L) with
-/// G = E / (2(1 + ν)) = 79.23 GPa, L = 0.1 m, r = 5 mm (I1) and 15 mm (carrier), and c = 2 ζ √(k J_f) with
-/// ζ = 0.07 at the input and 0.7 at the output (whose flange carries the coupling hub).
+/// The default port shafts are the Table 1 solid steel shafts of MODEL.md §14.3, checked against numbers worked
+/// out by hand from the steel's E = 206 GPa, ν = 0.3, ρ = 7850 kg/m³, L = 0.1 m, r = 5 mm (I1) and 15 mm (carrier):
+/// - k = G π r⁴ / (2L) with G = E / (2(1 + ν)) = 79.23 GPa: 777.846 N m/rad (input), 63 005.5 N m/rad (output);
+/// - flange inertia: half the shaft's ρ (π r⁴ / 2) L: 3.85336e-7 kg m² (input); at the output 3.12122e-5 kg m² plus
+///   the coupling hub, a steel disc r = 80 mm, 40 mm thick, ½ ρ π r⁴ t = 0.0202027 kg m²: 0.0202339 kg m²;
+/// - c = 2 ζ √(k J_f) with ζ = 0.07 at the input, 0.7 at the output: 2.42379e-3 and 49.9870 N m s/rad.
 #[test]
 fn default_shafts_follow_the_derivation() {
     let ports = Ports::default();
-    let g: f64 = 206e9 / 2.6;
-    let k = |r: f64| g * std::f64::consts::PI * r.powi(4) / 0.2;
-    assert!((ports.input_shaft.stiffness / k(0.005) - 1.0).abs() < 1e-14);
-    assert!((ports.output_shaft.stiffness / k(0.015) - 1.0).abs() < 1e-14);
-    // (Numbers of MODEL.md §14.3.)
-    assert!((ports.input_shaft.stiffness - 777.846).abs() < 1e-3);
-    assert!((ports.output_shaft.stiffness - 63005.5).abs() < 0.1);
+    let close = |got: f64, want: f64| (got / want - 1.0).abs() < 1e-5;
+    assert!(
+        close(ports.input_shaft.stiffness, 777.846),
+        "{}",
+        ports.input_shaft.stiffness
+    );
+    assert!(
+        close(ports.output_shaft.stiffness, 63005.5),
+        "{}",
+        ports.output_shaft.stiffness
+    );
     let material = geartrain::params::Material::default();
     let [jf_in, jf_out] = ports.flange_inertia(&material);
-    // Half of ρ J_p L; at the output plus the coupling hub, a steel disc r = 80 mm, 40 mm long: ½ ρ π r⁴ t.
-    let half_own = |r: f64| 0.5 * 7850.0 * std::f64::consts::PI * r.powi(4) / 2.0 * 0.1;
-    let hub = 0.5 * 7850.0 * std::f64::consts::PI * 0.08_f64.powi(4) * 0.04;
-    assert!((jf_in / half_own(0.005) - 1.0).abs() < 1e-12);
-    assert!((jf_out / (half_own(0.015) + hub) - 1.0).abs() < 1e-12);
-    assert!((jf_out - 0.020234).abs() < 1e-6, "{jf_out}");
-    assert!((ports.input_shaft.damping / (0.14 * (k(0.005) * jf_in).sqrt()) - 1.0).abs() < 1e-12);
-    // The output element is damped at ζ = 0.7 on its flange mode (MODEL.md §14.3).
-    assert!((ports.output_shaft.damping / (1.4 * (k(0.015) * jf_out).sqrt()) - 1.0).abs() < 1e-12);
+    assert!(close(jf_in, 3.85336e-7), "{jf_in}");
+    assert!(close(jf_out, 0.0202339), "{jf_out}");
+    assert!(
+        close(ports.input_shaft.damping, 2.42379e-3),
+        "{}",
+        ports.input_shaft.damping
+    );
+    assert!(
+        close(ports.output_shaft.damping, 49.9870),
+        "{}",
+        ports.output_shaft.damping
+    );
     assert_eq!(ports.validate(), Ok(()));
     let mut bad = ports;
     bad.output_shaft.damping = 0.0;

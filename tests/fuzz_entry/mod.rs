@@ -1,6 +1,7 @@
 //! The bodies of the fuzz targets, one function per parser or decoder, each taking arbitrary bytes: libFuzzer
 //! drives them in `fuzz/fuzz_targets/` (scripts/fuzz.sh), proptest in `tests/fuzz_inputs.rs` (the suite). A
-//! function returns normally for every input; a panic, an abort or a sanitizer report is a finding.
+//! function returns normally for every input, saying whether the input got through ([`Outcome`]); a panic, an
+//! abort or a sanitizer report is a finding.
 #![allow(dead_code)]
 
 #[path = "../../fmi/testing/abi.rs"]
@@ -14,6 +15,23 @@ use geartrain_fmu::fmi2::exports::*;
 use geartrain_fmu::fmi2::state::{FORMAT_VERSION, MAGIC};
 use geartrain_fmu::fmi2::sys::*;
 use std::sync::OnceLock;
+
+/// What an entry point did with its input: got through every check, or was refused with an error.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Outcome {
+    Accepted,
+    Refused,
+}
+
+impl Outcome {
+    fn of(accepted: bool) -> Self {
+        if accepted {
+            Outcome::Accepted
+        } else {
+            Outcome::Refused
+        }
+    }
+}
 
 /// The two JSON parts of a real blob (after one step from the default case).
 fn real_parts() -> &'static (Vec<u8>, Vec<u8>) {
@@ -60,9 +78,16 @@ fn blob_of(data: &[u8]) -> Vec<u8> {
         1 => {
             let (instance, model) = real_parts();
             let mut joined = [instance.as_slice(), model.as_slice()].concat();
-            for edit in rest.chunks_exact(3) {
+            // Few edits, so that some blobs stay well-formed and reach the state checks and the step: a value
+            // below 128 becomes a digit (a changed number), any other is written as it is.
+            let edits = rest.len() % 4;
+            for edit in rest.chunks_exact(3).take(edits) {
                 let offset = u16::from_le_bytes([edit[0], edit[1]]) as usize * 7 % joined.len();
-                joined[offset] = edit[2];
+                joined[offset] = if edit[2] < 128 {
+                    b'0' + edit[2] % 10
+                } else {
+                    edit[2]
+                };
             }
             let (a, b) = joined.split_at(instance.len());
             frame(a, b)
@@ -77,13 +102,14 @@ fn blob_of(data: &[u8]) -> Vec<u8> {
 
 /// `fmi2DeSerializeFMUstate` on arbitrary bytes, then, for an accepted blob, `fmi2SetFMUstate`, one `fmi2DoStep`
 /// and the outputs: every call returns a status. Random bytes rarely pass the checksum and the GUID, so the first
-/// byte chooses how the rest is used: mode 0 the raw blob; mode 1 byte edits (offset, value) applied to a real
-/// blob's two JSON parts, the frame and checksum redone; mode 2 the rest split into the two parts (instance JSON,
-/// model JSON) and framed with the right GUID and checksum.
-pub fn state_blob(data: &[u8]) {
+/// byte chooses how the rest is used: mode 0 the raw blob; mode 1 up to three byte edits (offset, value) applied to a
+/// real blob's two JSON parts, the frame and checksum redone; mode 2 the rest split into the two parts (instance JSON,
+/// model JSON) and framed with the right GUID and checksum. Accepted: the FMU took the blob as its state.
+pub fn state_blob(data: &[u8]) -> Outcome {
     let blob = blob_of(data);
     let fmu = fmi2_support::Fmu::new("fuzz");
     let c = fmu.c;
+    let mut accepted = false;
     unsafe {
         let mut state: fmi2FMUstate = std::ptr::null_mut();
         let status =
@@ -91,6 +117,7 @@ pub fn state_blob(data: &[u8]) {
         if status == fmi2Status::fmi2OK {
             assert!(!state.is_null());
             if fmi2_set_fmu_state(c, state) == fmi2Status::fmi2OK {
+                accepted = true;
                 // Whatever state the blob claims: every call returns a status, none crashes.
                 let mut t = f64::NAN;
                 fmi2_get_real_status(c, fmi2StatusKind::fmi2LastSuccessfulTime as i32, &mut t);
@@ -106,14 +133,16 @@ pub fn state_blob(data: &[u8]) {
             assert!(state.is_null(), "no state is handed out on failure");
         }
     }
+    Outcome::of(accepted)
 }
 
 /// `GearTrainParams::load` on arbitrary text as a `.toml` and as a `.json` file (first byte: which): a parameter set
 /// that passed `check_fields()` or an error. The file lives in the temporary directory (one per process and thread,
-/// rewritten on every input), so the text is read through the same path as the FMU and the CLI read it.
-pub fn params_file(data: &[u8]) {
+/// rewritten on every input), so the text is read through the same path as the FMU and the CLI read it. Accepted:
+/// the file loaded.
+pub fn params_file(data: &[u8]) -> Outcome {
     let Some((&which, text)) = data.split_first() else {
-        return;
+        return Outcome::Refused;
     };
     let ext = if which % 2 == 0 { "toml" } else { "json" };
     let path = std::env::temp_dir().join(format!(
@@ -128,13 +157,16 @@ pub fn params_file(data: &[u8]) {
             .expect("load() returns only field-checked sets");
         p.save(&path).expect("save");
         assert_eq!(GearTrainParams::load(&path).expect("reload"), p);
+        return Outcome::Accepted;
     }
+    Outcome::Refused
 }
 
 /// `fmi2SetString(params_file)` with arbitrary bytes (cut at the first NUL, as C would): `fmi2GetString` returns
 /// exactly the bytes stored (invalid UTF-8 replaced), and `fmi2ExitInitializationMode` either builds the model (an
-/// empty or a valid file) or fails with fmi2Error; the instance stays usable in both cases.
-pub fn set_string(data: &[u8]) {
+/// empty or a valid file) or fails with fmi2Error; the instance stays usable in both cases. Accepted: the model
+/// was built and steps.
+pub fn set_string(data: &[u8]) -> Outcome {
     let text: Vec<u8> = data
         .iter()
         .copied()
@@ -161,20 +193,28 @@ pub fn set_string(data: &[u8]) {
         }
     }
     match fmu.exit() {
-        fmi2Status::fmi2OK => assert_eq!(fmu.do_step(0.0, 1e-6), fmi2Status::fmi2OK),
-        status => assert_eq!(status, fmi2Status::fmi2Error),
+        fmi2Status::fmi2OK => {
+            assert_eq!(fmu.do_step(0.0, 1e-6), fmi2Status::fmi2OK);
+            Outcome::Accepted
+        }
+        status => {
+            assert_eq!(status, fmi2Status::fmi2Error);
+            Outcome::Refused
+        }
     }
 }
 
 /// The modelDescription parser and checker of `build.rs` (`parse`, `check`, `generate`) on arbitrary XML text: a
-/// description, a list of broken rules or a parse error.
-pub fn model_description(data: &[u8]) {
+/// description, a list of broken rules or a parse error. Accepted: the description passed every rule.
+pub fn model_description(data: &[u8]) -> Outcome {
     let Ok(xml) = std::str::from_utf8(data) else {
-        return;
+        return Outcome::Refused;
     };
     if let Ok(md) = model_description::parse(xml)
         && let Ok(checked) = model_description::check(&md)
     {
         let _ = model_description::generate(&checked);
+        return Outcome::Accepted;
     }
+    Outcome::Refused
 }
