@@ -225,31 +225,30 @@ fn efficiency_and_speed_ratio_with_everything_on() {
 #[test]
 fn default_shafts_follow_the_derivation() {
     let ports = Ports::default();
-    let close = |got: f64, want: f64| (got / want - 1.0).abs() < 1e-5;
-    assert!(
-        close(ports.input_shaft.stiffness, 777.846),
-        "{}",
-        ports.input_shaft.stiffness
-    );
-    assert!(
-        close(ports.output_shaft.stiffness, 63005.5),
-        "{}",
-        ports.output_shaft.stiffness
-    );
     let material = geartrain::params::Material::default();
     let [jf_in, jf_out] = ports.flange_inertia(&material);
-    assert!(close(jf_in, 3.85336e-7), "{jf_in}");
-    assert!(close(jf_out, 0.0202339), "{jf_out}");
-    assert!(
-        close(ports.input_shaft.damping, 2.42379e-3),
-        "{}",
-        ports.input_shaft.damping
-    );
-    assert!(
-        close(ports.output_shaft.damping, 49.9870),
-        "{}",
-        ports.output_shaft.damping
-    );
+    let expected = [
+        (
+            "input_shaft.stiffness",
+            ports.input_shaft.stiffness,
+            777.846,
+        ),
+        (
+            "output_shaft.stiffness",
+            ports.output_shaft.stiffness,
+            63005.5,
+        ),
+        ("input flange inertia", jf_in, 3.85336e-7),
+        ("output flange inertia", jf_out, 0.0202339),
+        ("input_shaft.damping", ports.input_shaft.damping, 2.42379e-3),
+        ("output_shaft.damping", ports.output_shaft.damping, 49.9870),
+    ];
+    for (name, got, want) in expected {
+        assert!(
+            (got / want - 1.0).abs() < 1e-5,
+            "{name}: {got}, by hand {want}"
+        );
+    }
     assert_eq!(ports.validate(), Ok(()));
     let mut bad = ports;
     bad.output_shaft.damping = 0.0;
