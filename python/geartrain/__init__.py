@@ -134,14 +134,19 @@ def sweep(
     transient_periods: int = 400,
     periods: int = 400,
     divergence_bound: float = 1e3,
+    transient: str = "auto",
 ) -> dict[str, Any]:
     """The bifurcation sweep over the ascending Ω_I values ``omegas``: warm-start continuation in ``direction``,
     ``segments`` contiguous segments in parallel on Rust threads (default one per core; each later segment
     starts ``overlap`` points early and drops them), exactly the computation of ``gearsim bifurcation``.
+    ``transient="auto"`` (the CLI's default): a point that continues from an excitation-locked one first tries a
+    short transient and keeps it only if the kept window passes the locked test; ``"full"`` discards
+    ``transient_periods`` at every point (``--full-transient``).
 
     Returns a dict of per-point arrays in Ω order (``omega``, ``regime``, ``family``, ``lyapunov``,
-    ``locked_ratio``, ``diverged_at``, ``diverged_reason``, ``rhs_calls``) and the Poincaré samples u_I(nT) as
-    ``sample_omega``, ``sample_u``. A diverged point is a result (regime ``diverged`` with its reason)."""
+    ``locked_ratio``, ``diverged_at``, ``diverged_reason``, ``rhs_calls``, ``transient_periods``: the periods
+    discarded) and the Poincaré samples u_I(nT) as ``sample_omega``, ``sample_u``. A diverged point is a result
+    (regime ``diverged`` with its reason)."""
     return _native.sweep(
         params,
         [float(w) for w in omegas],
@@ -151,6 +156,7 @@ def sweep(
         transient_periods=int(transient_periods),
         periods=int(periods),
         divergence_bound=float(divergence_bound),
+        transient=transient,
     )
 
 

@@ -8,6 +8,7 @@ Example (see examples/studies/)::
     case = "C"                  # optional: A, B, C applied to the base
     params_file = "base.toml"   # optional, relative to this file; or an inline [params] table
     transient_periods = 100
+    transient = "auto"          # optional: "full" discards transient_periods at every point (--full-transient)
     periods = 400
     segments = 1                # contiguous Omega_I segments per sweep (tasks); results depend on it, not on workers
     direction = "up"
@@ -46,7 +47,7 @@ from . import study_params
 from .tasks import Window
 
 _TOP_KEYS = {
-    "name", "case", "params_file", "params", "transient_periods", "periods", "divergence_bound", "direction",
+    "name", "case", "params_file", "params", "transient_periods", "transient", "periods", "divergence_bound", "direction",
     "segments", "overlap", "omega", "grid", "sampling",
 }
 
@@ -192,6 +193,9 @@ def load(path: str) -> Study:
     direction = spec.get("direction", "up")
     if direction not in ("up", "down"):
         raise SpecError(f"`direction` = {direction!r} is not one of \"up\", \"down\"")
+    transient = spec.get("transient", "auto")
+    if transient not in ("auto", "full"):
+        raise SpecError(f"`transient` = {transient!r} is not one of \"auto\", \"full\"")
     bound = spec.get("divergence_bound", 1e3)
     if not (isinstance(bound, (int, float)) and 0 < bound < float("inf")):
         raise SpecError(f"`divergence_bound` = {bound!r} is outside the allowed range (0, inf)")
@@ -202,6 +206,7 @@ def load(path: str) -> Study:
         direction=direction,
         segments=_int(spec, "segments", 1, 1),
         overlap=_int(spec, "overlap", 3, 0),
+        transient=transient,
     )
     if window.segments > len(omegas):
         raise SpecError(f"`segments` = {window.segments} is outside the allowed range 1 ..= {len(omegas)} (the Omega_I count)")

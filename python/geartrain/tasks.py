@@ -28,6 +28,7 @@ class Window:
     direction: str
     segments: int
     overlap: int
+    transient: str = "auto"
 
 
 @dataclasses.dataclass(frozen=True)
@@ -122,6 +123,7 @@ def run_segment(task: SegmentTask) -> tuple[pd.DataFrame, pd.DataFrame]:
             transient_periods=w.transient_periods,
             periods=w.periods,
             divergence_bound=w.divergence_bound,
+            transient=w.transient,
         )
         reason = None
     except Exception as e:  # noqa: BLE001 - the reason is the result

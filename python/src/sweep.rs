@@ -6,6 +6,7 @@ use crate::convert::{params_of, value_error};
 use crate::point::check_window;
 use geartrain::analysis::gear_point::GearPoint;
 use geartrain::analysis::gear_sweep::{point_cost, sweep_gear_train};
+use geartrain::analysis::operating_point::TransientMode;
 use geartrain::analysis::sweep::{Direction, ParameterRange, SweepParams, balanced_segments};
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -17,6 +18,18 @@ fn direction_of(text: &str) -> PyResult<Direction> {
         "down" => Ok(Direction::Down),
         other => Err(value_error(format!(
             "direction = {other:?} is not one of \"up\", \"down\""
+        ))),
+    }
+}
+
+/// `transient`: "auto" (the CLI's default: a point continuing from an excitation-locked one tries a short
+/// transient first) or "full" (`gearsim bifurcation --full-transient`).
+fn transient_of(text: &str) -> PyResult<TransientMode> {
+    match text {
+        "auto" => Ok(TransientMode::Auto),
+        "full" => Ok(TransientMode::Full),
+        other => Err(value_error(format!(
+            "transient = {other:?} is not one of \"auto\", \"full\""
         ))),
     }
 }
@@ -78,7 +91,7 @@ pub fn segment_ranges(
 
 #[pyfunction]
 #[pyo3(signature = (params, omegas, *, direction="up", segments=None, overlap=3, transient_periods=400,
-                    periods=400, divergence_bound=1e3))]
+                    periods=400, divergence_bound=1e3, transient="auto"))]
 #[allow(clippy::too_many_arguments)]
 pub fn sweep<'py>(
     py: Python<'py>,
@@ -90,8 +103,10 @@ pub fn sweep<'py>(
     transient_periods: u64,
     periods: u64,
     divergence_bound: f64,
+    transient: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
     let params = params_of(params)?;
+    let transient = transient_of(transient)?;
     check_omegas(&omegas)?;
     check_window(periods, divergence_bound)?;
     if segments == Some(0) {
@@ -118,6 +133,7 @@ pub fn sweep<'py>(
                     s.transient_periods = transient_periods;
                     s.kept_periods = periods;
                     s.divergence_bound = divergence_bound;
+                    s.transient = transient;
                     s
                 },
                 |sample| samples.push((sample.order, sample.u.to_vec())),
@@ -181,6 +197,10 @@ pub fn sweep<'py>(
     out.set_item(
         "rhs_calls",
         PyArray1::from_vec(py, rows.iter().map(|r| r.rhs_calls).collect()),
+    )?;
+    out.set_item(
+        "transient_periods",
+        PyArray1::from_vec(py, rows.iter().map(|r| r.transient_periods).collect()),
     )?;
     out.set_item("sample_omega", PyArray1::from_vec(py, sample_omega))?;
     out.set_item("sample_u", PyArray1::from_vec(py, sample_u))?;

@@ -85,6 +85,35 @@ def test_tiny_study_equals_gearsim_bifurcation_bit_for_bit(tiny, tmp_path):
         np.testing.assert_array_equal(group["u"].to_numpy(), np.array(by_omega[w]))
 
 
+@pytest.mark.parametrize("transient, flags", [("auto", []), ("full", ["--full-transient"])])
+def test_sweep_transient_modes_equal_gearsim_bifurcation(transient, flags, tmp_path):
+    """geartrain.sweep(transient=…) is the computation of `gearsim bifurcation` with and without --full-transient:
+    the same regimes, discarded periods and Poincaré samples, bit for bit."""
+    if not GEARSIM.exists():
+        subprocess.run(["cargo", "build", "--release", "-p", "gearsim"], cwd=REPO, check=True)
+    # periodic-1 points (case B): excitation-locked over the full 400-period window, so "auto" keeps short transients
+    omegas = geartrain.omega_range(0.45, 0.55, 0.05)
+    s = geartrain.sweep(geartrain.case_params("B"), omegas, segments=1, transient=transient)
+    cli = tmp_path / "bif"
+    subprocess.run(
+        [str(GEARSIM), "bifurcation", "--case", "B", "--omega", "0.45:0.55:0.05", "--segments", "1", *flags,
+         "--out", str(cli)],
+        check=True, capture_output=True,
+    )
+    with open(cli / "diagnostics.csv") as f:
+        diagnostics = list(csv.DictReader(f))
+    assert [r["regime"] for r in diagnostics] == list(s["regime"])
+    assert [int(r["transient_periods"]) for r in diagnostics] == list(s["transient_periods"])
+    if transient == "full":
+        assert all(p == 400 for p in s["transient_periods"])
+    else:
+        # from the static solution and from each locked neighbour: the short try passed the locked test
+        assert all(p < 400 for p in s["transient_periods"])
+    with open(cli / "points.csv") as f:
+        cli_u = [float(r["u"]) for r in csv.DictReader(f)]
+    np.testing.assert_array_equal(s["sample_u"], np.array(cli_u))
+
+
 def test_tables_and_rerun_resumes(tiny):
     spec, out, _ = tiny
     points = pd.read_parquet(out / "points.parquet")
