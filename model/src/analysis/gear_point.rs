@@ -10,8 +10,9 @@ use crate::math;
 use crate::solver::stability::{dop853_step_limit, jacobian, step_limit};
 use crate::tables::build_tables;
 use crate::valid::ValidParams;
-use nalgebra::SVector;
+use nalgebra::{Complex, SVector};
 use std::f64::consts::PI;
+use std::sync::OnceLock;
 use thiserror::Error;
 
 /// State dimension of the four-planet model: 10 displacements, 10 velocities, the stage-I mesh phase.
@@ -65,8 +66,11 @@ pub struct GearPoint {
     model: FourPlanetModel,
     /// Dormand–Prince's linear stability limit of the train [τ] (see [`GearPoint::stable_step`]).
     stable_step: Option<f64>,
-    /// DOP853's (see [`GearPoint::dop853_stable_step`]).
-    dop853_stable_step: Option<f64>,
+    /// The eigenvalues of the linearised train at the sampled phases, for DOP853's limit.
+    eigenvalues: Vec<Complex<f64>>,
+    /// DOP853's limit (see [`GearPoint::dop853_stable_step`]), computed when first asked for: only its runs need
+    /// it, and its scan is the larger part of the set-up.
+    dop853_stable_step: OnceLock<Option<f64>>,
     /// A cracked pinion tooth (see [`GearPoint::short_transient`]).
     cracked: bool,
     /// The decay rate of the least damped linear mode [1/τ] (see [`GearPoint::slowest_decay`]).
@@ -82,7 +86,8 @@ impl GearPoint {
         Ok(Self {
             model,
             stable_step: linear.stable_step,
-            dop853_stable_step: linear.dop853_stable_step,
+            eigenvalues: linear.eigenvalues,
+            dop853_stable_step: OnceLock::new(),
             cracked: params.crack.is_some(),
             slowest_decay: linear.slowest_decay,
         })
@@ -98,7 +103,9 @@ impl GearPoint {
     /// DOP853's linear stability limit [τ], as [`GearPoint::stable_step`] (about twice as long, at twice the
     /// stages per step).
     pub fn dop853_stable_step(&self) -> Option<f64> {
-        self.dop853_stable_step
+        *self
+            .dop853_stable_step
+            .get_or_init(|| smallest_limit(&self.eigenvalues, dop853_step_limit))
     }
 
     /// The smallest −Re λ over the eigenvalues λ of the train linearised about its static solution at the same
@@ -192,7 +199,7 @@ impl GearPoint {
         if resolved.solver.h_max.is_none() {
             resolved.solver.h_max = match resolved.method {
                 Method::DormandPrince => self.stable_step,
-                Method::Dop853 => self.dop853_stable_step,
+                Method::Dop853 => self.dop853_stable_step(),
                 _ => None,
             };
         }
@@ -213,41 +220,47 @@ impl GearPoint {
 /// What the linearisation about the static solution tells.
 struct Linearised {
     stable_step: Option<f64>,
-    dop853_stable_step: Option<f64>,
+    eigenvalues: Vec<Complex<f64>>,
     slowest_decay: Option<f64>,
 }
 
-/// Dormand–Prince's and DOP853's stability limits and the slowest decay of `model` linearised about its static solution: the
-/// smallest of each over [`STABILITY_PHASES`] mesh phases.
+/// Dormand–Prince's stability limit, the eigenvalues and the slowest decay of `model` linearised about its static
+/// solution: the smallest of each over [`STABILITY_PHASES`] mesh phases.
 fn linearised(model: &FourPlanetModel) -> Result<Linearised, DynamicsError> {
     let state = model.static_solution()?.state;
-    let mut stable_step: Option<f64> = None;
-    let mut dop853_stable_step: Option<f64> = None;
-    let mut slowest_decay: Option<f64> = None;
+    let mut eigenvalues = Vec::with_capacity(STABILITY_PHASES * STATE);
     for k in 0..STABILITY_PHASES {
         let mut y = state;
         y[FourPlanetModel::PHASE] += EXCITATION_REPEAT_CYCLES * k as f64 / STABILITY_PHASES as f64;
         let jac = jacobian(model, 0.0, &y);
-        let eigenvalues = nalgebra::DMatrix::from_column_slice(STATE, STATE, jac.as_slice())
+        let of_phase = nalgebra::DMatrix::from_column_slice(STATE, STATE, jac.as_slice())
             .complex_eigenvalues();
-        for l in eigenvalues.iter() {
-            if let Some(h) = step_limit(*l) {
-                stable_step = Some(stable_step.map_or(h, |s| s.min(h)));
-            }
-            if let Some(h) = dop853_step_limit(*l) {
-                dop853_stable_step = Some(dop853_stable_step.map_or(h, |s| s.min(h)));
-            }
-            // no vibration: the phase's zero eigenvalue and the three neutral directions of the ten relative
-            // coordinates (seven elastic modes for four planets, MODEL.md §12), zero up to round-off
-            if l.norm() > 1e-3 && l.re < 0.0 {
-                let decay = -l.re;
-                slowest_decay = Some(slowest_decay.map_or(decay, |s| s.min(decay)));
-            }
-        }
+        eigenvalues.extend(of_phase.iter().copied());
     }
+    // no vibration: the phase's zero eigenvalue and the three neutral directions of the ten relative
+    // coordinates (seven elastic modes for four planets, MODEL.md §12), zero up to round-off
+    let slowest_decay = eigenvalues
+        .iter()
+        .filter(|l| l.norm() > 1e-3 && l.re < 0.0)
+        .map(|l| -l.re)
+        .reduce(f64::min);
     Ok(Linearised {
-        stable_step,
-        dop853_stable_step,
+        stable_step: smallest_limit(&eigenvalues, step_limit),
+        eigenvalues,
         slowest_decay,
     })
+}
+
+/// The smallest `limit` over `eigenvalues`. An eigenvalue whose exact conjugate is in the list too is skipped
+/// when its imaginary part is negative: a polynomial with real coefficients is evaluated on the conjugate ray in
+/// exactly conjugate floating-point values, so the two limits are the same to the last bit.
+fn smallest_limit(
+    eigenvalues: &[Complex<f64>],
+    limit: impl Fn(Complex<f64>) -> Option<f64>,
+) -> Option<f64> {
+    eigenvalues
+        .iter()
+        .filter(|l| !(l.im < 0.0 && eigenvalues.contains(&l.conj())))
+        .filter_map(|&l| limit(l))
+        .reduce(f64::min)
 }

@@ -23,9 +23,14 @@ pub fn fract(x: f64) -> f64 {
 /// |θ| ≤ π/4 after reduction to the nearest quarter cycle).
 #[inline(always)]
 pub fn sin_cos_cycles(x: f64) -> (f64, f64) {
-    let quarters = floor(4.0 * x + 0.5);
-    let theta = TAU * (x - 0.25 * quarters);
-    let t2 = theta * theta;
+    let ([s], [c]) = sin_cos_cycles_lanes([x]);
+    (s, c)
+}
+
+/// [`sin_cos_cycles`] of `L` phases at once: every step runs over the lanes innermost, so that the compiler packs
+/// them into vector registers and the lanes' Horner chains overlap; each lane does exactly the scalar operations.
+#[inline(always)]
+pub fn sin_cos_cycles_lanes<const L: usize>(x: [f64; L]) -> ([f64; L], [f64; L]) {
     // Taylor coefficients (−1)^k / (2k+1)! and (−1)^k / (2k)!, Horner in θ² (multiplications only).
     const S: [f64; 8] = [
         1.0,
@@ -48,26 +53,57 @@ pub fn sin_cos_cycles(x: f64) -> (f64, f64) {
         -1.0 / 87178291200.0,
         1.0 / 20922789888000.0,
     ];
-    let mut sp = S[7];
-    for k in (0..7).rev() {
-        sp = sp * t2 + S[k];
+    let quarters = x.map(|x| floor(4.0 * x + 0.5));
+    let mut theta = [0.0; L];
+    let mut t2 = [0.0; L];
+    for l in 0..L {
+        theta[l] = TAU * (x[l] - 0.25 * quarters[l]);
+        t2[l] = theta[l] * theta[l];
     }
-    let mut c = C[8];
+    let mut sp = [S[7]; L];
+    let mut c = [C[8]; L];
     for k in (0..8).rev() {
-        c = c * t2 + C[k];
+        for l in 0..L {
+            if k < 7 {
+                sp[l] = sp[l] * t2[l] + S[k];
+            }
+            c[l] = c[l] * t2[l] + C[k];
+        }
     }
-    let s = theta * sp;
-    match (quarters as i64).rem_euclid(4) {
-        0 => (s, c),
-        1 => (c, -s),
-        2 => (-s, -c),
-        _ => (-c, s),
+    let mut sin = [0.0; L];
+    let mut cos = [0.0; L];
+    for l in 0..L {
+        let s = theta[l] * sp[l];
+        (sin[l], cos[l]) = match (quarters[l] as i64).rem_euclid(4) {
+            0 => (s, c[l]),
+            1 => (c[l], -s),
+            2 => (-s, -c[l]),
+            _ => (-c[l], s),
+        };
     }
+    (sin, cos)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Side by side, every lane gives the bits of the phase taken alone.
+    #[test]
+    fn lanes_give_the_bits_of_single_phases() {
+        for k in 0..10_000 {
+            let x = -2.0 + k as f64 * 4.1e-4;
+            let phases = [x, 1.7 * x, 0.61 * x + 0.25, 0.61 * x + 0.25];
+            let (sin, cos) = sin_cos_cycles_lanes(phases);
+            for l in 0..4 {
+                let ([s], [c]) = sin_cos_cycles_lanes([phases[l]]);
+                assert_eq!(
+                    (sin[l].to_bits(), cos[l].to_bits()),
+                    (s.to_bits(), c.to_bits())
+                );
+            }
+        }
+    }
     use crate::math;
 
     #[test]

@@ -150,8 +150,11 @@ impl JumpTable {
         let x = x - self.rows * super::cycles::floor(x * self.inv_rows);
         // round-off of the reduction can leave x a hair below 0: that is the end of the last interval
         let x = if x < 0.0 { x + self.rows } else { x };
-        let mut i = x as usize;
-        let mut t = x - i as f64;
+        // through i64: for every finite phase (0 ≤ x ≤ rows) the same interval and t as `x as usize`, without the
+        // extra steps of the unsigned conversions on the x86-64 baseline
+        let whole = x as i64;
+        let mut t = x - whole as f64;
+        let mut i = whole as usize;
         if i >= self.pieces.len() {
             i = 0;
             t = 0.0;

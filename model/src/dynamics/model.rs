@@ -13,7 +13,7 @@ use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
 use super::coupling::{Forcing, FrictionProducts, InverseMasses, accelerations};
-use super::cycles::{floor, sin_cos_cycles};
+use super::cycles::{floor, sin_cos_cycles_lanes};
 use super::error::DynamicsError;
 use super::lookup::{COLUMNS, JumpTable, Limit};
 use crate::params::{CarrierFriction, StiffnessRepresentation};
@@ -410,18 +410,9 @@ impl<const S: usize> GearTrainModel<S> {
             self.lookup[2].eval(ph[2], limit),
             self.lookup[3].eval(ph[3], limit),
         ];
-        // One sin/cos per distinct mesh frequency (s–p and r–p share theirs).
-        let sc = sin_cos_cycles;
-        let (s0, c0) = sc(ph[0]);
-        let (s1, c1) = sc(ph[1]);
-        let (s2, c2) = sc(ph[2]);
-        let (s3, c3) = if c.ratio[2] == c.ratio[3] {
-            (s2, c2)
-        } else {
-            sc(ph[3])
-        };
-        let sin = [s0, s1, s2, s3];
-        let cos = [c0, c1, c2, c3];
+        // All four phases side by side: two lanes cost what one does (where s–p and r–p share their frequency,
+        // the last two lanes hold the same phase).
+        let (sin, cos) = sin_cos_cycles_lanes(ph);
         let mut k = [0.0; 4];
         let mut te = [0.0; 4];
         let omega = inputs.omega;
@@ -495,10 +486,9 @@ impl<const S: usize> GearTrainModel<S> {
             &g[..m],
             &mut acc[..m],
         );
-        for i in 0..m {
-            dy[i] = y[m + i];
-            dy[m + i] = acc[i];
-        }
+        // the velocities, then the accelerations
+        dy.as_mut_slice()[..m].copy_from_slice(&y.as_slice()[m..2 * m]);
+        dy.as_mut_slice()[m..2 * m].copy_from_slice(&acc[..m]);
         dy[Self::PHASE] = self.inputs.omega / TAU;
     }
 

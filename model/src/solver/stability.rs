@@ -53,11 +53,28 @@ pub fn dop853_stability_coefficients() -> [f64; 13] {
 
 /// |R(z)| of the polynomial with coefficients `coeffs` (lowest first).
 fn polynomial_norm(coeffs: &[f64], z: Complex<f64>) -> f64 {
+    polynomial_value(coeffs, z).norm()
+}
+
+/// R(z) of the polynomial with coefficients `coeffs` (lowest first), by Horner's scheme.
+fn polynomial_value(coeffs: &[f64], z: Complex<f64>) -> Complex<f64> {
     coeffs
         .iter()
         .rev()
         .fold(Complex::new(0.0, 0.0), |acc, &ck| acc * z + ck)
-        .norm()
+}
+
+/// |r| > 1, decided by |r|² where it is far from 1 (the library's hypot, which decides the rest, is accurate to
+/// an ulp): the same answer as `r.norm() > 1.0` at a fraction of the cost.
+fn beyond_unit_circle(r: Complex<f64>) -> bool {
+    let square = r.norm_sqr();
+    if square > 1.0 + 1e-9 {
+        true
+    } else if square < 1.0 - 1e-9 {
+        false
+    } else {
+        r.norm() > 1.0
+    }
 }
 
 /// The largest h with |R(h'λ)| ≤ 1 for every h' in (0, h]; `None` if λ is not damped (Re λ ≥ 0: no step
@@ -79,7 +96,7 @@ fn step_limit_of(coeffs: &[f64], reach: f64, lambda: Complex<f64>) -> Option<f64
         return None;
     }
     let dir = lambda / size;
-    let unstable = |x: f64| polynomial_norm(coeffs, dir * x) > 1.0;
+    let unstable = |x: f64| beyond_unit_circle(polynomial_value(coeffs, dir * x));
     // |R| stays below 1 from 0 up to the boundary of the region
     let step = 1e-3;
     let mut x = step;
@@ -182,6 +199,41 @@ mod tests {
         let h5 = step_limit(Complex::new(-1.0, 0.0)).expect("damped");
         println!("real-axis limits: DOP853 {h}, DOPRI5 {h5}");
         assert!(h > 1.5 * h5 && h < 10.0, "{h} vs {h5}");
+    }
+
+    /// The cheap test |r|² against 1 gives the answer of |r| > 1 everywhere, also within rounding of the circle.
+    #[test]
+    fn unit_circle_test_agrees_with_the_norm() {
+        for k in 0..20_000 {
+            let angle = k as f64 * 0.000_314_159;
+            // radii straddling 1 by a few ulps up to 1e-6, and far from it
+            let offset = match k % 4 {
+                0 => (k as f64 - 10_000.0) * 1e-10,
+                1 => (k % 17) as f64 * f64::EPSILON - 8.0 * f64::EPSILON,
+                2 => 0.3,
+                _ => -0.3,
+            };
+            let r = Complex::from_polar(1.0 + offset, angle);
+            assert_eq!(beyond_unit_circle(r), r.norm() > 1.0, "{r}");
+        }
+    }
+
+    /// Conjugate eigenvalues get the same limit to the last bit (the polynomial has real coefficients).
+    #[test]
+    fn conjugates_share_their_limit() {
+        for k in 1..200 {
+            let lambda = Complex::new(-0.01 * k as f64, 61.0 + 0.37 * k as f64);
+            let limit = step_limit(lambda).expect("damped");
+            assert_eq!(
+                limit.to_bits(),
+                step_limit(lambda.conj()).expect("damped").to_bits()
+            );
+            let limit = dop853_step_limit(lambda).expect("damped");
+            assert_eq!(
+                limit.to_bits(),
+                dop853_step_limit(lambda.conj()).expect("damped").to_bits()
+            );
+        }
     }
 
     /// An explicit integration of a lightly damped oscillator just below the limit decays, just above it grows.
