@@ -36,11 +36,15 @@ pub struct SweepSample<'a> {
     pub u: &'a [f64],
 }
 
-/// Expected relative cost of one point at Ω_I = `omega`, which balances the segments of a sweep (MODEL.md §13:
-/// stability-bound below Ω ≈ 0.2, ∝ 1/Ω; accuracy-bound above, ∝ periods). Public so that a distributed study
-/// can cut the same segments as [`sweep_gear_train`].
+/// Expected relative cost of one point at Ω_I = `omega`, which balances the segments of a sweep (MODEL.md §11:
+/// stability-bound below Ω ≈ 0.2, ∝ 1/Ω; above, accuracy-bound steps, and the points that are not excitation-locked
+/// run the full transient and the twin trajectory). The constant is measured: on the case-B sweep
+/// Ω_I = 0.01:2.5:0.01 the per-point RHS calls of `diagnostics.csv` (with the twin's) put the balanced split of two
+/// segments after Ω_I = 0.64; this model splits after 0.65 (the costs within 2 %), the former 1/Ω + 1.6 after 0.44
+/// (the upper segment 29 % heavier). Public so that a distributed study can cut the same segments as
+/// [`sweep_gear_train`].
 pub fn point_cost(omega: f64) -> f64 {
-    1.0 / omega.max(1e-3) + 1.6
+    1.0 / omega.max(1e-3) + 2.8
 }
 
 /// Sweeps Ω_I over `omegas` (ascending) in `params.direction`; `settings(omega)` gives each point's settings.
