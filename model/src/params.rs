@@ -611,6 +611,16 @@ pub enum FrictionArm {
     LoadShared,
 }
 
+/// How the lookup joins the table rows between two jumps (MODEL.md §11).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TableInterpolation {
+    /// One line per grid interval, a kink at every row (default).
+    Linear,
+    /// A not-a-knot cubic spline per smooth segment: C² at every row.
+    Cubic,
+}
+
 /// Ring (internal) tooth model (A17).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -651,6 +661,8 @@ pub struct Options {
     /// range: 400 ..= 100000
     /// ```
     pub points_per_cycle: usize,
+    /// Interpolation of the table rows between their jumps (§11).
+    pub table_interpolation: TableInterpolation,
     /// Ring tooth model (A17).
     pub ring_tooth: RingToothModel,
 }
@@ -669,6 +681,7 @@ impl Default for Options {
             friction_arm: FrictionArm::PaperSinglePair,
             tout_consistent: false,
             points_per_cycle: 400,
+            table_interpolation: TableInterpolation::Linear,
             ring_tooth: RingToothModel::RackStraightFlank,
         }
     }

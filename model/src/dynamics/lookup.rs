@@ -1,22 +1,52 @@
-//! Piecewise-linear periodic lookup of tabulated mesh columns that keeps the jumps of the tabulated functions
+//! Piecewise-polynomial periodic lookup of tabulated mesh columns that keeps the jumps of the tabulated functions
 //! sharp.
 //!
 //! The mesh tables are sampled at φ_i = i / points_per_cycle. Their columns jump where a tooth pair enters or
 //! leaves (φ = 0 and the exit phase ε − ⌊ε⌋ of every cycle) and where the friction direction flips (the pitch
-//! phase). A plain linear interpolation would turn each jump into a ramp one grid interval wide, which the
-//! integrator sees as two kinks. Here every grid interval holds one linear piece, and an interval that contains
-//! a jump holds two, each extrapolated from the neighbouring interval on its own side. The integrator ends its
-//! steps exactly on these phases (step boundaries), so the right-hand side is smooth inside every step.
+//! phase). A plain interpolation would turn each jump into a ramp one grid interval wide, which the integrator
+//! sees as two kinks. Here every grid interval holds one piece, and an interval that contains a jump holds two,
+//! each extrapolated from the neighbouring interval on its own side. The pieces are lines through two rows
+//! ([`Interpolation::Linear`], a kink at every row) or the not-a-knot cubic spline through the rows of each
+//! smooth segment between two jumps ([`Interpolation::Cubic`], C² at every row). The integrator ends its steps
+//! exactly on the jump phases (step boundaries), so the right-hand side is smooth inside every step up to the
+//! rows' kinks of the linear pieces.
 
 /// Number of columns held per row.
 pub const COLUMNS: usize = 4;
 
-/// One linear piece: value = a + b·t, t ∈ [0, 1) inside its grid interval (8 values: one cache line).
-#[derive(Clone, Copy, Debug)]
+/// How the rows are joined between two jumps.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interpolation {
+    /// One line per grid interval: continuous, with a kink at every row.
+    Linear,
+    /// The not-a-knot cubic spline through the rows of each smooth segment: C² at every row, exact for cubics.
+    Cubic,
+}
+
+/// One piece: value = a + t(b + t(c + t d)), t ∈ [0, 1) inside its grid interval (c = d = 0 when linear).
+#[derive(Clone, Copy, Debug, Default)]
 #[repr(align(64))]
 struct Piece {
     a: [f64; COLUMNS],
     b: [f64; COLUMNS],
+    c: [f64; COLUMNS],
+    d: [f64; COLUMNS],
+}
+
+impl Piece {
+    /// The same polynomial in t' = t − `shift`.
+    fn shifted(&self, shift: f64) -> Piece {
+        let mut p = Piece::default();
+        for k in 0..COLUMNS {
+            let (a, b, c, d) = (self.a[k], self.b[k], self.c[k], self.d[k]);
+            let s = shift;
+            p.a[k] = a + s * (b + s * (c + s * d));
+            p.b[k] = b + s * (2.0 * c + 3.0 * s * d);
+            p.c[k] = c + 3.0 * s * d;
+            p.d[k] = d;
+        }
+        p
+    }
 }
 
 /// The second piece of an interval that contains a jump, beyond `split` (t units).
@@ -75,6 +105,7 @@ impl JumpTable {
         points_per_cycle: usize,
         jumps: &[f64],
         snap_cycles: f64,
+        interpolation: Interpolation,
     ) -> Self {
         let n = values.len();
         let ppc = points_per_cycle as f64;
@@ -88,16 +119,22 @@ impl JumpTable {
             }
         }
         let v = |i: isize| values[i.rem_euclid(n as isize) as usize];
-        let line_from = |i0: isize, i1: isize, origin: isize| {
-            // Line through rows i0, i1, expressed in t = x − origin.
-            let (y0, y1) = (v(i0), v(i1));
-            let mut a = [0.0; COLUMNS];
-            let mut b = [0.0; COLUMNS];
+        let curvature = match interpolation {
+            Interpolation::Linear => vec![[0.0; COLUMNS]; n],
+            Interpolation::Cubic => spline_curvatures(values, &jump_pos),
+        };
+        let m = |i: isize| curvature[i.rem_euclid(n as isize) as usize];
+        // The piece of the smooth interval from row i to row i + 1, in t = x − i.
+        let interval = |i: isize| {
+            let (y0, y1, m0, m1) = (v(i), v(i + 1), m(i), m(i + 1));
+            let mut p = Piece::default();
             for k in 0..COLUMNS {
-                b[k] = y1[k] - y0[k];
-                a[k] = y0[k] + b[k] * (origin - i0) as f64;
+                p.a[k] = y0[k];
+                p.b[k] = y1[k] - y0[k] - (2.0 * m0[k] + m1[k]) / 6.0;
+                p.c[k] = 0.5 * m0[k];
+                p.d[k] = (m1[k] - m0[k]) / 6.0;
             }
-            (a, b)
+            p
         };
         let mut pieces = Vec::with_capacity(n);
         let mut jump_at_end = Vec::with_capacity(n);
@@ -110,21 +147,19 @@ impl JumpTable {
                 .iter()
                 .map(|&p| p - lo)
                 .find(|&d| d > NODE_TOL && d <= 1.0 + NODE_TOL);
-            let (a, b) = match inside {
-                None => line_from(i, i + 1, i),
+            pieces.push(match inside {
+                None => interval(i),
                 // The right node (or the part beyond the split) belongs to the next regime: extrapolate from
                 // the left for the first piece.
-                Some(_) => line_from(i - 1, i, i),
-            };
-            pieces.push(Piece { a, b });
+                Some(_) => interval(i - 1).shifted(1.0),
+            });
             jump_at_end.push(inside.is_some_and(|d| d >= 1.0 - NODE_TOL));
             match inside {
                 Some(d) if d < 1.0 - NODE_TOL => {
-                    let (a, b) = line_from(i + 1, i + 2, i);
                     split_index.push(splits.len() as u32);
                     splits.push(Split {
                         split: d,
-                        piece: Piece { a, b },
+                        piece: interval(i + 1).shifted(-1.0),
                     });
                 }
                 _ => split_index.push(NO_SPLIT),
@@ -190,19 +225,127 @@ impl JumpTable {
         }
         let mut out = [0.0; COLUMNS];
         for k in 0..COLUMNS {
-            out[k] = piece.a[k] + piece.b[k] * t;
+            out[k] = piece.a[k] + t * (piece.b[k] + t * (piece.c[k] + t * piece.d[k]));
         }
         out
     }
+}
+
+/// Second derivatives [per grid interval²] at every row of the not-a-knot cubic splines through the rows of
+/// each smooth segment, a segment being the rows from one jump (a row on it included) to the next (`jump_pos` in
+/// grid units, ascending). Without jumps the table is one periodic segment.
+fn spline_curvatures(values: &[[f64; COLUMNS]], jump_pos: &[f64]) -> Vec<[f64; COLUMNS]> {
+    let n = values.len();
+    let y = |i: isize| values[i.rem_euclid(n as isize) as usize];
+    // The first row of each segment: the row on the jump, else the next one.
+    let mut starts: Vec<usize> = jump_pos
+        .iter()
+        .map(|&p| {
+            let node = p.round();
+            let first = if (p - node).abs() <= NODE_TOL {
+                node
+            } else {
+                p.ceil()
+            };
+            (first as usize) % n
+        })
+        .collect();
+    starts.sort_unstable();
+    starts.dedup();
+    let mut out = vec![[0.0; COLUMNS]; n];
+    if starts.is_empty() {
+        // Periodic: a segment padded on both sides, whose end effects decay by 2 − √3 per row.
+        let pad = 40_isize;
+        let rows: Vec<_> = (-pad..n as isize + pad).map(y).collect();
+        let m = not_a_knot(&rows);
+        out.copy_from_slice(&m[pad as usize..pad as usize + n]);
+        return out;
+    }
+    for (s, &first) in starts.iter().enumerate() {
+        let next = starts.get(s + 1).copied().unwrap_or(starts[0] + n);
+        let rows: Vec<_> = (first..next).map(|i| y(i as isize)).collect();
+        for (r, m) in not_a_knot(&rows).into_iter().enumerate() {
+            out[(first + r) % n] = m;
+        }
+    }
+    out
+}
+
+/// Second derivatives of the not-a-knot cubic spline through rows at unit spacing (lower order below four
+/// rows: the parabola through three, a line through two).
+fn not_a_knot(rows: &[[f64; COLUMNS]]) -> Vec<[f64; COLUMNS]> {
+    let len = rows.len();
+    let mut m = vec![[0.0; COLUMNS]; len];
+    if len < 3 {
+        return m;
+    }
+    let second = |i: usize| -> [f64; COLUMNS] {
+        std::array::from_fn(|k| rows[i - 1][k] - 2.0 * rows[i][k] + rows[i + 1][k])
+    };
+    let last = len - 1;
+    if len == 3 {
+        m.fill(second(1));
+        return m;
+    }
+    // Not-a-knot at rows 1 and last − 1 makes M_1 = Δ²y_1 and M_{last−1} = Δ²y_{last−1}; the rows between solve
+    // M_{i−1} + 4 M_i + M_{i+1} = 6 Δ²y_i (Thomas algorithm).
+    m[1] = second(1);
+    m[last - 1] = second(last - 1);
+    let (lo, hi) = (2, last - 2);
+    if lo <= hi {
+        let mut diag = vec![0.0; len];
+        let mut rhs = vec![[0.0; COLUMNS]; len];
+        for i in lo..=hi {
+            let d = second(i);
+            let mut r: [f64; COLUMNS] = std::array::from_fn(|k| 6.0 * d[k]);
+            if i == lo {
+                for k in 0..COLUMNS {
+                    r[k] -= m[1][k];
+                }
+            }
+            if i == hi {
+                for k in 0..COLUMNS {
+                    r[k] -= m[last - 1][k];
+                }
+            }
+            diag[i] = 4.0;
+            if i > lo {
+                let w = 1.0 / diag[i - 1];
+                diag[i] -= w;
+                for k in 0..COLUMNS {
+                    r[k] -= w * rhs[i - 1][k];
+                }
+            }
+            rhs[i] = r;
+        }
+        for i in (lo..=hi).rev() {
+            for k in 0..COLUMNS {
+                let above = if i < hi { m[i + 1][k] } else { 0.0 };
+                m[i][k] = (rhs[i][k] - above) / diag[i];
+            }
+        }
+    }
+    for k in 0..COLUMNS {
+        m[0][k] = 2.0 * m[1][k] - m[2][k];
+        m[last][k] = 2.0 * m[last - 1][k] - m[last - 2][k];
+    }
+    m
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// A sawtooth φ − ⌊φ⌋ with a second jump of +1 at φ = 0.6 of every cycle: reproduced exactly.
+    /// A sawtooth φ − ⌊φ⌋ with a second jump of +1 at φ = 0.6 of every cycle: reproduced exactly by either
+    /// interpolant.
     #[test]
     fn jumps_stay_sharp() {
+        for interpolation in [Interpolation::Linear, Interpolation::Cubic] {
+            jumps_stay_sharp_with(interpolation);
+        }
+    }
+
+    fn jumps_stay_sharp_with(interpolation: Interpolation) {
         let ppc = 10;
         let f = |phi: f64| {
             let c = phi.rem_euclid(1.0);
@@ -211,8 +354,8 @@ mod tests {
         let rows: Vec<[f64; COLUMNS]> = (0..2 * ppc)
             .map(|i| [f(i as f64 / ppc as f64); COLUMNS])
             .collect();
-        let table = JumpTable::new(&rows, ppc, &[0.0, 0.63], 0.0);
-        let table_06 = JumpTable::new(&rows, ppc, &[0.0, 0.6], 0.0);
+        let table = JumpTable::new(&rows, ppc, &[0.0, 0.63], 0.0, interpolation);
+        let table_06 = JumpTable::new(&rows, ppc, &[0.0, 0.6], 0.0, interpolation);
         for k in 0..1000 {
             let phi = -1.0 + k as f64 * 0.00371;
             let c = phi.rem_euclid(1.0);
@@ -230,14 +373,25 @@ mod tests {
         assert!((table_06.eval(0.6, Limit::Right)[0] - (1.6 + 0.37)).abs() < 1e-9);
         assert!((table_06.eval(1.0, Limit::Left)[0] - (2.0 + 0.37)).abs() < 1e-9);
         assert!((table_06.eval(1.0, Limit::Right)[0] - 0.37).abs() < 1e-9);
-        // A jump declared off the true position still gives a table that matches away from both.
-        assert!((table.eval(0.3, Limit::Plain)[0] - f(0.3)).abs() < 1e-12);
+        // A jump declared off the true position still gives a linear table that matches away from both (the
+        // spline through the undeclared jump rings, decaying by 2 − √3 per row).
+        let tol = match interpolation {
+            Interpolation::Linear => 1e-12,
+            Interpolation::Cubic => 0.05,
+        };
+        assert!((table.eval(0.3, Limit::Plain)[0] - f(0.3)).abs() < tol);
     }
 
     /// For the one-sided limits a phase within the snap of a jump (a node jump and a split jump) counts as on it,
     /// on either side; a plain evaluation keeps the exact jump.
     #[test]
     fn phases_within_the_snap_sit_on_the_jump() {
+        for interpolation in [Interpolation::Linear, Interpolation::Cubic] {
+            phases_within_the_snap_with(interpolation);
+        }
+    }
+
+    fn phases_within_the_snap_with(interpolation: Interpolation) {
         let ppc = 10;
         let f = |phi: f64| {
             let c = phi.rem_euclid(1.0);
@@ -247,7 +401,7 @@ mod tests {
             .map(|i| [f(i as f64 / ppc as f64); COLUMNS])
             .collect();
         let snap = 1e-9;
-        let table = JumpTable::new(&rows, ppc, &[0.0, 0.63], snap);
+        let table = JumpTable::new(&rows, ppc, &[0.0, 0.63], snap, interpolation);
         for jump in [1.0, 0.63, 1.63] {
             let before = f(jump - 0.01) + 0.01;
             let after = f(jump + 0.01) - 0.01;
@@ -269,6 +423,140 @@ mod tests {
             // beyond the snap each side keeps its own value
             assert!((table.eval(jump - 3.0 * snap, Limit::Plain)[0] - before).abs() < 1e-6);
             assert!((table.eval(jump + 3.0 * snap, Limit::Left)[0] - after).abs() < 1e-6);
+        }
+    }
+
+    /// A different cubic on each side of two jumps per cycle (one on a row, one between rows): the cubic
+    /// interpolant reproduces each exactly up to the jump, and the one-sided limits are the two cubics' values.
+    #[test]
+    fn cubic_reproduces_cubics_between_jumps() {
+        let ppc = 20;
+        let jump = 0.63;
+        let cubic = |phi: f64| {
+            let c = phi.rem_euclid(1.0);
+            if c < jump {
+                0.3 + c * (1.1 - c * (2.0 - 4.0 * c))
+            } else {
+                -1.0 + c * (0.5 + c * (1.5 - 3.0 * c))
+            }
+        };
+        let rows: Vec<[f64; COLUMNS]> = (0..2 * ppc)
+            .map(|i| {
+                let y = cubic(i as f64 / ppc as f64);
+                [y, 2.0 * y, -y, 0.0]
+            })
+            .collect();
+        let table = JumpTable::new(&rows, ppc, &[0.0, jump], 0.0, Interpolation::Cubic);
+        for k in 0..1000 {
+            let phi = -1.0 + k as f64 * 0.00371;
+            let c = phi.rem_euclid(1.0);
+            if (c - jump).abs() < 1e-9 || c < 1e-9 || c > 1.0 - 1e-9 {
+                continue;
+            }
+            let got = table.eval(phi, Limit::Plain);
+            let y = cubic(phi);
+            for (g, want) in got.iter().zip([y, 2.0 * y, -y, 0.0]) {
+                assert!((g - want).abs() < 1e-11, "φ = {phi}: {g} vs {want}");
+            }
+        }
+        let before = |c: f64| 0.3 + c * (1.1 - c * (2.0 - 4.0 * c));
+        let after = |c: f64| -1.0 + c * (0.5 + c * (1.5 - 3.0 * c));
+        assert!((table.eval(jump, Limit::Left)[0] - before(jump)).abs() < 1e-11);
+        assert!((table.eval(jump, Limit::Right)[0] - after(jump)).abs() < 1e-11);
+        assert!((table.eval(1.0, Limit::Left)[0] - after(1.0)).abs() < 1e-11);
+        assert!((table.eval(1.0, Limit::Right)[0] - before(0.0)).abs() < 1e-11);
+    }
+
+    /// Value, first and second derivative [per grid interval] of a piece at t.
+    fn derivatives(p: &Piece, t: f64) -> [[f64; 3]; COLUMNS] {
+        std::array::from_fn(|k| {
+            let (b, c, d) = (p.b[k], p.c[k], p.d[k]);
+            [
+                p.a[k] + t * (b + t * (c + t * d)),
+                b + t * (2.0 * c + 3.0 * t * d),
+                2.0 * c + 6.0 * t * d,
+            ]
+        })
+    }
+
+    /// The largest jumps of value, slope and curvature from one piece to the next at the rows that are no jump
+    /// (both pieces are ordinary ones), over a smooth periodic function with two declared jumps and without.
+    fn row_continuity(interpolation: Interpolation, jumps: &[f64]) -> [f64; 3] {
+        let ppc = 40;
+        let f = |phi: f64| {
+            crate::math::sin(std::f64::consts::TAU * phi)
+                + 0.3 * crate::math::cos(2.0 * std::f64::consts::TAU * phi)
+        };
+        let rows: Vec<[f64; COLUMNS]> = (0..2 * ppc)
+            .map(|i| {
+                let y = f(i as f64 / ppc as f64);
+                [y, -y, 2.0 * y, y + 1.0]
+            })
+            .collect();
+        let table = JumpTable::new(&rows, ppc, jumps, 0.0, interpolation);
+        let n = rows.len();
+        let mut worst = [0.0_f64; 3];
+        for i in 0..n {
+            let previous = (i + n - 1) % n;
+            let ordinary = |j: usize| table.split_index[j] == NO_SPLIT && !table.jump_at_end[j];
+            if !(ordinary(previous) && ordinary(i)) {
+                continue;
+            }
+            let left = derivatives(&table.pieces[previous], 1.0);
+            let right = derivatives(&table.pieces[i], 0.0);
+            for k in 0..COLUMNS {
+                for o in 0..3 {
+                    worst[o] = worst[o].max((left[k][o] - right[k][o]).abs());
+                }
+            }
+        }
+        worst
+    }
+
+    /// The cubic pieces join with continuous value, slope and curvature at every row that is no jump, with jumps
+    /// and without (periodic); the linear ones only in value, their slope jumps by about h² f''.
+    #[test]
+    fn cubic_is_c2_at_the_rows() {
+        for jumps in [&[0.0, 0.63][..], &[][..]] {
+            let [value, slope, curvature] = row_continuity(Interpolation::Cubic, jumps);
+            assert!(
+                value < 1e-13 && slope < 1e-12 && curvature < 1e-11,
+                "jumps {jumps:?}: {value:e} {slope:e} {curvature:e}"
+            );
+            let [value, slope, _] = row_continuity(Interpolation::Linear, jumps);
+            assert!(
+                value < 1e-13 && slope > 1e-3,
+                "linear, jumps {jumps:?}: {value:e} {slope:e}"
+            );
+        }
+    }
+
+    /// Between the rows the cubic is O(h⁴) close to a smooth function, the linear O(h²): at 40 rows per cycle of
+    /// sin 2πφ the mid-row errors are about (2π/40)⁴/384 ≈ 1.6e-6 and (2π/40)²/8 ≈ 3e-3 (three rows or more from
+    /// a declared jump, where the spline's not-a-knot end and the extrapolated piece are less accurate).
+    #[test]
+    fn cubic_is_fourth_order_between_rows() {
+        let ppc = 40;
+        let f = |phi: f64| crate::math::sin(std::f64::consts::TAU * phi);
+        let rows: Vec<[f64; COLUMNS]> = (0..ppc)
+            .map(|i| [f(i as f64 / ppc as f64); COLUMNS])
+            .collect();
+        for (interpolation, bound) in [
+            (Interpolation::Cubic, 2e-6),
+            (Interpolation::Linear, 3.2e-3),
+        ] {
+            let table = JumpTable::new(&rows, ppc, &[0.0, 0.5], 0.0, interpolation);
+            let worst = (3..ppc / 2 - 3)
+                .chain(ppc / 2 + 3..ppc - 3)
+                .map(|i| {
+                    let phi = (i as f64 + 0.5) / ppc as f64;
+                    (table.eval(phi, Limit::Plain)[0] - f(phi)).abs()
+                })
+                .fold(0.0, f64::max);
+            assert!(
+                worst < bound && worst > 0.2 * bound,
+                "{interpolation:?}: {worst:e}"
+            );
         }
     }
 }

@@ -15,8 +15,8 @@ use serde::{Deserialize, Serialize};
 use super::coupling::{Forcing, FrictionProducts, InverseMasses, accelerations};
 use super::cycles::{floor, sin_cos_cycles};
 use super::error::DynamicsError;
-use super::lookup::{COLUMNS, JumpTable, Limit};
-use crate::params::{CarrierFriction, StiffnessRepresentation};
+use super::lookup::{COLUMNS, Interpolation, JumpTable, Limit};
+use crate::params::{CarrierFriction, StiffnessRepresentation, TableInterpolation};
 use crate::solver::{Side, System};
 use crate::tables::derived::{BaseRadii, Derived, Inertias};
 use crate::tables::{MeshSample, TrainTables};
@@ -208,7 +208,11 @@ impl<'a> ColumnScales<'a> {
 
 /// The lookup table of every mesh with its jumps at φ = 0, the exit and the pitch phase, and the kink phases of
 /// the meshes whose columns are not all zero.
-fn jump_tables(tables: &TrainTables, columns: &ColumnScales) -> ([JumpTable; 4], [Vec<f64>; 4]) {
+fn jump_tables(
+    tables: &TrainTables,
+    columns: &ColumnScales,
+    interpolation: Interpolation,
+) -> ([JumpTable; 4], [Vec<f64>; 4]) {
     let mut kinks: [Vec<f64>; 4] = Default::default();
     let lookup: [JumpTable; 4] = std::array::from_fn(|j| {
         let t = &tables.meshes[j];
@@ -234,7 +238,7 @@ fn jump_tables(tables: &TrainTables, columns: &ColumnScales) -> ([JumpTable; 4],
         if rows.iter().any(|row| row.iter().any(|v| *v != 0.0)) {
             kinks[j] = jumps.clone();
         }
-        JumpTable::new(&rows, t.points_per_cycle, &jumps, KINK_TOL)
+        JumpTable::new(&rows, t.points_per_cycle, &jumps, KINK_TOL, interpolation)
     });
     (lookup, kinks)
 }
@@ -282,7 +286,11 @@ impl<const S: usize> GearTrainModel<S> {
         let tan_alpha = math::tan(params.gears.pressure_angle);
         let fit = HarmonicFit::of(&tables, full);
         let columns = ColumnScales::new(&tables.derived, tan_alpha, full);
-        let (lookup, kinks) = jump_tables(&tables, &columns);
+        let interpolation = match params.options.table_interpolation {
+            TableInterpolation::Linear => Interpolation::Linear,
+            TableInterpolation::Cubic => Interpolation::Cubic,
+        };
+        let (lookup, kinks) = jump_tables(&tables, &columns, interpolation);
         let consistent_carrier = params.options.carrier_friction == CarrierFriction::Consistent;
         let constants = Self::equation_constants(&tables, fit, tan_alpha, consistent_carrier);
         let d = &tables.derived;
@@ -378,6 +386,12 @@ impl<const S: usize> GearTrainModel<S> {
         }
         self.inputs = inputs;
         Ok(())
+    }
+
+    /// The interpolated lookup columns of mesh `mesh` (0..4) at its own phase `phase` [cycles]: [stiffness part,
+    /// friction products …] as the right-hand side reads them (for checks of the interpolation).
+    pub fn table_columns(&self, mesh: usize, phase: f64) -> [f64; COLUMNS] {
+        self.lookup[mesh].eval(phase, Limit::Plain)
     }
 
     /// Phases of the four meshes [cycles] at stage-I phase `phi` (exact ratios, docs/ARCHITECTURE.md).
