@@ -23,20 +23,20 @@ pub enum Interpolation {
     Cubic,
 }
 
-/// One piece: value = a + t(b + t(c + t d)), t ∈ [0, 1) inside its grid interval (c = d = 0 when linear).
+/// The polynomial of one interval: value = a + t(b + t(c + t d)), t ∈ [0, 1) inside its grid interval (c = d = 0
+/// when linear); stored as its [`Line`] and, for the cubic, its [`Curve`].
 #[derive(Clone, Copy, Debug, Default)]
-#[repr(align(64))]
-struct Piece {
+struct Polynomial {
     a: [f64; COLUMNS],
     b: [f64; COLUMNS],
     c: [f64; COLUMNS],
     d: [f64; COLUMNS],
 }
 
-impl Piece {
+impl Polynomial {
     /// The same polynomial in t' = t − `shift`.
-    fn shifted(&self, shift: f64) -> Piece {
-        let mut p = Piece::default();
+    fn shifted(&self, shift: f64) -> Polynomial {
+        let mut p = Polynomial::default();
         for k in 0..COLUMNS {
             let (a, b, c, d) = (self.a[k], self.b[k], self.c[k], self.d[k]);
             let s = shift;
@@ -47,13 +47,44 @@ impl Piece {
         }
         p
     }
+
+    fn line(&self) -> Line {
+        Line {
+            a: self.a,
+            b: self.b,
+        }
+    }
+
+    fn curve(&self) -> Curve {
+        Curve {
+            c: self.c,
+            d: self.d,
+        }
+    }
+}
+
+/// The linear part a + b·t of a piece (8 values: one cache line; all a linear table reads).
+#[derive(Clone, Copy, Debug)]
+#[repr(align(64))]
+struct Line {
+    a: [f64; COLUMNS],
+    b: [f64; COLUMNS],
+}
+
+/// The cubic part t²(c + d·t) of a piece (one more cache line, read by a cubic table only).
+#[derive(Clone, Copy, Debug)]
+#[repr(align(64))]
+struct Curve {
+    c: [f64; COLUMNS],
+    d: [f64; COLUMNS],
 }
 
 /// The second piece of an interval that contains a jump, beyond `split` (t units).
 #[derive(Clone, Copy, Debug)]
 struct Split {
     split: f64,
-    piece: Piece,
+    line: Line,
+    curve: Option<Curve>,
 }
 
 /// No split in this interval.
@@ -77,8 +108,9 @@ pub struct JumpTable {
     rows: f64,
     /// 1 / rows (a multiplication in the hot lookup instead of a division).
     inv_rows: f64,
-    /// The piece before any jump, one per grid interval.
-    pieces: Vec<Piece>,
+    /// The piece before any jump, one per grid interval: its line, and its curve if cubic (else empty).
+    lines: Vec<Line>,
+    curves: Vec<Curve>,
     /// Index into `splits` per interval, or `NO_SPLIT` (jumps are two or three per cycle: kept apart).
     split_index: Vec<u32>,
     splits: Vec<Split>,
@@ -127,7 +159,7 @@ impl JumpTable {
         // The piece of the smooth interval from row i to row i + 1, in t = x − i.
         let interval = |i: isize| {
             let (y0, y1, m0, m1) = (v(i), v(i + 1), m(i), m(i + 1));
-            let mut p = Piece::default();
+            let mut p = Polynomial::default();
             for k in 0..COLUMNS {
                 p.a[k] = y0[k];
                 p.b[k] = y1[k] - y0[k] - (2.0 * m0[k] + m1[k]) / 6.0;
@@ -136,7 +168,9 @@ impl JumpTable {
             }
             p
         };
-        let mut pieces = Vec::with_capacity(n);
+        let cubic = interpolation == Interpolation::Cubic;
+        let mut lines = Vec::with_capacity(n);
+        let mut curves = Vec::with_capacity(if cubic { n } else { 0 });
         let mut jump_at_end = Vec::with_capacity(n);
         let mut split_index = Vec::with_capacity(n);
         let mut splits = Vec::new();
@@ -147,19 +181,25 @@ impl JumpTable {
                 .iter()
                 .map(|&p| p - lo)
                 .find(|&d| d > NODE_TOL && d <= 1.0 + NODE_TOL);
-            pieces.push(match inside {
+            let piece = match inside {
                 None => interval(i),
                 // The right node (or the part beyond the split) belongs to the next regime: extrapolate from
                 // the left for the first piece.
                 Some(_) => interval(i - 1).shifted(1.0),
-            });
+            };
+            lines.push(piece.line());
+            if cubic {
+                curves.push(piece.curve());
+            }
             jump_at_end.push(inside.is_some_and(|d| d >= 1.0 - NODE_TOL));
             match inside {
                 Some(d) if d < 1.0 - NODE_TOL => {
                     split_index.push(splits.len() as u32);
+                    let piece = interval(i + 1).shifted(-1.0);
                     splits.push(Split {
                         split: d,
-                        piece: interval(i + 1).shifted(-1.0),
+                        line: piece.line(),
+                        curve: cubic.then(|| piece.curve()),
                     });
                 }
                 _ => split_index.push(NO_SPLIT),
@@ -169,7 +209,8 @@ impl JumpTable {
             points_per_cycle: ppc,
             rows: n as f64,
             inv_rows: 1.0 / n as f64,
-            pieces,
+            lines,
+            curves,
             split_index,
             splits,
             jump_at_end,
@@ -187,11 +228,11 @@ impl JumpTable {
         let x = if x < 0.0 { x + self.rows } else { x };
         let mut i = x as usize;
         let mut t = x - i as f64;
-        if i >= self.pieces.len() {
+        if i >= self.lines.len() {
             i = 0;
             t = 0.0;
         }
-        let last = self.pieces.len() - 1;
+        let last = self.lines.len() - 1;
         match limit {
             // On (or within the snap just past) a jump at the interval's left node: the previous interval's end.
             Limit::Left => {
@@ -210,7 +251,8 @@ impl JumpTable {
             }
             Limit::Plain => {}
         }
-        let mut piece = &self.pieces[i];
+        let mut line = &self.lines[i];
+        let mut curve = self.curves.get(i);
         let si = self.split_index[i];
         if si != NO_SPLIT {
             let sp = &self.splits[si as usize];
@@ -220,12 +262,22 @@ impl JumpTable {
                 Limit::Plain => t >= sp.split,
             };
             if second {
-                piece = &sp.piece;
+                line = &sp.line;
+                curve = sp.curve.as_ref();
             }
         }
         let mut out = [0.0; COLUMNS];
-        for k in 0..COLUMNS {
-            out[k] = piece.a[k] + t * (piece.b[k] + t * (piece.c[k] + t * piece.d[k]));
+        match curve {
+            None => {
+                for k in 0..COLUMNS {
+                    out[k] = line.a[k] + line.b[k] * t;
+                }
+            }
+            Some(curve) => {
+                for k in 0..COLUMNS {
+                    out[k] = line.a[k] + t * (line.b[k] + t * (curve.c[k] + t * curve.d[k]));
+                }
+            }
         }
         out
     }
@@ -467,12 +519,17 @@ mod tests {
         assert!((table.eval(1.0, Limit::Right)[0] - before(0.0)).abs() < 1e-11);
     }
 
-    /// Value, first and second derivative [per grid interval] of a piece at t.
-    fn derivatives(p: &Piece, t: f64) -> [[f64; 3]; COLUMNS] {
+    /// Value, first and second derivative [per grid interval] of the first piece of interval `i` at t.
+    fn derivatives(table: &JumpTable, i: usize, t: f64) -> [[f64; 3]; COLUMNS] {
+        let line = &table.lines[i];
+        let (c, d) = table
+            .curves
+            .get(i)
+            .map_or(([0.0; COLUMNS], [0.0; COLUMNS]), |q| (q.c, q.d));
         std::array::from_fn(|k| {
-            let (b, c, d) = (p.b[k], p.c[k], p.d[k]);
+            let (b, c, d) = (line.b[k], c[k], d[k]);
             [
-                p.a[k] + t * (b + t * (c + t * d)),
+                line.a[k] + t * (b + t * (c + t * d)),
                 b + t * (2.0 * c + 3.0 * t * d),
                 2.0 * c + 6.0 * t * d,
             ]
@@ -502,8 +559,8 @@ mod tests {
             if !(ordinary(previous) && ordinary(i)) {
                 continue;
             }
-            let left = derivatives(&table.pieces[previous], 1.0);
-            let right = derivatives(&table.pieces[i], 0.0);
+            let left = derivatives(&table, previous, 1.0);
+            let right = derivatives(&table, i, 0.0);
             for k in 0..COLUMNS {
                 for o in 0..3 {
                     worst[o] = worst[o].max((left[k][o] - right[k][o]).abs());
