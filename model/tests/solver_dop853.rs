@@ -7,7 +7,8 @@ use std::f64::consts::PI;
 use std::ops::ControlFlow;
 
 use geartrain::solver::{
-    DenseStep, Dop853Integrator, DormandPrince, NoObserver, SolverParams, System, dop853_tableau,
+    DenseStep, Dop853, Dop853Integrator, DormandPrince, NoObserver, SolverParams, System,
+    dop853_tableau,
 };
 use nalgebra::SVector;
 
@@ -16,7 +17,10 @@ type V4 = SVector<f64, 4>;
 
 #[path = "common/solver_systems.rs"]
 mod solver_systems;
-use solver_systems::{DeadZone, SwitchAtOne, assert_switch_at_one, dead_zone_exact};
+use solver_systems::{
+    DeadZone, SwitchAtOne, assert_switch_at_one, continues_past_a_boundary_it_stopped_short_of,
+    dead_zone_exact,
+};
 
 /// The Kepler problem (μ = 1) from perihelion with eccentricity e: period 2π, so y(2π) = y(0). Nonlinear, so a
 /// measured order checks every order condition, not only those of linear problems.
@@ -292,4 +296,12 @@ fn fewer_evaluations_than_dormand_prince_at_a_tight_tolerance() {
     println!("DOP853 {n_high} evaluations, error {e_high:e}; DOPRI5 {n_low}, error {e_low:e}");
     assert!(e_high < 2.0 * e_low, "errors {e_high:e} vs {e_low:e}");
     assert!(2 * n_high < n_low, "evaluations {n_high} vs {n_low}");
+}
+
+/// A call that ends a round-off short of a boundary the system counts as passed continues beyond it, also at
+/// the reference tolerance late in a run (the cubic-table reference run of case B at Ω = 0.62 underflowed at
+/// τ = 400 T_I, where its transient ended 9e-12 cycles short of the kink every mesh sits on).
+#[test]
+fn a_call_ending_just_short_of_a_boundary_continues_beyond_it() {
+    continues_past_a_boundary_it_stopped_short_of::<Dop853<1>>();
 }

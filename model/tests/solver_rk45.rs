@@ -4,7 +4,8 @@ use std::f64::consts::PI;
 use std::ops::ControlFlow;
 
 use geartrain::solver::{
-    Advance, DenseStep, DormandPrince, NoObserver, SolverError, SolverParams, System, tableau,
+    Advance, DenseStep, Dopri5, DormandPrince, NoObserver, SolverError, SolverParams, System,
+    tableau,
 };
 use nalgebra::SVector;
 
@@ -12,7 +13,10 @@ type V2 = SVector<f64, 2>;
 
 #[path = "common/solver_systems.rs"]
 mod solver_systems;
-use solver_systems::{DeadZone, SwitchAtOne, assert_switch_at_one, dead_zone_exact};
+use solver_systems::{
+    DeadZone, SwitchAtOne, assert_switch_at_one, continues_past_a_boundary_it_stopped_short_of,
+    dead_zone_exact,
+};
 
 /// Linear oscillator y'' = −ω² y as a first-order system; exact solution y = cos ωt for y(0) = (1, 0).
 struct Oscillator {
@@ -440,4 +444,12 @@ fn errors_carry_their_context() {
         }
         other => panic!("expected an underflow or non-finite error near t = 1, got {other:?}"),
     }
+}
+
+/// A call that ends a round-off short of a boundary the system counts as passed continues beyond it, also at
+/// the reference tolerance late in a run (the cubic-table reference run of case B at Ω = 0.62 underflowed at
+/// τ = 400 T_I, where its transient ended 9e-12 cycles short of the kink every mesh sits on).
+#[test]
+fn a_call_ending_just_short_of_a_boundary_continues_beyond_it() {
+    continues_past_a_boundary_it_stopped_short_of::<Dopri5<1>>();
 }

@@ -6,7 +6,7 @@ use geartrain::dynamics::FourPlanetModel;
 use geartrain::params::GearTrainParams;
 use geartrain::solver::stability::jacobian;
 use geartrain::solver::{
-    DormandPrince, NoObserver, Rosenbrock, Side, SolverParams, System, rosenbrock,
+    DormandPrince, NoObserver, Ros34Pw2, Rosenbrock, SolverParams, System, rosenbrock,
 };
 use geartrain::tables::build_tables;
 use nalgebra::{SMatrix, SVector};
@@ -18,7 +18,10 @@ type V2 = SVector<f64, 2>;
 
 #[path = "common/solver_systems.rs"]
 mod solver_systems;
-use solver_systems::{DeadZone, SwitchAtOne, assert_switch_at_one, dead_zone_exact};
+use solver_systems::{
+    DeadZone, SwitchAtOne, assert_switch_at_one, continues_past_a_boundary_it_stopped_short_of,
+    dead_zone_exact,
+};
 
 /// y'' = −ω² y with exact y = cos ωt; `jacobian_scale` multiplies the Jacobian the method is given.
 struct Oscillator {
@@ -211,43 +214,10 @@ fn gear_jacobian_matches_differences() {
     }
 }
 
-/// y' = +1000 before t = 1 and −1000 after, whose boundary, like the gear model's mesh kinks, counts as passed
-/// within 1e-9 of it. A call that ends a round-off short of it leaves the next call on the kink: that call must
-/// start from the derivative beyond it (with the one before it every Rosenbrock step failed down to underflow).
-struct JumpWithTolerance;
-
-impl System<1> for JumpWithTolerance {
-    fn rhs(&self, t: f64, _y: &SVector<f64, 1>, dy: &mut SVector<f64, 1>) {
-        dy[0] = if t < 1.0 { 1000.0 } else { -1000.0 };
-    }
-    fn rhs_on_boundary(&self, _t: f64, _y: &SVector<f64, 1>, dy: &mut SVector<f64, 1>, side: Side) {
-        dy[0] = if side == Side::Before {
-            1000.0
-        } else {
-            -1000.0
-        };
-    }
-    fn next_boundary(&self, t: f64, _y: &SVector<f64, 1>) -> Option<f64> {
-        (t < 1.0 - 1e-9).then_some(1.0)
-    }
-}
-
+/// A call that ends a round-off short of a boundary the system counts as passed within 1e-9 continues beyond
+/// it (with the derivative before it every Rosenbrock step failed down to underflow), also at the gear train's
+/// reference tolerance late in a run.
 #[test]
 fn a_call_ending_just_short_of_a_boundary_continues_beyond_it() {
-    let mut solver =
-        Rosenbrock::new(SolverParams::default(), 0.0, SVector::<f64, 1>::new(0.0)).unwrap();
-    let short = 1.0 - 4.0 * f64::EPSILON;
-    solver
-        .advance_to(&JumpWithTolerance, short, &mut NoObserver)
-        .unwrap();
-    solver
-        .advance_to(&JumpWithTolerance, 2.0, &mut NoObserver)
-        .unwrap();
-    let exact = 1000.0 * short - 1000.0 * (2.0 - short);
-    assert!(
-        (solver.y()[0] - exact).abs() < 1e-9,
-        "y(2) = {}",
-        solver.y()[0]
-    );
-    assert!(solver.stats().n_rejected <= 2, "{:?}", solver.stats());
+    continues_past_a_boundary_it_stopped_short_of::<Ros34Pw2<1>>();
 }

@@ -536,6 +536,22 @@ mod tests {
         })
     }
 
+    /// The table of columns [f, −f, 2f, f + 1] of `f` over two cycles at `ppc` rows per cycle.
+    fn two_cycles_of(
+        f: impl Fn(f64) -> f64,
+        ppc: usize,
+        jumps: &[f64],
+        interpolation: Interpolation,
+    ) -> JumpTable {
+        let rows: Vec<[f64; COLUMNS]> = (0..2 * ppc)
+            .map(|i| {
+                let y = f(i as f64 / ppc as f64);
+                [y, -y, 2.0 * y, y + 1.0]
+            })
+            .collect();
+        JumpTable::new(&rows, ppc, jumps, 0.0, interpolation)
+    }
+
     /// The largest jumps of value, slope and curvature from one piece to the next at the rows that are no jump
     /// (both pieces are ordinary ones), over a smooth periodic function with two declared jumps and without.
     fn row_continuity(interpolation: Interpolation, jumps: &[f64]) -> [f64; 3] {
@@ -544,14 +560,8 @@ mod tests {
             crate::math::sin(std::f64::consts::TAU * phi)
                 + 0.3 * crate::math::cos(2.0 * std::f64::consts::TAU * phi)
         };
-        let rows: Vec<[f64; COLUMNS]> = (0..2 * ppc)
-            .map(|i| {
-                let y = f(i as f64 / ppc as f64);
-                [y, -y, 2.0 * y, y + 1.0]
-            })
-            .collect();
-        let table = JumpTable::new(&rows, ppc, jumps, 0.0, interpolation);
-        let n = rows.len();
+        let table = two_cycles_of(f, ppc, jumps, interpolation);
+        let n = table.lines.len();
         let mut worst = [0.0_f64; 3];
         for i in 0..n {
             let previous = (i + n - 1) % n;
@@ -585,6 +595,61 @@ mod tests {
                 value < 1e-13 && slope > 1e-3,
                 "linear, jumps {jumps:?}: {value:e} {slope:e}"
             );
+        }
+    }
+
+    /// Either interpolant is continuous in value at every row and split phase that is no declared jump: the
+    /// rows beside a jump, where the extrapolated piece meets the next interval, the split pieces, and the
+    /// periodic wrap (a jump on it, or none). Two cycles of a smooth function plus steps at the jumps (on
+    /// rows and between them).
+    #[test]
+    fn continuous_in_value_away_from_the_jumps() {
+        let ppc = 20;
+        let delta = 1e-9;
+        // (jumps, the step at each, a ramp per cycle that makes a step at the wrap)
+        let cases: [(&[f64], &[f64], f64); 3] = [
+            (&[0.0, 0.5, 0.63], &[0.0, 0.5, -0.5], 0.25),
+            (&[0.3, 0.63], &[0.5, -0.5], 0.0),
+            (&[], &[], 0.0),
+        ];
+        for interpolation in [Interpolation::Linear, Interpolation::Cubic] {
+            for (jumps, steps, ramp) in cases {
+                let f = |phi: f64| {
+                    let c = phi.rem_euclid(1.0);
+                    let stepped: f64 = jumps
+                        .iter()
+                        .zip(steps)
+                        .filter(|(j, _)| c >= **j)
+                        .map(|(_, s)| s)
+                        .sum();
+                    crate::math::sin(std::f64::consts::TAU * phi) + ramp * c + stepped
+                };
+                let table = two_cycles_of(f, ppc, jumps, interpolation);
+                let on_a_jump = |phi: f64| {
+                    jumps.iter().any(|&j| {
+                        let d = (phi - j).rem_euclid(1.0);
+                        d.min(1.0 - d) < 1e-6 / ppc as f64
+                    })
+                };
+                let splits = [0.0, 1.0].map(|c| jumps.iter().map(move |j| c + j));
+                let phases = (0..=2 * ppc).map(|i| i as f64 / ppc as f64);
+                for phi in phases.chain(splits.into_iter().flatten()) {
+                    if on_a_jump(phi) {
+                        continue;
+                    }
+                    let left = table.eval(phi - delta, Limit::Plain);
+                    let right = table.eval(phi + delta, Limit::Plain);
+                    for k in 0..COLUMNS {
+                        // the change over 2δ is the slope's: |f'| < 2π + 0.25, the columns ≤ 2 f
+                        assert!(
+                            (right[k] - left[k]).abs() < 30.0 * delta,
+                            "{interpolation:?}, jumps {jumps:?}: φ = {phi}, column {k}: {} | {}",
+                            left[k],
+                            right[k]
+                        );
+                    }
+                }
+            }
         }
     }
 

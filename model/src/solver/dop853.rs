@@ -44,8 +44,6 @@ impl<const N: usize> Scheme<N> for Dop853<N> {
     const ORDER: usize = tab::ORDER;
     const EMBEDDED_ORDER: usize = tab::EMBEDDED_ORDER;
     const NAME: &'static str = "DOP853";
-    /// As for Dormand–Prince: the first stage weighs little in the error estimate (E5[0] = 1.3e-2).
-    const REFRESH_AT_PASSED_BOUNDARY: bool = false;
 
     /// k0 = f; the stages at c = 1 of a trial that ends on a boundary take the limit from before it. The error
     /// norm is `dop853.f`'s: |h| e5² / sqrt(N (e5² + 0.01 e3²)) of the scaled sums of squares e5², e3².

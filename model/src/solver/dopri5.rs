@@ -29,7 +29,6 @@ impl<const N: usize> Scheme<N> for Dopri5<N> {
     const ORDER: usize = tableau::ORDER;
     const EMBEDDED_ORDER: usize = tableau::EMBEDDED_ORDER;
     const NAME: &'static str = "Dormand-Prince 5(4)";
-    const REFRESH_AT_PASSED_BOUNDARY: bool = false;
 
     /// k1 = f; the stages at c = 1 of a trial that ends on a boundary take the limit from before it.
     fn try_step<S: System<N> + ?Sized>(

@@ -46,6 +46,9 @@ pub struct Integrator<const N: usize, M: Scheme<N>> {
     /// f(t, y), valid when `fsal_valid` (for Dormand–Prince the FSAL stage of the last accepted step).
     f: SVector<f64, N>,
     fsal_valid: bool,
+    /// The last step ended on a step boundary or a round-off short of one the system counts as passed: `f` is
+    /// the derivative beyond it, and so is the one recomputed at this time after a restart.
+    beyond_boundary: bool,
     /// Proposed size of the next step (0: not chosen yet).
     h: f64,
     last_rejected: bool,
@@ -126,6 +129,7 @@ impl<const N: usize, M: Scheme<N>> Integrator<N, M> {
             y: y0,
             f: SVector::zeros(),
             fsal_valid: false,
+            beyond_boundary: false,
             last_rejected: false,
             controller: PiController::default(),
             stats: Stats::default(),
@@ -167,6 +171,7 @@ impl<const N: usize, M: Scheme<N>> Integrator<N, M> {
     /// Replaces the state (e.g. after a discontinuous change of an input). The stored derivative is discarded;
     /// the proposed step size is kept.
     pub fn reset_state(&mut self, t: f64, y: SVector<f64, N>) {
+        self.beyond_boundary &= t == self.t;
         self.t = t;
         self.y = y;
         self.fsal_valid = false;
@@ -284,7 +289,14 @@ impl<const N: usize, M: Scheme<N>> Integrator<N, M> {
         t_end: f64,
     ) -> Result<usize, SolverError> {
         if !self.fsal_valid {
-            system.rhs(self.t, &self.y, &mut self.f);
+            // At the boundary the last step ended on (or a round-off short of): the derivative beyond it, as
+            // the call would have continued with, so that a restart there (the Lyapunov twin's renormalised
+            // state, a changed input) integrates as the trajectory it continues does.
+            if self.beyond_boundary {
+                system.rhs_on_boundary(self.t, &self.y, &mut self.f, Side::After);
+            } else {
+                system.rhs(self.t, &self.y, &mut self.f);
+            }
             self.stats.n_function += 1;
             if self.f.iter().any(|v| !v.is_finite()) {
                 return Err(SolverError::NonFinite { t: self.t });
@@ -466,7 +478,8 @@ impl<const N: usize, M: Scheme<N>> Integrator<N, M> {
         }
         self.y = *self.method.y_new();
         self.t = t_new;
-        if attempt.at_boundary || self.passed_boundary(system, attempt, lp) {
+        self.beyond_boundary = attempt.at_boundary || self.passed_boundary(system, attempt, lp);
+        if self.beyond_boundary {
             system.rhs_on_boundary(self.t, &self.y, &mut self.f, Side::After);
             self.stats.n_function += 1;
         } else {
@@ -500,15 +513,18 @@ impl<const N: usize, M: Scheme<N>> Integrator<N, M> {
 
     /// A step that ended on the end time (just accepted, the state moved) a round-off short of the known
     /// boundary, which the system counts as passed from there: it announces the next one beyond it (the mesh
-    /// kinks within the phase tolerance, e.g. at τ = n·T_I where every mesh sits on one). Only for the methods
-    /// that ask for it ([`Scheme::REFRESH_AT_PASSED_BOUNDARY`]).
+    /// kinks within the phase tolerance, e.g. at τ = n·T_I where every mesh sits on one). The next call then
+    /// starts from the derivative beyond it: with the one before it every step of the next call holds the jump
+    /// a round-off ahead, and at a tight tolerance late in a run (the smallest step the round-off allows is
+    /// 10 ε t) no step across it passes the error test, down to step-size underflow; a Rosenbrock method,
+    /// whose first stage weighs O(1) in its error estimate, fails so at any tolerance.
     fn passed_boundary<S: System<N> + ?Sized>(
         &mut self,
         system: &S,
         attempt: &Attempt,
         lp: &mut StepLoop,
     ) -> bool {
-        if !(M::REFRESH_AT_PASSED_BOUNDARY && self.params.use_boundaries) {
+        if !self.params.use_boundaries {
             return false;
         }
         if attempt.at_boundary || attempt.ends_at.is_none() || lp.redo.is_some() {

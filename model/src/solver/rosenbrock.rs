@@ -238,7 +238,6 @@ impl<const N: usize> Scheme<N> for Ros34Pw2<N> {
     const ORDER: usize = 3;
     const EMBEDDED_ORDER: usize = 2;
     const NAME: &'static str = "Rosenbrock-W ROS34PW2";
-    const REFRESH_AT_PASSED_BOUNDARY: bool = true;
 
     fn try_step<S: System<N> + ?Sized>(
         &mut self,

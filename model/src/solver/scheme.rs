@@ -41,12 +41,6 @@ pub trait Scheme<const N: usize>: Clone + std::fmt::Debug + Default {
     const EMBEDDED_ORDER: usize;
     /// Name for reports.
     const NAME: &'static str;
-    /// Take the derivative from beyond a step boundary that a step ending on the end time stopped a round-off
-    /// short of (the system already counts it as passed, see [`super::Integrator`]). Dormand–Prince tolerates
-    /// the stale derivative from before it (its first stage weighs 1.2e-3 in the error estimate: one rejection
-    /// at most) and keeps its established steps; a Rosenbrock method, whose first stage weighs O(1), would
-    /// reject its steps down to underflow.
-    const REFRESH_AT_PASSED_BOUNDARY: bool;
 
     /// Takes the trial step: leaves the new state in [`Scheme::y_new`] and returns the scaled error norm
     /// ([`Trial::error_norm`]; not finite if the step failed). Counts its evaluations in `stats`.

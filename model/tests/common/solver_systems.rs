@@ -1,9 +1,10 @@
-//! Test systems shared by the solver tests: a dead-zone oscillator with its exact solution (events) and a
-//! right-hand side that switches at a declared step boundary.
+//! Test systems shared by the solver tests: a dead-zone oscillator with its exact solution (events), a
+//! right-hand side that switches at a declared step boundary, and one whose boundary counts as passed within a
+//! tolerance (as the gear model's mesh kinks do).
 
 use std::f64::consts::PI;
 
-use geartrain::solver::{Side, Stats, System};
+use geartrain::solver::{Integrator, NoObserver, Scheme, Side, SolverParams, Stats, System};
 use nalgebra::SVector;
 
 type V2 = SVector<f64, 2>;
@@ -76,4 +77,98 @@ pub fn assert_switch_at_one(y_end: f64, stats: &Stats) {
     assert!(y_end.abs() < 1e-13, "y(2) = {y_end:e}");
     assert_eq!(stats.n_rejected, 0);
     assert_eq!(stats.n_boundaries, 1);
+}
+
+/// y' = +`slope` before t = `at` and −`slope` after, whose boundary, like the gear model's mesh kinks, counts as
+/// passed within `within` of it.
+pub struct JumpWithTolerance {
+    pub at: f64,
+    pub slope: f64,
+    pub within: f64,
+}
+
+impl System<1> for JumpWithTolerance {
+    fn rhs(&self, t: f64, _y: &SVector<f64, 1>, dy: &mut SVector<f64, 1>) {
+        dy[0] = if t < self.at { self.slope } else { -self.slope };
+    }
+    fn rhs_on_boundary(&self, _t: f64, _y: &SVector<f64, 1>, dy: &mut SVector<f64, 1>, side: Side) {
+        dy[0] = if side == Side::Before {
+            self.slope
+        } else {
+            -self.slope
+        };
+    }
+    fn next_boundary(&self, t: f64, _y: &SVector<f64, 1>) -> Option<f64> {
+        (t < self.at - self.within).then_some(self.at)
+    }
+}
+
+/// A call that ends `short` before the boundary of `system`, inside its tolerance, leaves the next call on the
+/// boundary, which the system announces as passed: that call must start from the derivative beyond it and
+/// step over the jump. With the derivative from before it the steps have the jump `short` ahead inside them;
+/// at a tight tolerance and a late time (the gear train's reference runs end their transient at τ ≈ 4e3 a
+/// round-off short of the kink where every mesh sits on φ = 0) they were rejected down to step-size underflow.
+/// Checks y(2 `at`) from y(0) = −slope·at and that at most `max_rejected` steps fail.
+fn assert_continues_past_a_boundary_it_stopped_short_of<M: Scheme<1>>(
+    system: &JumpWithTolerance,
+    short: f64,
+    params: SolverParams,
+    max_rejected: u64,
+) {
+    let (at, slope) = (system.at, system.slope);
+    let mut solver =
+        Integrator::<1, M>::new(params, 0.0, SVector::<f64, 1>::new(-slope * at)).unwrap();
+    let stop = at - short;
+    solver.advance_to(system, stop, &mut NoObserver).unwrap();
+    solver
+        .advance_to(system, 2.0 * at, &mut NoObserver)
+        .unwrap_or_else(|e| {
+            panic!(
+                "{}: from {short:e} short of the boundary at {at}: {e}",
+                M::NAME
+            )
+        });
+    // the integrator takes the derivative beyond the jump over the last `short` before it
+    let exact = -slope * (at - stop) - slope * (2.0 * at - stop);
+    assert!(
+        (solver.y()[0] - exact).abs() < 1e-12 * slope * at,
+        "{}: y(2 at) = {}, want {exact}",
+        M::NAME,
+        solver.y()[0]
+    );
+    assert!(
+        solver.stats().n_rejected <= max_rejected,
+        "{}: {:?}",
+        M::NAME,
+        solver.stats()
+    );
+}
+
+/// [`assert_continues_past_a_boundary_it_stopped_short_of`] for method `M` early in a run at the default
+/// tolerance (4 ulp short of t = 1) and late in one at the reference tolerance rtol 1e-9, atol 1e-12 (1e-10 short
+/// of t = 4096, where the smallest step the round-off allows, 9e-12, is longer than any step the error test
+/// accepts across the jump with the derivative before it).
+pub fn continues_past_a_boundary_it_stopped_short_of<M: Scheme<1>>() {
+    let early = JumpWithTolerance {
+        at: 1.0,
+        slope: 1000.0,
+        within: 1e-9,
+    };
+    let late = JumpWithTolerance {
+        at: 4096.0,
+        slope: 1000.0,
+        within: 1e-6,
+    };
+    let reference = SolverParams {
+        rtol: 1e-9,
+        atol: 1e-12,
+        ..SolverParams::default()
+    };
+    assert_continues_past_a_boundary_it_stopped_short_of::<M>(&late, 1e-10, reference, 2);
+    assert_continues_past_a_boundary_it_stopped_short_of::<M>(
+        &early,
+        4.0 * f64::EPSILON,
+        SolverParams::default(),
+        2,
+    );
 }
