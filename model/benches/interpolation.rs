@@ -12,12 +12,18 @@
 //!   with each interpolant, with no friction (all table columns zero in case B: no interpolant can save more
 //!   than this) and with the full tabulated stiffness (`stiffness_repr = full_table`, where the stiffness
 //!   itself goes through the table) with each interpolant;
-//! * the full case-B sweep Ω = 0.01:2.5:`SWEEP_STEP` as the paper runs it (twin when unlocked) with each
-//!   interpolant at rtol 1e-6 and at `SWEEP_RTOL` (default 3e-5): process CPU time, RHS calls and every point
-//!   whose regime differs from linear at 1e-6 (`SWEEP_SKIP=1` skips it).
+//! * the tolerance table: each interpolant at the (rtol, atol) pairs of [`TOLERANCES`] on the points
+//!   `TOLERANCE_POINTS` (default 0.05,0.3,0.62,1.5,2.4): RHS calls against today's default (linear, rtol 1e-6,
+//!   atol 1e-9) and the error of the Poincaré samples against the same interpolant at rtol 1e-9, atol 1e-12
+//!   (none at the chaotic points `CHAOTIC_POINTS`, default 1.5, whose samples part at any tolerance);
+//! * the full case-B sweep Ω = 0.01:2.5:`SWEEP_STEP` as the paper runs it (twin when unlocked): today's
+//!   default and each interpolant at `SWEEP_RTOL`, `SWEEP_ATOL` (default 1e-4, 1e-6; `SWEEP_INTERP=cubic`
+//!   runs only the cubic there): process CPU time, RHS calls and every point whose regime differs from
+//!   today's default, with the largest Lyapunov exponent of either run (`SWEEP_SKIP=1` skips it).
 //!
-//! `cargo bench --bench interpolation`. Environment: `POINTS` (comma-separated Ω, default 0.05,0.62,1.5,2.4),
-//! `POINT_REPEATS` (default 3), `REFERENCE_SKIP=1` skips the rtol-1e-9 references.
+//! `cargo bench -p geartrain --bench interpolation`. Environment: `POINTS` (comma-separated Ω, default
+//! 0.05,0.62,1.5,2.4), `POINT_REPEATS` (default 3), `REFERENCE_SKIP=1` skips the rtol-1e-9 references;
+//! `ONLY=tolerances` or `ONLY=sweep` runs that part alone.
 
 use geartrain::analysis::cases::case_params;
 use geartrain::analysis::gear_point::{GearPoint, STATE};
@@ -41,6 +47,18 @@ use paper_sweep::{env_or, paper_sweep};
 /// The tolerances of the work-precision comparison (the first is today's).
 const RTOLS: [f64; 4] = [1e-6, 3e-6, 1e-5, 3e-5];
 
+/// The (rtol, atol) pairs of the tolerance table (the first is today's default).
+const TOLERANCES: [(f64, f64); 5] = [
+    (1e-6, 1e-9),
+    (1e-5, 1e-8),
+    (3e-5, 3e-8),
+    (1e-4, 1e-7),
+    (1e-4, 1e-6),
+];
+
+/// The reference of the tolerance table.
+const REFERENCE_TOLERANCE: (f64, f64) = (1e-9, 1e-12);
+
 const INTERPOLANTS: [TableInterpolation; 2] =
     [TableInterpolation::Linear, TableInterpolation::Cubic];
 
@@ -61,6 +79,88 @@ fn settings(omega: f64, rtol: f64) -> PointSettings {
     s.lyapunov = LyapunovMode::Off;
     s.solver.rtol = rtol;
     s
+}
+
+fn settings_with(omega: f64, (rtol, atol): (f64, f64)) -> PointSettings {
+    let mut s = settings(omega, rtol);
+    s.solver.atol = atol;
+    s
+}
+
+fn omega_list(name: &str, default: &[f64]) -> Vec<f64> {
+    std::env::var(name)
+        .ok()
+        .map(|v| v.split(',').filter_map(|x| x.trim().parse().ok()).collect())
+        .unwrap_or_else(|| default.to_vec())
+}
+
+/// Each interpolant at every pair of [`TOLERANCES`] on every point: RHS calls, accepted steps, thread CPU,
+/// RHS calls against today's default (the linear table at the first pair) and the section error against the
+/// same interpolant at [`REFERENCE_TOLERANCE`].
+fn tolerance_table(models: &[GearPoint; 2]) {
+    let points = omega_list("TOLERANCE_POINTS", &[0.05, 0.3, 0.62, 1.5, 2.4]);
+    let chaotic = omega_list("CHAOTIC_POINTS", &[1.5]);
+    println!(
+        "tolerance table, case B, 800 T_I; RHS ratio against linear at rtol 1e-6, atol 1e-9; err = max |u_I - \
+         u_I,ref| over the sections, ref = the same interpolant at rtol {:.0e}, atol {:.0e} (not at chaotic points)",
+        REFERENCE_TOLERANCE.0, REFERENCE_TOLERANCE.1
+    );
+    println!(
+        "{:>6} {:>7} {:>7} {:>7} {:>10} {:>9} {:>9} {:>10} {:>10}",
+        "Omega", "interp", "rtol", "atol", "RHS calls", "accepted", "CPU [s]", "RHS ratio", "err u"
+    );
+    for &omega in &points {
+        let mut base = None;
+        for (interp, point) in INTERPOLANTS.iter().zip(models) {
+            let start = point.static_start(omega).expect("static");
+            let run = |tol| {
+                let c0 = thread_cpu_seconds();
+                let r = point
+                    .run(omega, &start, &settings_with(omega, tol))
+                    .expect("point");
+                (r, thread_cpu_seconds() - c0)
+            };
+            let is_chaotic = chaotic.iter().any(|c| (c - omega).abs() < 1e-9);
+            let reference = (!is_chaotic).then(|| run(REFERENCE_TOLERANCE));
+            if let Some((r, cpu)) = &reference {
+                assert!(
+                    r.divergence.is_none(),
+                    "{omega} {interp:?} reference: {:?}",
+                    r.divergence
+                );
+                println!(
+                    "{omega:>6} {:>7} {:>7.0e} {:>7.0e} {:>10} {:>9} {cpu:>9.3}",
+                    format!("{interp:?}"),
+                    REFERENCE_TOLERANCE.0,
+                    REFERENCE_TOLERANCE.1,
+                    r.stats.n_function,
+                    r.stats.n_accepted
+                );
+            }
+            for tol in TOLERANCES {
+                let (r, cpu) = run(tol);
+                let rhs = r.stats.n_function;
+                let b = *base.get_or_insert(rhs);
+                let err = reference.as_ref().map(|(reference, _)| {
+                    assert_eq!(
+                        r.sections.len(),
+                        reference.sections.len(),
+                        "{omega} {interp:?} {tol:?}"
+                    );
+                    section_error(&r, reference)
+                });
+                println!(
+                    "{omega:>6} {:>7} {:>7.0e} {:>7.0e} {rhs:>10} {:>9} {cpu:>9.3} {:>10.3} {:>10}",
+                    format!("{interp:?}"),
+                    tol.0,
+                    tol.1,
+                    r.stats.n_accepted,
+                    rhs as f64 / b as f64,
+                    err.map_or("-".into(), |e| format!("{e:.2e}"))
+                );
+            }
+        }
+    }
 }
 
 /// Largest |Δu_I| of the sections both runs share (same section times).
@@ -87,6 +187,15 @@ fn main() {
     let reference_skip = env_or("REFERENCE_SKIP", 0) == 1;
     let gear = |i, ppc| GearPoint::new(&valid(&params(i, ppc))).expect("case-B model");
     let models = INTERPOLANTS.map(|i| gear(i, 400));
+    let only = std::env::var("ONLY").unwrap_or_default();
+    if only == "tolerances" {
+        tolerance_table(&models);
+        return;
+    }
+    if only == "sweep" {
+        sweep(&models);
+        return;
+    }
 
     println!("case B: interpolant at the mid-nodes against the rows tabulated at 800 per cycle");
     println!(
@@ -339,50 +448,77 @@ fn main() {
         }
     }
 
+    tolerance_table(&models);
     if env_or("SWEEP_SKIP", 0) == 1 {
         return;
     }
+    sweep(&models);
+}
+
+/// The full case-B sweep: today's default, then each interpolant (or `SWEEP_INTERP`) at `SWEEP_RTOL`,
+/// `SWEEP_ATOL`; the points whose regime differs from today's default with the largest Lyapunov exponent of each run.
+fn sweep(models: &[GearPoint; 2]) {
     let (step, omegas, sweep) = paper_sweep();
-    let loose: f64 = env_or("SWEEP_RTOL", 3e-5);
+    let loose = (env_or("SWEEP_RTOL", 1e-4), env_or("SWEEP_ATOL", 1e-6));
+    let only_interp = std::env::var("SWEEP_INTERP").unwrap_or_default();
     println!(
-        "case-B sweep 0.01:2.5:{step} (twin when unlocked), regimes against linear at rtol 1e-6:"
+        "case-B sweep 0.01:2.5:{step} (twin when unlocked), regimes against linear at rtol 1e-6, atol 1e-9:"
     );
     let mut baseline: Option<Vec<_>> = None;
-    for rtol in [1e-6, loose] {
-        for (interp, point) in INTERPOLANTS.iter().zip(&models) {
-            let c0 = process_cpu_seconds();
-            let t0 = std::time::Instant::now();
-            let rows = sweep_gear_train(
-                point,
-                &omegas,
-                &sweep,
-                |w| {
-                    let mut s = GearPoint::paper_settings(w);
-                    s.solver.rtol = rtol;
-                    s
-                },
-                |_| {},
-            );
-            let cpu = process_cpu_seconds() - c0;
-            let rhs: u64 = rows.iter().map(|r| r.rhs_calls).sum();
-            let base = baseline.get_or_insert_with(|| rows.clone());
-            let base_rhs: u64 = base.iter().map(|r| r.rhs_calls).sum();
-            let differ: Vec<String> = rows
-                .iter()
-                .zip(base.iter())
-                .filter(|(a, b)| a.regime != b.regime)
-                .map(|(a, b)| format!("{:.2}: {} -> {}", a.omega, b.regime, a.regime))
-                .collect();
-            println!(
-                "  {interp:?} rtol {rtol:.0e}: CPU {cpu:.1} s, wall {:.1} s, {:.4e} RHS calls ({:.3} of linear 1e-6), \
-                 {} regimes differ{}{}",
-                t0.elapsed().as_secs_f64(),
-                rhs as f64,
-                rhs as f64 / base_rhs as f64,
-                differ.len(),
-                if differ.is_empty() { "" } else { ": " },
-                differ.join(", ")
-            );
+    let mut runs = vec![(TableInterpolation::Linear, TOLERANCES[0])];
+    for interp in INTERPOLANTS {
+        if only_interp.is_empty() || format!("{interp:?}").eq_ignore_ascii_case(&only_interp) {
+            runs.push((interp, loose));
         }
+    }
+    for (interp, (rtol, atol)) in runs {
+        let point = &models[INTERPOLANTS
+            .iter()
+            .position(|i| *i == interp)
+            .expect("interpolant")];
+        let c0 = process_cpu_seconds();
+        let t0 = std::time::Instant::now();
+        let rows = sweep_gear_train(
+            point,
+            &omegas,
+            &sweep,
+            |w| {
+                let mut s = GearPoint::paper_settings(w);
+                s.solver.rtol = rtol;
+                s.solver.atol = atol;
+                s
+            },
+            |_| {},
+        );
+        let cpu = process_cpu_seconds() - c0;
+        let rhs: u64 = rows.iter().map(|r| r.rhs_calls).sum();
+        let base = baseline.get_or_insert_with(|| rows.clone());
+        let base_rhs: u64 = base.iter().map(|r| r.rhs_calls).sum();
+        let lyapunov = |l: Option<f64>| l.map_or("-".into(), |l| format!("{l:.4}"));
+        let differ: Vec<String> = rows
+            .iter()
+            .zip(base.iter())
+            .filter(|(a, b)| a.regime != b.regime)
+            .map(|(a, b)| {
+                format!(
+                    "{:.2}: {} (λ {}) -> {} (λ {})",
+                    a.omega,
+                    b.regime,
+                    lyapunov(b.lyapunov),
+                    a.regime,
+                    lyapunov(a.lyapunov)
+                )
+            })
+            .collect();
+        println!(
+            "  {interp:?} rtol {rtol:.0e} atol {atol:.0e}: CPU {cpu:.1} s, wall {:.1} s, {:.4e} RHS calls ({:.3} of \
+             linear 1e-6), {} regimes differ{}{}",
+            t0.elapsed().as_secs_f64(),
+            rhs as f64,
+            rhs as f64 / base_rhs as f64,
+            differ.len(),
+            if differ.is_empty() { "" } else { ":\n    " },
+            differ.join("\n    ")
+        );
     }
 }
