@@ -18,6 +18,7 @@ use geartrain::analysis::intervals::{
 };
 use geartrain::analysis::operating_point::TransientMode;
 use geartrain::analysis::sweep::{Direction, ParameterRange, SweepParams};
+use geartrain::solver::SolverParams;
 use serde::Serialize;
 use std::io::BufRead;
 use std::path::{Path, PathBuf};
@@ -63,9 +64,28 @@ pub struct BifurcationArgs {
     /// |u_I| beyond which a point counts as diverged (recorded in diagnostics.csv, the sweep goes on).
     #[arg(long, default_value_t = 1e3, allow_negative_numbers = true)]
     pub divergence_bound: f64,
+    /// Relative tolerance of the integrator (MODEL.md §5: 1e-6). With `options.table_interpolation = "cubic"` in
+    /// --params, 1e-4 with --atol 1e-6 gives smaller Poincare-sample errors than the default at about 0.6 of the
+    /// work (MODEL.md §11).
+    #[arg(long, default_value_t = 1e-6, allow_negative_numbers = true)]
+    pub rtol: f64,
+    /// Absolute tolerance of the integrator (MODEL.md §5: 1e-9).
+    #[arg(long, default_value_t = 1e-9, allow_negative_numbers = true)]
+    pub atol: f64,
     /// Output folder.
     #[arg(long)]
     pub out: PathBuf,
+}
+
+/// --rtol and --atol: the ranges `SolverParams::validate` allows, named as the command line spells them.
+fn check_tolerances(rtol: f64, atol: f64) -> Result<(), CliError> {
+    if !(rtol > 0.0 && rtol < 1.0) {
+        return Err(invalid("--rtol", rtol, "0 < rtol < 1"));
+    }
+    if !(atol > 0.0 && atol.is_finite()) {
+        return Err(invalid("--atol", atol, "0 < atol < inf"));
+    }
+    Ok(())
 }
 
 /// The direction as the command line spells it.
@@ -85,6 +105,9 @@ pub struct SweepWindow {
     /// [`TransientMode::Auto`]: short-first after a locked point; [`TransientMode::Full`]: always
     /// `transient_periods`.
     pub transient: TransientMode,
+    /// The integrator's relative and absolute tolerances.
+    pub rtol: f64,
+    pub atol: f64,
 }
 
 impl SweepWindow {
@@ -96,6 +119,8 @@ impl SweepWindow {
             periods,
             divergence_bound: 1e3,
             transient: transient_mode(full_transient),
+            rtol: SolverParams::default().rtol,
+            atol: SolverParams::default().atol,
         }
     }
 }
@@ -144,6 +169,7 @@ pub fn run(args: &BifurcationArgs) -> Result<(), CliError> {
         return Err(invalid("--periods", args.periods, ">= 8 mesh periods"));
     }
     check_divergence_bound(args.divergence_bound)?;
+    check_tolerances(args.rtol, args.atol)?;
     let dir = prepare_dir(&args.out)?;
     let params = load_case_params(args.params.as_deref(), args.case, &args.crack)?;
     let point = GearPoint::new(&params)?;
@@ -173,6 +199,8 @@ pub fn run(args: &BifurcationArgs) -> Result<(), CliError> {
             periods: args.periods,
             divergence_bound: args.divergence_bound,
             transient: transient_mode(args.full_transient),
+            rtol: args.rtol,
+            atol: args.atol,
         },
         args.case.reference(),
         &args.omega,
@@ -220,6 +248,8 @@ pub fn bifurcation_to_dir(
             s.kept_periods = window.periods;
             s.divergence_bound = window.divergence_bound;
             s.transient = window.transient;
+            s.solver.rtol = window.rtol;
+            s.solver.atol = window.atol;
             s
         },
         |sample| {

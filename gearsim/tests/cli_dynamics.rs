@@ -455,6 +455,53 @@ fn diverged_sweep_points_are_results_counted_on_stderr() {
     );
 }
 
+/// --rtol and --atol reach the integrator: looser tolerances take fewer right-hand sides on the same point
+/// (diagnostics.csv), and a value out of range is bad input naming the flag.
+#[test]
+fn bifurcation_tolerances_reach_the_integrator() {
+    let out = std::env::temp_dir().join(format!("gearsim-tolerances-{}", std::process::id()));
+    let rhs_calls = |name: &str, extra: &[&str]| {
+        let dir = out.join(name);
+        let mut args = vec![
+            "bifurcation",
+            "--case",
+            "A",
+            "--omega",
+            "1.5:1.5:0.1",
+            "--transient-periods",
+            "5",
+            "--periods",
+            "8",
+            "--out",
+            dir.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        let o = gearsim(&args);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let diagnostics = std::fs::read_to_string(dir.join("diagnostics.csv")).unwrap();
+        let header: Vec<&str> = diagnostics.lines().next().unwrap().split(',').collect();
+        let column = header.iter().position(|c| *c == "rhs_calls").unwrap();
+        let row: Vec<&str> = diagnostics.lines().nth(1).unwrap().split(',').collect();
+        row[column].parse::<u64>().unwrap()
+    };
+    let default = rhs_calls("default", &[]);
+    let loose = rhs_calls("loose", &["--rtol", "1e-4", "--atol", "1e-6"]);
+    assert!(
+        loose < default,
+        "rhs calls at rtol 1e-4, atol 1e-6: {loose}, default {default}"
+    );
+    for (flag, value, allowed) in [
+        ("--rtol", "0", "0 < rtol < 1"),
+        ("--atol", "-1", "0 < atol < inf"),
+    ] {
+        assert_bad_input(
+            &["bifurcation", flag, value, "--out", out.to_str().unwrap()],
+            &[flag, value, allowed],
+        );
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}
+
 #[test]
 fn help_states_the_exit_code_policy() {
     let o = gearsim(&["--help"]);
