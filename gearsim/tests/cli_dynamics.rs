@@ -144,19 +144,7 @@ fn case_is_accepted_in_upper_and_lower_case() {
     }
     assert_eq!(summaries[0], summaries[1]);
     for case in ["A", "b", "C"] {
-        let o = gearsim(&[
-            "bifurcation",
-            "--case",
-            case,
-            "--omega",
-            "1.5:1.5:0.1",
-            "--transient-periods",
-            "5",
-            "--periods",
-            "8",
-            "--out",
-            out.join(format!("sweep-{case}")).to_str().unwrap(),
-        ]);
+        let o = one_point_sweep(case, &out.join(format!("sweep-{case}")), &[]);
         assert_eq!(
             o.status.code(),
             Some(0),
@@ -428,19 +416,7 @@ fn diverged_sweep_points_are_results_counted_on_stderr() {
         assert!(cols[4].parse::<f64>().is_ok_and(|t| t > 0.0), "{row}");
     }
     // a healthy sweep says nothing about divergence
-    let o = gearsim(&[
-        "bifurcation",
-        "--case",
-        "A",
-        "--omega",
-        "1.5:1.5:0.1",
-        "--transient-periods",
-        "5",
-        "--periods",
-        "8",
-        "--out",
-        out.join("healthy").to_str().unwrap(),
-    ]);
+    let o = one_point_sweep("A", &out.join("healthy"), &[]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(!stderr(&o).contains("diverged"), "{}", stderr(&o));
     assert_bad_input(
@@ -455,6 +431,25 @@ fn diverged_sweep_points_are_results_counted_on_stderr() {
     );
 }
 
+/// `gearsim bifurcation` over the one point Ω_I = 1.5 of `case` (5 + 8 periods) into `dir`, with `extra` flags.
+fn one_point_sweep(case: &str, dir: &Path, extra: &[&str]) -> std::process::Output {
+    let mut args = vec![
+        "bifurcation",
+        "--case",
+        case,
+        "--omega",
+        "1.5:1.5:0.1",
+        "--transient-periods",
+        "5",
+        "--periods",
+        "8",
+        "--out",
+        dir.to_str().unwrap(),
+    ];
+    args.extend_from_slice(extra);
+    gearsim(&args)
+}
+
 /// --rtol and --atol reach the integrator: looser tolerances take fewer right-hand sides on the same point
 /// (diagnostics.csv), and a value out of range is bad input naming the flag.
 #[test]
@@ -462,21 +457,7 @@ fn bifurcation_tolerances_reach_the_integrator() {
     let out = std::env::temp_dir().join(format!("gearsim-tolerances-{}", std::process::id()));
     let rhs_calls = |name: &str, extra: &[&str]| {
         let dir = out.join(name);
-        let mut args = vec![
-            "bifurcation",
-            "--case",
-            "A",
-            "--omega",
-            "1.5:1.5:0.1",
-            "--transient-periods",
-            "5",
-            "--periods",
-            "8",
-            "--out",
-            dir.to_str().unwrap(),
-        ];
-        args.extend_from_slice(extra);
-        let o = gearsim(&args);
+        let o = one_point_sweep("A", &dir, extra);
         assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
         let diagnostics = std::fs::read_to_string(dir.join("diagnostics.csv")).unwrap();
         let header: Vec<&str> = diagnostics.lines().next().unwrap().split(',').collect();
