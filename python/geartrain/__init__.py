@@ -135,13 +135,17 @@ def sweep(
     periods: int = 400,
     divergence_bound: float = 1e3,
     transient: str = "auto",
+    rtol: float = 1e-6,
+    atol: float = 1e-9,
 ) -> dict[str, Any]:
     """The bifurcation sweep over the ascending Ω_I values ``omegas``: warm-start continuation in ``direction``,
     ``segments`` contiguous segments in parallel on Rust threads (default one per core; each later segment
     starts ``overlap`` points early and drops them), exactly the computation of ``gearsim bifurcation``.
     ``transient="auto"`` (the CLI's default): a point that continues from an excitation-locked one first tries a
     short transient and keeps it only if the kept window passes the locked test; ``"full"`` discards
-    ``transient_periods`` at every point (``--full-transient``).
+    ``transient_periods`` at every point (``--full-transient``). ``rtol``, ``atol``: the integrator's tolerances
+    (``--rtol``, ``--atol``; with ``{"options": {"table_interpolation": "cubic"}}`` in the parameters, 1e-4 and 1e-6
+    give smaller sample errors than the defaults at about 0.56 of the work, docs/MODEL.md §11).
 
     Returns a dict of per-point arrays in Ω order (``omega``, ``regime``, ``family``, ``lyapunov``,
     ``locked_ratio``, ``diverged_at``, ``diverged_reason``, ``rhs_calls``, ``transient_periods``: the periods
@@ -157,6 +161,8 @@ def sweep(
         periods=int(periods),
         divergence_bound=float(divergence_bound),
         transient=transient,
+        rtol=float(rtol),
+        atol=float(atol),
     )
 
 

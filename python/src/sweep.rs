@@ -34,6 +34,21 @@ fn transient_of(text: &str) -> PyResult<TransientMode> {
     }
 }
 
+/// The integrator's tolerances: 0 < rtol < 1, 0 < atol < inf (as `SolverParams::validate`).
+fn check_tolerances(rtol: f64, atol: f64) -> PyResult<()> {
+    if !(rtol > 0.0 && rtol < 1.0) {
+        return Err(value_error(format!(
+            "rtol = {rtol} is outside the allowed range (0, 1)"
+        )));
+    }
+    if !(atol > 0.0 && atol.is_finite()) {
+        return Err(value_error(format!(
+            "atol = {atol} is outside the allowed range (0, inf)"
+        )));
+    }
+    Ok(())
+}
+
 /// Ω_I values: finite, > 0, strictly ascending, at least one.
 fn check_omegas(omegas: &[f64]) -> PyResult<()> {
     if omegas.is_empty() {
@@ -91,7 +106,7 @@ pub fn segment_ranges(
 
 #[pyfunction]
 #[pyo3(signature = (params, omegas, *, direction="up", segments=None, overlap=3, transient_periods=400,
-                    periods=400, divergence_bound=1e3, transient="auto"))]
+                    periods=400, divergence_bound=1e3, transient="auto", rtol=1e-6, atol=1e-9))]
 #[allow(clippy::too_many_arguments)]
 pub fn sweep<'py>(
     py: Python<'py>,
@@ -104,9 +119,12 @@ pub fn sweep<'py>(
     periods: u64,
     divergence_bound: f64,
     transient: &str,
+    rtol: f64,
+    atol: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let params = params_of(params)?;
     let transient = transient_of(transient)?;
+    check_tolerances(rtol, atol)?;
     check_omegas(&omegas)?;
     check_window(periods, divergence_bound)?;
     if segments == Some(0) {
@@ -134,6 +152,8 @@ pub fn sweep<'py>(
                     s.kept_periods = periods;
                     s.divergence_bound = divergence_bound;
                     s.transient = transient;
+                    s.solver.rtol = rtol;
+                    s.solver.atol = atol;
                     s
                 },
                 |sample| samples.push((sample.order, sample.u.to_vec())),

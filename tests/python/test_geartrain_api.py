@@ -74,6 +74,10 @@ def test_bad_arguments_raise_value_error():
         geartrain.sweep(None, [1.0], segments=0, periods=8)
     with pytest.raises(ValueError, match='transient = "short" is not one of "auto", "full"'):
         geartrain.sweep(None, [1.0], periods=8, transient="short")
+    with pytest.raises(ValueError, match=r"rtol = 0 is outside the allowed range \(0, 1\)"):
+        geartrain.sweep(None, [1.0], periods=8, rtol=0.0)
+    with pytest.raises(ValueError, match=r"atol = -1 is outside the allowed range \(0, inf\)"):
+        geartrain.sweep(None, [1.0], periods=8, atol=-1.0)
     with pytest.raises(ValueError, match="step must be finite and > 0"):
         geartrain.omega_range(0.1, 1.0, 0.0)
     with pytest.raises(ValueError, match="case"):

@@ -114,6 +114,26 @@ def test_sweep_transient_modes_equal_gearsim_bifurcation(transient, flags, tmp_p
     np.testing.assert_array_equal(s["sample_u"], np.array(cli_u))
 
 
+def test_sweep_tolerances_equal_gearsim_bifurcation(tmp_path):
+    """geartrain.sweep(rtol=…, atol=…) is `gearsim bifurcation --rtol … --atol …`, bit for bit, and the looser
+    tolerances take fewer right-hand sides than the defaults."""
+    if not GEARSIM.exists():
+        subprocess.run(["cargo", "build", "--release", "-p", "gearsim"], cwd=REPO, check=True)
+    window = dict(segments=1, transient_periods=5, periods=8)
+    loose = geartrain.sweep(geartrain.case_params("A"), [1.5], rtol=1e-4, atol=1e-6, **window)
+    default = geartrain.sweep(geartrain.case_params("A"), [1.5], **window)
+    assert loose["rhs_calls"][0] < default["rhs_calls"][0]
+    cli = tmp_path / "bif"
+    subprocess.run(
+        [str(GEARSIM), "bifurcation", "--case", "A", "--omega", "1.5:1.5:0.1", "--segments", "1",
+         "--transient-periods", "5", "--periods", "8", "--rtol", "1e-4", "--atol", "1e-6", "--out", str(cli)],
+        check=True, capture_output=True,
+    )
+    with open(cli / "points.csv") as f:
+        cli_u = [float(r["u"]) for r in csv.DictReader(f)]
+    np.testing.assert_array_equal(loose["sample_u"], np.array(cli_u))
+
+
 def test_tables_and_rerun_resumes(tiny):
     spec, out, _ = tiny
     points = pd.read_parquet(out / "points.parquet")
