@@ -703,56 +703,35 @@ mod operating_point {
         assert!(tried.stats.n_function > full.stats.n_function);
     }
 
-    /// The Rosenbrock method labels the periodic Duffing point as Dormand–Prince does, with sections that agree
-    /// to the tolerance.
-    #[test]
-    fn rosenbrock_point_agrees_with_dormand_prince() {
-        let periodic = PERIODIC;
-        let dp = run_point(
-            &periodic,
-            SVector::from([0.1, 0.0]),
-            &LAYOUT,
-            &settings(1.2),
-        )
-        .expect("dopri5");
+    /// `method` labels the periodic Duffing point as Dormand–Prince does, with sections that agree to `tolerance`.
+    fn assert_agrees_with_dormand_prince(method: Method, tolerance: f64) {
+        let start = SVector::from([0.1, 0.0]);
+        let dp = run_point(&PERIODIC, start, &LAYOUT, &settings(1.2)).expect("dopri5");
         let mut s = settings(1.2);
-        s.method = Method::Rosenbrock;
-        let ros = run_point(&periodic, SVector::from([0.1, 0.0]), &LAYOUT, &s).expect("ros");
-        assert_eq!(ros.method, Method::Rosenbrock);
-        assert_eq!(ros.regime, Regime::Periodic(1));
+        s.method = method;
+        let other = run_point(&PERIODIC, start, &LAYOUT, &s).expect("method");
+        assert_eq!(other.method, method);
+        assert_eq!(other.regime, Regime::Periodic(1));
         let worst = dp
             .sections
             .iter()
-            .zip(&ros.sections)
+            .zip(&other.sections)
             .map(|(a, b)| (a[0] - b[0]).abs().max((a[1] - b[1]).abs()))
             .fold(0.0, f64::max);
-        assert!(worst < 1e-6, "sections differ by {worst:e}");
+        assert!(
+            worst < tolerance,
+            "{method:?}: sections differ by {worst:e}"
+        );
     }
 
-    /// DOP853 labels the periodic Duffing point as Dormand–Prince does, with sections that agree to the
-    /// tolerance.
+    #[test]
+    fn rosenbrock_point_agrees_with_dormand_prince() {
+        assert_agrees_with_dormand_prince(Method::Rosenbrock, 1e-6);
+    }
+
     #[test]
     fn dop853_point_agrees_with_dormand_prince() {
-        let periodic = PERIODIC;
-        let dp = run_point(
-            &periodic,
-            SVector::from([0.1, 0.0]),
-            &LAYOUT,
-            &settings(1.2),
-        )
-        .expect("dopri5");
-        let mut s = settings(1.2);
-        s.method = Method::Dop853;
-        let high = run_point(&periodic, SVector::from([0.1, 0.0]), &LAYOUT, &s).expect("dop853");
-        assert_eq!(high.method, Method::Dop853);
-        assert_eq!(high.regime, Regime::Periodic(1));
-        let worst = dp
-            .sections
-            .iter()
-            .zip(&high.sections)
-            .map(|(a, b)| (a[0] - b[0]).abs().max((a[1] - b[1]).abs()))
-            .fold(0.0, f64::max);
-        assert!(worst < 1e-5, "sections differ by {worst:e}");
+        assert_agrees_with_dormand_prince(Method::Dop853, 1e-5);
     }
 
     /// x'' = x: grows like e^t and must trip the divergence guard.

@@ -18,8 +18,8 @@ type V4 = SVector<f64, 4>;
 #[path = "common/solver_systems.rs"]
 mod solver_systems;
 use solver_systems::{
-    DeadZone, SwitchAtOne, assert_switch_at_one, continues_past_a_boundary_it_stopped_short_of,
-    dead_zone_exact,
+    DeadZone, SwitchAtOne, VanDerPol, assert_switch_at_one,
+    continues_past_a_boundary_it_stopped_short_of, dead_zone_exact,
 };
 
 /// The Kepler problem (μ = 1) from perihelion with eccentricity e: period 2π, so y(2π) = y(0). Nonlinear, so a
@@ -225,16 +225,6 @@ fn step_boundaries_are_never_crossed() {
         .advance_to(&SwitchAtOne, 2.0, &mut NoObserver)
         .unwrap();
     assert_switch_at_one(solver.y()[0], solver.stats());
-}
-
-/// Van der Pol oscillator, μ = 5, y(0) = (2, 0), t ∈ [0, 20]: the golden problem of `solver_rk45.rs`.
-struct VanDerPol;
-
-impl System<2> for VanDerPol {
-    fn rhs(&self, _t: f64, y: &V2, dy: &mut V2) {
-        dy[0] = y[1];
-        dy[1] = 5.0 * (1.0 - y[0] * y[0]) * y[1] - y[0];
-    }
 }
 
 /// Golden step counts at rtol = atol = 1e-6 (they change only if the tableau, the error norm, the controller or

@@ -14,8 +14,8 @@ type V2 = SVector<f64, 2>;
 #[path = "common/solver_systems.rs"]
 mod solver_systems;
 use solver_systems::{
-    DeadZone, SwitchAtOne, assert_switch_at_one, continues_past_a_boundary_it_stopped_short_of,
-    dead_zone_exact,
+    DeadZone, SwitchAtOne, VanDerPol, assert_switch_at_one,
+    continues_past_a_boundary_it_stopped_short_of, dead_zone_exact,
 };
 
 /// Linear oscillator y'' = −ω² y as a first-order system; exact solution y = cos ωt for y(0) = (1, 0).
@@ -339,16 +339,6 @@ fn step_boundaries_are_never_crossed() {
         .advance_to(&SwitchAtOne, 2.0, &mut NoObserver)
         .unwrap();
     assert_switch_at_one(solver.y()[0], solver.stats());
-}
-
-/// Van der Pol oscillator, μ = 5, y(0) = (2, 0), t ∈ [0, 20], rtol = atol = 1e-6: the golden problem.
-struct VanDerPol;
-
-impl System<2> for VanDerPol {
-    fn rhs(&self, _t: f64, y: &V2, dy: &mut V2) {
-        dy[0] = y[1];
-        dy[1] = 5.0 * (1.0 - y[0] * y[0]) * y[1] - y[0];
-    }
 }
 
 /// Golden step counts; they change only if the tableau, the controller or the initial step change.

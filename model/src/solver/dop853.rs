@@ -7,7 +7,7 @@ use nalgebra::SVector;
 use super::dense::DenseStep;
 use super::dop853_tableau as tab;
 use super::scheme::{Scheme, Trial};
-use super::{Side, Stats, System};
+use super::{Stats, System};
 
 /// The stages of the last trial step (work arrays, not part of the integrator's state).
 #[derive(Clone, Debug)]
@@ -57,11 +57,7 @@ impl<const N: usize> Scheme<N> for Dop853<N> {
         self.k[0] = *trial.f;
         for s in 1..tab::STAGES {
             self.stage_state(trial.y, h, s);
-            if trial.on_boundary && tab::C[s] == 1.0 {
-                system.rhs_on_boundary(trial.t + h, &self.y_stage, &mut self.k[s], Side::Before);
-            } else {
-                system.rhs(trial.t + tab::C[s] * h, &self.y_stage, &mut self.k[s]);
-            }
+            trial.stage_rhs(system, tab::C[s], &self.y_stage, &mut self.k[s]);
         }
         // Row 12 of A is b (FSAL): the last stage was evaluated at y_new, the last y_stage.
         self.y_new = self.y_stage;

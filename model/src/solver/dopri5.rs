@@ -5,7 +5,7 @@ use nalgebra::SVector;
 
 use super::dense::DenseStep;
 use super::scheme::{Scheme, Trial};
-use super::{Side, Stats, System, tableau};
+use super::{Stats, System, tableau};
 
 /// The stages of the last trial step (work arrays, not part of the integrator's state).
 #[derive(Clone, Debug)]
@@ -48,11 +48,7 @@ impl<const N: usize> Scheme<N> for Dopri5<N> {
                 }
                 self.y_stage[i] = trial.y[i] + h * acc;
             }
-            if trial.on_boundary && C[s] == 1.0 {
-                system.rhs_on_boundary(trial.t + h, &self.y_stage, &mut self.k[s], Side::Before);
-            } else {
-                system.rhs(trial.t + C[s] * h, &self.y_stage, &mut self.k[s]);
-            }
+            trial.stage_rhs(system, C[s], &self.y_stage, &mut self.k[s]);
         }
         // The last row of A is B (FSAL): the 7th stage was evaluated at y_new, the last y_stage.
         self.y_new = self.y_stage;

@@ -14,7 +14,7 @@ use nalgebra::{SMatrix, SVector};
 
 use super::dense::DenseStep;
 use super::scheme::{Scheme, Trial};
-use super::{Side, Stats, System};
+use super::{Stats, System};
 
 /// Stages.
 pub const STAGES: usize = 4;
@@ -276,11 +276,7 @@ impl<const N: usize> Scheme<N> for Ros34Pw2<N> {
                     self.y_stage.axpy(co.a[s][j], &self.u[j], 1.0);
                 }
                 let mut f = SVector::zeros();
-                if trial.on_boundary && co.nodes[s] == 1.0 {
-                    system.rhs_on_boundary(t + h, &self.y_stage, &mut f, Side::Before);
-                } else {
-                    system.rhs(t + co.nodes[s] * h, &self.y_stage, &mut f);
-                }
+                trial.stage_rhs(system, co.nodes[s], &self.y_stage, &mut f);
                 stats.n_function += 1;
                 f
             };
@@ -314,12 +310,10 @@ impl<const N: usize> Scheme<N> for Ros34Pw2<N> {
         d: &mut DenseStep<N>,
         stats: &mut Stats,
     ) {
-        let (h, t1) = (trial.h, trial.t + trial.h);
+        let h = trial.h;
         let mut f1 = SVector::zeros();
-        if trial.on_boundary {
-            system.rhs_on_boundary(t1, &self.y_new, &mut f1, Side::Before);
-        } else {
-            system.rhs(t1, &self.y_new, &mut f1);
+        trial.stage_rhs(system, 1.0, &self.y_new, &mut f1);
+        if !trial.on_boundary {
             self.f_end = f1;
             self.f_end_valid = true;
         }

@@ -5,7 +5,7 @@
 use nalgebra::SVector;
 
 use super::dense::DenseStep;
-use super::{Stats, System};
+use super::{Side, Stats, System};
 
 /// One trial step: from (t, y) with f = f(t, y) over h.
 pub struct Trial<'a, const N: usize> {
@@ -21,6 +21,23 @@ pub struct Trial<'a, const N: usize> {
 }
 
 impl<const N: usize> Trial<'_, N> {
+    /// f at t + c·h of the stage state `y` into `out`; at the end (c = 1) of a trial that ends on a step boundary,
+    /// the limit from before the boundary.
+    #[inline]
+    pub fn stage_rhs<S: System<N> + ?Sized>(
+        &self,
+        system: &S,
+        c: f64,
+        y: &SVector<f64, N>,
+        out: &mut SVector<f64, N>,
+    ) {
+        if self.on_boundary && c == 1.0 {
+            system.rhs_on_boundary(self.t + self.h, y, out, Side::Before);
+        } else {
+            system.rhs(self.t + c * self.h, y, out);
+        }
+    }
+
     /// The scaled RMS norm of the error estimate `err` against atol + rtol·max(|y|, |y_new|).
     pub fn error_norm(&self, err: &SVector<f64, N>, y_new: &SVector<f64, N>) -> f64 {
         let mut sum = 0.0;

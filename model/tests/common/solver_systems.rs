@@ -1,6 +1,6 @@
-//! Test systems shared by the solver tests: a dead-zone oscillator with its exact solution (events), a
-//! right-hand side that switches at a declared step boundary, and one whose boundary counts as passed within a
-//! tolerance (as the gear model's mesh kinks do).
+//! Test systems shared by the solver tests: the Van der Pol oscillator (the golden step counts), a dead-zone
+//! oscillator with its exact solution (events), a right-hand side that switches at a declared step boundary, and
+//! one whose boundary counts as passed within a tolerance (as the gear model's mesh kinks do).
 
 use std::f64::consts::PI;
 
@@ -8,6 +8,17 @@ use geartrain::solver::{Integrator, NoObserver, Scheme, Side, SolverParams, Stat
 use nalgebra::SVector;
 
 type V2 = SVector<f64, 2>;
+
+/// Van der Pol oscillator, μ = 5 (the golden problem: y(0) = (2, 0), t ∈ [0, 20]).
+#[allow(dead_code)] // the explicit methods' golden step counts use it, the Rosenbrock tests do not
+pub struct VanDerPol;
+
+impl System<2> for VanDerPol {
+    fn rhs(&self, _t: f64, y: &V2, dy: &mut V2) {
+        dy[0] = y[1];
+        dy[1] = 5.0 * (1.0 - y[0] * y[0]) * y[1] - y[0];
+    }
+}
 
 /// y'' = −f(y) with a dead zone |y| ≤ 0.5 (a backlash kink): event location on y = ±0.5 removes rejections.
 pub struct DeadZone;
