@@ -734,6 +734,11 @@ mod operating_point {
         assert_agrees_with_dormand_prince(Method::Dop853, 1e-5);
     }
 
+    #[test]
+    fn rk43_point_agrees_with_dormand_prince() {
+        assert_agrees_with_dormand_prince(Method::Rk43, 1e-5);
+    }
+
     /// x'' = x: grows like e^t and must trip the divergence guard.
     struct Unstable;
     impl System<2> for Unstable {
@@ -808,6 +813,43 @@ fn short_transient_is_for_the_uncracked_train_only() {
         .expect("a short transient for case B");
     assert!((10..400).contains(&short), "{short} periods");
     assert_eq!(cracked.short_transient(1.0), None);
+}
+
+/// `Method::Auto` (the paper settings) runs the classical Runge–Kutta method where Dormand–Prince's steps would sit
+/// at its stability limit for more than `RK43_STIFFNESS_RATIO` steps per T_I, Dormand–Prince elsewhere, with its
+/// own stability cap; the run records the method (MODEL.md §11).
+#[test]
+fn auto_takes_rk43_where_the_steps_are_stability_bound() {
+    use geartrain::analysis::cases::case_params;
+    use geartrain::analysis::gear_point::{GearPoint, RK43_STIFFNESS_RATIO};
+    use geartrain::analysis::operating_point::{LyapunovMode, Method};
+    use geartrain::params::GearTrainParams;
+    use geartrain::valid::ValidParams;
+    let point = GearPoint::new(
+        &ValidParams::new(case_params(&GearTrainParams::default(), ReferenceCase::B)).unwrap(),
+    )
+    .expect("case B");
+    let dp = point.stable_step().expect("Dormand–Prince limit");
+    let rk = point.rk43_stable_step().expect("Runge–Kutta limit");
+    // case B's planet modes: the classical method's limit is about 10 % longer (2.95 / 2.68 along their ray)
+    assert!(rk / dp > 1.05 && rk / dp < 1.15, "{rk} / {dp}");
+    for (omega, expected) in [(0.05, Method::Rk43), (1.5, Method::DormandPrince)] {
+        let ratio = point.stiffness_ratio(omega).expect("ratio");
+        assert_eq!(
+            ratio > RK43_STIFFNESS_RATIO,
+            expected == Method::Rk43,
+            "Ω {omega}: {ratio}"
+        );
+        assert_eq!(point.method_for(omega), expected, "Ω {omega}");
+        let mut settings = GearPoint::paper_settings(omega);
+        assert_eq!(settings.method, Method::Auto);
+        settings.transient_periods = 2;
+        settings.kept_periods = 2;
+        settings.lyapunov = LyapunovMode::Off;
+        let start = point.static_start(omega).expect("static start");
+        let run = point.run(omega, &start, &settings).expect("run");
+        assert_eq!(run.method, expected, "Ω {omega}");
+    }
 }
 
 #[test]

@@ -18,8 +18,8 @@ type V4 = SVector<f64, 4>;
 #[path = "common/solver_systems.rs"]
 mod solver_systems;
 use solver_systems::{
-    DeadZone, SwitchAtOne, VanDerPol, assert_switch_at_one,
-    continues_past_a_boundary_it_stopped_short_of, dead_zone_exact,
+    VanDerPol, assert_steps_onto_the_switch, continues_past_a_boundary_it_stopped_short_of,
+    dead_zone_run, uniform_steps, van_der_pol_run,
 };
 
 /// The Kepler problem (μ = 1) from perihelion with eccentricity e: period 2π, so y(2π) = y(0). Nonlinear, so a
@@ -39,39 +39,6 @@ impl System<4> for Kepler {
 /// Perihelion of the orbit with semi-major axis 1 and eccentricity `e`.
 fn kepler_start(e: f64) -> V4 {
     V4::new(1.0 - e, 0.0, 0.0, ((1.0 + e) / (1.0 - e)).sqrt())
-}
-
-/// Loose tolerances so that every step is accepted; `advance_to` on a uniform grid makes each call one step of
-/// exactly h. Returns the end state and every step's interpolant.
-fn uniform_steps<const N: usize, S: System<N>>(
-    system: &S,
-    y0: SVector<f64, N>,
-    h: f64,
-    n: usize,
-) -> (SVector<f64, N>, Vec<DenseStep<N>>) {
-    let params = SolverParams {
-        rtol: 0.5,
-        atol: 1.0,
-        h_init: h,
-        ..SolverParams::default()
-    };
-    let mut solver = Dop853Integrator::new(params, 0.0, y0).unwrap();
-    let mut steps = Vec::new();
-    for k in 1..=n {
-        let mut record = |s: &DenseStep<N>, _: &SVector<f64, N>| {
-            steps.push(s.clone());
-            ControlFlow::Continue(())
-        };
-        solver
-            .advance_to(system, k as f64 * h, &mut record)
-            .unwrap();
-    }
-    assert_eq!(
-        solver.stats().n_accepted as usize,
-        n,
-        "one step per interval"
-    );
-    (*solver.y(), steps)
 }
 
 /// Σ w_i c_i^(k−1) over the 13 stages of a step.
@@ -124,7 +91,7 @@ fn measured_convergence_order_is_eight() {
     let errors: Vec<f64> = [80usize, 160]
         .iter()
         .map(|&n| {
-            let (y, _) = uniform_steps(&Kepler, y0, 2.0 * PI / n as f64, n);
+            let (y, _) = uniform_steps::<4, Dop853<4>, _>(&Kepler, y0, 2.0 * PI / n as f64, n);
             (y - y0).norm()
         })
         .collect();
@@ -142,13 +109,13 @@ fn measured_convergence_order_is_eight() {
 fn dense_output_is_of_order_seven() {
     let y0 = kepler_start(0.3);
     let fine_n = 120 * 64;
-    let (_, fine) = uniform_steps(&Kepler, y0, 2.0 * PI / fine_n as f64, fine_n);
+    let (_, fine) = uniform_steps::<4, Dop853<4>, _>(&Kepler, y0, 2.0 * PI / fine_n as f64, fine_n);
     let reference = |t: f64| {
         let i = fine.partition_point(|s| s.t1() < t).min(fine.len() - 1);
         fine[i].eval(t)
     };
     let max_dense_error = |n: usize| {
-        let (_, steps) = uniform_steps(&Kepler, y0, 2.0 * PI / n as f64, n);
+        let (_, steps) = uniform_steps::<4, Dop853<4>, _>(&Kepler, y0, 2.0 * PI / n as f64, n);
         let mut worst: f64 = 0.0;
         for s in &steps {
             for theta in [0.3, 0.7] {
@@ -196,19 +163,8 @@ impl System<2> for Harmonic {
 /// exact piecewise solution, with fewer rejections and a far smaller error than without event location.
 #[test]
 fn events_are_located_and_stepped_onto() {
-    let run = |locate_events: bool| {
-        let params = SolverParams {
-            rtol: 1e-8,
-            atol: 1e-8,
-            locate_events,
-            ..SolverParams::default()
-        };
-        let mut solver = Dop853Integrator::new(params, 0.0, V2::new(1.5, 0.0)).unwrap();
-        solver.advance_to(&DeadZone, 20.0, &mut NoObserver).unwrap();
-        (*solver.stats(), (solver.y() - dead_zone_exact(20.0)).norm())
-    };
-    let (with, err_with) = run(true);
-    let (without, err_without) = run(false);
+    let (with, err_with) = dead_zone_run::<Dop853<2>>(true);
+    let (without, err_without) = dead_zone_run::<Dop853<2>>(false);
     println!("with events: {with:?}, error {err_with:e}");
     println!("without:     {without:?}, error {err_without:e}");
     assert!(with.n_events > 80, "{} events", with.n_events);
@@ -219,12 +175,7 @@ fn events_are_located_and_stepped_onto() {
 
 #[test]
 fn step_boundaries_are_never_crossed() {
-    let mut solver =
-        Dop853Integrator::new(SolverParams::default(), 0.0, SVector::<f64, 1>::new(0.0)).unwrap();
-    solver
-        .advance_to(&SwitchAtOne, 2.0, &mut NoObserver)
-        .unwrap();
-    assert_switch_at_one(solver.y()[0], solver.stats());
+    assert_steps_onto_the_switch::<Dop853<1>>();
 }
 
 /// Golden step counts at rtol = atol = 1e-6 (they change only if the tableau, the error norm, the controller or
@@ -232,16 +183,7 @@ fn step_boundaries_are_never_crossed() {
 /// -- --nocapture`), and y(20) against Dormand–Prince 5(4) at rtol = atol = 1e-12.
 #[test]
 fn golden_step_counts_van_der_pol() {
-    let params = SolverParams {
-        rtol: 1e-6,
-        atol: 1e-6,
-        ..SolverParams::default()
-    };
-    let mut solver = Dop853Integrator::new(params, 0.0, V2::new(2.0, 0.0)).unwrap();
-    solver
-        .advance_to(&VanDerPol, 20.0, &mut NoObserver)
-        .unwrap();
-    let s = *solver.stats();
+    let (s, y_end) = van_der_pol_run::<Dop853<2>>();
     let tight = SolverParams {
         rtol: 1e-12,
         atol: 1e-12,
@@ -251,7 +193,7 @@ fn golden_step_counts_van_der_pol() {
     reference
         .advance_to(&VanDerPol, 20.0, &mut NoObserver)
         .unwrap();
-    let error = (solver.y() - reference.y()).norm();
+    let error = (y_end - reference.y()).norm();
     println!("Van der Pol μ = 5, [0, 20], rtol = atol = 1e-6: {s:?}, error {error:e}");
     assert_eq!(s.n_steps, s.n_accepted + s.n_rejected + s.n_events);
     assert_eq!(

@@ -14,8 +14,8 @@ type V2 = SVector<f64, 2>;
 #[path = "common/solver_systems.rs"]
 mod solver_systems;
 use solver_systems::{
-    DeadZone, SwitchAtOne, VanDerPol, assert_switch_at_one,
-    continues_past_a_boundary_it_stopped_short_of, dead_zone_exact,
+    DeadZone, VanDerPol, assert_steps_onto_the_switch,
+    continues_past_a_boundary_it_stopped_short_of, dead_zone_exact, uniform_steps,
 };
 
 /// Linear oscillator y'' = −ω² y as a first-order system; exact solution y = cos ωt for y(0) = (1, 0).
@@ -47,34 +47,6 @@ impl System<2> for OscillatorWithEvents {
 
 fn exact(omega: f64, t: f64) -> V2 {
     V2::new((omega * t).cos(), -omega * (omega * t).sin())
-}
-
-/// Loose tolerances so that every step is accepted; with `advance_to` called on a uniform grid, every call is
-/// exactly one step of size h (the controller proposes ≥ h and the end time clips it).
-fn uniform_steps<S: System<2>>(system: &S, y0: V2, h: f64, n: usize) -> (V2, Vec<DenseStep<2>>) {
-    let params = SolverParams {
-        rtol: 0.5,
-        atol: 1.0,
-        h_init: h,
-        ..SolverParams::default()
-    };
-    let mut solver = DormandPrince::new(params, 0.0, y0).unwrap();
-    let mut steps = Vec::new();
-    for k in 1..=n {
-        let mut record = |s: &DenseStep<2>, _: &V2| {
-            steps.push(s.clone());
-            ControlFlow::Continue(())
-        };
-        solver
-            .advance_to(system, k as f64 * h, &mut record)
-            .unwrap();
-    }
-    assert_eq!(
-        solver.stats().n_accepted as usize,
-        n,
-        "one step per grid interval"
-    );
-    (*solver.y(), steps)
 }
 
 #[test]
@@ -210,7 +182,8 @@ fn measured_convergence_order_is_five() {
     let errors: Vec<f64> = [40usize, 80, 160]
         .iter()
         .map(|&n| {
-            let (y, _) = uniform_steps(&sys, V2::new(1.0, 0.0), t_end / n as f64, n);
+            let (y, _) =
+                uniform_steps::<2, Dopri5<2>, _>(&sys, V2::new(1.0, 0.0), t_end / n as f64, n);
             (y - exact(1.0, t_end)).norm()
         })
         .collect();
@@ -227,7 +200,8 @@ fn dense_output_is_accurate_inside_the_steps() {
     let sys = Oscillator { omega: 1.0 };
     let t_end = 2.0 * PI;
     let max_dense_error = |n: usize| {
-        let (_, steps) = uniform_steps(&sys, V2::new(1.0, 0.0), t_end / n as f64, n);
+        let (_, steps) =
+            uniform_steps::<2, Dopri5<2>, _>(&sys, V2::new(1.0, 0.0), t_end / n as f64, n);
         let mut worst: f64 = 0.0;
         for s in &steps {
             for theta in [0.3, 0.7] {
@@ -333,12 +307,7 @@ fn event_location_removes_rejections_at_kinks() {
 
 #[test]
 fn step_boundaries_are_never_crossed() {
-    let mut solver =
-        DormandPrince::new(SolverParams::default(), 0.0, SVector::<f64, 1>::new(0.0)).unwrap();
-    solver
-        .advance_to(&SwitchAtOne, 2.0, &mut NoObserver)
-        .unwrap();
-    assert_switch_at_one(solver.y()[0], solver.stats());
+    assert_steps_onto_the_switch::<Dopri5<1>>();
 }
 
 /// Golden step counts; they change only if the tableau, the controller or the initial step change.

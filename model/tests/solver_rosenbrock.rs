@@ -19,8 +19,7 @@ type V2 = SVector<f64, 2>;
 #[path = "common/solver_systems.rs"]
 mod solver_systems;
 use solver_systems::{
-    DeadZone, SwitchAtOne, assert_switch_at_one, continues_past_a_boundary_it_stopped_short_of,
-    dead_zone_exact,
+    assert_steps_onto_the_switch, continues_past_a_boundary_it_stopped_short_of, dead_zone_run,
 };
 
 /// y'' = −ω² y with exact y = cos ωt; `jacobian_scale` multiplies the Jacobian the method is given.
@@ -129,28 +128,16 @@ fn stiff_problem_takes_accuracy_bound_steps() {
 
 #[test]
 fn events_are_located_and_stepped_onto() {
-    let params = SolverParams {
-        rtol: 1e-8,
-        atol: 1e-8,
-        ..SolverParams::default()
-    };
-    let mut solver = Rosenbrock::new(params, 0.0, V2::new(1.5, 0.0)).unwrap();
-    solver.advance_to(&DeadZone, 20.0, &mut NoObserver).unwrap();
-    let err = (solver.y() - dead_zone_exact(20.0)).norm();
-    println!("{:?}, error {err:e}", solver.stats());
+    let (stats, err) = dead_zone_run::<Ros34Pw2<2>>(true);
+    println!("{stats:?}, error {err:e}");
     // about 24 bounces of 4 kinks each
-    assert!(solver.stats().n_events > 80, "{:?}", solver.stats());
+    assert!(stats.n_events > 80, "{stats:?}");
     assert!(err < 1e-4, "error {err:e}");
 }
 
 #[test]
 fn step_boundaries_are_never_crossed() {
-    let mut solver =
-        Rosenbrock::new(SolverParams::default(), 0.0, SVector::<f64, 1>::new(0.0)).unwrap();
-    solver
-        .advance_to(&SwitchAtOne, 2.0, &mut NoObserver)
-        .unwrap();
-    assert_switch_at_one(solver.y()[0], solver.stats());
+    assert_steps_onto_the_switch::<Ros34Pw2<1>>();
 }
 
 /// The transformed coefficients reproduce the method: stiffly accurate (b is the last row of α + Γ) and the

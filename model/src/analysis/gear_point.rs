@@ -7,7 +7,7 @@ use super::operating_point::{
 };
 use crate::dynamics::{DynamicsError, FourPlanetModel, Inputs};
 use crate::math;
-use crate::solver::stability::{dop853_step_limit, jacobian, step_limit};
+use crate::solver::stability::{dop853_step_limit, jacobian, rk43_step_limit, step_limit};
 use crate::tables::build_tables;
 use crate::valid::ValidParams;
 use nalgebra::{Complex, SVector};
@@ -54,6 +54,16 @@ const EXCITATION_REPEAT_CYCLES: f64 = 400.0;
 /// A system whose stiff modes are quiet can lower it.
 pub const ROSENBROCK_STIFFNESS_RATIO: f64 = f64::INFINITY;
 
+/// [`Method::Auto`] takes the classical Runge–Kutta method ([`Method::Rk43`]) where the stiffness ratio is above
+/// this, Dormand–Prince 5(4) below. Where Dormand–Prince's steps sit at its stability limit, the classical
+/// method's limit is 10 % longer at four evaluations per step instead of six; as Ω_I rises its 4th-order steps
+/// turn accuracy-bound first. Measured on case B with the cubic tables at rtol 1e-4, atol 1e-6 (800 T_I, 400
+/// kept; `cargo bench --bench methods`): its RHS calls relative to Dormand–Prince 0.60 at Ω_I = 0.01, 0.64 at 0.1,
+/// 0.74 at 0.3, 0.85 at 0.5, 0.90 at 0.62, 1.0 at 1.0, with about 12 % more CPU per call (fewer calls per step
+/// carry the step's fixed work): the gain ends near Ω_I = 0.55, ratio 280. Its Poincaré-sample errors against
+/// Dormand–Prince at rtol 1e-9 stay at or below 3e-8 there.
+pub const RK43_STIFFNESS_RATIO: f64 = 300.0;
+
 /// [`TransientMode::Auto`] first tries the transient over which the slowest linear mode decays by this factor
 /// (then the classifier's locked test over the kept window decides, see [`TransientMode::TryShort`]) …
 const SHORT_TRANSIENT_DECAY: f64 = 1e-5;
@@ -71,6 +81,9 @@ pub struct GearPoint {
     /// DOP853's limit (see [`GearPoint::dop853_stable_step`]), computed when first asked for: only its runs need
     /// it, and its scan is the larger part of the set-up.
     dop853_stable_step: OnceLock<Option<f64>>,
+    /// The classical Runge–Kutta method's limit (see [`GearPoint::rk43_stable_step`]), computed when first asked
+    /// for.
+    rk43_stable_step: OnceLock<Option<f64>>,
     /// A cracked pinion tooth (see [`GearPoint::short_transient`]).
     cracked: bool,
     /// The decay rate of the least damped linear mode [1/τ] (see [`GearPoint::slowest_decay`]).
@@ -88,6 +101,7 @@ impl GearPoint {
             stable_step: linear.stable_step,
             eigenvalues: linear.eigenvalues,
             dop853_stable_step: OnceLock::new(),
+            rk43_stable_step: OnceLock::new(),
             cracked: params.crack.is_some(),
             slowest_decay: linear.slowest_decay,
         })
@@ -108,6 +122,14 @@ impl GearPoint {
             .get_or_init(|| smallest_limit(&self.eigenvalues, dop853_step_limit))
     }
 
+    /// The classical Runge–Kutta method's linear stability limit [τ], as [`GearPoint::stable_step`] (about 10 %
+    /// longer at four evaluations per step instead of six).
+    pub fn rk43_stable_step(&self) -> Option<f64> {
+        *self
+            .rk43_stable_step
+            .get_or_init(|| smallest_limit(&self.eigenvalues, rk43_step_limit))
+    }
+
     /// The smallest −Re λ over the eigenvalues λ of the train linearised about its static solution at the same
     /// mesh phases [1/τ]: how fast the slowest free vibration dies out.
     pub fn slowest_decay(&self) -> Option<f64> {
@@ -119,12 +141,14 @@ impl GearPoint {
         self.stable_step.map(|h| 2.0 * PI / omega / h)
     }
 
-    /// The method [`Method::Auto`] runs at Ω_I = `omega`: Rosenbrock above [`ROSENBROCK_STIFFNESS_RATIO`].
-    /// Never [`Method::Dop853`]: on case B it saves at most 10 % CPU at the same tolerances with 4–6× the
+    /// The method [`Method::Auto`] runs at Ω_I = `omega`: Rosenbrock above [`ROSENBROCK_STIFFNESS_RATIO`], the
+    /// classical Runge–Kutta method above [`RK43_STIFFNESS_RATIO`], else Dormand–Prince. Never
+    /// [`Method::Dop853`]: on case B it saves at most 10 % CPU at the same tolerances with 4–6× the
     /// Poincaré-sample error, and loses at equal error (MODEL.md §11).
     pub fn method_for(&self, omega: f64) -> Method {
         match self.stiffness_ratio(omega) {
             Some(r) if r > ROSENBROCK_STIFFNESS_RATIO => Method::Rosenbrock,
+            Some(r) if r > RK43_STIFFNESS_RATIO => Method::Rk43,
             _ => Method::DormandPrince,
         }
     }
@@ -171,9 +195,13 @@ impl GearPoint {
         &self.model
     }
 
-    /// Settings of MODEL.md §5 for Ω_I = `omega`: section period T_I = 2π/Ω_I, 400 + 400 periods.
+    /// Settings of MODEL.md §5 for Ω_I = `omega`: section period T_I = 2π/Ω_I, 400 + 400 periods, the method
+    /// chosen from the stiffness ratio ([`GearPoint::method_for`]).
     pub fn paper_settings(omega: f64) -> PointSettings {
-        PointSettings::paper(2.0 * PI / omega)
+        PointSettings {
+            method: Method::Auto,
+            ..PointSettings::paper(2.0 * PI / omega)
+        }
     }
 
     /// Runs Ω_I = `omega` from `start` at τ = 0 with `settings`: [`Method::Auto`] and [`TransientMode::Auto`]
@@ -200,6 +228,7 @@ impl GearPoint {
             resolved.solver.h_max = match resolved.method {
                 Method::DormandPrince => self.stable_step,
                 Method::Dop853 => self.dop853_stable_step(),
+                Method::Rk43 => self.rk43_stable_step(),
                 _ => None,
             };
         }

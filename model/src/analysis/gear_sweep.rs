@@ -37,14 +37,15 @@ pub struct SweepSample<'a> {
 }
 
 /// Expected relative cost of one point at Ω_I = `omega`, which balances the segments of a sweep (MODEL.md §11:
-/// stability-bound below Ω ≈ 0.2, ∝ 1/Ω; above, accuracy-bound steps, and the points that are not excitation-locked
-/// run the full transient and the twin trajectory). The constant is measured: on the case-B sweep
-/// Ω_I = 0.01:2.5:0.01 the per-point RHS calls of `diagnostics.csv` (with the twin's) put the balanced split of two
-/// segments after Ω_I = 0.64; this model splits after 0.65 (the costs within 2 %), the former 1/Ω + 1.6 after 0.44
-/// (the upper segment 29 % heavier). Public so that a distributed study can cut the same segments as
-/// [`sweep_gear_train`].
+/// stability-bound below Ω ≈ 0.5, ∝ 1/Ω; above, accuracy-bound steps, and the points that are not excitation-locked
+/// run the full transient and the twin trajectory). The constant is measured on the case-B sweep
+/// Ω_I = 0.01:2.5:0.01 at the defaults (cubic tables, rtol 1e-4, atol 1e-6, the classical Runge–Kutta method
+/// below Ω_I ≈ 0.52): the per-point RHS calls of `diagnostics.csv` (plus the twin of each unlocked point, 110 of its
+/// periods) put the balanced split of two segments after Ω_I = 0.50, where this model splits (the former 1/Ω + 2.8, fitted to
+/// Dormand–Prince at rtol 1e-6 and linear tables, split after 0.65: the lower segment 25 % heavier). Public so
+/// that a distributed study can cut the same segments as [`sweep_gear_train`].
 pub fn point_cost(omega: f64) -> f64 {
-    1.0 / omega.max(1e-3) + 2.8
+    1.0 / omega.max(1e-3) + 1.9
 }
 
 /// Sweeps Ω_I over `omegas` (ascending) in `params.direction`; `settings(omega)` gives each point's settings.

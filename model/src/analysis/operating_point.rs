@@ -10,8 +10,8 @@
 use super::classify::{Classification, ClassifierParams, Regime, classify, locked_ratio};
 use super::lyapunov::{LyapunovError, LyapunovParams, Trajectory, largest_exponent};
 use crate::solver::{
-    Advance, DenseStep, Dop853, Dopri5, Integrator, Ros34Pw2, Scheme, SolverError, SolverParams,
-    Stats, StepObserver, System,
+    Advance, DenseStep, Dop853, Dopri5, Integrator, Rk43, Ros34Pw2, Scheme, SolverError,
+    SolverParams, Stats, StepObserver, System,
 };
 use nalgebra::SVector;
 use std::ops::ControlFlow;
@@ -55,6 +55,9 @@ pub enum Method {
     Rosenbrock,
     /// DOP853 (explicit, order 8): for accuracy-bound points at tight tolerances.
     Dop853,
+    /// The classical Runge–Kutta method with an FSAL error estimate (explicit, order 4): for points whose steps
+    /// sit at the explicit stability limit.
+    Rk43,
     /// Chosen per point by the caller that knows the system's stiffness (`GearPoint::run`: from the stiffness
     /// ratio); [`run_point`] itself takes Dormand–Prince.
     Auto,
@@ -66,6 +69,7 @@ impl std::fmt::Display for Method {
             Method::DormandPrince => "dopri5",
             Method::Rosenbrock => "ros34pw2",
             Method::Dop853 => "dop853",
+            Method::Rk43 => "rk43",
             Method::Auto => "auto",
         })
     }
@@ -363,6 +367,7 @@ pub fn run_point<const N: usize, S: System<N> + ?Sized>(
         Method::Dop853 => {
             run_with::<N, S, Dop853<N>>(system, y0, layout, settings, transient_periods)
         }
+        Method::Rk43 => run_with::<N, S, Rk43<N>>(system, y0, layout, settings, transient_periods),
         Method::DormandPrince | Method::Auto => {
             run_with::<N, S, Dopri5<N>>(system, y0, layout, settings, transient_periods)
         }

@@ -9,7 +9,8 @@ pub const MAX_COEFFICIENTS: usize = 8;
 /// The interpolant of one accepted step from `t0` to `t0 + h`.
 ///
 /// `y(t0 + θh) = r0 + θ (r1 + (1−θ) (r2 + θ (r3 + (1−θ) (r4 + …))))`, θ ∈ [0, 1], over the first `len`
-/// coefficients: 5 for Dormand–Prince 5(4) (local error O(h^5)), 8 for DOP853 (O(h^8)). It matches the step's
+/// coefficients: 5 for Dormand–Prince 5(4) (local error O(h^5)), 8 for DOP853 (O(h^8)), 4 for the cubic Hermite
+/// interpolant (O(h^4)). It matches the step's
 /// end points and the derivatives there.
 #[derive(Clone, Debug)]
 pub struct DenseStep<const N: usize> {
@@ -29,6 +30,28 @@ impl<const N: usize> DenseStep<N> {
             h: 0.0,
             r: [SVector::zeros(); MAX_COEFFICIENTS],
             len: 1,
+        }
+    }
+
+    /// The cubic Hermite interpolant through (`y0`, `f0`) at `t0` and (`y1`, `f1`) at `t0 + h` (order 3: the
+    /// continuous extension of the classical Runge–Kutta and the Rosenbrock methods).
+    pub(crate) fn set_cubic_hermite(
+        &mut self,
+        t0: f64,
+        h: f64,
+        (y0, f0): (&SVector<f64, N>, &SVector<f64, N>),
+        (y1, f1): (&SVector<f64, N>, &SVector<f64, N>),
+    ) {
+        self.t0 = t0;
+        self.h = h;
+        self.len = 4;
+        for i in 0..N {
+            let dy = y1[i] - y0[i];
+            let start_slope = h * f0[i] - dy;
+            self.r[0][i] = y0[i];
+            self.r[1][i] = dy;
+            self.r[2][i] = start_slope;
+            self.r[3][i] = dy - h * f1[i] - start_slope;
         }
     }
 

@@ -1,11 +1,11 @@
 //! One-step integration with PI step control, dense output, step boundaries and event location: Dormand–Prince
-//! 5(4) and DOP853 with FSAL (explicit) and the Rosenbrock–W method ROS34PW2 (linearly implicit, L-stable), all
-//! under the same step loop ([`Integrator`]).
+//! 5(4), DOP853 and the classical Runge–Kutta method with an FSAL error estimate (explicit) and the Rosenbrock–W
+//! method ROS34PW2 (linearly implicit, L-stable), all under the same step loop ([`Integrator`]).
 //!
 //! * [`System`]: the ODE y' = f(t, y) over `SVector<f64, N>`, optionally with step boundaries (times the solver
 //!   must not step over, e.g. known kinks of f) and scalar event functions (kinks located from the dense output).
 //! * [`DormandPrince`] = [`Integrator`] with [`Dopri5`]; [`Dop853Integrator`] = with [`Dop853`];
-//!   [`Rosenbrock`] = with [`Ros34Pw2`]. The whole state (t, y, the FSAL derivative, the proposed step, the
+//!   [`Rosenbrock`] = with [`Ros34Pw2`]; [`RungeKutta43`] = with [`Rk43`]. The whole state (t, y, the FSAL derivative, the proposed step, the
 //!   controller memory, the counters) is `Clone` and serde-serialisable: a restored copy continues bit for bit
 //!   like the original.
 //! * [`StepObserver`]: receives every accepted step with its [`DenseStep`] interpolant (for samples at exact
@@ -19,6 +19,7 @@ pub mod dopri5;
 pub mod error;
 pub mod events;
 pub mod integrator;
+pub mod rk43;
 pub mod rosenbrock;
 pub mod scheme;
 pub mod stability;
@@ -36,6 +37,7 @@ pub use dop853::Dop853;
 pub use dopri5::Dopri5;
 pub use error::SolverError;
 pub use integrator::Integrator;
+pub use rk43::Rk43;
 pub use rosenbrock::Ros34Pw2;
 pub use scheme::Scheme;
 pub use stats::Stats;
@@ -48,6 +50,10 @@ pub type Dop853Integrator<const N: usize> = Integrator<N, Dop853<N>>;
 
 /// The L-stable Rosenbrock–W method ROS34PW2 under the common step loop (stiff, stability-bound problems).
 pub type Rosenbrock<const N: usize> = Integrator<N, Ros34Pw2<N>>;
+
+/// The classical Runge–Kutta method with an FSAL 3rd-order error estimate under the common step loop: for
+/// stability-bound problems (more stability per evaluation than Dormand–Prince).
+pub type RungeKutta43<const N: usize> = Integrator<N, Rk43<N>>;
 
 /// Which one-sided limit of a right-hand side that jumps at a step boundary is wanted.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

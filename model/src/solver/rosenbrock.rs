@@ -310,7 +310,6 @@ impl<const N: usize> Scheme<N> for Ros34Pw2<N> {
         d: &mut DenseStep<N>,
         stats: &mut Stats,
     ) {
-        let h = trial.h;
         let mut f1 = SVector::zeros();
         trial.stage_rhs(system, 1.0, &self.y_new, &mut f1);
         if !trial.on_boundary {
@@ -318,18 +317,7 @@ impl<const N: usize> Scheme<N> for Ros34Pw2<N> {
             self.f_end_valid = true;
         }
         stats.n_function += 1;
-        d.t0 = trial.t;
-        d.h = h;
-        d.len = 5;
-        for i in 0..N {
-            let dy = self.y_new[i] - trial.y[i];
-            let r2 = h * trial.f[i] - dy;
-            d.r[0][i] = trial.y[i];
-            d.r[1][i] = dy;
-            d.r[2][i] = r2;
-            d.r[3][i] = dy - h * f1[i] - r2;
-            d.r[4][i] = 0.0;
-        }
+        d.set_cubic_hermite(trial.t, trial.h, (trial.y, trial.f), (&self.y_new, &f1));
     }
 
     fn end_derivative<S: System<N> + ?Sized>(

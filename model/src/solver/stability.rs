@@ -1,4 +1,4 @@
-//! The linear stability limit of Dormand–Prince 5(4) (and of DOP853): the largest step an explicit integration
+//! The linear stability limit of Dormand–Prince 5(4) (and of DOP853 and the classical Runge–Kutta method): the largest step an explicit integration
 //! of a stiff, lightly damped mode can take before its numerical amplification exceeds one.
 //!
 //! For y' = λy one step multiplies y by the stability polynomial R(hλ) = 1 + hλ bᵀ(I − hλA)⁻¹𝟙, computed here from
@@ -9,23 +9,27 @@
 
 use nalgebra::{Complex, DMatrix, SMatrix, SVector};
 
-use super::{System, dop853_tableau, tableau};
+use super::{System, dop853_tableau, rk43, tableau};
 
-/// Coefficients c_k of R(z) = Σ c_k z^k (k = 0 … STAGES − 1): c_0 = 1, c_{k+1} = bᵀ A^k 𝟙.
-pub fn stability_coefficients() -> [f64; tableau::STAGES] {
-    let mut coeffs = [0.0; tableau::STAGES];
-    coeffs[0] = 1.0;
+/// Coefficients c_k of the stability polynomial R(z) = Σ c_k z^k (k = 0 … s) of the explicit method with weights
+/// `b` (s stages) and coupling coefficients `a(i, j)` (j < i): c_0 = 1, c_{k+1} = bᵀ A^k 𝟙.
+fn polynomial_of_tableau(b: &[f64], a: impl Fn(usize, usize) -> f64) -> Vec<f64> {
+    let stages = b.len();
+    let mut coeffs = vec![1.0];
     // v = A^k 𝟙, starting from 𝟙
-    let mut v = [1.0; tableau::STAGES];
-    for c in coeffs.iter_mut().skip(1) {
-        *c = (0..tableau::STAGES).map(|i| tableau::B[i] * v[i]).sum();
-        let mut next = [0.0; tableau::STAGES];
-        for (i, n) in next.iter_mut().enumerate() {
-            *n = (0..i.min(6)).map(|j| tableau::A[i][j] * v[j]).sum();
-        }
-        v = next;
+    let mut v = vec![1.0; stages];
+    for _ in 0..stages {
+        coeffs.push((0..stages).map(|i| b[i] * v[i]).sum());
+        v = (0..stages)
+            .map(|i| (0..i).map(|j| a(i, j) * v[j]).sum())
+            .collect();
     }
     coeffs
+}
+
+/// Coefficients of Dormand–Prince's stability polynomial (degree 6; its last stage, FSAL, has weight 0).
+pub fn stability_coefficients() -> Vec<f64> {
+    polynomial_of_tableau(&tableau::B, |i, j| tableau::A[i][j])
 }
 
 /// |R(z)| of the propagated (5th-order) solution.
@@ -33,22 +37,15 @@ pub fn amplification(z: Complex<f64>) -> f64 {
     polynomial_norm(&stability_coefficients(), z)
 }
 
-/// Coefficients of the stability polynomial of DOP853 (degree 12; the Taylor terms of e^z to z^8), from its
-/// tableau as for Dormand–Prince.
-pub fn dop853_stability_coefficients() -> [f64; 13] {
-    const S: usize = 12;
-    let mut coeffs = [0.0; S + 1];
-    coeffs[0] = 1.0;
-    let mut v = [1.0; S];
-    for c in coeffs.iter_mut().skip(1) {
-        *c = (0..S).map(|i| dop853_tableau::B[i] * v[i]).sum();
-        let mut next = [0.0; S];
-        for (i, n) in next.iter_mut().enumerate() {
-            *n = (0..i).map(|j| dop853_tableau::A[i][j] * v[j]).sum();
-        }
-        v = next;
-    }
-    coeffs
+/// Coefficients of the stability polynomial of DOP853 (degree 12; the Taylor terms of e^z to z^8).
+pub fn dop853_stability_coefficients() -> Vec<f64> {
+    polynomial_of_tableau(&dop853_tableau::B, |i, j| dop853_tableau::A[i][j])
+}
+
+/// Coefficients of the stability polynomial of the classical Runge–Kutta method ([`super::Rk43`]; degree 4,
+/// the Taylor terms of e^z).
+pub fn rk43_stability_coefficients() -> Vec<f64> {
+    polynomial_of_tableau(&rk43::B, |i, j| rk43::A[i][j])
 }
 
 /// |R(z)| of the polynomial with coefficients `coeffs` (lowest first).
@@ -87,6 +84,11 @@ pub fn step_limit(lambda: Complex<f64>) -> Option<f64> {
 /// As [`step_limit`] for DOP853 (its region lies within |z| < 10).
 pub fn dop853_step_limit(lambda: Complex<f64>) -> Option<f64> {
     step_limit_of(&dop853_stability_coefficients(), 10.0, lambda)
+}
+
+/// As [`step_limit`] for the classical Runge–Kutta method (its region lies within |z| < 4).
+pub fn rk43_step_limit(lambda: Complex<f64>) -> Option<f64> {
+    step_limit_of(&rk43_stability_coefficients(), 4.0, lambda)
 }
 
 /// The limit along the ray of λ for the stability polynomial `coeffs`, whose region lies within |z| < `reach`.

@@ -3,11 +3,50 @@
 //! one whose boundary counts as passed within a tolerance (as the gear model's mesh kinks do).
 
 use std::f64::consts::PI;
+use std::ops::ControlFlow;
 
-use geartrain::solver::{Integrator, NoObserver, Scheme, Side, SolverParams, Stats, System};
+use geartrain::solver::{
+    DenseStep, Integrator, NoObserver, Scheme, Side, SolverParams, Stats, System,
+};
 use nalgebra::SVector;
 
 type V2 = SVector<f64, 2>;
+
+/// `n` steps of exactly `h` of method `M` from `y0` at t = 0: tolerances so loose that every step is accepted,
+/// and `advance_to` called on the uniform grid (the controller proposes ≥ h, the end time clips it). Returns the
+/// end state and every step's interpolant (for measured orders).
+#[allow(dead_code)] // the explicit methods' order tests use it, the Rosenbrock tests do not
+pub fn uniform_steps<const N: usize, M: Scheme<N>, S: System<N>>(
+    system: &S,
+    y0: SVector<f64, N>,
+    h: f64,
+    n: usize,
+) -> (SVector<f64, N>, Vec<DenseStep<N>>) {
+    let params = SolverParams {
+        rtol: 0.5,
+        atol: 1.0,
+        h_init: h,
+        ..SolverParams::default()
+    };
+    let mut solver = Integrator::<N, M>::new(params, 0.0, y0).unwrap();
+    let mut steps = Vec::new();
+    for k in 1..=n {
+        let mut record = |s: &DenseStep<N>, _: &SVector<f64, N>| {
+            steps.push(s.clone());
+            ControlFlow::Continue(())
+        };
+        solver
+            .advance_to(system, k as f64 * h, &mut record)
+            .unwrap();
+    }
+    assert_eq!(
+        solver.stats().n_accepted as usize,
+        n,
+        "{}: one step per grid interval",
+        M::NAME
+    );
+    (*solver.y(), steps)
+}
 
 /// Van der Pol oscillator, μ = 5 (the golden problem: y(0) = (2, 0), t ∈ [0, 20]).
 #[allow(dead_code)] // the explicit methods' golden step counts use it, the Rosenbrock tests do not
@@ -82,12 +121,49 @@ impl System<1> for SwitchAtOne {
     }
 }
 
-/// What integrating [`SwitchAtOne`] from y(0) = 0 to t = 2 must give: y(2) = 0 with one step ending on the
-/// boundary and none rejected.
-pub fn assert_switch_at_one(y_end: f64, stats: &Stats) {
-    assert!(y_end.abs() < 1e-13, "y(2) = {y_end:e}");
-    assert_eq!(stats.n_rejected, 0);
-    assert_eq!(stats.n_boundaries, 1);
+/// Integrates [`SwitchAtOne`] with method `M` from y(0) = 0 to t = 2 at the default tolerances: y(2) = 0 with one
+/// step ending on the boundary and none rejected.
+pub fn assert_steps_onto_the_switch<M: Scheme<1>>() {
+    let mut solver =
+        Integrator::<1, M>::new(SolverParams::default(), 0.0, SVector::<f64, 1>::new(0.0)).unwrap();
+    solver
+        .advance_to(&SwitchAtOne, 2.0, &mut NoObserver)
+        .unwrap();
+    let (y_end, stats) = (solver.y()[0], solver.stats());
+    assert!(y_end.abs() < 1e-13, "{}: y(2) = {y_end:e}", M::NAME);
+    assert_eq!(stats.n_rejected, 0, "{}", M::NAME);
+    assert_eq!(stats.n_boundaries, 1, "{}", M::NAME);
+}
+
+/// [`DeadZone`] with method `M` from y(0) = (1.5, 0) to t = 20 at rtol = atol = 1e-8, with or without event
+/// location: the counters and the error of y(20) against [`dead_zone_exact`].
+#[allow(dead_code)] // Dormand–Prince's own event test checks more than this run
+pub fn dead_zone_run<M: Scheme<2>>(locate_events: bool) -> (Stats, f64) {
+    let params = SolverParams {
+        rtol: 1e-8,
+        atol: 1e-8,
+        locate_events,
+        ..SolverParams::default()
+    };
+    let mut solver = Integrator::<2, M>::new(params, 0.0, V2::new(1.5, 0.0)).unwrap();
+    solver.advance_to(&DeadZone, 20.0, &mut NoObserver).unwrap();
+    (*solver.stats(), (solver.y() - dead_zone_exact(20.0)).norm())
+}
+
+/// [`VanDerPol`] with method `M` from y(0) = (2, 0) to t = 20 at rtol = atol = 1e-6 (the golden step counts):
+/// the counters and y(20).
+#[allow(dead_code)] // the explicit methods' golden step counts use it, the Rosenbrock tests do not
+pub fn van_der_pol_run<M: Scheme<2>>() -> (Stats, V2) {
+    let params = SolverParams {
+        rtol: 1e-6,
+        atol: 1e-6,
+        ..SolverParams::default()
+    };
+    let mut solver = Integrator::<2, M>::new(params, 0.0, V2::new(2.0, 0.0)).unwrap();
+    solver
+        .advance_to(&VanDerPol, 20.0, &mut NoObserver)
+        .unwrap();
+    (*solver.stats(), *solver.y())
 }
 
 /// y' = +`slope` before t = `at` and −`slope` after, whose boundary, like the gear model's mesh kinks, counts as
