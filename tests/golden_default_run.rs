@@ -1,6 +1,8 @@
 //! The golden default run: the paper case exactly as an importer runs the FMU by default (no start value changed,
 //! `<DefaultExperiment>` step 1e-4 s and tolerance, communication points t_k = k·h as FMPy computes them), compared
-//! with `tests/data/default_run.csv`, recorded before the drivetrain ports were added. Every output (Real and
+//! with `tests/data/default_run.csv`, recorded before the drivetrain ports were added and again when the cubic
+//! lookup of the mesh tables became the default (the paper case at Ω_I = 1.5 is chaotic: the two recordings part
+//! from 1e-8 of a column at the first row to half of it at 0.05 s). Every output (Real and
 //! Integer) every 10th communication point over the first 0.05 s, full precision (shortest round-trip decimals).
 //!
 //! Comparison: |a − b| ≤ 1e-9 · max(|b|, 1e-6 · max_t |b| of that column). Values below a millionth of their

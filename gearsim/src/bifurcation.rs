@@ -16,9 +16,8 @@ use geartrain::analysis::intervals::{
     IntervalComparison, ReferenceCase, RegimeInterval, compare_intervals, merge_intervals,
     reference_intervals,
 };
-use geartrain::analysis::operating_point::TransientMode;
+use geartrain::analysis::operating_point::{POINT_ATOL, POINT_RTOL, TransientMode};
 use geartrain::analysis::sweep::{Direction, ParameterRange, SweepParams};
-use geartrain::solver::SolverParams;
 use serde::Serialize;
 use std::io::BufRead;
 use std::path::{Path, PathBuf};
@@ -64,13 +63,13 @@ pub struct BifurcationArgs {
     /// |u_I| beyond which a point counts as diverged (recorded in diagnostics.csv, the sweep goes on).
     #[arg(long, default_value_t = 1e3, allow_negative_numbers = true)]
     pub divergence_bound: f64,
-    /// Relative tolerance of the integrator (MODEL.md §5: 1e-6). With `options.table_interpolation = "cubic"` in
-    /// --params, 1e-4 with --atol 1e-6 gives smaller Poincare-sample errors than the default at about 0.6 of the
-    /// work (MODEL.md §11).
-    #[arg(long, default_value_t = 1e-6, allow_negative_numbers = true)]
+    /// Relative tolerance of the integrator (MODEL.md §5: 1e-4). With the default cubic mesh tables, 1e-4 with
+    /// --atol 1e-6 gives smaller Poincare-sample errors than the linear tables (`options.table_interpolation =
+    /// "linear"` in --params) at 1e-6 / 1e-9, the former default, with fewer right-hand sides (MODEL.md §11).
+    #[arg(long, default_value_t = POINT_RTOL, allow_negative_numbers = true)]
     pub rtol: f64,
-    /// Absolute tolerance of the integrator (MODEL.md §5: 1e-9).
-    #[arg(long, default_value_t = 1e-9, allow_negative_numbers = true)]
+    /// Absolute tolerance of the integrator (MODEL.md §5: 1e-6).
+    #[arg(long, default_value_t = POINT_ATOL, allow_negative_numbers = true)]
     pub atol: f64,
     /// Output folder.
     #[arg(long)]
@@ -119,8 +118,8 @@ impl SweepWindow {
             periods,
             divergence_bound: 1e3,
             transient: transient_mode(full_transient),
-            rtol: SolverParams::default().rtol,
-            atol: SolverParams::default().atol,
+            rtol: POINT_RTOL,
+            atol: POINT_ATOL,
         }
     }
 }

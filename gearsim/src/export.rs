@@ -1,6 +1,7 @@
 //! `gearsim export`: the parameters, the model constants and the mesh tables as one JSON file, so that an
-//! independent implementation (benches/scipy_peer.py) integrates the identical dimensionless equations. With
-//! `--omega` the Rust run of that point is included (wall time and Poincaré samples) for the comparison.
+//! independent implementation (benches/scipy_peer.py) integrates the identical dimensionless equations, with the
+//! linear lookup of the tables that the peer implements. With `--omega` the Rust run of that point is included
+//! (wall time and Poincaré samples) for the comparison.
 
 use crate::case_arg::{CaseArg, CrackArgs, check_omega, load_case_params};
 use crate::cli_error::CliError;
@@ -8,10 +9,16 @@ use crate::files::{prepare_dir, write_json};
 use clap::Args;
 use geartrain::analysis::gear_point::GearPoint;
 use geartrain::analysis::operating_point::LyapunovMode;
+use geartrain::params::TableInterpolation;
 use geartrain::tables::MeshTable;
+use geartrain::valid::ValidParams;
 use serde_json::{Value, json};
 use std::path::PathBuf;
 use std::time::Instant;
+
+/// The tolerances of benches/scipy_peer.py (MODEL.md §11), for both runs.
+const PEER_RTOL: f64 = 1e-6;
+const PEER_ATOL: f64 = 1e-9;
 
 #[derive(Args, Debug)]
 pub struct ExportArgs {
@@ -58,7 +65,11 @@ pub fn run(args: &ExportArgs) -> Result<(), CliError> {
     if let Some(parent) = args.out.parent().filter(|p| !p.as_os_str().is_empty()) {
         prepare_dir(parent)?;
     }
-    let params = load_case_params(args.params.as_deref(), args.case, &CrackArgs::default())?;
+    // the peer implements the linear lookup and integrates at the tolerances it was written for
+    let mut chosen =
+        load_case_params(args.params.as_deref(), args.case, &CrackArgs::default())?.into_params();
+    chosen.options.table_interpolation = TableInterpolation::Linear;
+    let params = ValidParams::new(chosen)?;
     let point = GearPoint::new(&params)?;
     let model = point.model();
     let tables = model.tables();
@@ -79,13 +90,15 @@ pub fn run(args: &ExportArgs) -> Result<(), CliError> {
         },
         "meshes": tables.meshes.iter().map(table_json).collect::<Vec<_>>(),
         "stage_i_healthy": tables.stage_i_healthy.as_ref().map(table_json),
-        "solver": { "rtol": 1e-6, "atol": 1e-9 },
+        "solver": { "rtol": PEER_RTOL, "atol": PEER_ATOL },
     });
     if let Some(omega) = omega {
         let mut settings = GearPoint::paper_settings(omega);
         settings.transient_periods = args.periods;
         settings.kept_periods = args.periods;
         settings.lyapunov = LyapunovMode::Off;
+        settings.solver.rtol = PEER_RTOL;
+        settings.solver.atol = PEER_ATOL;
         let start = point.static_start(omega)?;
         let started = Instant::now();
         let run = point.run(omega, &start, &settings)?;

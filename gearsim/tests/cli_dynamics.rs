@@ -450,8 +450,9 @@ fn one_point_sweep(case: &str, dir: &Path, extra: &[&str]) -> std::process::Outp
     gearsim(&args)
 }
 
-/// --rtol and --atol reach the integrator: looser tolerances take fewer right-hand sides on the same point
-/// (diagnostics.csv), and a value out of range is bad input naming the flag.
+/// --rtol and --atol reach the integrator: the default is rtol 1e-4, atol 1e-6 (the same right-hand sides on the
+/// same point, diagnostics.csv), tighter tolerances take more, and a value out of range is bad input naming the
+/// flag.
 #[test]
 fn bifurcation_tolerances_reach_the_integrator() {
     let out = std::env::temp_dir().join(format!("gearsim-tolerances-{}", std::process::id()));
@@ -466,10 +467,15 @@ fn bifurcation_tolerances_reach_the_integrator() {
         row[column].parse::<u64>().unwrap()
     };
     let default = rhs_calls("default", &[]);
-    let loose = rhs_calls("loose", &["--rtol", "1e-4", "--atol", "1e-6"]);
+    let stated = rhs_calls("stated", &["--rtol", "1e-4", "--atol", "1e-6"]);
+    assert_eq!(
+        stated, default,
+        "rhs calls at rtol 1e-4, atol 1e-6 against the default"
+    );
+    let tight = rhs_calls("tight", &["--rtol", "1e-6", "--atol", "1e-9"]);
     assert!(
-        loose < default,
-        "rhs calls at rtol 1e-4, atol 1e-6: {loose}, default {default}"
+        tight > default,
+        "rhs calls at rtol 1e-6, atol 1e-9: {tight}, default {default}"
     );
     for (flag, value, allowed) in [
         ("--rtol", "0", "0 < rtol < 1"),

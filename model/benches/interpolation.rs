@@ -13,13 +13,14 @@
 //!   than this) and with the full tabulated stiffness (`stiffness_repr = full_table`, where the stiffness
 //!   itself goes through the table) with each interpolant;
 //! * the tolerance table: each interpolant at the (rtol, atol) pairs of [`TOLERANCES`] on the points
-//!   `TOLERANCE_POINTS` (default 0.05,0.3,0.62,1.5,2.4): RHS calls against today's default (linear, rtol 1e-6,
-//!   atol 1e-9) and the error of the Poincaré samples against the same interpolant at rtol 1e-9, atol 1e-12
+//!   `TOLERANCE_POINTS` (default 0.05,0.3,0.62,1.5,2.4): RHS calls against the former default (linear, rtol
+//!   1e-6, atol 1e-9) and the error of the Poincaré samples against the same interpolant at rtol 1e-9, atol 1e-12
 //!   (none at the chaotic points `CHAOTIC_POINTS`, default 1.5, whose samples part at any tolerance);
-//! * the full case-B sweep Ω = 0.01:2.5:`SWEEP_STEP` as the paper runs it (twin when unlocked): today's
-//!   default and each interpolant at `SWEEP_RTOL`, `SWEEP_ATOL` (default 1e-4, 1e-6; `SWEEP_INTERP=cubic`
-//!   runs only the cubic there): process CPU time, RHS calls and every point whose regime differs from
-//!   today's default, with the largest Lyapunov exponent of either run (`SWEEP_SKIP=1` skips it).
+//! * the full case-B sweep Ω = 0.01:2.5:`SWEEP_STEP` as the paper runs it (twin when unlocked): the former
+//!   default (linear, rtol 1e-6, atol 1e-9) and each interpolant at `SWEEP_RTOL`, `SWEEP_ATOL` (default 1e-4,
+//!   1e-6, with the cubic today's default; `SWEEP_INTERP=cubic` runs only the cubic there): process CPU time,
+//!   RHS calls and every point whose regime differs from the former default, with the largest Lyapunov exponent
+//!   of either run (`SWEEP_SKIP=1` skips it).
 //!
 //! `cargo bench -p geartrain --bench interpolation`. Environment: `POINTS` (comma-separated Ω, default
 //! 0.05,0.62,1.5,2.4), `POINT_REPEATS` (default 3), `REFERENCE_SKIP=1` skips the rtol-1e-9 references;
@@ -44,10 +45,10 @@ mod paper_sweep;
 use cpu_time::{process_cpu_seconds, thread_cpu_seconds};
 use paper_sweep::{env_or, paper_sweep};
 
-/// The tolerances of the work-precision comparison (the first is today's).
+/// The tolerances of the work-precision comparison (at atol 1e-9; the first is the former default's).
 const RTOLS: [f64; 4] = [1e-6, 3e-6, 1e-5, 3e-5];
 
-/// The (rtol, atol) pairs of the tolerance table (the first is today's default).
+/// The (rtol, atol) pairs of the tolerance table (the first is the former default's, the last today's).
 const TOLERANCES: [(f64, f64); 5] = [
     (1e-6, 1e-9),
     (1e-5, 1e-8),
@@ -74,10 +75,12 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
+/// The paper's point at `rtol`, atol 1e-9 (the former default's), twin off.
 fn settings(omega: f64, rtol: f64) -> PointSettings {
     let mut s = GearPoint::paper_settings(omega);
     s.lyapunov = LyapunovMode::Off;
     s.solver.rtol = rtol;
+    s.solver.atol = 1e-9;
     s
 }
 
@@ -95,7 +98,7 @@ fn omega_list(name: &str, default: &[f64]) -> Vec<f64> {
 }
 
 /// Each interpolant at every pair of [`TOLERANCES`] on every point: RHS calls, accepted steps, thread CPU,
-/// RHS calls against today's default (the linear table at the first pair) and the section error against the
+/// RHS calls against the former default (the linear table at the first pair) and the section error against the
 /// same interpolant at [`REFERENCE_TOLERANCE`].
 fn tolerance_table(models: &[GearPoint; 2]) {
     let points = omega_list("TOLERANCE_POINTS", &[0.05, 0.3, 0.62, 1.5, 2.4]);
@@ -455,8 +458,9 @@ fn main() {
     sweep(&models);
 }
 
-/// The full case-B sweep: today's default, then each interpolant (or `SWEEP_INTERP`) at `SWEEP_RTOL`,
-/// `SWEEP_ATOL`; the points whose regime differs from today's default with the largest Lyapunov exponent of each run.
+/// The full case-B sweep: the former default (linear, rtol 1e-6, atol 1e-9), then each interpolant (or
+/// `SWEEP_INTERP`) at `SWEEP_RTOL`, `SWEEP_ATOL` (the cubic there is today's default); the points whose regime
+/// differs from the former default with the largest Lyapunov exponent of each run.
 fn sweep(models: &[GearPoint; 2]) {
     let (step, omegas, sweep) = paper_sweep();
     let loose = (env_or("SWEEP_RTOL", 1e-4), env_or("SWEEP_ATOL", 1e-6));

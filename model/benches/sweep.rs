@@ -46,8 +46,11 @@ fn main() {
     let params = case_params(&GearTrainParams::default(), ReferenceCase::B);
     let point = GearPoint::new(&valid(&params)).expect("case-B model");
     let repeats: usize = env_or("POINT_REPEATS", 3);
+    let solver = GearPoint::paper_settings(1.0).solver;
     println!(
-        "case B, 800 T_I per point (400 discarded + 400 sectioned), rtol 1e-6, atol 1e-9, events on"
+        "case B, 800 T_I per point (400 discarded + 400 sectioned), {:?} tables, rtol {:.0e}, atol {:.0e}, \
+         events on",
+        params.options.table_interpolation, solver.rtol, solver.atol
     );
     println!(
         "{:>8} {:>12} {:>13} {:>12} {:>14} {:>10}",

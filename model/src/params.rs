@@ -615,9 +615,9 @@ pub enum FrictionArm {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum TableInterpolation {
-    /// One line per grid interval, a kink at every row (default).
+    /// One line per grid interval, a kink at every row.
     Linear,
-    /// A not-a-knot cubic spline per smooth segment: C² at every row.
+    /// A not-a-knot cubic spline per smooth segment: C² at every row (default).
     Cubic,
 }
 
@@ -681,7 +681,7 @@ impl Default for Options {
             friction_arm: FrictionArm::PaperSinglePair,
             tout_consistent: false,
             points_per_cycle: 400,
-            table_interpolation: TableInterpolation::Linear,
+            table_interpolation: TableInterpolation::Cubic,
             ring_tooth: RingToothModel::RackStraightFlank,
         }
     }

@@ -444,12 +444,15 @@ fn divergence_guard_stops_with_the_time() {
 
 /// A13: with the crack (q = 1.0 mm, ν = 70°) the first-harmonic stiffness of stage I carries the crack's deviation
 /// from the healthy table, k = k_avg + k_amp cos(·) + Δk_crack, once per I1 revolution (29 mesh cycles); with
-/// `full_table` it is the tabulated k_sum. Checked away from the jumps (pair entry/exit) of the tables.
+/// `full_table` it is the tabulated k_sum. Checked away from the jumps (pair entry/exit) of the tables, with the
+/// linear lookup between the rows, which is that of `MeshTable::sample` (the cubic splines through the same rows
+/// are checked in `dynamics/lookup.rs`).
 #[test]
 fn crack_deviation_and_full_table_stiffness() {
-    use geartrain::params::{Crack, StiffnessRepresentation};
+    use geartrain::params::{Crack, StiffnessRepresentation, TableInterpolation};
     let mut params = GearTrainParams::default();
     params.crack = Some(Crack::from_mm_deg(1.0, 70.0));
+    params.options.table_interpolation = TableInterpolation::Linear;
     let tables = build_tables(&valid(&params)).unwrap();
     let cracked = Model::new(&valid(&params), tables.clone()).unwrap();
     let healthy_table = tables

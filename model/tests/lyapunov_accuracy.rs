@@ -89,7 +89,7 @@ fn sweep_exponent_matches_a_tight_tolerance_reference() {
         // as the point integrates it, with the point's step cap)
         let transient_params = SolverParams {
             h_max: point.stable_step(),
-            ..SolverParams::default()
+            ..settings.solver.clone()
         };
         let mut solver = DormandPrince::new(transient_params, 0.0, start).expect("solver");
         let t0 = TRANSIENT as f64 * period;

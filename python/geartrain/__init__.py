@@ -135,8 +135,8 @@ def sweep(
     periods: int = 400,
     divergence_bound: float = 1e3,
     transient: str = "auto",
-    rtol: float = 1e-6,
-    atol: float = 1e-9,
+    rtol: float = 1e-4,
+    atol: float = 1e-6,
 ) -> dict[str, Any]:
     """The bifurcation sweep over the ascending Ω_I values ``omegas``: warm-start continuation in ``direction``,
     ``segments`` contiguous segments in parallel on Rust threads (default one per core; each later segment
@@ -144,12 +144,14 @@ def sweep(
     ``transient="auto"`` (the CLI's default): a point that continues from an excitation-locked one first tries a
     short transient and keeps it only if the kept window passes the locked test; ``"full"`` discards
     ``transient_periods`` at every point (``--full-transient``). ``rtol``, ``atol``: the integrator's tolerances
-    (``--rtol``, ``--atol``; with ``{"options": {"table_interpolation": "cubic"}}`` in the parameters, 1e-4 and 1e-6
-    give smaller sample errors than the defaults at about 0.56 of the work, docs/MODEL.md §11).
+    (``--rtol``, ``--atol``; with the default cubic mesh tables 1e-4 and 1e-6 give smaller sample errors than the
+    linear tables, ``{"options": {"table_interpolation": "linear"}}``, at 1e-6 and 1e-9; with the classical
+    Runge–Kutta method at the stability-bound points (``method`` in the result) the case-B sweep takes 0.44 of the
+    former right-hand sides, docs/MODEL.md §11).
 
     Returns a dict of per-point arrays in Ω order (``omega``, ``regime``, ``family``, ``lyapunov``,
-    ``locked_ratio``, ``diverged_at``, ``diverged_reason``, ``rhs_calls``, ``transient_periods``: the periods
-    discarded) and the Poincaré samples u_I(nT) as ``sample_omega``, ``sample_u``. A diverged point is a result
+    ``locked_ratio``, ``diverged_at``, ``diverged_reason``, ``rhs_calls``, ``method``: the integration method
+    that ran, ``transient_periods``: the periods discarded) and the Poincaré samples u_I(nT) as ``sample_omega``, ``sample_u``. A diverged point is a result
     (regime ``diverged`` with its reason)."""
     return _native.sweep(
         params,

@@ -38,8 +38,8 @@ def sweep(
     periods: int = 400,
     divergence_bound: float = 1e3,
     transient: str = "auto",
-    rtol: float = 1e-6,
-    atol: float = 1e-9,
+    rtol: float = 1e-4,
+    atol: float = 1e-6,
 ) -> dict[str, Any]: ...
 def segment_ranges(omegas: Sequence[float], segments: int, direction: str = "up") -> list[tuple[int, int]]: ...
 def omega_range(start: float, stop: float, step: float, name: str = "omega") -> list[float]: ...

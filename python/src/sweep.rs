@@ -106,7 +106,7 @@ pub fn segment_ranges(
 
 #[pyfunction]
 #[pyo3(signature = (params, omegas, *, direction="up", segments=None, overlap=3, transient_periods=400,
-                    periods=400, divergence_bound=1e3, transient="auto", rtol=1e-6, atol=1e-9))]
+                    periods=400, divergence_bound=1e3, transient="auto", rtol=1e-4, atol=1e-6))]
 #[allow(clippy::too_many_arguments)]
 pub fn sweep<'py>(
     py: Python<'py>,
@@ -217,6 +217,12 @@ pub fn sweep<'py>(
     out.set_item(
         "rhs_calls",
         PyArray1::from_vec(py, rows.iter().map(|r| r.rhs_calls).collect()),
+    )?;
+    out.set_item(
+        "method",
+        rows.iter()
+            .map(|r| r.method.to_string())
+            .collect::<Vec<_>>(),
     )?;
     out.set_item(
         "transient_periods",

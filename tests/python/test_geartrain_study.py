@@ -104,6 +104,8 @@ def test_sweep_transient_modes_equal_gearsim_bifurcation(transient, flags, tmp_p
         diagnostics = list(csv.DictReader(f))
     assert [r["regime"] for r in diagnostics] == list(s["regime"])
     assert [int(r["transient_periods"]) for r in diagnostics] == list(s["transient_periods"])
+    # the classical Runge-Kutta method below the stiffness ratio 300 (Omega_I < 0.52), Dormand-Prince above
+    assert [r["method"] for r in diagnostics] == list(s["method"]) == ["rk43", "rk43", "dopri5"]
     if transient == "full":
         assert all(p == 400 for p in s["transient_periods"])
     else:
@@ -115,23 +117,25 @@ def test_sweep_transient_modes_equal_gearsim_bifurcation(transient, flags, tmp_p
 
 
 def test_sweep_tolerances_equal_gearsim_bifurcation(tmp_path):
-    """geartrain.sweep(rtol=…, atol=…) is `gearsim bifurcation --rtol … --atol …`, bit for bit, and the looser
-    tolerances take fewer right-hand sides than the defaults."""
+    """geartrain.sweep(rtol=…, atol=…) is `gearsim bifurcation --rtol … --atol …`, bit for bit; the defaults are
+    rtol 1e-4, atol 1e-6 (as the CLI's), and tighter tolerances take more right-hand sides."""
     if not GEARSIM.exists():
         subprocess.run(["cargo", "build", "--release", "-p", "gearsim"], cwd=REPO, check=True)
     window = dict(segments=1, transient_periods=5, periods=8)
-    loose = geartrain.sweep(geartrain.case_params("A"), [1.5], rtol=1e-4, atol=1e-6, **window)
+    tight = geartrain.sweep(geartrain.case_params("A"), [1.5], rtol=1e-6, atol=1e-9, **window)
+    stated = geartrain.sweep(geartrain.case_params("A"), [1.5], rtol=1e-4, atol=1e-6, **window)
     default = geartrain.sweep(geartrain.case_params("A"), [1.5], **window)
-    assert loose["rhs_calls"][0] < default["rhs_calls"][0]
+    np.testing.assert_array_equal(default["sample_u"], stated["sample_u"])
+    assert tight["rhs_calls"][0] > default["rhs_calls"][0]
     cli = tmp_path / "bif"
     subprocess.run(
         [str(GEARSIM), "bifurcation", "--case", "A", "--omega", "1.5:1.5:0.1", "--segments", "1",
-         "--transient-periods", "5", "--periods", "8", "--rtol", "1e-4", "--atol", "1e-6", "--out", str(cli)],
+         "--transient-periods", "5", "--periods", "8", "--rtol", "1e-6", "--atol", "1e-9", "--out", str(cli)],
         check=True, capture_output=True,
     )
     with open(cli / "points.csv") as f:
         cli_u = [float(r["u"]) for r in csv.DictReader(f)]
-    np.testing.assert_array_equal(loose["sample_u"], np.array(cli_u))
+    np.testing.assert_array_equal(tight["sample_u"], np.array(cli_u))
 
 
 def test_tables_and_rerun_resumes(tiny):

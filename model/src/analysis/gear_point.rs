@@ -48,9 +48,10 @@ const EXCITATION_REPEAT_CYCLES: f64 = 400.0;
 
 /// [`Method::Auto`] takes the Rosenbrock method where a mesh period T_I holds more than this many steps at
 /// Dormand–Prince's stability limit (the stiffness ratio T_I / h_stable). Measured on case B
-/// (`cargo bench --bench methods`): the Rosenbrock steps stay accuracy-bound at about the explicit limit even
-/// at Ω_I = 0.01 (ratio 15 500), because the planet modes carry content at the tolerance's level throughout, so
-/// its costlier steps lose at every point of the paper's sweeps and the automatic choice keeps Dormand–Prince.
+/// (`cargo bench --bench methods`): the planet modes carry content at the tolerance's level throughout, so the
+/// Rosenbrock steps stay accuracy-bound (at rtol 1e-6 at about the explicit limit even at Ω_I = 0.01, ratio
+/// 15 500; at rtol 1e-4 15× longer there, but with 450× the sample error of the classical Runge–Kutta method)
+/// and its costlier steps lose at every point of the paper's sweeps at equal error (MODEL.md §11).
 /// A system whose stiff modes are quiet can lower it.
 pub const ROSENBROCK_STIFFNESS_RATIO: f64 = f64::INFINITY;
 
@@ -61,7 +62,8 @@ pub const ROSENBROCK_STIFFNESS_RATIO: f64 = f64::INFINITY;
 /// kept; `cargo bench --bench methods`): its RHS calls relative to Dormand–Prince 0.60 at Ω_I = 0.01, 0.64 at 0.1,
 /// 0.74 at 0.3, 0.85 at 0.5, 0.90 at 0.62, 1.0 at 1.0, with about 12 % more CPU per call (fewer calls per step
 /// carry the step's fixed work): the gain ends near Ω_I = 0.55, ratio 280. Its Poincaré-sample errors against
-/// Dormand–Prince at rtol 1e-9 stay at or below 3e-8 there.
+/// Dormand–Prince at rtol 1e-9 (1e-8 … 1.2e-7 below Ω_I = 0.5) stay below those of the former default, linear
+/// tables at rtol 1e-6, at eight of nine points (MODEL.md §11).
 pub const RK43_STIFFNESS_RATIO: f64 = 300.0;
 
 /// [`TransientMode::Auto`] first tries the transient over which the slowest linear mode decays by this factor

@@ -129,8 +129,16 @@ pub struct PointSettings {
     pub classifier: ClassifierParams,
 }
 
+/// Relative tolerance of an analysed point (MODEL.md §5 step 3): with the C² cubic mesh tables (the default)
+/// rtol 1e-4, atol 1e-6 err less at the Poincaré samples than linear tables at rtol 1e-6, atol 1e-9 did, with
+/// 0.4–0.9 of the right-hand sides (§11).
+pub const POINT_RTOL: f64 = 1e-4;
+/// Absolute tolerance of an analysed point, in the units of the state (see [`POINT_RTOL`]).
+pub const POINT_ATOL: f64 = 1e-6;
+
 impl PointSettings {
-    /// MODEL.md §5 defaults for section period `period`: 400 + 400 periods, twin only when unlocked.
+    /// MODEL.md §5 defaults for section period `period`: 400 + 400 periods, twin only when unlocked, rtol
+    /// [`POINT_RTOL`], atol [`POINT_ATOL`].
     pub fn paper(period: f64) -> Self {
         Self {
             period,
@@ -145,7 +153,11 @@ impl PointSettings {
             lyapunov_d0: 1e-4,
             divergence_bound: 1e3,
             uniform_dt: None,
-            solver: SolverParams::default(),
+            solver: SolverParams {
+                rtol: POINT_RTOL,
+                atol: POINT_ATOL,
+                ..SolverParams::default()
+            },
             method: Method::DormandPrince,
             transient: TransientMode::Full,
             classifier: ClassifierParams::default(),

@@ -49,7 +49,7 @@ pub struct Simulator<const S: usize = 21> {
 /// The simulator of the paper's four-planet train.
 pub type FourPlanetSimulator = Simulator<21>;
 
-/// Default integrator settings of a simulation: MODEL.md §5 step 3 (rtol 1e-6, atol 1e-9), mesh-phase
+/// Default integrator settings of a simulation (the FMU's, MODEL.md §5 step 3): rtol 1e-6, atol 1e-9, mesh-phase
 /// boundaries and backlash events on.
 pub fn default_solver_params() -> SolverParams {
     SolverParams::default()
