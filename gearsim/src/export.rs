@@ -1,14 +1,14 @@
 //! `gearsim export`: the parameters, the model constants and the mesh tables as one JSON file, so that an
 //! independent implementation (benches/scipy_peer.py) integrates the identical dimensionless equations, with the
 //! linear lookup of the tables that the peer implements. With `--omega` the Rust run of that point is included
-//! (wall time and Poincaré samples) for the comparison.
+//! (wall time and Poincaré samples, Dormand–Prince at the peer's tolerances) for the comparison.
 
 use crate::case_arg::{CaseArg, CrackArgs, check_omega, load_case_params};
 use crate::cli_error::CliError;
 use crate::files::{prepare_dir, write_json};
 use clap::Args;
 use geartrain::analysis::gear_point::GearPoint;
-use geartrain::analysis::operating_point::LyapunovMode;
+use geartrain::analysis::operating_point::{LyapunovMode, Method};
 use geartrain::params::TableInterpolation;
 use geartrain::tables::MeshTable;
 use geartrain::valid::ValidParams;
@@ -99,6 +99,8 @@ pub fn run(args: &ExportArgs) -> Result<(), CliError> {
         settings.lyapunov = LyapunovMode::Off;
         settings.solver.rtol = PEER_RTOL;
         settings.solver.atol = PEER_ATOL;
+        // the peer's method, solve_ivp(RK45), at every Ω
+        settings.method = Method::DormandPrince;
         let start = point.static_start(omega)?;
         let started = Instant::now();
         let run = point.run(omega, &start, &settings)?;

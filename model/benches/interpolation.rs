@@ -22,6 +22,8 @@
 //!   RHS calls and every point whose regime differs from the former default, with the largest Lyapunov exponent
 //!   of either run (`SWEEP_SKIP=1` skips it).
 //!
+//! Every run is Dormand–Prince 5(4), so that only the interpolant differs (`--bench methods` compares the methods).
+//!
 //! `cargo bench -p geartrain --bench interpolation`. Environment: `POINTS` (comma-separated Ω, default
 //! 0.05,0.62,1.5,2.4), `POINT_REPEATS` (default 3), `REFERENCE_SKIP=1` skips the rtol-1e-9 references;
 //! `ONLY=tolerances` or `ONLY=sweep` runs that part alone.
@@ -75,9 +77,11 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
-/// The paper's point at `rtol`, atol 1e-9 (the former default's), twin off.
+/// The paper's point at `rtol`, atol 1e-9 (the former default's), Dormand–Prince (the interpolants compared under
+/// one method), twin off.
 fn settings(omega: f64, rtol: f64) -> PointSettings {
     let mut s = GearPoint::paper_settings(omega);
+    s.method = Method::DormandPrince;
     s.lyapunov = LyapunovMode::Off;
     s.solver.rtol = rtol;
     s.solver.atol = 1e-9;
@@ -488,6 +492,7 @@ fn sweep(models: &[GearPoint; 2]) {
             &sweep,
             |w| {
                 let mut s = GearPoint::paper_settings(w);
+                s.method = Method::DormandPrince;
                 s.solver.rtol = rtol;
                 s.solver.atol = atol;
                 s

@@ -10,8 +10,7 @@ pub const MAX_COEFFICIENTS: usize = 8;
 ///
 /// `y(t0 + θh) = r0 + θ (r1 + (1−θ) (r2 + θ (r3 + (1−θ) (r4 + …))))`, θ ∈ [0, 1], over the first `len`
 /// coefficients: 5 for Dormand–Prince 5(4) (local error O(h^5)), 8 for DOP853 (O(h^8)), 4 for the cubic Hermite
-/// interpolant (O(h^4)). It matches the step's
-/// end points and the derivatives there.
+/// interpolant (O(h^4)). It matches the step's end points and the derivatives there.
 #[derive(Clone, Debug)]
 pub struct DenseStep<const N: usize> {
     /// Start of the step.
