@@ -152,11 +152,11 @@ fn section_error(run: &PointRun<STATE>, reference: &PointRun<STATE>) -> (f64, f6
 fn main() {
     let linear = case_b(TableInterpolation::Linear);
     let cubic = case_b(TableInterpolation::Cubic);
-    let defaults = case_b(GearTrainParams::default().options.table_interpolation);
     let model_of = |interpolation: TableInterpolation| match interpolation {
         TableInterpolation::Linear => &linear,
         TableInterpolation::Cubic => &cubic,
     };
+    let defaults = model_of(GearTrainParams::default().options.table_interpolation);
     let points: Vec<f64> = std::env::var("POINTS")
         .ok()
         .map(|v| v.split(',').filter_map(|x| x.trim().parse().ok()).collect())
@@ -217,7 +217,7 @@ fn main() {
                     let mut s = GearPoint::paper_settings(omega);
                     s.lyapunov = LyapunovMode::Off;
                     let interpolation = GearTrainParams::default().options.table_interpolation;
-                    (&defaults, s, interpolation)
+                    (defaults, s, interpolation)
                 }
             };
             let c0 = thread_cpu_seconds();
@@ -312,7 +312,7 @@ fn main() {
         s
     });
     // both with the short-first transient, as `gearsim bifurcation` runs them
-    let (new, cpu_new, wall_new, rhs_new) = run_sweep("default", &defaults, &|w| {
+    let (new, cpu_new, wall_new, rhs_new) = run_sweep("default", defaults, &|w| {
         let mut s = GearPoint::paper_settings(w);
         s.transient = TransientMode::Auto;
         s

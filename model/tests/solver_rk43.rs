@@ -19,8 +19,8 @@ type V2 = SVector<f64, 2>;
 #[path = "common/solver_systems.rs"]
 mod solver_systems;
 use solver_systems::{
-    VanDerPol, assert_steps_onto_the_switch, continues_past_a_boundary_it_stopped_short_of,
-    dead_zone_run, uniform_steps, van_der_pol_run,
+    Harmonic, assert_events_pay, assert_steps_onto_the_switch, assert_van_der_pol_golden,
+    continues_past_a_boundary_it_stopped_short_of, uniform_steps,
 };
 
 /// y'' = −y + y³/10 (a softening spring: nonlinear, so a measured order checks more than the linear
@@ -163,14 +163,7 @@ fn stability_polynomial_and_limits() {
 /// exact piecewise solution, with fewer rejections and a far smaller error than without event location.
 #[test]
 fn events_are_located_and_stepped_onto() {
-    let (with, err_with) = dead_zone_run::<Rk43<2>>(true);
-    let (without, err_without) = dead_zone_run::<Rk43<2>>(false);
-    println!("with events: {with:?}, error {err_with:e}");
-    println!("without:     {without:?}, error {err_without:e}");
-    assert!(with.n_events > 80, "{} events", with.n_events);
-    assert!(with.n_rejected * 2 < without.n_rejected);
-    assert!(err_with < 1e-5, "error with events {err_with:e}");
-    assert!(4.0 * err_with < err_without);
+    assert_events_pay::<Rk43<2>>(1e-5);
 }
 
 #[test]
@@ -178,31 +171,11 @@ fn step_boundaries_are_never_crossed() {
     assert_steps_onto_the_switch::<Rk43<1>>();
 }
 
-/// Golden step counts at rtol = atol = 1e-6 (they change only if the tableau, the error norm, the controller or
-/// the initial step change; produced by this implementation: `cargo test --release --test solver_rk43 golden
-/// -- --nocapture`), and y(20) against Dormand–Prince 5(4) at rtol = atol = 1e-12.
+/// Golden step counts at rtol = atol = 1e-6 (produced by this implementation: `cargo test --release --test
+/// solver_rk43 golden -- --nocapture`), and y(20) against Dormand–Prince 5(4) at rtol = atol = 1e-12.
 #[test]
 fn golden_step_counts_van_der_pol() {
-    let (s, y_end) = van_der_pol_run::<Rk43<2>>();
-    let tight = SolverParams {
-        rtol: 1e-12,
-        atol: 1e-12,
-        ..SolverParams::default()
-    };
-    let mut reference = DormandPrince::new(tight, 0.0, V2::new(2.0, 0.0)).unwrap();
-    reference
-        .advance_to(&VanDerPol, 20.0, &mut NoObserver)
-        .unwrap();
-    let error = (y_end - reference.y()).norm();
-    println!("Van der Pol μ = 5, [0, 20], rtol = atol = 1e-6: {s:?}, error {error:e}");
-    assert_eq!(s.n_steps, s.n_accepted + s.n_rejected + s.n_events);
-    assert_eq!(
-        s.n_function,
-        4 * s.n_steps + 2,
-        "4 new stages per attempt + f(t0) + the HINIT probe"
-    );
-    assert!(error < 1e-4, "y(20) error {error:e}");
-    assert_eq!((s.n_accepted, s.n_rejected, s.n_function), GOLDEN);
+    assert_van_der_pol_golden::<Rk43<2>>(4, GOLDEN);
 }
 
 /// (accepted, rejected, RHS evaluations).
@@ -271,13 +244,6 @@ fn a_call_ending_just_short_of_a_boundary_continues_beyond_it() {
 /// small multiple of the tolerance of cos t.
 #[test]
 fn adaptive_run_follows_the_exact_solution() {
-    struct Harmonic;
-    impl System<2> for Harmonic {
-        fn rhs(&self, _t: f64, y: &V2, dy: &mut V2) {
-            dy[0] = y[1];
-            dy[1] = -y[0];
-        }
-    }
     let params = SolverParams {
         rtol: 1e-9,
         atol: 1e-12,

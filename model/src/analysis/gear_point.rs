@@ -60,7 +60,7 @@ pub const ROSENBROCK_STIFFNESS_RATIO: f64 = f64::INFINITY;
 /// method's limit is 10 % longer at four evaluations per step instead of six; as Ω_I rises its 4th-order steps
 /// turn accuracy-bound first. Measured on case B with the cubic tables at rtol 1e-4, atol 1e-6 (800 T_I, 400
 /// kept; `cargo bench --bench methods`): its RHS calls relative to Dormand–Prince 0.60 at Ω_I = 0.01, 0.64 at 0.1,
-/// 0.74 at 0.3, 0.85 at 0.5, 0.90 at 0.62, 1.0 at 1.0, with about 12 % more CPU per call (fewer calls per step
+/// 0.74 at 0.3, 0.85 at 0.5, 0.90 at 0.62, 1.0 at 1.0, with 0.93–1.10× the CPU per call (fewer calls per step
 /// carry the step's fixed work): the gain ends near Ω_I = 0.55, ratio 280. Its Poincaré-sample errors against
 /// Dormand–Prince at rtol 1e-9 (1e-8 … 1.2e-7 below Ω_I = 0.5) stay below those of the former default, linear
 /// tables at rtol 1e-6, at eight of nine points (MODEL.md §11).

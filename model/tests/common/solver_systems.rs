@@ -6,7 +6,7 @@ use std::f64::consts::PI;
 use std::ops::ControlFlow;
 
 use geartrain::solver::{
-    DenseStep, Integrator, NoObserver, Scheme, Side, SolverParams, Stats, System,
+    DenseStep, Dopri5, Integrator, NoObserver, Scheme, Side, SolverParams, Stats, System,
 };
 use nalgebra::SVector;
 
@@ -46,6 +46,17 @@ pub fn uniform_steps<const N: usize, M: Scheme<N>, S: System<N>>(
         M::NAME
     );
     (*solver.y(), steps)
+}
+
+/// y'' = −y from (1, 0): y = (cos t, −sin t).
+#[allow(dead_code)] // the explicit methods' dense-output tests use it
+pub struct Harmonic;
+
+impl System<2> for Harmonic {
+    fn rhs(&self, _t: f64, y: &V2, dy: &mut V2) {
+        dy[0] = y[1];
+        dy[1] = -y[0];
+    }
 }
 
 /// Van der Pol oscillator, μ = 5 (the golden problem: y(0) = (2, 0), t ∈ [0, 20]).
@@ -150,20 +161,58 @@ pub fn dead_zone_run<M: Scheme<2>>(locate_events: bool) -> (Stats, f64) {
     (*solver.stats(), (solver.y() - dead_zone_exact(20.0)).norm())
 }
 
-/// [`VanDerPol`] with method `M` from y(0) = (2, 0) to t = 20 at rtol = atol = 1e-6 (the golden step counts):
-/// the counters and y(20).
+/// The golden problem with method `M` ([`VanDerPol`] from y(0) = (2, 0) to t = 20 at rtol = atol = 1e-6): the
+/// counters add up, every attempt costs `stages` new evaluations (plus f(t0) and the initial-step probe), y(20)
+/// lies within 1e-4 of Dormand–Prince 5(4) at rtol = atol = 1e-12, and (accepted, rejected, evaluations) equal
+/// `golden` (they change only if the tableau, the error norm, the controller or the initial step change).
 #[allow(dead_code)] // the explicit methods' golden step counts use it, the Rosenbrock tests do not
-pub fn van_der_pol_run<M: Scheme<2>>() -> (Stats, V2) {
-    let params = SolverParams {
-        rtol: 1e-6,
-        atol: 1e-6,
+pub fn assert_van_der_pol_golden<M: Scheme<2>>(stages: u64, golden: (u64, u64, u64)) {
+    let tolerance = |tol: f64| SolverParams {
+        rtol: tol,
+        atol: tol,
         ..SolverParams::default()
     };
-    let mut solver = Integrator::<2, M>::new(params, 0.0, V2::new(2.0, 0.0)).unwrap();
+    let mut solver = Integrator::<2, M>::new(tolerance(1e-6), 0.0, V2::new(2.0, 0.0)).unwrap();
     solver
         .advance_to(&VanDerPol, 20.0, &mut NoObserver)
         .unwrap();
-    (*solver.stats(), *solver.y())
+    let mut reference =
+        Integrator::<2, Dopri5<2>>::new(tolerance(1e-12), 0.0, V2::new(2.0, 0.0)).unwrap();
+    reference
+        .advance_to(&VanDerPol, 20.0, &mut NoObserver)
+        .unwrap();
+    let s = *solver.stats();
+    let error = (solver.y() - reference.y()).norm();
+    println!(
+        "{}: Van der Pol μ = 5, [0, 20], rtol = atol = 1e-6: {s:?}, error {error:e}",
+        M::NAME
+    );
+    assert_eq!(s.n_steps, s.n_accepted + s.n_rejected + s.n_events);
+    assert_eq!(
+        s.n_function,
+        stages * s.n_steps + 2,
+        "{stages} new stages per attempt + f(t0) + the HINIT probe"
+    );
+    assert!(error < 1e-4, "y(20) error {error:e}");
+    assert_eq!((s.n_accepted, s.n_rejected, s.n_function), golden);
+}
+
+/// The dead-zone oscillator's four kinks per bounce are located and stepped onto by method `M`: more than 80
+/// events, fewer than half the rejections of the run without event location, an error below `max_error` and
+/// below a quarter of that run's.
+#[allow(dead_code)] // the explicit methods' event tests use it
+pub fn assert_events_pay<M: Scheme<2>>(max_error: f64) {
+    let (with, err_with) = dead_zone_run::<M>(true);
+    let (without, err_without) = dead_zone_run::<M>(false);
+    println!("{} with events: {with:?}, error {err_with:e}", M::NAME);
+    println!(
+        "{} without:     {without:?}, error {err_without:e}",
+        M::NAME
+    );
+    assert!(with.n_events > 80, "{} events", with.n_events);
+    assert!(with.n_rejected * 2 < without.n_rejected);
+    assert!(err_with < max_error, "error with events {err_with:e}");
+    assert!(4.0 * err_with < err_without);
 }
 
 /// y' = +`slope` before t = `at` and −`slope` after, whose boundary, like the gear model's mesh kinks, counts as
