@@ -7,10 +7,10 @@
 //! 2. instantiate + initialise (`fmi2Instantiate` … `fmi2ExitInitializationMode`): the first one in the process
 //!    (every table built from scratch), with a crack length not seen before (the cracked stage-I table built), and
 //!    with tables from the by-value cache; goal ≤ 50 ms including the table construction;
-//! 3. the `fmi2DoStep` throughput of `solver.method` = 1 (Dormand–Prince, the default) against 2 (the classical
-//!    Runge–Kutta method) at the FMU's own tolerances (rtol 1e-6, atol 1e-9), at Ω_I = 0.01, 0.05, 0.2, 0.62 and
+//! 3. the `fmi2DoStep` throughput of `solver.method` = 1 (Dormand–Prince) against 0 (auto, the default) and 2
+//!    (the classical Runge–Kutta method) at the FMU's own tolerances (rtol 1e-6, atol 1e-9), at Ω_I from 0.01 to
 //!    1.5 (`prescribed`) and in `speed_torque` at the paper's rig (the default w_in = 2π · 40 rad/s and
-//!    T_out = 265 N m); the two alternate.
+//!    T_out = 265 N m); the three alternate.
 //!
 //! Times are the CPU time of the measuring thread (`CLOCK_THREAD_CPUTIME_ID`), so that other processes on a shared
 //! machine do not count; the runs of the two variants alternate.
@@ -144,8 +144,11 @@ fn plain_run() -> (f64, f64) {
 
 /// A case of the method comparison: its name, the coupling code and Ω_I (`prescribed`; the coupled mode runs at
 /// the default w_in and T_out).
-const METHOD_CASES: [(&str, i32, f64); 6] = [
+const METHOD_CASES: [(&str, i32, f64); 9] = [
     ("prescribed, Omega_I = 0.01", 1, 0.01),
+    ("prescribed, Omega_I = 0.02", 1, 0.02),
+    ("prescribed, Omega_I = 0.03", 1, 0.03),
+    ("prescribed, Omega_I = 0.04", 1, 0.04),
     ("prescribed, Omega_I = 0.05", 1, 0.05),
     ("prescribed, Omega_I = 0.2", 1, 0.2),
     ("prescribed, Omega_I = 0.62", 1, 0.62),
@@ -192,23 +195,26 @@ fn method_run(method: i32, (_, coupling, omega): (&str, i32, f64)) -> f64 {
 
 fn methods() {
     println!(
-        "fmi2DoStep throughput, solver.method dopri5 (1) against rk43 (2): {METHOD_RUN} s simulated at steps of {H} s, \
-         rtol 1e-6, atol 1e-9, CPU medians of 5 alternating runs"
+        "fmi2DoStep throughput, solver.method dopri5 (1) against auto (0) and rk43 (2): {METHOD_RUN} s simulated at \
+         steps of {H} s, rtol 1e-6, atol 1e-9, CPU medians of 5 alternating runs"
     );
     for case in METHOD_CASES {
-        let (mut dopri5, mut rk43) = (Vec::new(), Vec::new());
+        let (mut dopri5, mut auto, mut rk43) = (Vec::new(), Vec::new(), Vec::new());
         for _ in 0..5 {
             dopri5.push(method_run(1, case));
+            auto.push(method_run(0, case));
             rk43.push(method_run(2, case));
         }
-        let (d, a) = (median(dopri5), median(rk43));
+        let (d, a, r) = (median(dopri5), median(auto), median(rk43));
         println!(
-            "  {:<38} dopri5 {:8.1} ms  rk43 {:8.1} ms  dopri5/rk43 {:.2}x  ({:.2} / {:.2} simulated s per CPU s)",
+            "  {:<38} dopri5 {:8.1} ms  auto {:8.1} ms  rk43 {:8.1} ms  dopri5/auto {:.2}x  dopri5/rk43 {:.2}x  \
+             (auto: {:.2} simulated s per CPU s)",
             case.0,
             d * 1e3,
             a * 1e3,
+            r * 1e3,
             d / a,
-            METHOD_RUN / d,
+            d / r,
             METHOD_RUN / a
         );
     }

@@ -696,8 +696,8 @@
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="6" causality="parameter" variability="tunable"
-      description="Integration method of fmi2DoStep: 1 = Dormand-Prince 5(4), 2 = classical Runge-Kutta 4(3) (faster where the steps sit at the explicit stability limit: about 1.3x at Omega_I = 0.01, slower from Omega_I = 0.2 at the default tolerances; model documentation §11), 3 = DOP853. An Integer, not an Enumeration, so that libcosim can set it">
-      <Integer min="1" max="3" start="1"/>
+      description="Integration method of fmi2DoStep: 0 = auto (chosen at every communication point from the current |Omega_I|: classical Runge-Kutta 4(3) below 0.04, where the steps sit at the explicit stability limit, Dormand-Prince 5(4) above 0.05, the running method kept between; model documentation §11), 1 = Dormand-Prince 5(4), 2 = classical Runge-Kutta 4(3), 3 = DOP853. An Integer, not an Enumeration, so that libcosim can set it">
+      <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -12,11 +12,13 @@ use crate::experiment::{
     experiment_params, run_experiment, write_experiment as write_experiment_files,
 };
 use crate::files::{prepare_dir, write_text};
+use crate::omega_grid::{Grid, omega_grid};
+use crate::progress_lines::Progress;
 use crate::simulate::{
     Figure, RunWindow, SimulateSummary, Simulation, simulate_point, write_simulation,
 };
 use crate::units::Scales;
-use crate::variants::{omega_grid, sweep_to_dir, sweep_variants, write_variants};
+use crate::variants::{sweep_to_dir, sweep_variants, write_variants};
 use clap::Args;
 use geartrain::analysis::cases::Variant;
 use geartrain::analysis::classify::{Regime, RegimeFamily};
@@ -36,7 +38,6 @@ use std::collections::BTreeMap;
 use std::f64::consts::TAU;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use std::time::Instant;
 
 #[derive(Args, Debug)]
 pub struct ReproduceArgs {
@@ -86,25 +87,6 @@ pub const FULL_GRID: Grid = Grid {
     step: 0.01,
 };
 pub const FULL_VARIANT_STEP: f64 = 0.02;
-
-/// An Ω_I grid START … 2.5 in steps of STEP.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Grid {
-    pub start: f64,
-    pub step: f64,
-}
-
-impl Grid {
-    /// The grid of an explicit `--omega-step` / `--variant-step`: from 0.01.
-    fn from_step(step: f64) -> Self {
-        Self { start: 0.01, step }
-    }
-
-    /// "START:2.5:STEP".
-    pub fn text(&self) -> String {
-        format!("{}:2.5:{}", self.start, self.step)
-    }
-}
 
 /// What a reproduce run sweeps, resolved from the flags.
 #[derive(Debug, Clone, Copy)]
@@ -179,40 +161,6 @@ impl Plan {
             flags.push_str(" --full-transient");
         }
         flags
-    }
-}
-
-/// Plain progress lines with the time since the start (readable in a log file, unlike a progress bar).
-pub struct Progress {
-    started: Instant,
-    command: &'static str,
-}
-
-impl Progress {
-    pub fn start() -> Self {
-        Self::named("reproduce")
-    }
-
-    /// The progress of the subcommand `command`.
-    pub fn named(command: &'static str) -> Self {
-        Self {
-            started: Instant::now(),
-            command,
-        }
-    }
-
-    /// Seconds since the start.
-    pub fn seconds(&self) -> f64 {
-        self.started.elapsed().as_secs_f64()
-    }
-
-    /// Prints "gearsim <command> [  12 s]: message" to stderr.
-    pub fn note(&self, message: &str) {
-        eprintln!(
-            "gearsim {} [{:5.0} s]: {message}",
-            self.command,
-            self.seconds()
-        );
     }
 }
 

@@ -7,7 +7,7 @@ use crate::bifurcation::{IntervalsFile, SweepWindow, sweep_omegas};
 use crate::case_arg::load_params;
 use crate::cli_error::{CliError, invalid};
 use crate::files::{prepare_dir, write_text};
-use crate::reproduce::Progress;
+use crate::progress_lines::Progress;
 use crate::variants::{jump_position, sweep_to_dir};
 use clap::Args;
 use geartrain::analysis::cases::case_params;

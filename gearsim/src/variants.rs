@@ -3,28 +3,19 @@
 //! the "Model variants" section of comparison.md.
 
 use crate::bifurcation::{IntervalsFile, SweepWindow, bifurcation_to_dir};
-use crate::cli_error::{CliError, invalid};
+use crate::cli_error::CliError;
 use crate::files::prepare_dir;
-use crate::reproduce::{Grid, Progress};
+use crate::progress_lines::Progress;
 use crate::units::Scales;
 use geartrain::analysis::cases::Variant;
 use geartrain::analysis::classify::RegimeFamily;
 use geartrain::analysis::gear_point::GearPoint;
 use geartrain::analysis::intervals::{ReferenceCase, reference_intervals};
-use geartrain::analysis::sweep::{Direction, ParameterRange, SweepParams};
+use geartrain::analysis::sweep::{Direction, SweepParams};
 use geartrain::params::GearTrainParams;
 use geartrain::valid::ValidParams;
 use std::fmt::Write as _;
 use std::path::Path;
-
-/// Ω_I values of a reproduce sweep over `grid` (validated by the caller), and their text.
-pub fn omega_grid(flag: &str, grid: Grid) -> Result<(Vec<f64>, String), CliError> {
-    let text = grid.text();
-    let omegas = ParameterRange::parse(flag, &text)
-        .and_then(|r| r.values(flag))
-        .map_err(|e| invalid(flag, grid.step, &e.to_string()))?;
-    Ok((omegas, text))
-}
 
 /// One bifurcation sweep of `params` in `direction` with its progress, every file of `gearsim bifurcation`
 /// written into `dir`, compared with MODEL.md §7 `case`.

@@ -1,7 +1,8 @@
-//! The simulators' method is a value: a change keeps the state, the time and the counters, the run goes on with
-//! the new scheme, and a saved state carries its method.
+//! The driver's method is a value: a change keeps the state, the time and the counters, the run goes on with the
+//! new scheme, a saved state carries its method, and auto chooses from the current mesh speed with a hysteresis
+//! band (`dynamics::method_choice`).
 
-use geartrain::dynamics::{PortInputs, PortSimulator, Simulator};
+use geartrain::dynamics::{PortInputs, PortSimulator, SimulatedModel, Simulator};
 use geartrain::params::{Coupling, GearTrainParams, Ports};
 use geartrain::solver::{Method, SolverParams};
 use geartrain::tables::build_tables;
@@ -46,12 +47,67 @@ fn a_method_change_keeps_the_state_and_goes_on_with_the_new_scheme() {
 }
 
 #[test]
-fn auto_without_a_chooser_is_dormand_prince() {
+fn auto_runs_rk43_at_low_speed_and_dormand_prince_above() {
     let params = valid(&GearTrainParams::default());
-    let mut sim = Simulator::<21>::new(&params, 1.5, SolverParams::default()).unwrap();
-    sim.set_method(Method::Rk43);
-    sim.set_method(Method::Auto);
-    assert_eq!(sim.method(), Method::DormandPrince);
+    for (omega, running) in [(0.01, Method::Rk43), (0.62, Method::DormandPrince)] {
+        let mut sim = Simulator::<21>::new(&params, omega, SolverParams::default()).unwrap();
+        sim.set_method(Method::Auto);
+        assert_eq!(
+            (sim.method(), sim.running_method()),
+            (Method::Auto, running)
+        );
+    }
+}
+
+/// States after τ 0 → 10 → 20 → … at each (Ω_I, method to set first or `None`) of `legs` in turn.
+fn run_legs(sim: &mut Simulator<21>, legs: &[(f64, Option<Method>)]) -> Vec<u64> {
+    let mut bits = Vec::new();
+    for (k, &(omega, method)) in legs.iter().enumerate() {
+        if let Some(method) = method {
+            sim.set_method(method);
+        }
+        sim.set_omega(omega).unwrap();
+        sim.advance_to(10.0 * (k + 1) as f64).unwrap();
+        bits.extend(sim.state().iter().map(|v| v.to_bits()));
+    }
+    bits
+}
+
+#[test]
+fn auto_is_the_hand_chosen_sequence_with_its_hysteresis_band() {
+    let params = valid(&GearTrainParams::default());
+    let start = |method| {
+        let mut sim = Simulator::<21>::new(&params, 0.01, SolverParams::default()).unwrap();
+        sim.set_method(method);
+        sim
+    };
+    // 0.045 lies inside the band [0.04, 0.05]: the method running on arrival stays
+    let mut auto = start(Method::Auto);
+    let auto_bits = run_legs(
+        &mut auto,
+        &[(0.01, None), (0.045, None), (0.3, None), (0.045, None)],
+    );
+    assert_eq!(auto.running_method(), Method::DormandPrince);
+    let by_hand = run_legs(
+        &mut start(Method::Rk43),
+        &[
+            (0.01, None),
+            (0.045, None),
+            (0.3, Some(Method::DormandPrince)),
+            (0.045, None),
+        ],
+    );
+    assert_eq!(auto_bits, by_hand);
+    let switched_early = run_legs(
+        &mut start(Method::Rk43),
+        &[
+            (0.01, None),
+            (0.045, Some(Method::DormandPrince)),
+            (0.3, None),
+            (0.045, None),
+        ],
+    );
+    assert_ne!(auto_bits, switched_early);
 }
 
 #[test]
@@ -110,4 +166,13 @@ fn the_ports_simulator_changes_its_method_too() {
     sim.advance_to(15.0).unwrap();
     let json = serde_json::to_string(&sim.snapshot()).unwrap();
     assert!(json.contains("\"rk43\""));
+    // auto reads the integrated Ω_I = z_I1 w_in / ω_e: 29 · 20 / 3668 ≈ 0.16 at 20 rad/s, Dormand–Prince
+    sim.set_method(Method::Auto);
+    assert_eq!(sim.running_method(), Method::DormandPrince);
+    let expected = 29.0 * 20.0 / sim.model().train().constants().omega_e;
+    let omega = sim.model().mesh_speed(sim.state());
+    assert!(
+        (omega - expected).abs() < 1e-2 * expected,
+        "{omega} vs {expected}"
+    );
 }

@@ -118,12 +118,13 @@ impl GearTrainValues for VariableStore {
         };
         // The codes of the `solver.method` Integer (modelDescription.xml; libcosim drops Enumeration variables).
         let method = match self.integer(VR_SOLVER_METHOD) {
+            0 => Method::Auto,
             1 => Method::DormandPrince,
             2 => Method::Rk43,
             3 => Method::Dop853,
             other => {
                 return Err(format!(
-                    "solver.method = {other} is outside the allowed range [1, 3] (1 = dopri5, 2 = rk43, 3 = dop853)"
+                    "solver.method = {other} is outside the allowed range [0, 3] (0 = auto, 1 = dopri5, 2 = rk43, 3 = dop853)"
                 ));
             }
         };

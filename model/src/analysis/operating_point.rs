@@ -11,8 +11,7 @@ use super::classify::{Classification, ClassifierParams, Regime, classify, locked
 use super::lyapunov::{LyapunovError, LyapunovParams, Trajectory, largest_exponent};
 use crate::dynamics::model::DEFAULT_DIVERGENCE_BOUND;
 use crate::solver::{
-    Advance, DenseStep, Dop853, Dopri5, Integrator, Rk43, Ros34Pw2, Scheme, SolverError,
-    SolverParams, Stats, StepObserver, System,
+    Advance, AnyIntegrator, DenseStep, SolverError, SolverParams, Stats, StepObserver, System,
 };
 use nalgebra::SVector;
 use std::ops::ControlFlow;
@@ -230,9 +229,9 @@ impl<'a, const N: usize> WindowObserver<'a, N> {
     }
 
     /// What was sampled until `solver` stopped for `reason`.
-    fn into_diverged_run<M: Scheme<N>>(
+    fn into_diverged_run(
         self,
-        solver: &Integrator<N, M>,
+        solver: &AnyIntegrator<N>,
         reason: String,
         method: Method,
         transient_periods: u64,
@@ -345,18 +344,7 @@ pub fn run_point<const N: usize, S: System<N> + ?Sized>(
     settings: &PointSettings,
 ) -> Result<PointRun<N>, PointError> {
     check_settings(layout, settings)?;
-    let run = |transient_periods: u64| match settings.method {
-        Method::Rosenbrock => {
-            run_with::<N, S, Ros34Pw2<N>>(system, y0, layout, settings, transient_periods)
-        }
-        Method::Dop853 => {
-            run_with::<N, S, Dop853<N>>(system, y0, layout, settings, transient_periods)
-        }
-        Method::Rk43 => run_with::<N, S, Rk43<N>>(system, y0, layout, settings, transient_periods),
-        Method::DormandPrince | Method::Auto => {
-            run_with::<N, S, Dopri5<N>>(system, y0, layout, settings, transient_periods)
-        }
-    };
+    let run = |transient_periods: u64| run_with(system, y0, layout, settings, transient_periods);
     match short_transient(settings) {
         Some(short) => {
             let first = run(short)?;
@@ -431,9 +419,9 @@ fn add_stats(a: &Stats, b: &Stats) -> Stats {
 /// The integration of one run reached its end, or stopped for the reason given.
 type Reached = Result<(), String>;
 
-/// One run of the point with method `M` and `transient_periods` discarded periods: the transient under the
+/// One run of the point with the settings' method and `transient_periods` discarded periods: the transient under the
 /// guard, the kept window under the observer, the twin's exponent if wanted, and the classification.
-fn run_with<const N: usize, S: System<N> + ?Sized, M: Scheme<N>>(
+fn run_with<const N: usize, S: System<N> + ?Sized>(
     system: &S,
     y0: SVector<f64, N>,
     layout: &StateLayout<N>,
@@ -444,9 +432,9 @@ fn run_with<const N: usize, S: System<N> + ?Sized, M: Scheme<N>>(
         Method::Auto => Method::DormandPrince,
         chosen => chosen,
     };
-    let mut solver = Integrator::<N, M>::new(settings.solver.clone(), 0.0, y0)?;
+    let mut solver = AnyIntegrator::new(method, settings.solver.clone(), 0.0, y0)?;
     let mut obs = WindowObserver::new(layout, settings, transient_periods);
-    let diverged = |obs: WindowObserver<'_, N>, solver: &Integrator<N, M>, reason: String| {
+    let diverged = |obs: WindowObserver<'_, N>, solver: &AnyIntegrator<N>, reason: String| {
         obs.into_diverged_run(solver, reason, method, transient_periods)
     };
     if let Err(reason) = run_transient(system, &mut solver, &mut obs, settings, transient_periods) {
@@ -495,9 +483,9 @@ fn bound_exceeded(settings: &PointSettings) -> String {
 }
 
 /// Integrates over the transient with only the divergence guard.
-fn run_transient<const N: usize, S: System<N> + ?Sized, M: Scheme<N>>(
+fn run_transient<const N: usize, S: System<N> + ?Sized>(
     system: &S,
-    solver: &mut Integrator<N, M>,
+    solver: &mut AnyIntegrator<N>,
     obs: &mut WindowObserver<'_, N>,
     settings: &PointSettings,
     transient_periods: u64,
@@ -519,21 +507,21 @@ fn run_transient<const N: usize, S: System<N> + ?Sized, M: Scheme<N>>(
 
 /// Where the twin trajectory starts (a copy of the main solver) and the main trajectory's (time, state) at the
 /// period ends of the twin's window; `None` without a twin window.
-struct TwinStart<const N: usize, M: Scheme<N>> {
-    solver: Option<Integrator<N, M>>,
+struct TwinStart<const N: usize> {
+    solver: Option<AnyIntegrator<N>>,
     base_states: Vec<(f64, SVector<f64, N>)>,
 }
 
 /// Integrates the kept window. It runs to the start of the twin's window, then period by period, so that the
 /// twin's base states are exact step ends of the main trajectory (the twin itself starts from a copy of this
 /// solver).
-fn run_window<const N: usize, S: System<N> + ?Sized, M: Scheme<N>>(
+fn run_window<const N: usize, S: System<N> + ?Sized>(
     system: &S,
-    solver: &mut Integrator<N, M>,
+    solver: &mut AnyIntegrator<N>,
     obs: &mut WindowObserver<'_, N>,
     settings: &PointSettings,
     transient_periods: u64,
-) -> Result<TwinStart<N, M>, String> {
+) -> Result<TwinStart<N>, String> {
     let period = settings.period;
     let t_end = (transient_periods + settings.kept_periods) as f64 * period;
     let twin_periods = if settings.lyapunov == LyapunovMode::Off {
@@ -570,9 +558,9 @@ fn run_window<const N: usize, S: System<N> + ?Sized, M: Scheme<N>>(
 
 /// The twin trajectory's exponent when the settings want it (always, or when the locked ratio `ratio` says the
 /// motion is not excitation-locked); a flow failure of the twin stops the point with its reason.
-fn window_exponent<const N: usize, S: System<N> + ?Sized, M: Scheme<N>>(
+fn window_exponent<const N: usize, S: System<N> + ?Sized>(
     system: &S,
-    twin: TwinStart<N, M>,
+    twin: TwinStart<N>,
     ratio: f64,
     layout: &StateLayout<N>,
     settings: &PointSettings,
@@ -598,9 +586,9 @@ fn window_exponent<const N: usize, S: System<N> + ?Sized, M: Scheme<N>>(
 /// The largest Lyapunov exponent per period by a twin trajectory beside the main one: `base_states` are the main
 /// trajectory's (time, state) at the twin window's period ends (the first at its start, where `solver` was
 /// copied).
-fn twin_exponent<const N: usize, S: System<N> + ?Sized, M: Scheme<N>>(
+fn twin_exponent<const N: usize, S: System<N> + ?Sized>(
     system: &S,
-    mut solver: Integrator<N, M>,
+    mut solver: AnyIntegrator<N>,
     base_states: &[(f64, SVector<f64, N>)],
     layout: &StateLayout<N>,
     settings: &PointSettings,

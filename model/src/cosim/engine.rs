@@ -1,7 +1,7 @@
-//! The dynamics behind the facade, one of two: the paper's model in `prescribed`, the ports model in the coupled
-//! modes (MODEL.md §14).
+//! The dynamics behind the facade: one [`Simulation`] over the paper's model in `prescribed`, or over the ports
+//! model in the coupled modes (MODEL.md §14). What the facade asks of either goes through [`Engine::driver`].
 
-use crate::dynamics::{DynamicsError, PortSimulator, Simulator};
+use crate::dynamics::{DynamicsError, PortSimulator, SimulatedModel, Simulation, Simulator};
 use crate::solver::Method;
 
 /// The dynamics behind the facade: the paper's model, or the ports model of a coupled mode.
@@ -11,56 +11,56 @@ pub(super) enum Engine {
     Ports(PortSimulator),
 }
 
-impl Engine {
-    pub(super) fn omega_e(&self) -> f64 {
-        match self {
-            Engine::Prescribed(sim) => sim.model().constants().omega_e,
-            Engine::Ports(sim) => sim.model().train().constants().omega_e,
-        }
-    }
-
-    pub(super) fn set_method(&mut self, method: Method) {
-        match self {
-            Engine::Prescribed(sim) => sim.set_method(method),
-            Engine::Ports(sim) => sim.set_method(method),
-        }
-    }
-
-    pub(super) fn tau(&self) -> f64 {
-        match self {
-            Engine::Prescribed(sim) => sim.tau(),
-            Engine::Ports(sim) => sim.tau(),
-        }
-    }
-
-    pub(super) fn advance_to(&mut self, tau_end: f64) -> Result<(), DynamicsError> {
-        match self {
-            Engine::Prescribed(sim) => sim.advance_to(tau_end),
-            Engine::Ports(sim) => sim.advance_to(tau_end),
-        }
-    }
-
+/// The operations of a [`Simulation`] the facade needs whatever its model.
+pub(super) trait Driver {
+    /// ω_e [rad/s], the time scale τ = ω_e t.
+    fn omega_e(&self) -> f64;
     /// The length scale p = b_I of the dimensionless displacements [m].
-    pub(super) fn length_scale(&self) -> f64 {
+    fn length_scale(&self) -> f64;
+    fn tau(&self) -> f64;
+    fn set_method(&mut self, method: Method);
+    fn advance_to(&mut self, tau_end: f64) -> Result<(), DynamicsError>;
+    /// The state for new scales ([`Simulation::rescaled_state`]).
+    fn rescaled_state(&self, length: f64, speed: f64) -> Vec<f64>;
+    fn reset(&mut self, tau: f64, y: &[f64]) -> Result<(), DynamicsError>;
+}
+
+impl<D: SimulatedModel<N>, const N: usize> Driver for Simulation<D, N> {
+    fn omega_e(&self) -> f64 {
+        self.model().constants().omega_e
+    }
+    fn length_scale(&self) -> f64 {
+        self.model().constants().length_scale
+    }
+    fn tau(&self) -> f64 {
+        Simulation::tau(self)
+    }
+    fn set_method(&mut self, method: Method) {
+        Simulation::set_method(self, method)
+    }
+    fn advance_to(&mut self, tau_end: f64) -> Result<(), DynamicsError> {
+        Simulation::advance_to(self, tau_end)
+    }
+    fn rescaled_state(&self, length: f64, speed: f64) -> Vec<f64> {
+        Simulation::rescaled_state(self, length, speed)
+    }
+    fn reset(&mut self, tau: f64, y: &[f64]) -> Result<(), DynamicsError> {
+        Simulation::reset(self, tau, nalgebra::SVector::from_column_slice(y))
+    }
+}
+
+impl Engine {
+    pub(super) fn driver(&self) -> &dyn Driver {
         match self {
-            Engine::Prescribed(sim) => sim.model().constants().length_scale,
-            Engine::Ports(sim) => sim.model().train().constants().length_scale,
+            Engine::Prescribed(sim) => sim,
+            Engine::Ports(sim) => sim,
         }
     }
 
-    /// The state for new scales (u, u̇ and the speeds per τ rescaled so that x, ẋ and the physical speeds stay
-    /// continuous across a table rebuild; `dynamics::simulator::rescaled_state`).
-    pub(super) fn rescaled_state(&self, length: f64, speed: f64) -> Vec<f64> {
+    pub(super) fn driver_mut(&mut self) -> &mut dyn Driver {
         match self {
-            Engine::Prescribed(sim) => sim.rescaled_state(length, speed),
-            Engine::Ports(sim) => sim.rescaled_state(length, speed),
-        }
-    }
-
-    pub(super) fn reset(&mut self, tau: f64, y: &[f64]) -> Result<(), DynamicsError> {
-        match self {
-            Engine::Prescribed(sim) => sim.reset(tau, nalgebra::SVector::from_column_slice(y)),
-            Engine::Ports(sim) => sim.reset(tau, nalgebra::SVector::from_column_slice(y)),
+            Engine::Prescribed(sim) => sim,
+            Engine::Ports(sim) => sim,
         }
     }
 }

@@ -131,7 +131,6 @@ impl CoSimulation {
         solver: SolverSettings,
         time: f64,
     ) -> Result<Self, CoSimError> {
-        solver.validate()?;
         let bad = |e: DynamicsError| CoSimError::Parameters(e.to_string());
         let engine = match ports.coupling {
             Coupling::Prescribed => {
@@ -165,7 +164,7 @@ impl CoSimulation {
             ),
         };
         let mut engine = engine;
-        engine.set_method(solver.method);
+        engine.driver_mut().set_method(solver.method);
         Ok(CoSimulation {
             params,
             tables,
@@ -184,7 +183,7 @@ impl CoSimulation {
 
     /// ω_e of the current tables [rad/s].
     pub fn omega_e(&self) -> f64 {
-        self.engine.omega_e()
+        self.engine.driver().omega_e()
     }
 
     /// The coupling mode and port shafts in use.
@@ -299,8 +298,8 @@ impl CoSimulation {
     ) -> Result<(), CoSimError> {
         let params = ValidParams::new(params)?;
         let tables = build_tables(&params)?;
-        let (old_p, old_omega_e) = (self.engine.length_scale(), self.omega_e());
-        let tau = self.engine.tau();
+        let (old_p, old_omega_e) = (self.engine.driver().length_scale(), self.omega_e());
+        let tau = self.engine.driver().tau();
         let mut next = Self::assemble(
             params,
             tables,
@@ -311,11 +310,12 @@ impl CoSimulation {
             self.time,
         )?;
         // Each factor is exactly 1 when its scale is unchanged, so a crack change (same p) rescales only speeds.
-        let y = self.engine.rescaled_state(
-            old_p / next.engine.length_scale(),
+        let y = self.engine.driver().rescaled_state(
+            old_p / next.engine.driver().length_scale(),
             old_omega_e / next.omega_e(),
         );
         next.engine
+            .driver_mut()
             .reset(tau, &y)
             .map_err(|e| CoSimError::Parameters(e.to_string()))?;
         next.t_origin = self.time;
@@ -324,13 +324,27 @@ impl CoSimulation {
         Ok(())
     }
 
-    /// Replace the integrator settings: a new integrator continues from the current state (its step-size
-    /// controller starts afresh).
+    /// Replace the integrator settings. A change of the method alone continues the integration with the new
+    /// method (time, state, step size and controller memory kept); any other change starts a new integrator from
+    /// the current state (its step-size controller afresh).
     pub fn set_solver(&mut self, solver: SolverSettings) -> Result<(), CoSimError> {
         if solver == self.solver {
             return Ok(());
         }
-        let (tau, y) = (self.engine.tau(), self.engine.rescaled_state(1.0, 1.0));
+        if solver.method != self.solver.method
+            && (SolverSettings {
+                method: self.solver.method,
+                ..solver
+            }) == self.solver
+        {
+            self.engine.driver_mut().set_method(solver.method);
+            self.solver = solver;
+            return Ok(());
+        }
+        let (tau, y) = (
+            self.engine.driver().tau(),
+            self.engine.driver().rescaled_state(1.0, 1.0),
+        );
         let mut next = Self::assemble(
             self.params.clone(),
             self.tables.clone(),
@@ -341,6 +355,7 @@ impl CoSimulation {
             self.time,
         )?;
         next.engine
+            .driver_mut()
             .reset(tau, &y)
             .map_err(|e| CoSimError::Parameters(e.to_string()))?;
         next.t_origin = self.t_origin;
@@ -375,7 +390,7 @@ impl CoSimulation {
         }
         let tau_end = self.tau_origin + self.omega_e() * (t - self.t_origin);
         self.outputs = None;
-        match self.engine.advance_to(tau_end) {
+        match self.engine.driver_mut().advance_to(tau_end) {
             Ok(()) => {
                 self.time = t;
                 Ok(())
@@ -384,7 +399,7 @@ impl CoSimulation {
                 // τ → t rounds: without an accepted internal step it can land an ulp before the start of the
                 // step, which the importer would then be told is the last successful time.
                 let reached =
-                    self.t_origin + (self.engine.tau() - self.tau_origin) / self.omega_e();
+                    self.t_origin + (self.engine.driver().tau() - self.tau_origin) / self.omega_e();
                 self.time = reached.clamp(self.time, t);
                 Err(step_error(e, self.time))
             }

@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 use super::values::{Excitation, Inputs, SolverSettings};
 
 /// Version of the byte form of [`Snapshot::to_bytes`]; incremented when its content changes.
-pub const SNAPSHOT_FORMAT: u32 = 3;
+pub const SNAPSHOT_FORMAT: u32 = 4;
 
 /// A saved co-simulation state: a clone of everything that evolves (the tables are shared, not copied).
 #[derive(Debug, Clone)]

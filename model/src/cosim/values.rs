@@ -83,8 +83,8 @@ pub struct SolverSettings {
     pub atol: f64,
     /// Maximum number of internal steps in one `advance_to`.
     pub max_steps: u64,
-    /// The integration method, one of the schemes (a co-simulation makes no automatic choice: [`Method::Auto`]
-    /// is refused).
+    /// The integration method; [`Method::Auto`] chooses at every communication point from the current mesh
+    /// speed (`dynamics::method_choice`).
     pub method: Method,
 }
 
@@ -214,18 +214,6 @@ impl Inputs {
 }
 
 impl SolverSettings {
-    /// A co-simulation runs one of the schemes: the automatic choice is made per analysed point (`GearPoint`),
-    /// from a stiffness rule measured at that point's tolerances, not the FMU's.
-    pub(super) fn validate(&self) -> Result<(), CoSimError> {
-        if self.method == Method::Auto {
-            return Err(CoSimError::Parameters(
-                "solver method auto is not available in a co-simulation: choose dopri5, rk43, dop853 or ros34pw2"
-                    .to_string(),
-            ));
-        }
-        Ok(())
-    }
-
     pub(super) fn solver_params(&self) -> SolverParams {
         SolverParams {
             rtol: self.rtol,

@@ -20,16 +20,20 @@ pub mod coupling;
 pub mod cycles;
 pub mod error;
 pub mod lookup;
+pub mod method_choice;
 pub mod modal;
 pub mod model;
 pub mod outputs;
 pub mod ports;
-pub mod simulator;
+pub mod simulation;
 pub mod static_solution;
 
 pub use error::DynamicsError;
 pub use model::{FourPlanetModel, GearTrainModel, Inputs, ModelConstants, dead_zone};
 pub use outputs::{BodyAccelerations, Contact, MeshOutput, Outputs};
-pub use ports::{Flanges, PortInputs, PortSimulator, PortSimulatorState, PortsModel};
-pub use simulator::{FourPlanetSimulator, Simulator, SimulatorState, default_solver_params};
+pub use ports::{Flanges, PortInputs, PortsModel};
+pub use simulation::{
+    FourPlanetSimulator, PortSimulator, PortSimulatorState, SimulatedModel, Simulation,
+    SimulationState, Simulator, SimulatorState, default_solver_params,
+};
 pub use static_solution::StaticSolution;

@@ -16,6 +16,7 @@ use super::coupling::{Forcing, FrictionProducts, InverseMasses, accelerations};
 use super::cycles::{floor, sin_cos_cycles_lanes};
 use super::error::DynamicsError;
 use super::lookup::{COLUMNS, Interpolation, JumpTable, Limit};
+use super::simulation::SimulatedModel;
 use crate::params::{
     CarrierFriction, DampingForm, StiffnessAmplitude, StiffnessRepresentation, TableInterpolation,
     TePhase,
@@ -653,6 +654,30 @@ impl<const S: usize> GearTrainModel<S> {
             return f64::INFINITY;
         }
         (0..Self::COORDS).map(|i| y[i].abs()).fold(0.0, f64::max)
+    }
+}
+
+impl<const S: usize> SimulatedModel<S> for GearTrainModel<S> {
+    type Inputs = Inputs;
+    const COORDINATES: usize = Self::COORDS;
+    /// Ω_I is an input here, not a state.
+    const SPEEDS_PER_TAU: &'static [usize] = &[];
+
+    fn inputs(&self) -> &Inputs {
+        GearTrainModel::inputs(self)
+    }
+    fn set_inputs(&mut self, inputs: Inputs) -> Result<(), DynamicsError> {
+        GearTrainModel::set_inputs(self, inputs)
+    }
+    fn displacement_norm(y: &SVector<f64, S>) -> f64 {
+        GearTrainModel::displacement_norm(y)
+    }
+    /// The prescribed Ω_I.
+    fn mesh_speed(&self, _: &SVector<f64, S>) -> f64 {
+        GearTrainModel::inputs(self).omega
+    }
+    fn constants(&self) -> &ModelConstants {
+        GearTrainModel::constants(self)
     }
 }
 

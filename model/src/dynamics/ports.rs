@@ -22,11 +22,11 @@ use serde::{Deserialize, Serialize};
 use super::coupling::{FrictionProducts, accelerations};
 use super::error::DynamicsError;
 use super::lookup::Limit;
-use super::model::{FourPlanetModel, Inputs, MeshTerms, dead_zone};
+use super::model::{FourPlanetModel, Inputs, MeshTerms, ModelConstants, dead_zone};
 use super::outputs::Outputs;
-use super::simulator::{advance_guarded, rescaled_state, reset_checked};
+use super::simulation::SimulatedModel;
 use crate::params::{Coupling, Ports};
-use crate::solver::{AnyIntegrator, Method, Side, SolverParams, StepObserver, System};
+use crate::solver::{Side, System};
 use crate::tables::TrainTables;
 use crate::tables::derived::{BaseRadii, Derived, Inertias};
 use crate::valid::ValidParams;
@@ -505,119 +505,25 @@ impl System<26> for PortsModel {
     }
 }
 
-/// The restorable state of a [`PortSimulator`].
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct PortSimulatorState {
-    pub solver: AnyIntegrator<26>,
-    pub inputs: PortInputs,
-    pub divergence_bound: f64,
-}
+impl SimulatedModel<26> for PortsModel {
+    type Inputs = PortInputs;
+    const COORDINATES: usize = M;
+    const SPEEDS_PER_TAU: &'static [usize] = &PortsModel::SPEEDS_PER_TAU;
 
-/// A running simulation of the ports model (the counterpart of [`super::Simulator`]).
-#[derive(Clone, Debug)]
-pub struct PortSimulator {
-    model: PortsModel,
-    solver: AnyIntegrator<26>,
-    divergence_bound: f64,
-}
-
-impl PortSimulator {
-    /// A simulation at `inputs`, started from [`PortsModel::initial_state`] at input speed `speed` [rad/s], τ = 0.
-    pub fn new(
-        params: &ValidParams,
-        tables: Arc<TrainTables>,
-        ports: Ports,
-        inputs: PortInputs,
-        speed: f64,
-        solver: SolverParams,
-    ) -> Result<Self, DynamicsError> {
-        let mut model = PortsModel::new(params, tables, ports)?;
-        model.set_inputs(inputs)?;
-        let y0 = model.initial_state(speed)?;
-        Ok(PortSimulator {
-            solver: AnyIntegrator::new(Method::DormandPrince, solver, 0.0, y0)?,
-            model,
-            divergence_bound: super::model::DEFAULT_DIVERGENCE_BOUND,
-        })
+    fn inputs(&self) -> &PortInputs {
+        &self.inputs
     }
-
-    pub fn model(&self) -> &PortsModel {
-        &self.model
+    fn set_inputs(&mut self, inputs: PortInputs) -> Result<(), DynamicsError> {
+        PortsModel::set_inputs(self, inputs)
     }
-    pub fn tau(&self) -> f64 {
-        self.solver.t()
+    fn displacement_norm(y: &SVector<f64, 26>) -> f64 {
+        PortsModel::displacement_norm(y)
     }
-    pub fn state(&self) -> &SVector<f64, 26> {
-        self.solver.y()
+    /// The integrated Ω_I (the input flange drives it through the input shaft).
+    fn mesh_speed(&self, y: &SVector<f64, 26>) -> f64 {
+        y[OMEGA]
     }
-    pub fn stats(&self) -> &crate::solver::Stats {
-        self.solver.stats()
-    }
-    /// The integration method (Dormand–Prince unless set).
-    pub fn method(&self) -> Method {
-        self.solver.method()
-    }
-    /// Continues with `method` from the current state ([`AnyIntegrator::set_method`]).
-    pub fn set_method(&mut self, method: Method) {
-        self.solver.set_method(method);
-    }
-
-    /// Changes the flange inputs from the current time on.
-    pub fn set_inputs(&mut self, inputs: PortInputs) -> Result<(), DynamicsError> {
-        self.model.set_inputs(inputs)?;
-        self.solver.invalidate_derivative();
-        Ok(())
-    }
-
-    /// Restarts at `tau` from `y`.
-    pub fn reset(&mut self, tau: f64, y: SVector<f64, 26>) -> Result<(), DynamicsError> {
-        reset_checked(&mut self.solver, tau, y)
-    }
-
-    /// Integrates to exactly `tau_end`.
-    pub fn advance_to(&mut self, tau_end: f64) -> Result<(), DynamicsError> {
-        self.advance_with(tau_end, &mut crate::solver::NoObserver)
-    }
-
-    /// Integrates to exactly `tau_end`, handing every accepted step to `observer`.
-    pub fn advance_with<O: StepObserver<26> + ?Sized>(
-        &mut self,
-        tau_end: f64,
-        observer: &mut O,
-    ) -> Result<(), DynamicsError> {
-        advance_guarded(
-            &mut self.solver,
-            &self.model,
-            tau_end,
-            self.divergence_bound,
-            PortsModel::displacement_norm,
-            observer,
-        )
-    }
-
-    /// The outputs at the current state.
-    pub fn outputs(&self) -> (Outputs, Flanges) {
-        self.model.outputs(self.tau(), self.state())
-    }
-
-    /// The state for new scales p and ω_e ([`super::simulator::rescaled_state`], with the speeds per τ of
-    /// [`PortsModel::SPEEDS_PER_TAU`]).
-    pub fn rescaled_state(&self, length: f64, speed: f64) -> Vec<f64> {
-        rescaled_state(self.state(), M, length, speed, &PortsModel::SPEEDS_PER_TAU)
-    }
-
-    pub fn snapshot(&self) -> PortSimulatorState {
-        PortSimulatorState {
-            solver: self.solver.clone(),
-            inputs: self.model.inputs,
-            divergence_bound: self.divergence_bound,
-        }
-    }
-
-    pub fn restore(&mut self, state: &PortSimulatorState) -> Result<(), DynamicsError> {
-        self.model.set_inputs(state.inputs)?;
-        self.solver = state.solver.clone();
-        self.divergence_bound = state.divergence_bound;
-        Ok(())
+    fn constants(&self) -> &ModelConstants {
+        self.train.constants()
     }
 }
