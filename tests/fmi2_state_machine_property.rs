@@ -219,6 +219,7 @@ fn settables() -> Vec<Settable> {
         real("solver.rtol", &[0.0, 1e-6, 1e-4]),
         real("x_I", &[0.0]),
         integer("solver.max_steps", &[1.0, 100_000.0]),
+        integer("solver.method", &[0.0, 1.0, 2.0, 3.0]),
         real("crack.length", &[0.0, 1e-3]),
         Settable {
             kind: Kind::Boolean,
