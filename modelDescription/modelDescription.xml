@@ -149,35 +149,35 @@
     </ScalarVariable>
     <ScalarVariable name="backlash.I" valueReference="102" causality="parameter" variability="tunable"
       description="Half backlash b_I of stage I, also the length scale p of the dimensionless outputs dte_*; tunable (x and dx/dt stay continuous)">
-      <Real declaredType="Length" unit="m" displayUnit="um" min="0" start="5e-06"/>
+      <Real declaredType="Length" unit="m" displayUnit="um" min="0" max="0.001" start="5e-06"/>
     </ScalarVariable>
     <ScalarVariable name="backlash.II" valueReference="103" causality="parameter" variability="tunable"
       description="Half backlash b_II of stage II">
-      <Real declaredType="Length" unit="m" displayUnit="um" min="0" start="5e-06"/>
+      <Real declaredType="Length" unit="m" displayUnit="um" min="0" max="0.001" start="5e-06"/>
     </ScalarVariable>
     <ScalarVariable name="backlash.sp" valueReference="104" causality="parameter" variability="tunable"
       description="Half backlash of the sun-planet meshes">
-      <Real declaredType="Length" unit="m" displayUnit="um" min="0" start="2e-06"/>
+      <Real declaredType="Length" unit="m" displayUnit="um" min="0" max="0.001" start="2e-06"/>
     </ScalarVariable>
     <ScalarVariable name="backlash.rp" valueReference="105" causality="parameter" variability="tunable"
       description="Half backlash of the ring-planet meshes">
-      <Real declaredType="Length" unit="m" displayUnit="um" min="0" start="2e-06"/>
+      <Real declaredType="Length" unit="m" displayUnit="um" min="0" max="0.001" start="2e-06"/>
     </ScalarVariable>
     <ScalarVariable name="te_amplitude.I" valueReference="106" causality="parameter" variability="tunable"
       description="Static transmission error amplitude e_amp of stage I, eq. (35)">
-      <Real declaredType="Length" unit="m" displayUnit="um" min="0" start="2e-06"/>
+      <Real declaredType="Length" unit="m" displayUnit="um" min="0" max="0.001" start="2e-06"/>
     </ScalarVariable>
     <ScalarVariable name="te_amplitude.II" valueReference="109" causality="parameter" variability="tunable"
       description="Static transmission error amplitude of stage II, eq. (35)">
-      <Real declaredType="Length" unit="m" displayUnit="um" min="0" start="2e-06"/>
+      <Real declaredType="Length" unit="m" displayUnit="um" min="0" max="0.001" start="2e-06"/>
     </ScalarVariable>
     <ScalarVariable name="te_amplitude.sp" valueReference="110" causality="parameter" variability="tunable"
       description="Static transmission error amplitude of the sun-planet meshes, eq. (35)">
-      <Real declaredType="Length" unit="m" displayUnit="um" min="0" start="2e-06"/>
+      <Real declaredType="Length" unit="m" displayUnit="um" min="0" max="0.001" start="2e-06"/>
     </ScalarVariable>
     <ScalarVariable name="te_amplitude.rp" valueReference="111" causality="parameter" variability="tunable"
       description="Static transmission error amplitude of the ring-planet meshes, eq. (35)">
-      <Real declaredType="Length" unit="m" displayUnit="um" min="0" start="2e-06"/>
+      <Real declaredType="Length" unit="m" displayUnit="um" min="0" max="0.001" start="2e-06"/>
     </ScalarVariable>
     <ScalarVariable name="friction.mu_constant" valueReference="112" causality="parameter" variability="tunable"
       description="Friction coefficient used when friction_model = constant; tunable: a change rebuilds the mesh tables (mu enters the flash temperature and the flash stiffness)">

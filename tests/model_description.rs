@@ -462,3 +462,43 @@ fn fmi_rs_validates_the_model_description_without_problems() {
     assert!(messages.is_empty(), "fmi-rs found problems: {messages:#?}");
     assert_eq!(md.modelVariables.len(), VARIABLES.len());
 }
+
+/// The FMU parameters that set a field of the parameter file, and the field's key in
+/// `geartrain::ranges::FIELD_RANGES`.
+const PARAMETER_FIELDS: [(&str, &str); 10] = [
+    ("damping_ratio", "operating.damping_ratio"),
+    ("backlash.I", "operating.half_backlash"),
+    ("backlash.II", "operating.half_backlash"),
+    ("backlash.sp", "operating.half_backlash"),
+    ("backlash.rp", "operating.half_backlash"),
+    ("te_amplitude.I", "operating.te_amplitude"),
+    ("te_amplitude.II", "operating.te_amplitude"),
+    ("te_amplitude.sp", "operating.te_amplitude"),
+    ("te_amplitude.rp", "operating.te_amplitude"),
+    ("friction.mu_constant", "options.friction.constant"),
+];
+
+#[test]
+fn min_and_max_of_the_parameters_are_the_ranges_of_their_fields() {
+    for (name, key) in PARAMETER_FIELDS {
+        let v = VARIABLES
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap_or_else(|| panic!("no variable {name}"));
+        let range = geartrain::ranges::field_range(key).unwrap();
+        // min and max are inclusive in FMI 2.0: an open end is the same number, refused by the model's check
+        let finite = |x: f64| x.is_finite().then_some(x);
+        assert_eq!(
+            v.min,
+            finite(range.low.value()),
+            "{name}: min against {key} {}",
+            range.interval()
+        );
+        assert_eq!(
+            v.max,
+            finite(range.high.value()),
+            "{name}: max against {key} {}",
+            range.interval()
+        );
+    }
+}

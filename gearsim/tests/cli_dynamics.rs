@@ -83,7 +83,7 @@ fn non_finite_parameter_is_rejected() {
             "--out",
             out,
         ],
-        &["operating.input_torque", "NaN", "allowed range (0, 100000)"],
+        &["operating.input_torque", "NaN", "allowed range (0, 1e5)"],
     );
     // a non-finite value on the command line is named with its value and range
     assert_bad_input(

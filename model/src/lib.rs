@@ -15,6 +15,7 @@ pub mod dynamics;
 pub mod geometry;
 pub mod math;
 pub mod params;
+pub mod ranges;
 pub mod solver;
 pub mod stiffness;
 pub mod tables;

@@ -3,8 +3,11 @@
 //!
 //! `GearTrainParams::default()` is the paper's case. A parameter set can be loaded from / saved to a TOML or
 //! JSON file (chosen by the file extension); missing fields take their defaults, unknown fields are rejected.
+//! The constant ranges of the fields are the table `crate::ranges::FIELD_RANGES`; a range that depends on other
+//! fields is checked here and written in the field's doc comment.
 
 use crate::math;
+use crate::ranges;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use thiserror::Error;
@@ -99,14 +102,8 @@ pub struct GearParams {
     /// ```
     pub teeth: u32,
     /// Module `m` [m].
-    /// ```text
-    /// range: (0, 1) m
-    /// ```
     pub module: f64,
     /// Tooth (face) width `b_k` [m].
-    /// ```text
-    /// range: (0, 1) m
-    /// ```
     pub face_width: f64,
     /// Shaft (bore) radius `r_int` = `r_z` [m], used by the Sainsot foundation (h_f = r_f / r_int) and the
     /// thermal base-circle term. Unused for the ring (MODEL.md A25).
@@ -120,9 +117,6 @@ pub struct GearParams {
     /// ```
     pub mass: f64,
     /// Polar moment of inertia [kg m²]. `None` = ½ m r_b² (MODEL.md §2.1, A7).
-    /// ```text
-    /// range: (0, ∞) kg m²
-    /// ```
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub inertia: Option<f64>,
 }
@@ -171,14 +165,8 @@ pub struct Gears {
     /// Ring r (internal, fixed).
     pub ring: GearParams,
     /// Pressure angle α₀ [rad] (standard 20°).
-    /// ```text
-    /// range: (0, π/4) rad
-    /// ```
     pub pressure_angle: f64,
     /// Addendum coefficient h_a* [-] (tip radius r + h_a* m).
-    /// ```text
-    /// range: (0, 2]
-    /// ```
     pub addendum_coefficient: f64,
     /// Dedendum coefficient h_a* + c* [-] (root radius r − 1.25 m for the standard 1.25).
     /// ```text
@@ -191,14 +179,8 @@ pub struct Gears {
     /// ```
     pub planets: u32,
     /// Carrier body inertia J_c,body [kg m²] (a steel disc R 40 mm, t 10 mm; A7).
-    /// ```text
-    /// range: (0, ∞) kg m²
-    /// ```
     pub carrier_body_inertia: f64,
     /// Carrier inertia J_c [kg m²]. `None` = J_c,body + N m_p r_c², r_c = r_bc / cos α₀ (A7).
-    /// ```text
-    /// range: (0, ∞) kg m²
-    /// ```
     #[serde(skip_serializing_if = "Option::is_none")]
     pub carrier_inertia: Option<f64>,
 }
@@ -244,34 +226,16 @@ impl Gears {
 #[serde(default, deny_unknown_fields)]
 pub struct Material {
     /// Young's modulus E [Pa].
-    /// ```text
-    /// range: (0, 1e13) Pa
-    /// ```
     pub elastic_modulus: f64,
     /// Poisson's ratio χ [-].
-    /// ```text
-    /// range: [0, 0.5)
-    /// ```
     pub poisson_ratio: f64,
     /// Density ρ_g [kg/m³].
-    /// ```text
-    /// range: (0, ∞)
-    /// ```
     pub density: f64,
     /// Thermal conductivity y_g [W/(m K)].
-    /// ```text
-    /// range: (0, ∞)
-    /// ```
     pub thermal_conductivity: f64,
     /// Specific heat σ_g [J/(kg K)].
-    /// ```text
-    /// range: (0, ∞)
-    /// ```
     pub specific_heat: f64,
     /// Linear expansion coefficient λ_g [1/K].
-    /// ```text
-    /// range: [0, 1e-3)
-    /// ```
     pub expansion_coefficient: f64,
 }
 
@@ -303,36 +267,18 @@ pub enum RoughnessUnit {
 #[serde(default, deny_unknown_fields)]
 pub struct Lubricant {
     /// Dynamic viscosity η_M [Pa s] (converted to cP inside eq. (16)).
-    /// ```text
-    /// range: (0, 10) Pa s
-    /// ```
     pub viscosity: f64,
     /// Average surface roughness S_a [m].
-    /// ```text
-    /// range: [0, 1e-5) m (and S_a < 50 in the chosen roughness unit)
-    /// ```
     pub roughness: f64,
     /// Unit of S_a inside 50/(50 − S_a) (A4).
     pub roughness_unit: RoughnessUnit,
     /// Upper clamp μ_max of the friction coefficient [-].
-    /// ```text
-    /// range: [0, 1]
-    /// ```
     pub mu_max: f64,
     /// Lower bound v_s,min of the sliding speed inside the B&K logarithm [m/s].
-    /// ```text
-    /// range: (0, 1] m/s
-    /// ```
     pub sliding_speed_min: f64,
     /// Temperature-rise coefficient ϖ of the Blok flash temperature eq. (15) [-].
-    /// ```text
-    /// range: (0, 10]
-    /// ```
     pub flash_coefficient: f64,
     /// Hertz half-width coefficient ψ of eq. (20) [-].
-    /// ```text
-    /// range: (0, 10]
-    /// ```
     pub half_width_coefficient: f64,
 }
 
@@ -355,54 +301,24 @@ impl Default for Lubricant {
 #[serde(default, deny_unknown_fields)]
 pub struct Operating {
     /// Input torque T_in on I1 [N m].
-    /// ```text
-    /// range: (0, 1e5) N m
-    /// ```
     pub input_torque: f64,
     /// Output torque T_out on the carrier [N m] (ignored when `options.tout_consistent`).
-    /// ```text
-    /// range: (0, 1e7) N m
-    /// ```
     pub output_torque: f64,
     /// Motor (input shaft) rotation frequency at the nominal operating point [Hz].
-    /// ```text
-    /// range: (0, 1e4) Hz
-    /// ```
     pub motor_frequency: f64,
     /// Damping ratio ξ of eq. (36) [-].
-    /// ```text
-    /// range: [0, 1]
-    /// ```
     pub damping_ratio: f64,
     /// Transmission-error amplitude e_amp,j per mesh [m].
-    /// ```text
-    /// range: [0, 1e-3) m each
-    /// ```
     pub te_amplitude: [f64; 4],
     /// Half backlash b_j per mesh [m]; the nominal length p = b_I.
-    /// ```text
-    /// range: (0, 1e-3) m each
-    /// ```
     pub half_backlash: [f64; 4],
     /// Shaft temperature t(r_z) [°C].
-    /// ```text
-    /// range: (-273.15, 1000) °C
-    /// ```
     pub shaft_temperature: f64,
     /// Base-circle surface temperature t(r_b) [°C].
-    /// ```text
-    /// range: (-273.15, 1000) °C
-    /// ```
     pub base_circle_temperature: f64,
     /// Initial tooth-surface temperature T_0 [°C].
-    /// ```text
-    /// range: (-273.15, 1000) °C
-    /// ```
     pub initial_surface_temperature: f64,
     /// Steady bulk temperature of the tooth surface T_B [°C].
-    /// ```text
-    /// range: (-273.15, 1000) °C
-    /// ```
     pub bulk_temperature: f64,
 }
 
@@ -495,7 +411,7 @@ pub enum CombinationLaw {
 pub enum FrictionModel {
     /// Benedict–Kelley with the clamps of `Lubricant` (default).
     BenedictKelley,
-    /// A constant coefficient μ [-], range [0, 1].
+    /// A constant coefficient μ [-] (its range: `options.friction.constant` of `crate::ranges::FIELD_RANGES`).
     Constant(f64),
     /// No friction.
     Off,
@@ -684,9 +600,6 @@ pub struct Options {
     /// Thermal deformation mode (§4.5).
     pub thermal_mode: ThermalMode,
     /// Calibration factor κ_th of eq. (21) [-].
-    /// ```text
-    /// range: [0, 100]
-    /// ```
     pub kappa_th: f64,
     /// k_t / k_flash combination (A1).
     pub combination: CombinationLaw,
@@ -752,9 +665,6 @@ pub struct Crack {
     /// ```
     pub length: f64,
     /// Crack angle ν to the tooth centre line [rad].
-    /// ```text
-    /// range: (0, π/2) rad; paper 70° = 1.2217 rad
-    /// ```
     pub angle: f64,
 }
 
@@ -825,11 +735,6 @@ fn check_range(
     }
 }
 
-/// `value` in (0, hi).
-fn positive_below(name: &str, value: f64, hi: f64) -> Result<(), ParamError> {
-    check_range(name, value, 0.0, true, hi, true)
-}
-
 /// `value` finite and > 0.
 fn positive(name: &str, value: f64) -> Result<(), ParamError> {
     check_range(name, value, 0.0, true, f64::INFINITY, true)
@@ -849,22 +754,9 @@ impl GearTrainParams {
 
     fn check_gears(&self) -> Result<(), ParamError> {
         let g = &self.gears;
-        check_range(
-            "gears.pressure_angle",
-            g.pressure_angle,
-            0.0,
-            true,
-            std::f64::consts::FRAC_PI_4,
-            true,
-        )?;
-        check_range(
-            "gears.addendum_coefficient",
-            g.addendum_coefficient,
-            0.0,
-            true,
-            2.0,
-            false,
-        )?;
+        let range = |key: &str, value: f64| ranges::check(key, key, value);
+        range("gears.pressure_angle", g.pressure_angle)?;
+        range("gears.addendum_coefficient", g.addendum_coefficient)?;
         check_range(
             "gears.dedendum_coefficient",
             g.dedendum_coefficient,
@@ -889,8 +781,8 @@ impl GearTrainParams {
                     range: "[1, 10000]".into(),
                 });
             }
-            positive_below(&field("module"), p.module, 1.0)?;
-            positive_below(&field("face_width"), p.face_width, 1.0)?;
+            ranges::check("gears.*.module", &field("module"), p.module)?;
+            ranges::check("gears.*.face_width", &field("face_width"), p.face_width)?;
             if gear == "ring" {
                 check_range(
                     &field("bore_radius"),
@@ -925,7 +817,7 @@ impl GearTrainParams {
                 }
             }
             if let Some(j) = p.inertia {
-                positive(&field("inertia"), j)?;
+                ranges::check("gears.*.inertia", &field("inertia"), j)?;
             }
         }
         // Mating gears share one module.
@@ -948,87 +840,45 @@ impl GearTrainParams {
     }
 
     fn check_material_and_lubricant(&self) -> Result<(), ParamError> {
-        let m = &self.material;
-        positive_below("material.elastic_modulus", m.elastic_modulus, 1e13)?;
-        check_range(
-            "material.poisson_ratio",
-            m.poisson_ratio,
-            0.0,
-            false,
-            0.5,
-            true,
-        )?;
-        positive("material.density", m.density)?;
-        positive("material.thermal_conductivity", m.thermal_conductivity)?;
-        positive("material.specific_heat", m.specific_heat)?;
-        check_range(
-            "material.expansion_coefficient",
-            m.expansion_coefficient,
-            0.0,
-            false,
-            1e-3,
-            true,
-        )?;
-        let l = &self.lubricant;
-        positive_below("lubricant.viscosity", l.viscosity, 10.0)?;
-        check_range("lubricant.roughness", l.roughness, 0.0, false, 1e-5, true)?;
-        check_range("lubricant.mu_max", l.mu_max, 0.0, false, 1.0, false)?;
-        check_range(
-            "lubricant.sliding_speed_min",
-            l.sliding_speed_min,
-            0.0,
-            true,
-            1.0,
-            false,
-        )?;
-        check_range(
-            "lubricant.flash_coefficient",
-            l.flash_coefficient,
-            0.0,
-            true,
-            10.0,
-            false,
-        )?;
-        check_range(
-            "lubricant.half_width_coefficient",
-            l.half_width_coefficient,
-            0.0,
-            true,
-            10.0,
-            false,
-        )?;
+        let (m, l) = (&self.material, &self.lubricant);
+        for (key, value) in [
+            ("material.elastic_modulus", m.elastic_modulus),
+            ("material.poisson_ratio", m.poisson_ratio),
+            ("material.density", m.density),
+            ("material.thermal_conductivity", m.thermal_conductivity),
+            ("material.specific_heat", m.specific_heat),
+            ("material.expansion_coefficient", m.expansion_coefficient),
+            ("lubricant.viscosity", l.viscosity),
+            ("lubricant.roughness", l.roughness),
+            ("lubricant.mu_max", l.mu_max),
+            ("lubricant.sliding_speed_min", l.sliding_speed_min),
+            ("lubricant.flash_coefficient", l.flash_coefficient),
+            ("lubricant.half_width_coefficient", l.half_width_coefficient),
+        ] {
+            ranges::check(key, key, value)?;
+        }
         Ok(())
     }
 
     fn check_operating_and_options(&self) -> Result<(), ParamError> {
-        let o = &self.operating;
-        positive_below("operating.input_torque", o.input_torque, 1e5)?;
-        positive_below("operating.output_torque", o.output_torque, 1e7)?;
-        positive_below("operating.motor_frequency", o.motor_frequency, 1e4)?;
-        check_range(
-            "operating.damping_ratio",
-            o.damping_ratio,
-            0.0,
-            false,
-            1.0,
-            false,
-        )?;
-        for (j, mesh) in MESH_NAMES.iter().enumerate() {
-            check_range(
-                &format!("operating.te_amplitude[{j}] ({mesh})"),
-                o.te_amplitude[j],
-                0.0,
-                false,
-                1e-3,
-                true,
-            )?;
-            positive_below(
-                &format!("operating.half_backlash[{j}] ({mesh})"),
-                o.half_backlash[j],
-                1e-3,
-            )?;
+        let (o, op) = (&self.operating, &self.options);
+        for (key, value) in [
+            ("operating.input_torque", o.input_torque),
+            ("operating.output_torque", o.output_torque),
+            ("operating.motor_frequency", o.motor_frequency),
+            ("operating.damping_ratio", o.damping_ratio),
+        ] {
+            ranges::check(key, key, value)?;
         }
-        for (name, t) in [
+        for (j, mesh) in MESH_NAMES.iter().enumerate() {
+            for (key, values) in [
+                ("operating.te_amplitude", &o.te_amplitude),
+                ("operating.half_backlash", &o.half_backlash),
+            ] {
+                ranges::check(key, &format!("{key}[{j}] ({mesh})"), values[j])?;
+            }
+        }
+        for (key, value) in [
             ("operating.shaft_temperature", o.shaft_temperature),
             (
                 "operating.base_circle_temperature",
@@ -1039,13 +889,12 @@ impl GearTrainParams {
                 o.initial_surface_temperature,
             ),
             ("operating.bulk_temperature", o.bulk_temperature),
+            ("options.kappa_th", op.kappa_th),
         ] {
-            check_range(name, t, -273.15, true, 1000.0, true)?;
+            ranges::check(key, key, value)?;
         }
-        let op = &self.options;
-        check_range("options.kappa_th", op.kappa_th, 0.0, false, 100.0, false)?;
         if let FrictionModel::Constant(mu) = op.friction {
-            check_range("options.friction.constant", mu, 0.0, false, 1.0, false)?;
+            ranges::check("options.friction.constant", "options.friction.constant", mu)?;
         }
         for (j, mesh) in MESH_NAMES.iter().enumerate() {
             if let TePhase::Radians(psi) = op.te_phase[j] {
@@ -1107,9 +956,13 @@ impl GearTrainParams {
                 sum,
             });
         }
-        positive("gears.carrier_body_inertia", g.carrier_body_inertia)?;
+        ranges::check(
+            "gears.carrier_body_inertia",
+            "gears.carrier_body_inertia",
+            g.carrier_body_inertia,
+        )?;
         if let Some(j) = g.carrier_inertia {
-            positive("gears.carrier_inertia", j)?;
+            ranges::check("gears.carrier_inertia", "gears.carrier_inertia", j)?;
         }
         Ok(())
     }
@@ -1118,14 +971,7 @@ impl GearTrainParams {
         let Some(crack) = self.crack else {
             return Ok(());
         };
-        check_range(
-            "crack.angle",
-            crack.angle,
-            0.0,
-            true,
-            std::f64::consts::FRAC_PI_2,
-            true,
-        )?;
+        ranges::check("crack.angle", "crack.angle", crack.angle)?;
         check_range("crack.length", crack.length, 0.0, false, 1.0, true)
     }
 

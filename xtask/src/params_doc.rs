@@ -1,6 +1,7 @@
-//! The parameter-file format, generated from the code: every key of `GearTrainParams` with its description, unit
-//! and range from the doc comments of `model/src/params.rs` (the `[unit]` of the first sentence and the
-//! ```` ```text range: ``` ```` block), its default from `GearTrainParams::default()`, and the variants of every
+//! The parameter-file format, generated from the code: every key of `GearTrainParams` with its description and
+//! unit from the doc comments of `model/src/params.rs` (the `[unit]` of the first sentence), its range from
+//! `geartrain::ranges::FIELD_RANGES` or, for a range that depends on other fields, the doc comment's
+//! ```` ```text range: ``` ```` block, its default from `GearTrainParams::default()`, and the variants of every
 //! enumeration. Gives the table of `documentation/index.html` and `resources/paper_case.toml` (the paper's set as a
 //! commented file a user can copy and edit; a test reads it back and gets the default).
 
@@ -244,11 +245,23 @@ fn walk(
             // An optional field, or a field of an optional table (the crack): no default.
             None => "not set".into(),
         };
+        // One source per range: the table of constant ranges, or the doc block of a field whose range depends on
+        // others.
+        let range = match geartrain::ranges::field_range(&path) {
+            Some(_) if !field.range.is_empty() => {
+                return Err(format!(
+                    "{path}: the range is in geartrain::ranges::FIELD_RANGES and in a doc block of params.rs; \
+                     keep the table's"
+                ));
+            }
+            Some(r) => r.text(),
+            None => field.range.clone(),
+        };
         keys.push(Key {
             path,
             description,
             unit,
-            range: field.range.clone(),
+            range,
             default,
             values,
         });
