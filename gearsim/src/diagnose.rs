@@ -41,6 +41,10 @@ pub struct DiagnoseArgs {
     /// Relative standard deviation of the torques from one healthy run to the next (Gaussian).
     #[arg(long, default_value_t = StudySettings::default().load_scatter, allow_negative_numbers = true)]
     pub load_scatter: f64,
+    /// Standard deviation of the transmission-error phase from one healthy run to the next [rad] (one offset for
+    /// every mesh, added to options.te_phase, which must be pair_entry or radians).
+    #[arg(long, default_value_t = StudySettings::default().te_phase_scatter, allow_negative_numbers = true)]
+    pub te_phase_scatter: f64,
     /// Measurement noise: white Gaussian noise of this fraction of the sensor's healthy standard deviation.
     #[arg(long, default_value_t = StudySettings::default().noise, allow_negative_numbers = true)]
     pub noise: f64,
@@ -75,6 +79,7 @@ impl DiagnoseArgs {
             crack_steps: self.crack_steps,
             healthy_runs: self.healthy_runs,
             load_scatter: self.load_scatter,
+            te_phase_scatter: self.te_phase_scatter,
             noise: self.noise,
             band_sigmas: self.band_sigmas,
             revolutions: self.revolutions,
@@ -150,6 +155,7 @@ fn write_indicators(path: &Path, studies: &[ConditionStudy]) -> Result<(), CliEr
         "run",
         "sweep_point",
         "load_factor",
+        "te_phase_offset",
         "crack_mm",
     ];
     header.extend(INDICATOR_NAMES);
@@ -168,6 +174,7 @@ fn write_indicators(path: &Path, studies: &[ConditionStudy]) -> Result<(), CliEr
                     run,
                     point,
                     format_number(spec.load_factor),
+                    format_number(spec.te_phase_offset),
                     format_number(spec.crack_mm),
                 ]
                 .into_iter()
@@ -244,13 +251,14 @@ fn detection_markdown(studies: &[ConditionStudy], args: &DiagnoseArgs, q_max: f6
     let mut text = format!(
         "Detection length [mm] of a crack on one I1 tooth (nu = 70 deg, swept to q_max = {q_max:.4} mm): the first \
          crack length of the sweep whose indicator leaves the healthy band mean +- {} sigma over {} healthy runs \
-         (torques varied by {} % rms, white measurement noise {} % of each sensor's healthy standard deviation, {} I1 \
+         (torques varied by {} % rms, transmission-error phase by {} rad rms, white measurement noise {} % of each sensor's healthy standard deviation, {} I1 \
          revolutions averaged), then the length from which every longer crack of the sweep stays outside \
          ('first / sustained'); '-' = not detected up to the deepest crack. A first detection at 0 mm is a false \
          alarm of the healthy sweep point.\n",
         args.band_sigmas,
         args.healthy_runs,
         100.0 * args.load_scatter,
+        args.te_phase_scatter,
         100.0 * args.noise,
         args.revolutions
     );

@@ -26,7 +26,7 @@ fn diagnose_writes_indicators_detection_table_and_trends() {
     assert_eq!(
         lines.next(),
         Some(
-            "motor_hz,load,sensor,run,sweep_point,load_factor,crack_mm,FM0,FM4,NA4,NB4,M6A,M8A,ER,SL,SLF,SER"
+            "motor_hz,load,sensor,run,sweep_point,load_factor,te_phase_offset,crack_mm,FM0,FM4,NA4,NB4,M6A,M8A,ER,SL,SLF,SER"
         )
     );
     // 20 healthy runs and 4 sweep points (0 and three cracks), for each of the two sensors

@@ -216,6 +216,7 @@ def diagnose(
     crack_steps: int | None = None,
     healthy_runs: int | None = None,
     load_scatter: float | None = None,
+    te_phase_scatter: float | None = None,
     noise: float | None = None,
     band_sigmas: float | None = None,
     revolutions: int | None = None,
@@ -225,12 +226,13 @@ def diagnose(
 ) -> dict[str, Any]:
     """The crack-detection study of MODEL.md §15.4, as ``gearsim diagnose`` runs it (a setting left ``None`` takes
     the study's default: motor 40 Hz, load 1, 15 crack steps to q_max, 20 healthy runs with the torques varied by
-    2 % rms, noise 10 % of each sensor's healthy standard deviation, band ± 3σ, 8 revolutions averaged).
+    2 % rms and the transmission-error phase by 0.1 rad rms (``te_phase_scatter``), noise 10 % of each sensor's
+    healthy standard deviation, band ± 3σ, 8 revolutions averaged).
 
     Returns ``deepest_crack_mm``, ``indicators`` (the names) and ``conditions``: per speed and load ``motor_hz``,
     ``load`` and ``sensors`` (``"F_I"``, ``"alpha_I1"``), each with ``crack_mm`` (the sweep), ``sweep`` and
-    ``healthy`` (one array per indicator), ``healthy_load_factor``, ``band`` (``mean``, ``std``, ``lower``,
-    ``upper`` per indicator), ``detection_mm`` and ``sustained_detection_mm`` (per indicator, ``None`` when not
+    ``healthy`` (one array per indicator), ``healthy_load_factor``, ``healthy_te_phase_offset`` [rad], ``band``
+    (``mean``, ``std``, ``lower``, ``upper`` per indicator), ``detection_mm`` and ``sustained_detection_mm`` (per indicator, ``None`` when not
     detected)."""
     return _native.diagnose(
         params,
@@ -239,6 +241,7 @@ def diagnose(
         crack_steps=crack_steps,
         healthy_runs=healthy_runs,
         load_scatter=load_scatter,
+        te_phase_scatter=te_phase_scatter,
         noise=noise,
         band_sigmas=band_sigmas,
         revolutions=revolutions,

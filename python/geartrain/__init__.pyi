@@ -55,6 +55,7 @@ def diagnose(
     crack_steps: int | None = None,
     healthy_runs: int | None = None,
     load_scatter: float | None = None,
+    te_phase_scatter: float | None = None,
     noise: float | None = None,
     band_sigmas: float | None = None,
     revolutions: int | None = None,

@@ -23,7 +23,7 @@ fn by_indicator<'py>(py: Python<'py>, rows: &[[f64; 10]]) -> PyResult<Bound<'py,
 
 #[pyfunction]
 #[pyo3(signature = (params=None, *, motor_hz=None, loads=None, crack_steps=None, healthy_runs=None,
-                    load_scatter=None, noise=None, band_sigmas=None, revolutions=None, transient_periods=None,
+                    load_scatter=None, te_phase_scatter=None, noise=None, band_sigmas=None, revolutions=None, transient_periods=None,
                     samples_per_mesh=None, seed=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn diagnose<'py>(
@@ -34,6 +34,7 @@ pub fn diagnose<'py>(
     crack_steps: Option<usize>,
     healthy_runs: Option<usize>,
     load_scatter: Option<f64>,
+    te_phase_scatter: Option<f64>,
     noise: Option<f64>,
     band_sigmas: Option<f64>,
     revolutions: Option<usize>,
@@ -49,6 +50,7 @@ pub fn diagnose<'py>(
         crack_steps: crack_steps.unwrap_or(d.crack_steps),
         healthy_runs: healthy_runs.unwrap_or(d.healthy_runs),
         load_scatter: load_scatter.unwrap_or(d.load_scatter),
+        te_phase_scatter: te_phase_scatter.unwrap_or(d.te_phase_scatter),
         noise: noise.unwrap_or(d.noise),
         band_sigmas: band_sigmas.unwrap_or(d.band_sigmas),
         revolutions: revolutions.unwrap_or(d.revolutions),
@@ -78,6 +80,8 @@ pub fn diagnose<'py>(
             sd.set_item("healthy", by_indicator(py, &healthy)?)?;
             let loads: Vec<f64> = s.healthy.iter().map(|(r, _)| r.load_factor).collect();
             sd.set_item("healthy_load_factor", PyArray1::from_vec(py, loads))?;
+            let phases: Vec<f64> = s.healthy.iter().map(|(r, _)| r.te_phase_offset).collect();
+            sd.set_item("healthy_te_phase_offset", PyArray1::from_vec(py, phases))?;
             let (bands, first, sustained) = (PyDict::new(py), PyDict::new(py), PyDict::new(py));
             for (i, name) in INDICATOR_NAMES.iter().enumerate() {
                 let b = &s.bands[i];

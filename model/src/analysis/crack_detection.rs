@@ -15,7 +15,7 @@ use super::gear_point::{GearPoint, GearPointError};
 use super::operating_point::LyapunovMode;
 use crate::dynamics::{FourPlanetModel, Outputs};
 use crate::math;
-use crate::params::{Crack, GearTrainParams, ParamError};
+use crate::params::{Crack, GearTrainParams, ParamError, TePhase};
 use crate::valid::ValidParams;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -24,6 +24,10 @@ use thiserror::Error;
 
 /// The fewest healthy runs a band is drawn from.
 pub const MIN_HEALTHY_RUNS: usize = 20;
+/// The largest standard deviation of the healthy runs' transmission-error phase offset [rad].
+pub const MAX_TE_PHASE_SCATTER: f64 = 1.0;
+/// Mixed into the seed for the stream of phase offsets.
+const TE_PHASE_STREAM: u64 = 0x7e_9a5e;
 
 /// Why a study could not be run.
 #[derive(Debug, Error)]
@@ -67,6 +71,9 @@ pub struct StudySettings {
     pub healthy_runs: usize,
     /// Relative standard deviation of the torques between healthy runs.
     pub load_scatter: f64,
+    /// Standard deviation of the transmission-error phase between healthy runs [rad]: one offset δψ for every mesh,
+    /// added to ψ_j of `options.te_phase` (`pair_entry` or `radians`; MODEL.md §4.9).
+    pub te_phase_scatter: f64,
     /// Measurement noise: standard deviation / the sensor's healthy standard deviation.
     pub noise: f64,
     /// Half-width of the healthy band [standard deviations].
@@ -89,6 +96,7 @@ impl Default for StudySettings {
             crack_steps: 15,
             healthy_runs: MIN_HEALTHY_RUNS,
             load_scatter: 0.02,
+            te_phase_scatter: 0.1,
             noise: 0.1,
             band_sigmas: 3.0,
             revolutions: 8,
@@ -137,6 +145,15 @@ impl StudySettings {
         }
         if !(self.load_scatter.is_finite() && (0.0..=0.2).contains(&self.load_scatter)) {
             return Err(setting("load_scatter", self.load_scatter, "0 ..= 0.2"));
+        }
+        if !(self.te_phase_scatter.is_finite()
+            && (0.0..=MAX_TE_PHASE_SCATTER).contains(&self.te_phase_scatter))
+        {
+            return Err(setting(
+                "te_phase_scatter",
+                self.te_phase_scatter,
+                &format!("0 ..= {MAX_TE_PHASE_SCATTER} rad"),
+            ));
         }
         if !(self.noise.is_finite() && (0.0..=10.0).contains(&self.noise)) {
             return Err(setting(
@@ -200,6 +217,8 @@ pub struct RunSpec {
     pub sweep_point: Option<usize>,
     /// Factor on the torques (the condition's load with this run's variation).
     pub load_factor: f64,
+    /// Offset δψ of the transmission-error phase of every mesh [rad] (0 but in the healthy runs).
+    pub te_phase_offset: f64,
     /// Crack length [mm] (0 = healthy).
     pub crack_mm: f64,
     /// Seed of this run's measurement noise.
@@ -255,27 +274,49 @@ struct Recording {
     samples_per_revolution: usize,
 }
 
-/// `base` at motor frequency `motor_hz`, torques × `load_factor`, flash-temperature stiffness on and a crack of
-/// `crack_mm` at ν = 70° (none at 0).
+/// `base` at motor frequency `motor_hz`, torques × `load_factor`, the transmission-error phase of every mesh moved
+/// by `te_phase_offset` [rad], flash-temperature stiffness on and a crack of `crack_mm` at ν = 70° (none at 0).
 fn run_params(
     base: &GearTrainParams,
     motor_hz: f64,
     load_factor: f64,
+    te_phase_offset: f64,
     crack_mm: f64,
-) -> Result<ValidParams, ParamError> {
+) -> Result<ValidParams, CrackStudyError> {
     let mut p = base.clone();
     p.operating.motor_frequency = motor_hz;
     p.operating.input_torque *= load_factor;
     p.operating.output_torque *= load_factor;
+    if te_phase_offset != 0.0 {
+        for phase in &mut p.options.te_phase {
+            *phase = match *phase {
+                TePhase::PairEntry => TePhase::Radians(te_phase_offset),
+                TePhase::Radians(psi) => TePhase::Radians(psi + te_phase_offset),
+                other => {
+                    return Err(setting(
+                        "te_phase_scatter",
+                        te_phase_offset,
+                        &format!(
+                            "0 with options.te_phase = {other:?} (offsets need pair_entry or radians)"
+                        ),
+                    ));
+                }
+            };
+        }
+    }
     p.crack = (crack_mm > 0.0).then(|| Crack::from_mm_deg(crack_mm, CASE_C_CRACK_ANGLE_DEG));
     p.options.thermal_mode = base.options.thermal_mode.with_flash(true);
-    ValidParams::new(p)
+    Ok(ValidParams::new(p)?)
 }
 
 /// The deepest crack the stiffness model allows at ν = 70°: its tip on the tooth centre line, q_max = h_b / sin ν
 /// (MODEL.md §4.3), shortened by one part in 1e9 so that rounding cannot put the tip past the line [mm].
 pub fn deepest_crack_mm(base: &GearTrainParams) -> Result<f64, ParamError> {
-    let valid = run_params(base, base.operating.motor_frequency, 1.0, 0.0)?;
+    let valid =
+        run_params(base, base.operating.motor_frequency, 1.0, 0.0, 0.0).map_err(|e| match e {
+            CrackStudyError::Params(e) => e,
+            other => unreachable!("without a phase offset only the parameters can fail: {other}"),
+        })?;
     let h_b = valid.geometry().stage_i.driver.base_half_thickness;
     Ok(1e3 * h_b / math::sin(CASE_C_CRACK_ANGLE_DEG.to_radians()) * (1.0 - 1e-9))
 }
@@ -287,7 +328,13 @@ fn record(
     spec: &RunSpec,
     settings: &StudySettings,
 ) -> Result<Recording, CrackStudyError> {
-    let params = run_params(base, condition.motor_hz, spec.load_factor, spec.crack_mm)?;
+    let params = run_params(
+        base,
+        condition.motor_hz,
+        spec.load_factor,
+        spec.te_phase_offset,
+        spec.crack_mm,
+    )?;
     let teeth = params.gears.i1.teeth as usize;
     let point = GearPoint::new(&params)?;
     let omega = 2.0 * PI * condition.motor_hz * teeth as f64 / point.omega_e();
@@ -421,26 +468,30 @@ fn study_sensor(
 /// The runs of `settings`: per condition the healthy runs (torques varied) and the sweep 0, q_max/n, …, q_max.
 fn run_specs(settings: &StudySettings, conditions: &[Condition], q_max: f64) -> Vec<RunSpec> {
     let mut variation = GaussianNoise::new(settings.seed);
+    // a stream of its own, so that the load variations of a seed do not depend on the phase scatter
+    let mut phase_variation = GaussianNoise::new(settings.seed ^ TE_PHASE_STREAM);
     let mut specs = Vec::new();
     for (c, condition) in conditions.iter().enumerate() {
         for _ in 0..settings.healthy_runs {
             let load_factor =
                 condition.load * (1.0 + settings.load_scatter * variation.next_gaussian());
-            specs.push((c, None, load_factor, 0.0));
+            let te_phase_offset = settings.te_phase_scatter * phase_variation.next_gaussian();
+            specs.push((c, None, load_factor, te_phase_offset, 0.0));
         }
         for i in 0..=settings.crack_steps {
             let q = q_max * i as f64 / settings.crack_steps as f64;
-            specs.push((c, Some(i), condition.load, q));
+            specs.push((c, Some(i), condition.load, 0.0, q));
         }
     }
     specs
         .into_iter()
         .enumerate()
         .map(
-            |(n, (condition, sweep_point, load_factor, crack_mm))| RunSpec {
+            |(n, (condition, sweep_point, load_factor, te_phase_offset, crack_mm))| RunSpec {
                 condition,
                 sweep_point,
                 load_factor,
+                te_phase_offset,
                 crack_mm,
                 noise_seed: settings.seed.wrapping_mul(1_000_003).wrapping_add(n as u64),
             },
@@ -512,7 +563,61 @@ mod tests {
             "q_max {q}"
         );
         // and the stiffness model accepts it
-        assert!(run_params(&GearTrainParams::default(), 40.0, 1.0, q).is_ok());
+        assert!(run_params(&GearTrainParams::default(), 40.0, 1.0, 0.0, q).is_ok());
+    }
+
+    #[test]
+    fn the_phase_scatter_varies_the_healthy_runs_only_and_leaves_the_load_draws() {
+        let condition = [Condition {
+            motor_hz: 40.0,
+            load: 1.0,
+        }];
+        let without = run_specs(
+            &StudySettings {
+                te_phase_scatter: 0.0,
+                ..StudySettings::default()
+            },
+            &condition,
+            1.5,
+        );
+        let with = run_specs(&StudySettings::default(), &condition, 1.5);
+        assert_eq!(StudySettings::default().te_phase_scatter, 0.1);
+        assert!(without.iter().all(|r| r.te_phase_offset == 0.0));
+        let offsets: Vec<f64> = with
+            .iter()
+            .filter(|r| r.sweep_point.is_none())
+            .map(|r| r.te_phase_offset)
+            .collect();
+        assert_eq!(offsets.len(), MIN_HEALTHY_RUNS);
+        let rms = (offsets.iter().map(|x| x * x).sum::<f64>() / offsets.len() as f64).sqrt();
+        assert!(rms > 0.05 && rms < 0.2, "rms of 20 draws of σ = 0.1: {rms}");
+        assert!(
+            with.iter()
+                .filter(|r| r.sweep_point.is_some())
+                .all(|r| r.te_phase_offset == 0.0)
+        );
+        for (a, b) in without.iter().zip(&with) {
+            assert_eq!(a.load_factor, b.load_factor);
+        }
+    }
+
+    #[test]
+    fn a_phase_offset_moves_pair_entry_and_radians_and_refuses_the_derived_readings() {
+        let mut base = GearTrainParams::default();
+        base.options.te_phase[1] = TePhase::Radians(0.5);
+        let p = run_params(&base, 40.0, 1.0, 0.1, 0.0).unwrap();
+        assert_eq!(p.options.te_phase[0], TePhase::Radians(0.1));
+        assert_eq!(p.options.te_phase[1], TePhase::Radians(0.5 + 0.1));
+        base.options.te_phase[2] = TePhase::Shared;
+        let e = run_params(&base, 40.0, 1.0, 0.1, 0.0)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("te_phase_scatter") && e.contains("Shared"),
+            "{e}"
+        );
+        // no offset, no change: the sweep runs of any reading
+        assert!(run_params(&base, 40.0, 1.0, 0.0, 0.0).is_ok());
     }
 
     #[test]
@@ -533,6 +638,14 @@ mod tests {
             ..StudySettings::default()
         });
         assert!(e.contains("loads"), "{e}");
+        let e = bad(StudySettings {
+            te_phase_scatter: 1.5,
+            ..StudySettings::default()
+        });
+        assert!(
+            e.contains("te_phase_scatter: 1.5") && e.contains("0 ..= 1 rad"),
+            "{e}"
+        );
         assert!(StudySettings::default().check().is_ok());
     }
 }
