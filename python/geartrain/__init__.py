@@ -28,6 +28,7 @@ __all__ = [
     "case_params",
     "compare_with_paper",
     "condition_indicators",
+    "deepest_crack_mm",
     "default_params",
     "diagnose",
     "load_params",
@@ -249,6 +250,12 @@ def diagnose(
         samples_per_mesh=samples_per_mesh,
         seed=seed,
     )
+
+
+def deepest_crack_mm(params: Params | None = None) -> float:
+    """The deepest crack the stiffness model allows on one I1 tooth at ν = 70° (its tip on the tooth centre line,
+    MODEL.md §4.3), the end of ``diagnose``'s sweep [mm]."""
+    return _native.deepest_crack(params)
 
 
 def synchronous_average(signal: Any, angle: Any, samples_per_revolution: int) -> dict[str, Any]:

@@ -2,7 +2,7 @@
 //! `condition_indicators` / `synchronous_average` of the diagnostics chain for signals from elsewhere.
 
 use crate::convert::{params_of, value_error};
-use geartrain::analysis::crack_detection::{StudySettings, crack_study};
+use geartrain::analysis::crack_detection::{StudySettings, crack_study, deepest_crack_mm};
 use geartrain::analysis::diagnostics::{
     HealthyBaseline, INDICATOR_NAMES, IndicatorSettings, condition_indicators as indicators,
     resample_by_angle, synchronous_average as average,
@@ -104,6 +104,13 @@ pub fn diagnose<'py>(
     }
     out.set_item("conditions", conditions)?;
     Ok(out)
+}
+
+#[pyfunction]
+#[pyo3(signature = (params=None))]
+pub fn deepest_crack<'py>(params: Option<&Bound<'py, PyAny>>) -> PyResult<f64> {
+    let base = params_of(params)?.into_params();
+    deepest_crack_mm(&base).map_err(value_error)
 }
 
 #[pyfunction]

@@ -26,6 +26,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sweep::parameter_range, m)?)?;
     m.add_function(wrap_pyfunction!(modal::modal, m)?)?;
     m.add_function(wrap_pyfunction!(diagnose::diagnose, m)?)?;
+    m.add_function(wrap_pyfunction!(diagnose::deepest_crack, m)?)?;
     m.add_function(wrap_pyfunction!(diagnose::synchronous_average, m)?)?;
     m.add_function(wrap_pyfunction!(diagnose::condition_indicators, m)?)?;
     m.add_function(wrap_pyfunction!(intervals::compare_with_paper, m)?)?;
