@@ -9,11 +9,13 @@ use serde_json::{Value, json};
 
 /// The default parameters with the crack set (so that `crack.*` rows are checked), as JSON.
 fn base() -> Value {
-    let mut p = GearTrainParams::default();
-    p.crack = Some(geartrain::params::Crack {
-        length: 0.5e-3,
-        angle: 70f64.to_radians(),
-    });
+    let p = GearTrainParams {
+        crack: Some(geartrain::params::Crack {
+            length: 0.5e-3,
+            angle: 70f64.to_radians(),
+        }),
+        ..GearTrainParams::default()
+    };
     serde_json::to_value(p).unwrap()
 }
 
