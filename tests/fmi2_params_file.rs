@@ -57,7 +57,7 @@ fn a_value_in_a_wrong_unit_is_named_with_its_range() {
         "[operating]\nhalf_backlash = [5.0, 5.0, 2.0, 2.0]\n",
     );
     assert!(
-        e.contains("operating.half_backlash[0]") && e.contains("= 5 ") && e.contains("(0, 0.001)"),
+        e.contains("operating.half_backlash[0]") && e.contains("= 5 ") && e.contains("(0, 1e-3)"),
         "{e}"
     );
 }

@@ -138,7 +138,7 @@ fn a_rejected_tunable_value_fails_the_step_naming_it_and_keeps_the_state() {
         error.contains("tunable parameters rejected")
             && error.contains("half_backlash[0]")
             && error.contains("= 0")
-            && error.contains("(0, 0.001)"),
+            && error.contains("(0, 1e-3)"),
         "{error}"
     );
     assert_eq!(fmu.get_real(&[vr("tau")]).unwrap(), time_before);

@@ -3,8 +3,8 @@
 //! coupling mode.
 
 use geartrain::cosim::{
-    CoSimulation, Configuration, Excitation, GLOBAL_OUTPUTS, Inputs, Overrides, Snapshot,
-    SolverSettings, Tunables, real_output_slot,
+    CoSimulation, Configuration, Excitation, GLOBAL_OUTPUTS, Inputs, Overrides, ParameterValues,
+    Snapshot, SolverSettings, real_output_slot,
 };
 use geartrain::dynamics::model::dead_zone;
 use geartrain::params::{Coupling, FrictionKind, GearTrainParams, Ports};
@@ -93,9 +93,9 @@ fn a_damping_change_scales_the_damping_force_at_once() {
     };
     let before = damping_force(&mut c);
     let x_before = output(&mut c, "x_I");
-    let t = Tunables {
+    let t = ParameterValues {
         damping_ratio: 0.14,
-        ..c.tunables()
+        ..c.parameter_values()
     };
     let change = c.set_tunables(&t).unwrap();
     assert!(change.changed && !change.rows_rebuilt);
@@ -117,9 +117,9 @@ fn a_backlash_change_keeps_the_physical_displacement() {
     let mut c = running(Overrides::default(), 20);
     let (x, u) = (output(&mut c, "x_I"), output(&mut c, "dte_I"));
     let xdot = output(&mut c, "xdot_I");
-    let t = Tunables {
+    let t = ParameterValues {
         half_backlash: [4e-6, 5e-6, 2e-6, 2e-6],
-        ..c.tunables()
+        ..c.parameter_values()
     };
     assert!(!c.set_tunables(&t).unwrap().rows_rebuilt);
     assert_eq!(c.parameters().operating.half_backlash[0], 4e-6);
@@ -134,7 +134,7 @@ fn a_backlash_change_keeps_the_physical_displacement() {
 fn setting_the_values_in_use_changes_nothing() {
     let mut c = running(Overrides::default(), 10);
     let mut reference = c.clone();
-    let same = c.tunables();
+    let same = c.parameter_values();
     assert_eq!(c.set_tunables(&same).unwrap().changed, false);
     c.advance_to(11.0 * H).unwrap();
     reference.advance_to(11.0 * H).unwrap();
@@ -145,9 +145,9 @@ fn setting_the_values_in_use_changes_nothing() {
 fn a_transmission_error_change_takes_effect_at_the_next_step() {
     let mut c = running(Overrides::default(), 10);
     let mut reference = c.clone();
-    let t = Tunables {
+    let t = ParameterValues {
         te_amplitude: [0.0; 4],
-        ..c.tunables()
+        ..c.parameter_values()
     };
     c.set_tunables(&t).unwrap();
     assert_eq!(c.outputs(), reference.outputs(), "no jump in the state");
@@ -165,9 +165,9 @@ fn a_constant_friction_change_rebuilds_the_rows() {
     };
     let mut c = running(overrides, 10);
     assert_eq!(output(&mut c, "mu_I"), 0.06);
-    let t = Tunables {
+    let t = ParameterValues {
         mu_constant: 0.1,
-        ..c.tunables()
+        ..c.parameter_values()
     };
     let change = c.set_tunables(&t).unwrap();
     assert!(change.changed && change.rows_rebuilt);
@@ -178,9 +178,9 @@ fn a_constant_friction_change_rebuilds_the_rows() {
 #[test]
 fn mu_constant_does_nothing_with_the_benedict_kelley_law() {
     let mut c = running(Overrides::default(), 5);
-    let t = Tunables {
+    let t = ParameterValues {
         mu_constant: 0.1,
-        ..c.tunables()
+        ..c.parameter_values()
     };
     assert_eq!(c.set_tunables(&t).unwrap().changed, false);
 }
@@ -189,29 +189,29 @@ fn mu_constant_does_nothing_with_the_benedict_kelley_law() {
 fn a_rejected_change_keeps_everything() {
     let mut c = running(Overrides::default(), 5);
     let before = c.clone().outputs().clone();
-    let t = Tunables {
+    let t = ParameterValues {
         half_backlash: [0.0, 5e-6, 2e-6, 2e-6],
-        ..c.tunables()
+        ..c.parameter_values()
     };
     let error = c.set_tunables(&t).unwrap_err().to_string();
     assert!(error.contains("half_backlash"), "{error}");
     assert_eq!(c.outputs(), &before);
-    assert_eq!(c.tunables().half_backlash[0], 5e-6);
+    assert_eq!(c.parameter_values().half_backlash[0], 5e-6);
 }
 
 #[test]
 fn a_changed_state_survives_the_byte_round_trip() {
     let mut c = running(Overrides::default(), 10);
-    let t = Tunables {
+    let t = ParameterValues {
         damping_ratio: 0.05,
         half_backlash: [6e-6, 5e-6, 2e-6, 3e-6],
         te_amplitude: [1e-6, 2e-6, 2e-6, 0.5e-6],
-        ..c.tunables()
+        ..c.parameter_values()
     };
     c.set_tunables(&t).unwrap();
     c.advance_to(11.0 * H).unwrap();
     let restored = continue_after_round_trip(&mut c);
-    assert_eq!(restored.tunables(), t);
+    assert_eq!(restored.parameter_values(), t);
 }
 
 /// `c` and its copy through the byte form, both advanced from step 11 to 20: they continue bit for bit.
@@ -266,10 +266,10 @@ fn coupled_modes_take_damping_and_backlash_changes_with_a_continuous_state() {
             .map(|n| output(&mut c, n))
             .collect();
         let u = output(&mut c, "dte_I");
-        let t = Tunables {
+        let t = ParameterValues {
             damping_ratio: 0.14,
             half_backlash: [4e-6, 5e-6, 2e-6, 2e-6],
-            ..c.tunables()
+            ..c.parameter_values()
         };
         let change = c.set_tunables(&t).unwrap();
         assert!(change.changed && !change.rows_rebuilt, "{coupling:?}");
@@ -301,12 +301,12 @@ fn coupled_modes_take_transmission_error_and_friction_changes() {
     for coupling in [Coupling::SpeedTorque, Coupling::TorqueTorque] {
         let mut c = running_coupled(coupling, 10);
         let mut reference = c.clone();
-        let t = Tunables {
+        let t = ParameterValues {
             te_amplitude: [0.0; 4],
-            ..c.tunables()
+            ..c.parameter_values()
         };
         c.set_tunables(&t).unwrap();
-        assert_eq!(c.tunables(), t);
+        assert_eq!(c.parameter_values(), t);
         // The state (x, ẋ) is kept; the flange angles are not compared: the carrier's angle contains e(t).
         for name in ["x_I", "xdot_I", "input_shaft.w", "output_shaft.w"] {
             assert_eq!(
@@ -331,9 +331,9 @@ fn coupled_modes_take_transmission_error_and_friction_changes() {
     let mut c =
         CoSimulation::new(&coupled(overrides, Coupling::SpeedTorque), &inputs, 0.0).unwrap();
     c.advance_to(H).unwrap();
-    let t = Tunables {
+    let t = ParameterValues {
         mu_constant: 0.1,
-        ..c.tunables()
+        ..c.parameter_values()
     };
     assert!(c.set_tunables(&t).unwrap().rows_rebuilt);
     assert_eq!(output(&mut c, "mu_I"), 0.1);
@@ -343,14 +343,14 @@ fn coupled_modes_take_transmission_error_and_friction_changes() {
 #[test]
 fn a_coupled_change_survives_the_byte_round_trip() {
     let mut c = running_coupled(Coupling::TorqueTorque, 10);
-    let t = Tunables {
+    let t = ParameterValues {
         damping_ratio: 0.05,
         half_backlash: [6e-6, 5e-6, 2e-6, 3e-6],
-        ..c.tunables()
+        ..c.parameter_values()
     };
     c.set_tunables(&t).unwrap();
     c.advance_to(11.0 * H).unwrap();
     let restored = continue_after_round_trip(&mut c);
-    assert_eq!(restored.tunables(), t);
+    assert_eq!(restored.parameter_values(), t);
     assert_eq!(restored.ports().coupling, Coupling::TorqueTorque);
 }

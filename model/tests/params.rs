@@ -160,7 +160,7 @@ fn non_finite_toml_literals_name_the_parameter_value_and_range() {
         (
             "[operating]\ninput_torque = nan\n",
             "operating.input_torque",
-            &["= NaN", "(0, 100000)"],
+            &["= NaN", "(0, 1e5)"],
         ),
         (
             "[gears.i2]\nface_width = inf\n",
@@ -170,7 +170,7 @@ fn non_finite_toml_literals_name_the_parameter_value_and_range() {
         (
             "[operating]\nhalf_backlash = [5e-6, -inf, 2e-6, 2e-6]\n",
             "operating.half_backlash[1] (II)",
-            &["= -inf", "(0, 0.001)"],
+            &["= -inf", "(0, 1e-3)"],
         ),
         (
             "[lubricant]\nmu_max = -nan\n",
@@ -273,7 +273,7 @@ fn invalid_parameter_sets_give_their_own_error() {
         BadCase {
             what: "crack angle 0",
             edit: |p| p.crack = Some(Crack::from_mm_deg(1.0, 0.0)),
-            must_contain: &["crack.angle", "(0, 1.57"],
+            must_contain: &["crack.angle", "(0, π/2)"],
         },
         BadCase {
             what: "crack angle 90°",

@@ -9,7 +9,7 @@ use fmi::model::{Context, Model, StepFailure};
 use fmi::pending::Pending;
 use fmi::variables::Value;
 use geartrain::cosim::{
-    CoSimError, CoSimulation, InputChange, ParameterChange, Snapshot, Tunables,
+    CoSimError, CoSimulation, InputChange, ParameterChange, ParameterValues, Snapshot,
 };
 
 /// One running GearTrain model: the co-simulation and where each output variable reads its value.
@@ -38,7 +38,7 @@ impl Model for GearTrainSlave {
         }
         let mut cosim = CoSimulation::new(&configuration, &store.inputs(), experiment.start_time)
             .map_err(|e| format!("cannot set up the model: {e}"))?;
-        store.write_back(&cosim.effective_parameters());
+        store.write_back(&cosim.parameter_values(), cosim.ports());
         context.event(&format!(
             "mesh tables built; static solution at t = {} s, omega_e = {} rad/s",
             experiment.start_time,
@@ -62,8 +62,8 @@ impl Model for GearTrainSlave {
             cosim
                 .set_solver(solver)
                 .map_err(|e| format!("solver parameters rejected: {e}"))?;
-            let tunables = store.tunables();
-            let in_use = cosim.tunables();
+            let tunables = store.parameter_values()?;
+            let in_use = cosim.parameter_values();
             let change = cosim.set_tunables(&tunables).map_err(|e| {
                 format!("tunable parameters rejected at t = {} s: {e}", context.time)
             })?;
@@ -140,8 +140,8 @@ impl Model for GearTrainSlave {
 /// What a change of the tunable parameters did, for the log.
 fn tunables_message(
     time: f64,
-    tunables: &Tunables,
-    in_use: &Tunables,
+    tunables: &ParameterValues,
+    in_use: &ParameterValues,
     change: ParameterChange,
 ) -> String {
     if !change.changed {

@@ -4,7 +4,7 @@
 
 use super::description::*;
 use geartrain::cosim::{
-    self, Configuration, EffectiveParameters, Inputs, Outputs, Overrides, SolverSettings, Tunables,
+    self, Configuration, Inputs, Outputs, Overrides, ParameterValues, SolverSettings,
 };
 use geartrain::params::{Coupling, Ports};
 use geartrain::solver::Method;
@@ -70,8 +70,8 @@ const TE_AMPLITUDE: [u32; 4] = [
 pub trait GearTrainValues {
     /// The co-simulation inputs.
     fn inputs(&self) -> Inputs;
-    /// The tunable physics parameters as stored.
-    fn tunables(&self) -> Tunables;
+    /// The physics parameters as stored.
+    fn parameter_values(&self) -> Result<ParameterValues, String>;
     /// The integrator settings.
     fn solver(&self, experiment_tolerance: Option<f64>) -> Result<SolverSettings, String>;
     /// The configuration of a new co-simulation.
@@ -82,8 +82,8 @@ pub trait GearTrainValues {
     ) -> Result<Configuration, String>;
     /// The coupling mode and the port shafts.
     fn ports(&self) -> Result<Ports, String>;
-    /// Store the parameter values in use.
-    fn write_back(&mut self, effective: &EffectiveParameters);
+    /// Store the parameter values in use and the port shafts.
+    fn write_back(&mut self, values: &ParameterValues, ports: &Ports);
 }
 
 impl GearTrainValues for VariableStore {
@@ -99,14 +99,25 @@ impl GearTrainValues for VariableStore {
         }
     }
 
-    /// The tunable physics parameters as stored.
-    fn tunables(&self) -> Tunables {
-        Tunables {
+    /// The physics parameters as stored.
+    fn parameter_values(&self) -> Result<ParameterValues, String> {
+        Ok(ParameterValues {
+            flash: self.boolean(VR_FLASH),
+            thermal_mode: enumeration_item(
+                self.integer(VR_THERMAL_MODE),
+                thermal_mode_from_code,
+                ("thermal_mode", "ThermalMode", THERMAL_MODE_CODES),
+            )?,
+            friction: enumeration_item(
+                self.integer(VR_FRICTION_MODEL),
+                friction_model_from_code,
+                ("friction_model", "FrictionModel", FRICTION_MODEL_CODES),
+            )?,
+            mu_constant: self.real(VR_FRICTION_MU_CONSTANT),
             damping_ratio: self.real(VR_DAMPING_RATIO),
             half_backlash: BACKLASH.map(|vr| self.real(vr)),
             te_amplitude: TE_AMPLITUDE.map(|vr| self.real(vr)),
-            mu_constant: self.real(VR_FRICTION_MU_CONSTANT),
-        }
+        })
     }
 
     /// The integrator settings: `solver.rtol` = 0 means "the tolerance of `fmi2SetupExperiment`", and without
@@ -162,26 +173,17 @@ impl GearTrainValues for VariableStore {
                 EXCITATION_INPUT_CODES,
             ),
         )?;
-        let thermal = enumeration_item(
-            self.integer(VR_THERMAL_MODE),
-            thermal_mode_from_code,
-            ("thermal_mode", "ThermalMode", THERMAL_MODE_CODES),
-        )?;
-        let friction = enumeration_item(
-            self.integer(VR_FRICTION_MODEL),
-            friction_model_from_code,
-            ("friction_model", "FrictionModel", FRICTION_MODEL_CODES),
-        )?;
+        let values = self.parameter_values()?;
         let overrides = Overrides {
             flash: self
                 .explicit(VR_FLASH, Kind::Boolean)
-                .then(|| self.boolean(VR_FLASH)),
+                .then_some(values.flash),
             thermal_mode: self
                 .explicit(VR_THERMAL_MODE, Kind::Integer)
-                .then_some(thermal),
+                .then_some(values.thermal_mode),
             friction: self
                 .explicit(VR_FRICTION_MODEL, Kind::Integer)
-                .then_some(friction),
+                .then_some(values.friction),
             mu_constant: self.real_override(VR_FRICTION_MU_CONSTANT),
             damping_ratio: self.real_override(VR_DAMPING_RATIO),
             half_backlash: BACKLASH.map(|vr| self.real_override(vr)),
@@ -230,7 +232,7 @@ impl GearTrainValues for VariableStore {
 
     /// After the co-simulation is built, store the parameter values in use, so that the getters report what the
     /// model runs with (e.g. the values of `params_file`). The explicit-set marks are kept.
-    fn write_back(&mut self, effective: &EffectiveParameters) {
+    fn write_back(&mut self, effective: &ParameterValues, ports: &Ports) {
         let mut put = |vr: u32, kind: Kind, value: Value| {
             self.replace(self.position(vr, kind), value);
         };
@@ -252,7 +254,7 @@ impl GearTrainValues for VariableStore {
             Kind::Real,
             Value::Real(effective.damping_ratio),
         );
-        let p = &effective.ports;
+        let p = ports;
         for (vr, x) in [
             (VR_INPUT_SHAFT_STIFFNESS, p.input_shaft.stiffness),
             (VR_INPUT_SHAFT_DAMPING, p.input_shaft.damping),

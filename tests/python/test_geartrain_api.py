@@ -63,7 +63,7 @@ def test_cases():
         ({"operating": {"damping_ratio": float("nan")}}, ["operating.damping_ratio", "NaN", "not a finite number"]),
         ({"operating": {"dampin_ratio": 0.1}}, ["unknown field `dampin_ratio`"]),
         ({"crack": {"length": 5e-3, "angle": 1.2}}, ["crack.length", "q_max"]),
-        ({"operating": {"te_amplitude": [2e-6, 2e-6, 2e-6, 5e-3]}}, ["te_amplitude[3]", "[0, 0.001)"]),
+        ({"operating": {"te_amplitude": [2e-6, 2e-6, 2e-6, 5e-3]}}, ["te_amplitude[3]", "[0, 1e-3)"]),
         ({"options": {"thermal_mode": "m9"}}, ["thermal_mode", "m9"]),
         (
             {"options": {"te_phase": ["shared", {"radians": 7.0}, "shared", "shared"]}},

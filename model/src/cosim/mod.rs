@@ -26,8 +26,8 @@ pub use outputs::{
 };
 pub use snapshot::{SNAPSHOT_FORMAT, Snapshot};
 pub use values::{
-    CoSimError, Configuration, DEFAULT_MU_CONSTANT, EffectiveParameters, Excitation, InputChange,
-    Inputs, Overrides, ParameterChange, SolverSettings, Tunables,
+    CoSimError, Configuration, DEFAULT_MU_CONSTANT, Excitation, InputChange, Inputs, Overrides,
+    ParameterChange, ParameterValues, SolverSettings,
 };
 
 use crate::dynamics::ports::max_communication_step;
@@ -37,7 +37,7 @@ use crate::tables::{TrainTables, build_tables};
 use crate::valid::ValidParams;
 use engine::Engine;
 use outputs::compute_outputs;
-use parameters::{base_parameters, effective_parameters};
+use parameters::{base_parameters, parameter_values};
 use std::sync::Arc;
 use values::step_error;
 
@@ -252,22 +252,16 @@ impl CoSimulation {
     }
 
     /// The tunable physics parameters in use.
-    pub fn tunables(&self) -> Tunables {
-        let e = self.effective_parameters();
-        Tunables {
-            damping_ratio: e.damping_ratio,
-            half_backlash: e.half_backlash,
-            te_amplitude: e.te_amplitude,
-            mu_constant: e.mu_constant,
-        }
-    }
-
     /// Change the tunable physics parameters between steps; the physical state (x, ẋ, mesh phase) is carried
     /// over. The damping ratio, the backlash and the transmission-error amplitudes keep the table rows (only the
     /// derived groups change); μ of the constant friction law enters the rows (friction, flash temperature, flash
     /// stiffness), so its change rebuilds them. `mu_constant` has no effect unless the friction law is constant.
-    /// A rejected change (a value outside the parameter ranges) changes nothing.
-    pub fn set_tunables(&mut self, tunables: &Tunables) -> Result<ParameterChange, CoSimError> {
+    /// A rejected change (a value outside the parameter ranges) changes nothing. The fields fixed once the
+    /// co-simulation is built (flash, thermal mode, friction law) are not read.
+    pub fn set_tunables(
+        &mut self,
+        tunables: &ParameterValues,
+    ) -> Result<ParameterChange, CoSimError> {
         let mut params = self.params.params().clone();
         params.operating.damping_ratio = tunables.damping_ratio;
         params.operating.half_backlash = tunables.half_backlash;
@@ -419,9 +413,9 @@ impl CoSimulation {
             .get_or_insert_with(|| compute_outputs(engine, z_i1, staged))
     }
 
-    /// The parameter values in use.
-    pub fn effective_parameters(&self) -> EffectiveParameters {
-        effective_parameters(&self.params, self.ports)
+    /// The parameter values in use (the coupling mode and the port shafts: [`CoSimulation::ports`]).
+    pub fn parameter_values(&self) -> ParameterValues {
+        parameter_values(&self.params)
     }
 
     /// Save the evolving state.

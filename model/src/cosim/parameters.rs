@@ -2,8 +2,8 @@
 //! applied, and the values in use as a getter reports them.
 
 use super::CoSimError;
-use super::values::{Configuration, DEFAULT_MU_CONSTANT, EffectiveParameters};
-use crate::params::{CarrierFriction, Coupling, GearTrainParams, Ports, ThermalMode};
+use super::values::{Configuration, DEFAULT_MU_CONSTANT, ParameterValues};
+use crate::params::{CarrierFriction, Coupling, GearTrainParams, ThermalMode};
 
 /// The parameter set a configuration describes, before the crack input is applied.
 pub(super) fn base_parameters(
@@ -42,10 +42,11 @@ pub(super) fn base_parameters(
     Ok(p)
 }
 
-pub(super) fn effective_parameters(p: &GearTrainParams, ports: Ports) -> EffectiveParameters {
+/// The values of `p` as a getter reports them.
+pub(super) fn parameter_values(p: &GearTrainParams) -> ParameterValues {
     let mode = p.options.thermal_mode;
     let friction = p.options.friction;
-    EffectiveParameters {
+    ParameterValues {
         flash: mode != ThermalMode::Off,
         thermal_mode: mode.with_flash(true),
         friction: friction.kind(),
@@ -53,6 +54,5 @@ pub(super) fn effective_parameters(p: &GearTrainParams, ports: Ports) -> Effecti
         damping_ratio: p.operating.damping_ratio,
         half_backlash: p.operating.half_backlash,
         te_amplitude: p.operating.te_amplitude,
-        ports,
     }
 }

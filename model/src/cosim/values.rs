@@ -33,7 +33,8 @@ pub enum Excitation {
     ShaftSpeed,
 }
 
-/// Parameter values that override the base parameter set; `None` keeps the base (file or paper) value.
+/// The [`ParameterValues`] fields that override the base parameter set; `None` keeps the base (file or paper)
+/// value.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Overrides {
     /// Flash temperature on or off (off: [`ThermalMode::Off`]).
@@ -50,19 +51,6 @@ pub struct Overrides {
     pub half_backlash: [Option<f64>; 4],
     /// Transmission-error amplitude per mesh type I, II, s–p, r–p [m].
     pub te_amplitude: [Option<f64>; 4],
-}
-
-/// The physics parameters that may change between steps (the FMU's tunable parameters).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Tunables {
-    /// Damping ratio ξ [-].
-    pub damping_ratio: f64,
-    /// Half backlash per mesh type I, II, s–p, r–p [m].
-    pub half_backlash: [f64; 4],
-    /// Transmission-error amplitude per mesh type I, II, s–p, r–p [m].
-    pub te_amplitude: [f64; 4],
-    /// Friction coefficient of the constant friction law [-] (no effect with another law).
-    pub mu_constant: f64,
 }
 
 /// What a change of the tunable parameters did.
@@ -100,18 +88,25 @@ pub struct Configuration {
     pub ports: Ports,
 }
 
-/// The parameter values in use after the overrides were applied (what a getter should report).
-#[derive(Debug, Clone, PartialEq)]
-pub struct EffectiveParameters {
+/// The physics parameters of a co-simulation that its user sets, as values: what the overrides give after they are
+/// applied to the base set (what a getter reports), and what a change between steps asks for. Of these the damping
+/// ratio, the backlash, the transmission-error amplitudes and μ of the constant law are tunable
+/// ([`super::CoSimulation::set_tunables`]); flash, thermal mode and friction law are fixed once the co-simulation
+/// is built.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ParameterValues {
     pub flash: bool,
     /// The thermal mode with flash temperature on (the default M1 when flash is off).
     pub thermal_mode: ThermalMode,
     pub friction: FrictionKind,
+    /// Friction coefficient of the constant friction law [-] (no effect with another law).
     pub mu_constant: f64,
+    /// Damping ratio ξ [-].
     pub damping_ratio: f64,
+    /// Half backlash per mesh type I, II, s–p, r–p [m].
     pub half_backlash: [f64; 4],
+    /// Transmission-error amplitude per mesh type I, II, s–p, r–p [m].
     pub te_amplitude: [f64; 4],
-    pub ports: Ports,
 }
 
 /// Errors of the co-simulation facade.
