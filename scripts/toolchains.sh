@@ -4,6 +4,7 @@
 #   win64: Debian's rustc-web, cargo-web and rust-web-src (rustc 1.96 and its std sources, which
 #          `-Z build-std` compiles for x86_64-pc-windows-gnu) with gcc-mingw-w64-x86-64 as the linker,
 #          and wine 8.0 to run the win64 tests
+#   the tests' masters: libtbb12 (oneTBB), which the libecosc.so of PyPI's ecospy (Ecos) links
 # Debian's packages come from the distribution's archive; their upstream versions are checked below and a
 # different one fails here, by name. Needs root or sudo for apt-get.
 #   scripts/toolchains.sh            both platforms
@@ -19,6 +20,7 @@ esac
 ZIGLANG=0.17.0
 CARGO_ZIGBUILD=0.24.0
 APT_PACKAGES=(gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64 rustc-web cargo-web rust-web-src wine wine64 binutils)
+APT_PACKAGES+=(libtbb12) # Ecos (ecospy) in the tests
 
 sudo_if_needed() {
     if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi

@@ -12,7 +12,8 @@ window, healthy and cracked
 torque, gearbox output speed, stage-I mesh force, contact temperature), `spectra.png` (the motor current proxy in
 steady operation, healthy against cracked, f_d and its harmonics, f_I and f_I +- f_d marked), `order_map.png` (the
 run-up's waterfall with the linearised natural frequencies of `gearsim modal`), `lines.csv` (the line-presence
-figures) and `drivetrain.ssp` (the SSP 1.0 archive: SystemStructure.ssd + the three FMUs).
+figures), `drivetrain.ssp` and `drivetrain_cracked.ssp` (the SSP 1.0 archives, one per parameter set:
+SystemStructure.ssd bound to healthy.ssv or cracked.ssv, the set and the three FMUs).
 """
 
 import argparse
@@ -33,7 +34,6 @@ SSD = SYSTEM / "SystemStructure.ssd"
 FMU_DIR = REPO / "target" / "fmu"
 NS = 1_000_000_000  # libcosim time is in integer nanoseconds
 STEP = 1e-4  # [s], the default communication step (BaseStepSize of the OSP structure)
-CRACK = 1.0e-3  # [m]
 Z_I1 = 29  # teeth of the pinion I1 (Table 1): f_I = z_I1 f_d
 SSD_NS = {
     "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
@@ -61,16 +61,36 @@ def scenario(short):
     return (2.0, 4.5) if short else (2.0, 6.0)
 
 
+PARAMETER_SETS = ("healthy", "cracked")  # motor_gearbox_load/<name>.ssv, GearTrain's configurations
+BOUND_SET = "healthy"  # the set SystemStructure.ssd binds
+
+
+def read_ssv(path):
+    """{parameter: (type, value)} of a parameter set (the value a float; ssv:Integer and ssv:Real)."""
+    root = ET.parse(path).getroot()
+    return {p.get("name"): (p[0].tag.split("}")[1], float(p[0].get("value")))
+            for p in root.iterfind("ssv:Parameters/ssv:Parameter", SSD_NS)}
+
+
+def parameter_set(name):
+    """{parameter: (type, value)} of motor_gearbox_load/<name>.ssv."""
+    if name not in PARAMETER_SETS:
+        raise ValueError(f"parameter set \"{name}\" is not one of {PARAMETER_SETS}")
+    return read_ssv(SYSTEM / f"{name}.ssv")
+
+
+CRACK = parameter_set("cracked")["crack.length"][1]  # [m], the cracked set's crack length
+
+
 def read_ssd(path=SSD):
-    """Components {name: (fmu file name, {parameter: (type, value)})} and connections [(from, var, to, var)]."""
+    """Components {name: (fmu file name, {parameter: (type, value)})} and connections [(from, var, to, var)]. A
+    parameter binding's source (resources/<set>.ssv in the archive) is read from beside the SSD."""
     root = ET.parse(path).getroot()
     components = {}
     for c in root.iterfind(".//ssd:Component", SSD_NS):
         params = {}
-        for p in c.iterfind(".//ssv:Parameter", SSD_NS):
-            value = p[0]
-            kind = value.tag.split("}")[1]
-            params[p.get("name")] = (kind, float(value.get("value")))
+        for binding in c.iterfind("ssd:ParameterBindings/ssd:ParameterBinding", SSD_NS):
+            params.update(read_ssv(Path(path).parent / Path(binding.get("source")).name))
         components[c.get("name")] = (Path(c.get("source")).name, params)
     connections = [
         (c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
@@ -79,12 +99,29 @@ def read_ssd(path=SSD):
     return components, connections
 
 
-def write_ssp(out):
-    """The SSP 1.0 archive: SystemStructure.ssd at the root, the FMUs under resources/ (as the ssd names them)."""
+def ssd_for(name):
+    """The text of SystemStructure.ssd with GearTrain's parameter binding pointing at resources/<name>.ssv."""
+    parameter_set(name)
+    text = SSD.read_text(encoding="utf-8")
+    bound = f'source="resources/{BOUND_SET}.ssv"'
+    if text.count(bound) != 1:
+        raise ValueError(f"{SSD} must bind {BOUND_SET}.ssv exactly once ({bound})")
+    return text.replace(bound, f'source="resources/{name}.ssv"')
+
+
+def ssp_name(name):
+    """The archive of a parameter set: drivetrain.ssp (healthy), drivetrain_<name>.ssp otherwise."""
+    return "drivetrain.ssp" if name == BOUND_SET else f"drivetrain_{name}.ssp"
+
+
+def write_ssp(out, name=BOUND_SET):
+    """The SSP 1.0 archive of parameter set `name`: SystemStructure.ssd (bound to the set) at the root, the set and
+    the FMUs under resources/ (as the ssd names them)."""
     components, _ = read_ssd()
-    path = Path(out) / "drivetrain.ssp"
+    path = Path(out) / ssp_name(name)
     with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
-        z.write(SSD, "SystemStructure.ssd")
+        z.writestr("SystemStructure.ssd", ssd_for(name))
+        z.write(SYSTEM / f"{name}.ssv", f"resources/{name}.ssv")
         for fmu, _ in components.values():
             z.write(FMU_DIR / fmu, f"resources/{fmu}")
     return path
@@ -368,10 +405,12 @@ def main(argv=None):
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     run_up, stop = scenario(args.short)
-    print(f"wrote {write_ssp(out)}")
+    for name in PARAMETER_SETS:
+        print(f"wrote {write_ssp(out, name)}")
     cases = {}
     lines = []
-    for case, crack in [("healthy", 0.0), ("cracked", CRACK)]:
+    for case in PARAMETER_SETS:
+        crack = parameter_set(case)["crack.length"][1]
         runs = {}
         for master, run in [("libcosim", run_libcosim), ("fmpy", run_fmpy)]:
             wall = time.perf_counter()

@@ -1,8 +1,9 @@
 """The three-FMU drive train Motor -> GearTrain (speed_torque) -> Load of examples/drivetrain/ through the real masters:
 libcosim runs it from the OSP system structure, the FMPy master (Jacobi, over the SSD's connections) gives the same
 slow signals at the same communication step, the system is stable at the default step and at 10x it, the SSP archive
-holds the SSD and the three FMUs, and the motor current proxy's spectrum in steady operation carries the crack's
-shaft-order harmonics (the project's line-presence rule) where the healthy one does not."""
+holds the SSD, the parameter set it binds and the three FMUs (tests/python/test_ssp.py runs the archives in the
+masters that read SSP), and the motor current proxy's spectrum in steady operation carries the crack's shaft-order
+harmonics (the project's line-presence rule) where the healthy one does not."""
 
 import sys
 import zipfile
@@ -41,10 +42,11 @@ def test_ssd_and_osp_structure_bond_the_same_variables():
     }
 
 
-def test_ssp_archive_holds_the_ssd_and_the_fmus(tmp_path):
+def test_ssp_archive_holds_the_ssd_the_set_and_the_fmus(tmp_path):
     with zipfile.ZipFile(run.write_ssp(tmp_path)) as z:
         names = set(z.namelist())
-    assert names == {"SystemStructure.ssd", "resources/Motor.fmu", "resources/GearTrain.fmu", "resources/Load.fmu"}
+    assert names == {"SystemStructure.ssd", "resources/healthy.ssv", "resources/Motor.fmu", "resources/GearTrain.fmu",
+                     "resources/Load.fmu"}
 
 
 def test_libcosim_runs_the_system_to_the_set_point(healthy):

@@ -10,6 +10,7 @@
 //! binaries/linux64/<modelIdentifier>.so     (no "lib" prefix; glibc 2.17)
 //! binaries/win64/<modelIdentifier>.dll
 //! <modelIdentifier>_OspModelDescription.xml  (when the crate has one; also copied beside the .fmu for libcosim)
+//! terminalsAndIcons/terminalsAndIcons.xml   (when the crate has one: the flange terminals, terminals.rs)
 //! ...                                       (the FMU's own contents, fmus.rs: GearTrain's in fmu_contents.rs;
 //!                                            the others get documentation/index.html listing every variable)
 //! documentation/licenses/...                (the licence texts of every crate in the binaries: licenses.rs)
@@ -30,6 +31,7 @@ mod metadata;
 mod params_doc;
 mod platforms;
 mod section_references;
+mod terminals;
 
 use fmi_build as model_description;
 use fmus::{Contents, FMUS, Fmu};
@@ -209,6 +211,8 @@ impl Package<'_> {
                 .map_err(|e| format!("cannot write {}: {e}", beside.display()))?;
             entries.push((osp_name, osp));
         }
+        let variables = checked.variables.iter().map(|v| v.name.as_str());
+        entries.extend(terminals::entry(&md_dir, variables)?);
         match &fmu.contents {
             Contents::Own(contents) => entries.extend(contents(self.root, self.work_dir, checked)?),
             Contents::VariableList { about } => entries.extend([
