@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
-# Installs the toolchains of the FMU's two platforms on Debian 12 (bookworm); idempotent, and quick when all is there.
+# Installs the toolchains of the FMU's three platforms on Debian 12 (bookworm); idempotent, and quick when all is
+# there.
 #   linux64 against glibc 2.17: cargo-zigbuild with zig (PyPI ziglang), pinned, into .venv
 #   win64: Debian's rustc-web, cargo-web and rust-web-src (rustc 1.96 and its std sources, which
 #          `-Z build-std` compiles for x86_64-pc-windows-gnu) with gcc-mingw-w64-x86-64 as the linker,
 #          and wine 8.0 to run the win64 tests
+#   aarch64-linux against glibc 2.17 (the FMI 3.0 archives): the same Debian rustc with `-Z build-std`, linked
+#          by cargo-zigbuild, stripped by binutils-aarch64-linux-gnu; qemu-user-static and libc6-arm64-cross run
+#          the aarch64 tests (tests/python/test_aarch64.py), `file` names the ELF's machine
 # Debian's packages come from the distribution's archive; their upstream versions are checked below and a
 # different one fails here, by name. Needs root or sudo for apt-get.
 #   scripts/toolchains.sh            both platforms
@@ -18,7 +22,8 @@ esac
 
 ZIGLANG=0.17.0
 CARGO_ZIGBUILD=0.24.0
-APT_PACKAGES=(gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64 rustc-web cargo-web rust-web-src wine wine64 binutils)
+APT_PACKAGES=(gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64 rustc-web cargo-web rust-web-src wine wine64 binutils
+              binutils-aarch64-linux-gnu qemu-user-static libc6-arm64-cross file)
 
 sudo_if_needed() {
     if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi

@@ -9,10 +9,13 @@
 //! One file per job: `parse.rs` reads the XML into [`ModelDescription`], `check.rs` applies the rules and returns
 //! a [`CheckedDescription`] (`checked.rs`), `generate.rs` writes the table and the enumeration bindings, and
 //! `names.rs` holds the Rust names of the generated constants, which the check also keeps free of collisions.
+//! `fmi3.rs` derives the FMI 3.0 twin from the same checked description: its Rust table (appended to the generated
+//! file) and its XML (packaged by xtask).
 
 mod check;
 mod checked;
 mod generate;
+pub mod fmi3;
 mod names;
 mod parse;
 
@@ -49,6 +52,7 @@ pub fn build_with(xml: &str, bindings: &[EnumBinding]) {
     let checked = read_and_check(Path::new(xml)).unwrap_or_else(|e| fail(e));
     let mut code = generate(&checked);
     code.push_str(&generate_bindings(&checked, bindings).unwrap_or_else(|e| fail(e)));
+    code.push_str(&fmi3::generate_table(&checked).unwrap_or_else(|e| fail(e)));
     let out_dir =
         PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR for build scripts"));
     let path = out_dir.join("model_description.rs");

@@ -33,7 +33,7 @@ fn bad_argument<M: Model>(
     argument: &str,
     error: ArgumentError,
 ) -> Fmi2Result {
-    instance.error(&format!("{}: {argument} {error}", call.name()))
+    instance.error(&format!("{}: {argument} {error}", instance.name_of(call)))
 }
 
 /// `fmi2GetTypesPlatform`: the static string "default".
@@ -436,7 +436,8 @@ pub unsafe fn serialize_fmu_state<M: Model>(
             let bytes = serialize(&*(state as *const SavedState<M>));
             if size < bytes.len() {
                 return inst.error(&format!(
-                    "fmi2SerializeFMUstate: buffer of {size} bytes, {} needed",
+                    "{}: buffer of {size} bytes, {} needed",
+                    inst.name_of(Call::SerializeFMUstate),
                     bytes.len()
                 ));
             }
@@ -477,7 +478,10 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
                         put_state(state, saved);
                         Ok(Fmi2Res::OK)
                     }
-                    Err(e) => inst.error(&format!("fmi2DeSerializeFMUstate: {e}")),
+                    Err(e) => inst.error(&format!(
+                        "{}: {e}",
+                        inst.name_of(Call::DeSerializeFMUstate)
+                    )),
                 }
             },
         )

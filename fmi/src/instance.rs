@@ -6,7 +6,7 @@
 
 use crate::description::{Causality, Kind, Variability};
 use crate::experiment::Experiment;
-use crate::logger::Logger;
+use crate::logger::{Logger, Standard};
 use crate::model::{Context, Model, StepFailure};
 use crate::pending::Pending;
 use crate::status::{Fmi2Error, Fmi2Res, Fmi2Result};
@@ -64,10 +64,14 @@ pub enum Call {
     Reset,
     GetReal,
     GetInteger,
+    /// `fmi3GetInt64`: the enumerations of FMI 3.0 (FMI 2.0 reads them with `fmi2GetInteger`).
+    GetInt64,
     GetBoolean,
     GetString,
     SetReal,
     SetInteger,
+    /// `fmi3SetInt64`: the enumerations of FMI 3.0.
+    SetInt64,
     SetBoolean,
     SetString,
     GetFMUstate,
@@ -100,10 +104,12 @@ impl Call {
             Call::Reset => "fmi2Reset",
             Call::GetReal => "fmi2GetReal",
             Call::GetInteger => "fmi2GetInteger",
+            Call::GetInt64 => "fmi3GetInt64",
             Call::GetBoolean => "fmi2GetBoolean",
             Call::GetString => "fmi2GetString",
             Call::SetReal => "fmi2SetReal",
             Call::SetInteger => "fmi2SetInteger",
+            Call::SetInt64 => "fmi3SetInt64",
             Call::SetBoolean => "fmi2SetBoolean",
             Call::SetString => "fmi2SetString",
             Call::GetFMUstate => "fmi2GetFMUstate",
@@ -125,6 +131,37 @@ impl Call {
         }
     }
 
+    /// The C name of the FMI 3.0 function that does the same, for an instance created by `fmi3InstantiateCoSimulation`
+    /// (`fmi2SetupExperiment`'s values arrive with `fmi3EnterInitializationMode`); the FMI 2.0 name for a function
+    /// FMI 3.0 does not have.
+    pub fn fmi3_name(self) -> &'static str {
+        match self {
+            Call::SetDebugLogging => "fmi3SetDebugLogging",
+            Call::SetupExperiment | Call::EnterInitializationMode => "fmi3EnterInitializationMode",
+            Call::ExitInitializationMode => "fmi3ExitInitializationMode",
+            Call::Terminate => "fmi3Terminate",
+            Call::Reset => "fmi3Reset",
+            Call::GetReal => "fmi3GetFloat64",
+            Call::GetInteger => "fmi3GetInt32",
+            Call::GetBoolean => "fmi3GetBoolean",
+            Call::GetString => "fmi3GetString",
+            Call::SetReal => "fmi3SetFloat64",
+            Call::SetInteger => "fmi3SetInt32",
+            Call::SetBoolean => "fmi3SetBoolean",
+            Call::SetString => "fmi3SetString",
+            Call::GetFMUstate => "fmi3GetFMUState",
+            Call::SetFMUstate => "fmi3SetFMUState",
+            Call::FreeFMUstate => "fmi3FreeFMUState",
+            Call::SerializedFMUstateSize => "fmi3SerializedFMUStateSize",
+            Call::SerializeFMUstate => "fmi3SerializeFMUState",
+            Call::DeSerializeFMUstate => "fmi3DeserializeFMUState",
+            Call::GetDirectionalDerivative => "fmi3GetDirectionalDerivative",
+            Call::GetRealOutputDerivatives => "fmi3GetOutputDerivatives",
+            Call::DoStep => "fmi3DoStep",
+            other => other.name(),
+        }
+    }
+
     /// The states in which the function may be called.
     pub fn allowed(self) -> u16 {
         const GETTERS: u16 =
@@ -143,8 +180,12 @@ impl Call {
             | Call::SerializedFMUstateSize
             | Call::SerializeFMUstate
             | Call::DeSerializeFMUstate => ANY & !STEP_IN_PROGRESS,
-            Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::GetString => GETTERS,
-            Call::SetReal | Call::SetInteger | Call::SetBoolean | Call::SetString => SETTERS,
+            Call::GetReal | Call::GetInteger | Call::GetInt64 | Call::GetBoolean | Call::GetString => {
+                GETTERS
+            }
+            Call::SetReal | Call::SetInteger | Call::SetInt64 | Call::SetBoolean | Call::SetString => {
+                SETTERS
+            }
             Call::GetDirectionalDerivative => GETTERS & !ERROR,
             Call::SetRealInputDerivatives => SETTERS,
             Call::GetRealOutputDerivatives => {
@@ -242,6 +283,24 @@ impl<M: Model> ModelInstance<M> {
         self.state
     }
 
+    /// The FMU time [s]: the end of the last completed step (the value of FMI 3.0's independent variable).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The C name of `call` in the standard this instance was created through.
+    pub fn name_of(&self, call: Call) -> &'static str {
+        match self.logger.standard() {
+            Standard::Fmi2 => call.name(),
+            Standard::Fmi3 => call.fmi3_name(),
+        }
+    }
+
+    /// May `call` be made in the current state?
+    pub fn is_allowed(&self, call: Call) -> bool {
+        call.allowed() & self.state.bit() != 0
+    }
+
     /// Log an error message and return `Err(Error)`.
     pub fn error<T>(&self, message: &str) -> Result<T, Fmi2Error> {
         self.logger.log(fmi2Status::fmi2Error, message);
@@ -258,10 +317,10 @@ impl<M: Model> ModelInstance<M> {
 
     /// The state check every export does first.
     pub fn check_call(&self, call: Call) -> Fmi2Result {
-        if call.allowed() & self.state.bit() == 0 {
+        if !self.is_allowed(call) {
             return self.error(&format!(
                 "{}: Illegal call sequence (state = {:?})",
-                call.name(),
+                self.name_of(call),
                 self.state
             ));
         }
@@ -272,7 +331,7 @@ impl<M: Model> ModelInstance<M> {
     pub fn on_panic(&mut self, call: Call, message: &str) {
         self.logger.log(
             fmi2Status::fmi2Error,
-            &format!("{}: internal error (panic): {message}", call.name()),
+            &format!("{}: internal error (panic): {message}", self.name_of(call)),
         );
         self.state = ModelState::Error;
     }
@@ -290,23 +349,24 @@ impl<M: Model> ModelInstance<M> {
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Fmi2Result {
+        let call = self.name_of(Call::SetupExperiment);
         if !start_time.is_finite() {
             return self.error(&format!(
-                "fmi2SetupExperiment: startTime = {start_time} is not finite"
+                "{call}: startTime = {start_time} is not finite"
             ));
         }
         if let Some(tol) = tolerance
             && !(tol > 0.0 && tol < 1.0)
         {
             return self.error(&format!(
-                "fmi2SetupExperiment: tolerance = {tol} is outside the allowed range (0, 1)"
+                "{call}: tolerance = {tol} is outside the allowed range (0, 1)"
             ));
         }
         if let Some(stop) = stop_time
             && !(stop.is_finite() && stop >= start_time)
         {
             return self.error(&format!(
-                "fmi2SetupExperiment: stopTime = {stop:.16e} must be finite and not before startTime = {start_time:.16e}"
+                "{call}: stopTime = {stop:.16e} must be finite and not before startTime = {start_time:.16e}"
             ));
         }
         self.experiment = Experiment {
@@ -377,7 +437,7 @@ impl<M: Model> ModelInstance<M> {
             if self.index.find(accessor, vr).is_none() {
                 return self.error(&format!(
                     "{}: unknown value reference {vr} (no {accessor:?} variable has it)",
-                    call.name()
+                    self.name_of(call)
                 ));
             }
         }
@@ -406,7 +466,7 @@ impl<M: Model> ModelInstance<M> {
             if self.model.is_none() {
                 return self.error(&format!(
                     "{}: the outputs have no value: the model was not set up",
-                    call.name()
+                    self.name_of(call)
                 ));
             }
         }
@@ -475,12 +535,12 @@ impl<M: Model> ModelInstance<M> {
                         v.name, self.state
                     ),
                 };
-                return self.error(&format!("{}: {what}", call.name()));
+                return self.error(&format!("{}: {what}", self.name_of(call)));
             }
             if let Err(message) =
                 check_value(v, &value(k)).and_then(|()| M::check_value(v, &value(k)))
             {
-                return self.error(&format!("{}: {message}", call.name()));
+                return self.error(&format!("{}: {message}", self.name_of(call)));
             }
         }
         for (k, &vr) in vrs.iter().enumerate() {
@@ -500,32 +560,34 @@ impl<M: Model> ModelInstance<M> {
         if !(self.pending.inputs || self.pending.tunables) {
             return Ok(Fmi2Res::OK);
         }
+        let call = self.name_of(Call::DoStep);
         let context = context!(self);
         let Some(model) = self.model.as_mut() else {
-            return self.error("fmi2DoStep: the model was not set up");
+            return self.error(&format!("{call}: the model was not set up"));
         };
         match model.apply_changes(&context, &self.store, &mut self.pending) {
             Ok(()) => Ok(Fmi2Res::OK),
-            Err(message) => self.error(&format!("fmi2DoStep: {message}")),
+            Err(message) => self.error(&format!("{call}: {message}")),
         }
     }
 
     /// `fmi2DoStep`: integrate from the current communication point to exactly `t + h` with the inputs held.
     pub fn do_step(&mut self, t: f64, h: f64) -> Fmi2Result {
+        let call = self.name_of(Call::DoStep);
         self.log_call(|| {
             format!(
-                "fmi2DoStep(currentCommunicationPoint = {t:.16e}, communicationStepSize = {h:.16e})"
+                "{call}(currentCommunicationPoint = {t:.16e}, communicationStepSize = {h:.16e})"
             )
         });
         if !t.is_finite() || !is_close(t, self.time) {
             return self.error(&format!(
-                "fmi2DoStep: currentCommunicationPoint = {t:.16e} does not match the FMU time {:.16e}",
+                "{call}: currentCommunicationPoint = {t:.16e} does not match the FMU time {:.16e}",
                 self.time
             ));
         }
         if !(h > 0.0 && h.is_finite()) {
             return self.error(&format!(
-                "fmi2DoStep: communicationStepSize = {h:.16e} must be > 0 and finite"
+                "{call}: communicationStepSize = {h:.16e} must be > 0 and finite"
             ));
         }
         let target = t + h;
@@ -534,12 +596,12 @@ impl<M: Model> ModelInstance<M> {
             && !is_close(target, stop)
         {
             return self.error(&format!(
-                "fmi2DoStep: t + h = {target:.16e} passes stopTime = {stop:.16e}"
+                "{call}: t + h = {target:.16e} passes stopTime = {stop:.16e}"
             ));
         }
         self.apply_pending()?;
         let Some(model) = self.model.as_mut() else {
-            return self.error("fmi2DoStep: the model was not set up");
+            return self.error(&format!("{call}: the model was not set up"));
         };
         match model.advance_to(target) {
             Ok(()) => {
@@ -555,12 +617,12 @@ impl<M: Model> ModelInstance<M> {
                 self.logger.log(
                     fmi2Status::fmi2Discard,
                     &format!(
-                        "fmi2DoStep: step from {t:.16e} s to {target:.16e} s discarded: {reason}; last successful time {time:.16e} s"
+                        "{call}: step from {t:.16e} s to {target:.16e} s discarded: {reason}; last successful time {time:.16e} s"
                     ),
                 );
                 Err(Fmi2Error::Discard)
             }
-            Err(StepFailure::Error(message)) => self.error(&format!("fmi2DoStep: {message}")),
+            Err(StepFailure::Error(message)) => self.error(&format!("{call}: {message}")),
         }
     }
 

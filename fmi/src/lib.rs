@@ -3,6 +3,9 @@
 //! `build.rs` through `fmi-build`) and invokes [`export_fmi2!`] once; the cdylib then exports exactly the 34
 //! `fmi2*` functions of FMI 2.0 Co-Simulation. This crate has no `#[no_mangle]` symbol of its own.
 //!
+//! [`fmi3`] serves the same models through the FMI 3.0 Co-Simulation functions ([`export_fmi3!`]): the same
+//! instance, state machine and FMU state behind FMI 3.0 names, types and value references.
+//!
 //! Call flow of every export:
 //!
 //! ```text
@@ -28,6 +31,7 @@ pub mod boundary;
 pub mod description;
 pub mod experiment;
 pub mod exports;
+pub mod fmi3;
 pub mod instance;
 pub mod logger;
 pub mod model;

@@ -2,13 +2,32 @@
 //! one pre-formatted argument, so a `%` in a message (a file name, a percentage) is never read as a directive.
 //! Categories come from `<LogCategories>`; `fmi2SetDebugLogging` switches them. Errors and fatal errors are
 //! logged even when debug logging is off, because they explain a failed call.
+//!
+//! An FMI 3.0 instance logs through `fmi3LogMessageCallback` (no instance name, no format string) instead; the
+//! logger also says which standard its instance was created through, so that messages name that standard's
+//! functions.
 
+use crate::fmi3::sys::{fmi3InstanceEnvironment, fmi3LogMessageCallback, fmi3Status};
 use crate::sys::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
 use std::ffi::CString;
 
+/// The FMI standard whose functions created an instance.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Standard {
+    Fmi2,
+    Fmi3,
+}
+
+/// The importer's callback.
+#[derive(Clone, Copy)]
+enum Callback {
+    Fmi2(fmi2CallbackLogger),
+    Fmi3(fmi3LogMessageCallback),
+}
+
 /// Where the log messages of one instance go.
 pub struct Logger {
-    callback: fmi2CallbackLogger,
+    callback: Callback,
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
     logging_on: bool,
@@ -45,7 +64,7 @@ impl Logger {
         categories: &'static [&'static str],
     ) -> Self {
         Logger {
-            callback,
+            callback: Callback::Fmi2(callback),
             environment,
             instance_name: c_string(instance_name),
             logging_on,
@@ -54,7 +73,29 @@ impl Logger {
         }
     }
 
-    /// `fmi2SetDebugLogging`: with no categories, switch all of them; otherwise switch the named ones.
+    /// A logger over an FMI 3.0 importer's `logMessage` callback, otherwise as [`Logger::new`].
+    pub fn new_fmi3(
+        callback: fmi3LogMessageCallback,
+        environment: fmi3InstanceEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+        categories: &'static [&'static str],
+    ) -> Self {
+        Logger {
+            callback: Callback::Fmi3(callback),
+            ..Logger::new(None, environment, instance_name, logging_on, categories)
+        }
+    }
+
+    /// The standard of the importer's callback.
+    pub fn standard(&self) -> Standard {
+        match self.callback {
+            Callback::Fmi2(_) => Standard::Fmi2,
+            Callback::Fmi3(_) => Standard::Fmi3,
+        }
+    }
+
+    /// `fmi2SetDebugLogging` / `fmi3SetDebugLogging`: with no categories, switch all of them; otherwise switch the named ones.
     /// An unknown category name is an error that names it and lists the known ones (nothing is changed then).
     pub fn set_debug_logging(
         &mut self,
@@ -67,7 +108,11 @@ impl Logger {
                 Some(i) => indices.push(i),
                 None => {
                     return Err(format!(
-                        "fmi2SetDebugLogging: unknown log category \"{name}\" (known: {})",
+                        "{}: unknown log category \"{name}\" (known: {})",
+                        match self.standard() {
+                            Standard::Fmi2 => "fmi2SetDebugLogging",
+                            Standard::Fmi3 => "fmi3SetDebugLogging",
+                        },
                         self.categories.join(", ")
                     ));
                 }
@@ -86,7 +131,11 @@ impl Logger {
 
     /// Would a message in this category reach the importer? Errors always do.
     pub fn is_enabled(&self, status: fmi2Status, category: &str) -> bool {
-        if self.callback.is_none() {
+        let connected = match self.callback {
+            Callback::Fmi2(callback) => callback.is_some(),
+            Callback::Fmi3(callback) => callback.is_some(),
+        };
+        if !connected {
             return false;
         }
         if matches!(status, fmi2Status::fmi2Error | fmi2Status::fmi2Fatal) {
@@ -110,22 +159,30 @@ impl Logger {
         if !self.is_enabled(status, category) {
             return;
         }
-        let Some(callback) = self.callback else {
-            return;
-        };
         let category = c_string(category);
         let message = c_string(message);
-        // SAFETY: the importer gave us this callback and environment in fmi2Instantiate and guarantees they stay
-        // valid for the lifetime of the instance; all strings are NUL-terminated and outlive the call.
-        unsafe {
-            callback(
-                self.environment,
-                self.instance_name.as_ptr(),
-                status,
-                category.as_ptr(),
-                c"%s".as_ptr(),
-                message.as_ptr(),
-            );
+        // SAFETY: the importer gave us this callback and environment when it instantiated the FMU and guarantees
+        // they stay valid for the lifetime of the instance; all strings are NUL-terminated and outlive the call.
+        match self.callback {
+            Callback::Fmi2(Some(callback)) => unsafe {
+                callback(
+                    self.environment,
+                    self.instance_name.as_ptr(),
+                    status,
+                    category.as_ptr(),
+                    c"%s".as_ptr(),
+                    message.as_ptr(),
+                );
+            },
+            Callback::Fmi3(Some(callback)) => unsafe {
+                callback(
+                    self.environment,
+                    fmi3Status::from(status),
+                    category.as_ptr(),
+                    message.as_ptr(),
+                );
+            },
+            Callback::Fmi2(None) | Callback::Fmi3(None) => {}
         }
     }
 }

@@ -1,6 +1,6 @@
-"""Binary hygiene of the packaged binaries: binaries/linux64/GearTrain.so exports only fmi2* symbols, needs only the
-C runtime and no glibc symbol version above 2.17; binaries/win64/GearTrain.dll exports exactly the same fmi2*
-functions and imports only Windows system DLLs; both are stripped and the whole FMU stays within 3 MB."""
+"""Binary hygiene of the packaged binaries: binaries/linux64/GearTrain.so exports only fmi2* and fmi3* symbols,
+needs only the C runtime and no glibc symbol version above 2.17; binaries/win64/GearTrain.dll exports exactly the
+same functions and imports only Windows system DLLs; both are stripped and the whole FMU stays within 3 MB."""
 
 import re
 import shutil
@@ -40,10 +40,14 @@ def exported_symbols(shared_object):
 
 
 @pytest.mark.skipif(shutil.which("nm") is None, reason="binutils nm is not installed")
-def test_only_fmi2_symbols_are_exported(shared_object):
+def test_only_fmi_symbols_are_exported(shared_object):
+    """The 34 functions of FMI 2.0 Co-Simulation (25 common + 9) and the 75 of fmi3Functions.h: one library serves
+    GearTrain.fmu and GearTrain-fmi3.fmu."""
     symbols = exported_symbols(shared_object)
-    assert len(symbols) == 34, symbols  # the 25 common + 9 Co-Simulation functions of FMI 2.0
-    assert all(s.startswith("fmi2") for s in symbols), [s for s in symbols if not s.startswith("fmi2")]
+    fmi2 = [s for s in symbols if s.startswith("fmi2")]
+    fmi3 = [s for s in symbols if s.startswith("fmi3")]
+    assert len(fmi2) == 34 and len(fmi3) == 75, symbols
+    assert len(symbols) == len(fmi2) + len(fmi3), [s for s in symbols if not s.startswith(("fmi2", "fmi3"))]
 
 
 @pytest.mark.skipif(shutil.which("ldd") is None, reason="ldd is not available")
@@ -78,7 +82,7 @@ def dll_tables(dll):
     return exports, imports
 
 
-def test_dll_exports_exactly_the_fmi2_functions_of_the_so(dll, shared_object):
+def test_dll_exports_exactly_the_fmi_functions_of_the_so(dll, shared_object):
     exports, _ = dll_tables(dll)
     assert exports == exported_symbols(shared_object)
 

@@ -23,7 +23,7 @@ def test_validate_fmu_finds_no_problem(model):
 
 
 @pytest.mark.parametrize("model", COMPANIONS)
-def test_archive_carries_the_osp_description_and_only_fmi2_symbols(model, tmp_path):
+def test_archive_carries_the_osp_description_and_only_fmi_symbols(model, tmp_path):
     with zipfile.ZipFile(packaged_fmu(model)) as z:
         names = set(z.namelist())
         assert f"{model}_OspModelDescription.xml" in names
@@ -36,7 +36,10 @@ def test_archive_carries_the_osp_description_and_only_fmi2_symbols(model, tmp_pa
         pytest.skip("binutils nm is not installed")
     out = subprocess.run(["nm", "-D", "--defined-only", str(so)], check=True, capture_output=True, text=True)
     symbols = [line.split()[-1] for line in out.stdout.splitlines() if line.strip()]
-    assert len(symbols) == 34 and all(s.startswith("fmi2") for s in symbols), symbols
+    # The 34 FMI 2.0 functions and the 75 FMI 3.0 ones (the same library serves <model>-fmi3.fmu).
+    assert len([s for s in symbols if s.startswith("fmi2")]) == 34, symbols
+    assert len([s for s in symbols if s.startswith("fmi3")]) == 75, symbols
+    assert len(symbols) == 34 + 75, symbols
 
 
 def test_fmpy_runs_the_motor_up_to_its_set_point():

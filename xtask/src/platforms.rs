@@ -4,6 +4,12 @@
 //! |--------------|----------------------------------------|-------------------------------------------------------|
 //! | `linux64`    | `x86_64-unknown-linux-gnu`, glibc 2.17 | `cargo zigbuild` with zig (PyPI `ziglang`) in `.venv` |
 //! | `win64`      | `x86_64-pc-windows-gnu`                | Debian's rustc 1.96 with its std sources (`-Z build-std`, `RUSTC_BOOTSTRAP=1`), mingw-w64 gcc as linker |
+//! | `aarch64-linux` | `aarch64-unknown-linux-gnu`, glibc 2.17 | Debian's rustc 1.96 with `-Z build-std`, linked by `cargo zigbuild`; stripped by Debian's `aarch64-linux-gnu-strip` |
+//!
+//! The FMI 2.0 archives carry `linux64` and `win64` (FMPy looks for an FMI 2.0 binary in `linux64` even on an
+//! aarch64 machine); the FMI 3.0 archives carry all three, in the platform-tuple folders `x86_64-linux`,
+//! `x86_64-windows` and `aarch64-linux`. One library serves both standards (it exports the `fmi2*` and the `fmi3*`
+//! functions), so each platform is built once per FMU.
 //!
 //! `--native` builds linux64 with this machine's own toolchain instead ([`Linux64Build::Native`]): the plain
 //! `cargo build --release` of the workspace's default members (the CLI, the packager and the three cdylibs), so
@@ -22,6 +28,7 @@ use std::process::{Command, Stdio};
 pub enum Platform {
     Linux64,
     Win64,
+    Aarch64Linux,
 }
 
 /// How the linux64 library is built.
@@ -49,24 +56,42 @@ struct Built {
     manifests: BTreeSet<PathBuf>,
 }
 
-/// The glibc version the linux64 binary is linked against (its symbol versions stay at or below it).
+/// The glibc version the linux64 and aarch64 binaries are linked against (their symbol versions stay at or below it).
 pub const GLIBC_FLOOR: &str = "2.17";
-/// Debian's rustc that builds the win64 standard library from source (packages rustc-web, rust-web-src).
-const WIN64_RUSTC: &str = "/usr/bin/rustc";
-const WIN64_CARGO: &str = "/usr/bin/cargo";
-const WIN64_RUSTC_VERSION: &str = "rustc 1.96.";
-const WIN64_STD_SOURCES: &str = "/usr/lib/rustlib/src/rust/library/std";
+/// Debian's rustc that builds the win64 and aarch64 standard libraries from source (packages rustc-web,
+/// rust-web-src).
+const DEBIAN_RUSTC: &str = "/usr/bin/rustc";
+const DEBIAN_CARGO: &str = "/usr/bin/cargo";
+const DEBIAN_RUSTC_VERSION: &str = "rustc 1.96.";
+const DEBIAN_STD_SOURCES: &str = "/usr/lib/rustlib/src/rust/library/std";
 const MINGW_GCC: &str = "x86_64-w64-mingw32-gcc";
 const MINGW_STRIP: &str = "x86_64-w64-mingw32-strip";
+const AARCH64_STRIP: &str = "aarch64-linux-gnu-strip";
 
 impl Platform {
-    pub const ALL: [Platform; 2] = [Platform::Linux64, Platform::Win64];
+    pub const ALL: [Platform; 3] = [Platform::Linux64, Platform::Win64, Platform::Aarch64Linux];
 
-    /// The FMI 2.0 platform folder under `binaries/`.
+    /// The platform's name on the command line (`--platform`): the FMI 2.0 platform folder under `binaries/`
+    /// where FMI 2.0 has one, the FMI 3.0 platform tuple for aarch64.
     pub fn fmi_name(self) -> &'static str {
         match self {
             Platform::Linux64 => "linux64",
             Platform::Win64 => "win64",
+            Platform::Aarch64Linux => "aarch64-linux",
+        }
+    }
+
+    /// Does the FMI 2.0 archive carry this platform? (aarch64 is in the FMI 3.0 archives only.)
+    pub fn in_fmi2(self) -> bool {
+        self != Platform::Aarch64Linux
+    }
+
+    /// The FMI 3.0 platform tuple: the folder under `binaries/` of an FMI 3.0 archive.
+    pub fn fmi3_tuple(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "x86_64-linux",
+            Platform::Win64 => "x86_64-windows",
+            Platform::Aarch64Linux => "aarch64-linux",
         }
     }
 
@@ -77,7 +102,7 @@ impl Platform {
     /// The shared-library extension, without the dot.
     pub fn library_extension(self) -> &'static str {
         match self {
-            Platform::Linux64 => "so",
+            Platform::Linux64 | Platform::Aarch64Linux => "so",
             Platform::Win64 => "dll",
         }
     }
@@ -86,14 +111,24 @@ impl Platform {
         match self {
             Platform::Linux64 => "x86_64-unknown-linux-gnu",
             Platform::Win64 => "x86_64-pc-windows-gnu",
+            Platform::Aarch64Linux => "aarch64-unknown-linux-gnu",
         }
     }
 
-    /// `binaries/<platform>/<modelIdentifier>.<ext>` (no "lib" prefix).
+    /// `binaries/<platform>/<modelIdentifier>.<ext>` (no "lib" prefix) in an FMI 2.0 archive.
     pub fn archive_path(self, model_identifier: &str) -> String {
         format!(
             "binaries/{}/{model_identifier}.{}",
             self.fmi_name(),
+            self.library_extension()
+        )
+    }
+
+    /// `binaries/<platform tuple>/<modelIdentifier>.<ext>` in an FMI 3.0 archive.
+    pub fn fmi3_archive_path(self, model_identifier: &str) -> String {
+        format!(
+            "binaries/{}/{model_identifier}.{}",
+            self.fmi3_tuple(),
             self.library_extension()
         )
     }
@@ -107,7 +142,13 @@ impl Platform {
                     missing.push("strip (Debian binutils)".into());
                 }
             }
-            Platform::Linux64 => {
+            Platform::Linux64 | Platform::Aarch64Linux => {
+                if self == Platform::Aarch64Linux {
+                    missing.extend(debian_rustc_missing());
+                    if !runs(AARCH64_STRIP, &["--version"]) {
+                        missing.push(format!("{AARCH64_STRIP} (Debian binutils-aarch64-linux-gnu)"));
+                    }
+                }
                 if !zigbuild(root).exists() {
                     missing.push(format!(
                         "{} (PyPI cargo-zigbuild)",
@@ -120,23 +161,12 @@ impl Platform {
                 if !zig.is_ok_and(|o| o.status.success()) {
                     missing.push("zig in .venv (PyPI ziglang)".into());
                 }
-                if !runs("strip", &["--version"]) {
+                if self == Platform::Linux64 && !runs("strip", &["--version"]) {
                     missing.push("strip (Debian binutils)".into());
                 }
             }
             Platform::Win64 => {
-                let version = Command::new(WIN64_RUSTC).arg("--version").output();
-                match version {
-                    Ok(o)
-                        if String::from_utf8_lossy(&o.stdout).starts_with(WIN64_RUSTC_VERSION) => {}
-                    _ => missing.push(format!("{WIN64_RUSTC} 1.96 (Debian rustc-web)")),
-                }
-                if !Path::new(WIN64_CARGO).exists() {
-                    missing.push(format!("{WIN64_CARGO} (Debian cargo-web)"));
-                }
-                if !Path::new(WIN64_STD_SOURCES).exists() {
-                    missing.push(format!("{WIN64_STD_SOURCES} (Debian rust-web-src)"));
-                }
+                missing.extend(debian_rustc_missing());
                 if !runs(MINGW_GCC, &["--version"]) {
                     missing.push(format!("{MINGW_GCC} (Debian gcc-mingw-w64-x86-64)"));
                 }
@@ -166,8 +196,8 @@ impl Platform {
                 c
             }
             Platform::Win64 => {
-                let mut c = Command::new(WIN64_CARGO);
-                c.env("RUSTC", WIN64_RUSTC)
+                let mut c = Command::new(DEBIAN_CARGO);
+                c.env("RUSTC", DEBIAN_RUSTC)
                     .env_remove("RUSTUP_TOOLCHAIN")
                     // -Z build-std is unstable; Debian's stable rustc takes it with RUSTC_BOOTSTRAP=1.
                     .env("RUSTC_BOOTSTRAP", "1")
@@ -175,6 +205,20 @@ impl Platform {
                     .arg("build")
                     .args(["-Z", "build-std=std,panic_unwind"])
                     .arg(format!("--target={}", self.rust_target()));
+                c
+            }
+            Platform::Aarch64Linux => {
+                let mut c = Command::new(zigbuild(root));
+                // Debian's cargo and rustc (first on PATH, and RUSTC) compile the standard library for the target;
+                // zig, found as the venv's `python3 -m ziglang`, links against glibc 2.17.
+                let debian_first = prepend_path(Path::new("/usr/bin"));
+                c.env("PATH", prepend_path_to(&venv_bin(root), debian_first))
+                    .env("RUSTC", DEBIAN_RUSTC)
+                    .env_remove("RUSTUP_TOOLCHAIN")
+                    .env("RUSTC_BOOTSTRAP", "1")
+                    .arg("zigbuild")
+                    .args(["-Z", "build-std=std,panic_unwind"])
+                    .arg(format!("--target={}.{GLIBC_FLOOR}", self.rust_target()));
                 c
             }
         };
@@ -244,6 +288,7 @@ impl Platform {
         let tool = match self {
             Platform::Linux64 => "strip",
             Platform::Win64 => MINGW_STRIP,
+            Platform::Aarch64Linux => AARCH64_STRIP,
         };
         if let Some(dir) = out.parent() {
             std::fs::create_dir_all(dir)
@@ -311,6 +356,23 @@ pub fn build_all(
     Ok(binaries)
 }
 
+/// What this machine lacks of Debian's rustc that builds a standard library from source (win64, aarch64).
+fn debian_rustc_missing() -> Vec<String> {
+    let mut missing = Vec::new();
+    let version = Command::new(DEBIAN_RUSTC).arg("--version").output();
+    match version {
+        Ok(o) if String::from_utf8_lossy(&o.stdout).starts_with(DEBIAN_RUSTC_VERSION) => {}
+        _ => missing.push(format!("{DEBIAN_RUSTC} 1.96 (Debian rustc-web)")),
+    }
+    if !Path::new(DEBIAN_CARGO).exists() {
+        missing.push(format!("{DEBIAN_CARGO} (Debian cargo-web)"));
+    }
+    if !Path::new(DEBIAN_STD_SOURCES).exists() {
+        missing.push(format!("{DEBIAN_STD_SOURCES} (Debian rust-web-src)"));
+    }
+    missing
+}
+
 fn venv_bin(root: &Path) -> PathBuf {
     root.join(".venv").join("bin")
 }
@@ -320,10 +382,12 @@ fn zigbuild(root: &Path) -> PathBuf {
 }
 
 fn prepend_path(dir: &Path) -> std::ffi::OsString {
+    prepend_path_to(dir, std::env::var_os("PATH").unwrap_or_default())
+}
+
+fn prepend_path_to(dir: &Path, path: std::ffi::OsString) -> std::ffi::OsString {
     let mut paths = vec![dir.to_path_buf()];
-    if let Some(path) = std::env::var_os("PATH") {
-        paths.extend(std::env::split_paths(&path));
-    }
+    paths.extend(std::env::split_paths(&path));
     std::env::join_paths(paths).unwrap_or_default()
 }
 

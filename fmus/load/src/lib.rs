@@ -4,4 +4,5 @@
 
 pub mod description;
 pub mod exports;
+pub mod fmi3;
 pub mod slave;

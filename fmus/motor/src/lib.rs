@@ -3,4 +3,5 @@
 
 pub mod description;
 pub mod exports;
+pub mod fmi3;
 pub mod slave;
