@@ -264,17 +264,18 @@ fn null_arguments_are_errors_naming_them() {
 fn undeclared_capabilities_are_errors_naming_the_flag() {
     let fmu = Fmu3::new("capabilities");
     fmu.initialize();
-    let cases: [(fmi3Status, &str); 4] = [
+    type Call<'a> = Box<dyn Fn() -> fmi3Status + 'a>;
+    let cases: [(Call, &str); 4] = [
         (
-            unsafe { fmi3_enter_event_mode(fmu.instance) },
+            Box::new(|| unsafe { fmi3_enter_event_mode(fmu.instance) }),
             "fmi3EnterEventMode: not available: the FMU has no Event Mode (hasEventMode = false)",
         ),
         (
-            unsafe { fmi3_enter_configuration_mode(fmu.instance) },
+            Box::new(|| unsafe { fmi3_enter_configuration_mode(fmu.instance) }),
             "fmi3EnterConfigurationMode: not available: the FMU has no structural parameters",
         ),
         (
-            unsafe {
+            Box::new(|| unsafe {
                 fmi3_get_output_derivatives(
                     fmu.instance,
                     [1].as_ptr(),
@@ -283,16 +284,16 @@ fn undeclared_capabilities_are_errors_naming_the_flag() {
                     [0.0].as_mut_ptr(),
                     1,
                 )
-            },
+            }),
             "fmi3GetOutputDerivatives: not provided by this FMU (maxOutputDerivativeOrder = 0)",
         ),
         (
-            unsafe { fmi3_set_time(fmu.instance, 0.0) },
+            Box::new(|| unsafe { fmi3_set_time(fmu.instance, 0.0) }),
             "fmi3SetTime: not available: the FMU has no Model Exchange interface",
         ),
     ];
-    for (status, expected) in cases {
-        assert_eq!(status, fmi3Status::fmi3Error, "{expected}");
+    for (call, expected) in cases {
+        assert_eq!(call(), fmi3Status::fmi3Error, "{expected}");
         assert_eq!(fmu.last_error(), expected);
     }
 }
