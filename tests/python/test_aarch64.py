@@ -55,7 +55,7 @@ def test_newest_glibc_symbol_is_at_most_2_17(library):
     assert versions, "the library links no glibc symbol"
     print("newest GLIBC symbol:", ".".join(map(str, max(versions))))
     assert max(versions) <= GLIBC_FLOOR, sorted(versions)
-    assert len(re.findall(r" fmi3[A-Za-z]+$", symbols, re.MULTILINE)) == 75
+    assert len(re.findall(r" fmi3[A-Za-z0-9]+$", symbols, re.MULTILINE)) == 75
 
 
 def outputs(model_description):

@@ -81,7 +81,7 @@ def test_per_planet_quantities_are_arrays_of_four():
     by_name = {v.name: v for v in md.modelVariables}
     for name in ["x_sp", "x_rp", "F_sp", "k_rp", "T_flash_sp", "contact_sp", "alpha.p"]:
         v = by_name[name]
-        assert [d.start for d in v.dimensions] == ["4"], name
+        assert [int(d.start) for d in v.dimensions] == [4], name
     assert by_name["contact_sp"].type == "Enumeration" and by_name["contact_sp"].declaredType.name == "ContactState"
     assert by_name["time"].causality == "independent" and by_name["time"].valueReference == 0
     references = [v.valueReference for v in md.modelVariables]
