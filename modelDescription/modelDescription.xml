@@ -149,35 +149,35 @@
     </ScalarVariable>
     <ScalarVariable name="backlash.I" valueReference="102" causality="parameter" variability="tunable"
       description="Half backlash b_I of stage I, also the length scale p of the dimensionless outputs dte_*; tunable (x and dx/dt stay continuous)">
-      <Real declaredType="Length" unit="m" displayUnit="um" min="0" start="5e-06"/>
+      <Real declaredType="Length" unit="m" displayUnit="um" min="0" max="0.001" start="5e-06"/>
     </ScalarVariable>
     <ScalarVariable name="backlash.II" valueReference="103" causality="parameter" variability="tunable"
       description="Half backlash b_II of stage II">
-      <Real declaredType="Length" unit="m" displayUnit="um" min="0" start="5e-06"/>
+      <Real declaredType="Length" unit="m" displayUnit="um" min="0" max="0.001" start="5e-06"/>
     </ScalarVariable>
     <ScalarVariable name="backlash.sp" valueReference="104" causality="parameter" variability="tunable"
       description="Half backlash of the sun-planet meshes">
-      <Real declaredType="Length" unit="m" displayUnit="um" min="0" start="2e-06"/>
+      <Real declaredType="Length" unit="m" displayUnit="um" min="0" max="0.001" start="2e-06"/>
     </ScalarVariable>
     <ScalarVariable name="backlash.rp" valueReference="105" causality="parameter" variability="tunable"
       description="Half backlash of the ring-planet meshes">
-      <Real declaredType="Length" unit="m" displayUnit="um" min="0" start="2e-06"/>
+      <Real declaredType="Length" unit="m" displayUnit="um" min="0" max="0.001" start="2e-06"/>
     </ScalarVariable>
     <ScalarVariable name="te_amplitude.I" valueReference="106" causality="parameter" variability="tunable"
       description="Static transmission error amplitude e_amp of stage I, eq. (35)">
-      <Real declaredType="Length" unit="m" displayUnit="um" min="0" start="2e-06"/>
+      <Real declaredType="Length" unit="m" displayUnit="um" min="0" max="0.001" start="2e-06"/>
     </ScalarVariable>
     <ScalarVariable name="te_amplitude.II" valueReference="109" causality="parameter" variability="tunable"
       description="Static transmission error amplitude of stage II, eq. (35)">
-      <Real declaredType="Length" unit="m" displayUnit="um" min="0" start="2e-06"/>
+      <Real declaredType="Length" unit="m" displayUnit="um" min="0" max="0.001" start="2e-06"/>
     </ScalarVariable>
     <ScalarVariable name="te_amplitude.sp" valueReference="110" causality="parameter" variability="tunable"
       description="Static transmission error amplitude of the sun-planet meshes, eq. (35)">
-      <Real declaredType="Length" unit="m" displayUnit="um" min="0" start="2e-06"/>
+      <Real declaredType="Length" unit="m" displayUnit="um" min="0" max="0.001" start="2e-06"/>
     </ScalarVariable>
     <ScalarVariable name="te_amplitude.rp" valueReference="111" causality="parameter" variability="tunable"
       description="Static transmission error amplitude of the ring-planet meshes, eq. (35)">
-      <Real declaredType="Length" unit="m" displayUnit="um" min="0" start="2e-06"/>
+      <Real declaredType="Length" unit="m" displayUnit="um" min="0" max="0.001" start="2e-06"/>
     </ScalarVariable>
     <ScalarVariable name="friction.mu_constant" valueReference="112" causality="parameter" variability="tunable"
       description="Friction coefficient used when friction_model = constant; tunable: a change rebuilds the mesh tables (mu enters the flash temperature and the flash stiffness)">
@@ -696,8 +696,8 @@
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="6" causality="parameter" variability="tunable"
-      description="Integration method of fmi2DoStep: 1 = Dormand-Prince 5(4), 2 = classical Runge-Kutta 4(3) (faster where the steps sit at the explicit stability limit: about 1.3x at Omega_I = 0.01, slower from Omega_I = 0.2 at the default tolerances; model documentation §11), 3 = DOP853. An Integer, not an Enumeration, so that libcosim can set it">
-      <Integer min="1" max="3" start="1"/>
+      description="Integration method of fmi2DoStep: 0 = auto (chosen at every communication point from the current |Omega_I|: classical Runge-Kutta 4(3) below 0.04, where the steps sit at the explicit stability limit, Dormand-Prince 5(4) above 0.05, the running method kept between; model documentation §11), 1 = Dormand-Prince 5(4), 2 = classical Runge-Kutta 4(3), 3 = DOP853. An Integer, not an Enumeration, so that libcosim can set it">
+      <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -26,8 +26,8 @@ pub use outputs::{
 };
 pub use snapshot::{SNAPSHOT_FORMAT, Snapshot};
 pub use values::{
-    CoSimError, Configuration, DEFAULT_MU_CONSTANT, EffectiveParameters, Excitation, InputChange,
-    Inputs, Overrides, ParameterChange, SolverSettings, Tunables,
+    CoSimError, Configuration, DEFAULT_MU_CONSTANT, Excitation, InputChange, Inputs, Overrides,
+    ParameterChange, ParameterValues, SolverSettings,
 };
 
 use crate::dynamics::ports::max_communication_step;
@@ -37,7 +37,7 @@ use crate::tables::{TrainTables, build_tables};
 use crate::valid::ValidParams;
 use engine::Engine;
 use outputs::compute_outputs;
-use parameters::{base_parameters, effective_parameters};
+use parameters::{base_parameters, parameter_values};
 use std::sync::Arc;
 use values::step_error;
 
@@ -131,7 +131,6 @@ impl CoSimulation {
         solver: SolverSettings,
         time: f64,
     ) -> Result<Self, CoSimError> {
-        solver.validate()?;
         let bad = |e: DynamicsError| CoSimError::Parameters(e.to_string());
         let engine = match ports.coupling {
             Coupling::Prescribed => {
@@ -165,7 +164,7 @@ impl CoSimulation {
             ),
         };
         let mut engine = engine;
-        engine.set_method(solver.method);
+        engine.driver_mut().set_method(solver.method);
         Ok(CoSimulation {
             params,
             tables,
@@ -184,7 +183,7 @@ impl CoSimulation {
 
     /// ω_e of the current tables [rad/s].
     pub fn omega_e(&self) -> f64 {
-        self.engine.omega_e()
+        self.engine.driver().omega_e()
     }
 
     /// The coupling mode and port shafts in use.
@@ -253,22 +252,16 @@ impl CoSimulation {
     }
 
     /// The tunable physics parameters in use.
-    pub fn tunables(&self) -> Tunables {
-        let e = self.effective_parameters();
-        Tunables {
-            damping_ratio: e.damping_ratio,
-            half_backlash: e.half_backlash,
-            te_amplitude: e.te_amplitude,
-            mu_constant: e.mu_constant,
-        }
-    }
-
     /// Change the tunable physics parameters between steps; the physical state (x, ẋ, mesh phase) is carried
     /// over. The damping ratio, the backlash and the transmission-error amplitudes keep the table rows (only the
     /// derived groups change); μ of the constant friction law enters the rows (friction, flash temperature, flash
     /// stiffness), so its change rebuilds them. `mu_constant` has no effect unless the friction law is constant.
-    /// A rejected change (a value outside the parameter ranges) changes nothing.
-    pub fn set_tunables(&mut self, tunables: &Tunables) -> Result<ParameterChange, CoSimError> {
+    /// A rejected change (a value outside the parameter ranges) changes nothing. The fields fixed once the
+    /// co-simulation is built (flash, thermal mode, friction law) are not read.
+    pub fn set_tunables(
+        &mut self,
+        tunables: &ParameterValues,
+    ) -> Result<ParameterChange, CoSimError> {
         let mut params = self.params.params().clone();
         params.operating.damping_ratio = tunables.damping_ratio;
         params.operating.half_backlash = tunables.half_backlash;
@@ -299,8 +292,8 @@ impl CoSimulation {
     ) -> Result<(), CoSimError> {
         let params = ValidParams::new(params)?;
         let tables = build_tables(&params)?;
-        let (old_p, old_omega_e) = (self.engine.length_scale(), self.omega_e());
-        let tau = self.engine.tau();
+        let (old_p, old_omega_e) = (self.engine.driver().length_scale(), self.omega_e());
+        let tau = self.engine.driver().tau();
         let mut next = Self::assemble(
             params,
             tables,
@@ -311,11 +304,12 @@ impl CoSimulation {
             self.time,
         )?;
         // Each factor is exactly 1 when its scale is unchanged, so a crack change (same p) rescales only speeds.
-        let y = self.engine.rescaled_state(
-            old_p / next.engine.length_scale(),
+        let y = self.engine.driver().rescaled_state(
+            old_p / next.engine.driver().length_scale(),
             old_omega_e / next.omega_e(),
         );
         next.engine
+            .driver_mut()
             .reset(tau, &y)
             .map_err(|e| CoSimError::Parameters(e.to_string()))?;
         next.t_origin = self.time;
@@ -324,13 +318,27 @@ impl CoSimulation {
         Ok(())
     }
 
-    /// Replace the integrator settings: a new integrator continues from the current state (its step-size
-    /// controller starts afresh).
+    /// Replace the integrator settings. A change of the method alone continues the integration with the new
+    /// method (time, state, step size and controller memory kept); any other change starts a new integrator from
+    /// the current state (its step-size controller afresh).
     pub fn set_solver(&mut self, solver: SolverSettings) -> Result<(), CoSimError> {
         if solver == self.solver {
             return Ok(());
         }
-        let (tau, y) = (self.engine.tau(), self.engine.rescaled_state(1.0, 1.0));
+        if solver.method != self.solver.method
+            && (SolverSettings {
+                method: self.solver.method,
+                ..solver
+            }) == self.solver
+        {
+            self.engine.driver_mut().set_method(solver.method);
+            self.solver = solver;
+            return Ok(());
+        }
+        let (tau, y) = (
+            self.engine.driver().tau(),
+            self.engine.driver().rescaled_state(1.0, 1.0),
+        );
         let mut next = Self::assemble(
             self.params.clone(),
             self.tables.clone(),
@@ -341,6 +349,7 @@ impl CoSimulation {
             self.time,
         )?;
         next.engine
+            .driver_mut()
             .reset(tau, &y)
             .map_err(|e| CoSimError::Parameters(e.to_string()))?;
         next.t_origin = self.t_origin;
@@ -375,7 +384,7 @@ impl CoSimulation {
         }
         let tau_end = self.tau_origin + self.omega_e() * (t - self.t_origin);
         self.outputs = None;
-        match self.engine.advance_to(tau_end) {
+        match self.engine.driver_mut().advance_to(tau_end) {
             Ok(()) => {
                 self.time = t;
                 Ok(())
@@ -384,7 +393,7 @@ impl CoSimulation {
                 // τ → t rounds: without an accepted internal step it can land an ulp before the start of the
                 // step, which the importer would then be told is the last successful time.
                 let reached =
-                    self.t_origin + (self.engine.tau() - self.tau_origin) / self.omega_e();
+                    self.t_origin + (self.engine.driver().tau() - self.tau_origin) / self.omega_e();
                 self.time = reached.clamp(self.time, t);
                 Err(step_error(e, self.time))
             }
@@ -404,9 +413,9 @@ impl CoSimulation {
             .get_or_insert_with(|| compute_outputs(engine, z_i1, staged))
     }
 
-    /// The parameter values in use.
-    pub fn effective_parameters(&self) -> EffectiveParameters {
-        effective_parameters(&self.params, self.ports)
+    /// The parameter values in use (the coupling mode and the port shafts: [`CoSimulation::ports`]).
+    pub fn parameter_values(&self) -> ParameterValues {
+        parameter_values(&self.params)
     }
 
     /// Save the evolving state.
