@@ -93,6 +93,30 @@ def write_ssp(out):
 W_SET = 2 * np.pi * 40  # [rad/s], the motor set-point (Motor's default)
 
 
+ECCO_OSP = HERE / "motor_gearbox_load_ecco" / "OspSystemStructure.xml"
+
+
+def osp_variant(out, step=STEP, ecco=False, ecco_values=None):
+    """A copy of the OSP structure in `out` (FMU sources made absolute) with the communication step `step` [s]:
+    the fixed-step file with BaseStepSize = step, or the ECCO file with its start step = step and the other
+    `<EccoConfiguration>` entries of `ecco_values` ({tag: value}) replaced. Returns its path."""
+    source = ECCO_OSP if ecco else OSP
+    root = ET.parse(source).getroot()
+    ns = {"osp": root.tag.split("}")[0][1:]}
+    ET.register_namespace("", ns["osp"])
+    for sim in root.iterfind(".//osp:Simulator", ns):
+        sim.set("source", str((source.parent / sim.get("source")).resolve()))
+    root.find("osp:BaseStepSize", ns).text = repr(step)
+    if ecco:
+        config = root.find("osp:EccoConfiguration", ns)
+        for tag, value in {"StepSize": step, **(ecco_values or {})}.items():
+            config.find(f"osp:{tag}", ns).text = repr(value)
+    name = f"OspSystemStructure_{'ecco' if ecco else 'fixed'}_{step:g}.xml"
+    path = Path(out) / name
+    ET.ElementTree(root).write(path, xml_declaration=True, encoding="utf-8")
+    return path
+
+
 def case_values(run_up, crack):
     """Start values beyond the system structures' own: the run-up duration and the crack. The motor starts from
     standstill (its ramp from t = 0), and GearTrain's start speed w_in comes from the motor through the connection."""
@@ -141,8 +165,17 @@ def run_libcosim(run_up, stop, crack, step=STEP, record=True):
     return out
 
 
-def run_fmpy(run_up, stop, crack, step=STEP, record=True):
-    """The system from the SSD in FMPy's FMU2Slave, Jacobi exchange at a fixed step; like run_libcosim."""
+class CannotInterpolate(Exception):
+    """An FMU of the system does not declare what first-order extrapolation needs."""
+
+
+def run_fmpy(run_up, stop, crack, step=STEP, record=True, derivatives=False, signals=SIGNALS):
+    """The system from the SSD in FMPy's FMU2Slave, Jacobi exchange at a fixed step; like run_libcosim.
+
+    derivatives=True: first-order extrapolation. At every communication point each connected input gets the value
+    and the first time derivative its source had there (fmi2GetRealOutputDerivatives, order 1), handed on with
+    fmi2SetRealInputDerivatives, so that the receiving FMU ramps the input over the step instead of holding it.
+    Needs canInterpolateInputs and maxOutputDerivativeOrder >= 1 in every FMU (CannotInterpolate otherwise)."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
 
@@ -150,6 +183,12 @@ def run_fmpy(run_up, stop, crack, step=STEP, record=True):
     slaves, refs = {}, {}
     for name, (fmu, params) in components.items():
         md = read_model_description(str(FMU_DIR / fmu))
+        cs = md.coSimulation
+        if derivatives and not (cs.canInterpolateInputs and (cs.maxOutputDerivativeOrder or 0) >= 1):
+            raise CannotInterpolate(
+                f"{fmu}: canInterpolateInputs = {cs.canInterpolateInputs}, maxOutputDerivativeOrder = "
+                f"{cs.maxOutputDerivativeOrder}; first-order extrapolation needs true and >= 1"
+            )
         refs[name] = {v.name: v.valueReference for v in md.modelVariables}
         s = FMU2Slave(
             guid=md.guid,
@@ -174,12 +213,16 @@ def run_fmpy(run_up, stop, crack, step=STEP, record=True):
         values = [slaves[a].getReal([refs[a][x]])[0] for a, x, _, _ in connections]
         for (_, _, b, y), v in zip(connections, values):
             slaves[b].setReal([refs[b][y]], [v])
+        if derivatives:
+            rates = [slaves[a].getRealOutputDerivatives([refs[a][x]], [1])[0] for a, x, _, _ in connections]
+            for (_, _, b, y), r in zip(connections, rates):
+                slaves[b].setRealInputDerivatives([refs[b][y]], [1], [r])
 
     exchange()
     for s in slaves.values():
         s.exitInitializationMode()
     n = round(stop / step)
-    rows = np.empty((n, len(SIGNALS))) if record else None
+    rows = np.empty((n, len(signals))) if record else None
     cpu = time.process_time()
     for i in range(n):
         exchange()
@@ -187,7 +230,7 @@ def run_fmpy(run_up, stop, crack, step=STEP, record=True):
         for s in slaves.values():
             s.doStep(currentCommunicationPoint=t0, communicationStepSize=step)
         if record:
-            for k, (_, instance, var) in enumerate(SIGNALS):
+            for k, (_, instance, var) in enumerate(signals):
                 rows[i, k] = slaves[instance].getReal([refs[instance][var]])[0]
     cpu = time.process_time() - cpu
     for s in slaves.values():
@@ -195,7 +238,7 @@ def run_fmpy(run_up, stop, crack, step=STEP, record=True):
         s.freeInstance()
     if not record:
         return cpu
-    out = {name: rows[:, k] for k, (name, _, _) in enumerate(SIGNALS)}
+    out = {name: rows[:, k] for k, (name, _, _) in enumerate(signals)}
     out["t"] = step * np.arange(1, n + 1)
     return out
 

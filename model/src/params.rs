@@ -1378,6 +1378,21 @@ pub enum Coupling {
     TorqueTorque,
 }
 
+/// How finely the coupled modes resolve the meshes (MODEL.md §14.9). The serde names are the mode names of the
+/// FMU's `fidelity` parameter (codes 1, 2 in this order). `prescribed` always resolves the meshes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Fidelity {
+    /// The mesh-resolved model: tabulated stiffness and friction along the mesh cycle, transmission error,
+    /// backlash events, the integrator of `solver.method`.
+    #[default]
+    Mesh,
+    /// Shafts, inertias, port dynamics and losses kept, the mesh ripple gone: every mesh at the cycle means of
+    /// its stiffness and friction products, no transmission error, integrated by ROS34PW2 (not held to the
+    /// planet modes' explicit stability limit).
+    MeanMesh,
+}
+
 /// A compliant port shaft between a flange and the first / last gear member (MODEL.md §14.3).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -1409,6 +1424,8 @@ pub struct Ports {
     /// range: (0, 10] m
     /// ```
     pub shaft_length: f64,
+    /// Mesh-resolved or mean-mesh dynamics of the coupled modes (MODEL.md §14.9).
+    pub fidelity: Fidelity,
 }
 
 /// The assumed free length of the port shafts (Table 1 gives none) [m] (MODEL.md §14.3).
@@ -1484,6 +1501,7 @@ impl Default for Ports {
                 OUTPUT_PORT_DAMPING_RATIO,
             ),
             shaft_length: PORT_SHAFT_LENGTH,
+            fidelity: Fidelity::Mesh,
         }
     }
 }

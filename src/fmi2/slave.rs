@@ -62,6 +62,15 @@ impl Model for GearTrainSlave {
             cosim
                 .set_solver(solver)
                 .map_err(|e| format!("solver parameters rejected: {e}"))?;
+            let fidelity = store.fidelity()?;
+            if cosim.set_fidelity(fidelity).map_err(|e| {
+                format!("fidelity rejected at t = {} s: {e}", context.time)
+            })? {
+                context.event(&format!(
+                    "t = {} s: fidelity changed to {fidelity:?}; state mapped, integrator restarted",
+                    context.time
+                ));
+            }
             let tunables = store.tunables();
             let in_use = cosim.tunables();
             let change = cosim.set_tunables(&tunables).map_err(|e| {

@@ -6,7 +6,7 @@ use super::description::*;
 use geartrain::cosim::{
     self, Configuration, EffectiveParameters, Inputs, Outputs, Overrides, SolverSettings, Tunables,
 };
-use geartrain::params::{Coupling, Ports};
+use geartrain::params::{Coupling, Fidelity, Ports};
 use geartrain::solver::Method;
 use std::path::{Path, PathBuf};
 
@@ -82,6 +82,8 @@ pub trait GearTrainValues {
     ) -> Result<Configuration, String>;
     /// The coupling mode and the port shafts.
     fn ports(&self) -> Result<Ports, String>;
+    /// The mesh resolution of the coupled modes.
+    fn fidelity(&self) -> Result<Fidelity, String>;
     /// Store the parameter values in use.
     fn write_back(&mut self, effective: &EffectiveParameters);
 }
@@ -210,6 +212,7 @@ impl GearTrainValues for VariableStore {
         };
         let mut ports = Ports {
             coupling,
+            fidelity: self.fidelity()?,
             ..Ports::default()
         };
         let shafts = [
@@ -225,6 +228,17 @@ impl GearTrainValues for VariableStore {
         }
         ports.validate().map_err(|e| e.to_string())?;
         Ok(ports)
+    }
+
+    /// The mesh resolution of the coupled modes (the codes of the `fidelity` Integer, modelDescription.xml).
+    fn fidelity(&self) -> Result<Fidelity, String> {
+        match self.integer(VR_FIDELITY) {
+            1 => Ok(Fidelity::Mesh),
+            2 => Ok(Fidelity::MeanMesh),
+            other => Err(format!(
+                "fidelity = {other} is outside the allowed range [1, 2] (1 = mesh, 2 = mean_mesh)"
+            )),
+        }
     }
 
     /// After the co-simulation is built, store the parameter values in use, so that the getters report what the

@@ -30,9 +30,10 @@ pub use values::{
     Inputs, Overrides, ParameterChange, SolverSettings, Tunables,
 };
 
+use crate::dynamics::mean_mesh::{integrator_method, map_state};
 use crate::dynamics::ports::max_communication_step;
 use crate::dynamics::{self, DynamicsError, PortInputs, PortSimulator, Simulator};
-use crate::params::{Coupling, FrictionModel, GearTrainParams, Ports};
+use crate::params::{Coupling, Fidelity, FrictionModel, GearTrainParams, Ports};
 use crate::tables::{TrainTables, build_tables};
 use crate::valid::ValidParams;
 use engine::Engine;
@@ -165,7 +166,7 @@ impl CoSimulation {
             ),
         };
         let mut engine = engine;
-        engine.set_method(solver.method);
+        engine.set_method(integrator_method(&ports, solver.method));
         Ok(CoSimulation {
             params,
             tables,
@@ -322,6 +323,42 @@ impl CoSimulation {
         next.tau_origin = tau;
         *self = next;
         Ok(())
+    }
+
+    /// Switch the coupled modes between the mesh-resolved and the mean-mesh dynamics at the current time
+    /// (MODEL.md §14.9). The state is mapped so that every body angle and speed is continuous
+    /// ([`map_state`]); the integrator's step-size controller starts afresh. In `prescribed` the value is kept
+    /// and has no effect. Returns whether the dynamics changed.
+    pub fn set_fidelity(&mut self, fidelity: Fidelity) -> Result<bool, CoSimError> {
+        if fidelity == self.ports.fidelity {
+            return Ok(false);
+        }
+        let Engine::Ports(sim) = &self.engine else {
+            self.ports.fidelity = fidelity;
+            return Ok(false);
+        };
+        let y = map_state(sim.model().train(), sim.state(), self.ports.fidelity, fidelity);
+        let tau = sim.tau();
+        let ports = Ports {
+            fidelity,
+            ..self.ports
+        };
+        let mut next = Self::assemble(
+            self.params.clone(),
+            self.tables.clone(),
+            ports,
+            self.inputs,
+            self.excitation,
+            self.solver,
+            self.time,
+        )?;
+        next.engine
+            .reset(tau, y.as_slice())
+            .map_err(|e| CoSimError::Parameters(e.to_string()))?;
+        next.t_origin = self.t_origin;
+        next.tau_origin = self.tau_origin;
+        *self = next;
+        Ok(true)
     }
 
     /// Replace the integrator settings: a new integrator continues from the current state (its step-size

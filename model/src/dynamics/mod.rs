@@ -20,6 +20,7 @@ pub mod coupling;
 pub mod cycles;
 pub mod error;
 pub mod lookup;
+pub mod mean_mesh;
 pub mod modal;
 pub mod model;
 pub mod outputs;

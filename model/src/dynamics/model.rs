@@ -303,7 +303,7 @@ fn property_tables(tables: &TrainTables, interpolation: Interpolation) -> [JumpT
 }
 
 /// The reported tabulated quantities of one mesh at its phase (see [`GearTrainModel::mesh_properties`]).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub(crate) struct MeshProperties {
     /// Friction coefficient μ [-] and direction λ [-].
     pub mu: f64,
@@ -487,6 +487,11 @@ impl<const S: usize> GearTrainModel<S> {
     /// friction products …] as the right-hand side reads them (for checks of the interpolation).
     pub fn table_columns(&self, mesh: usize, phase: f64) -> [f64; COLUMNS] {
         self.lookup[mesh].eval(phase, Limit::Plain)
+    }
+
+    /// μ, λ, T_F and T_C of mesh `mesh` (0..4) at its own phase `phase` [cycles].
+    pub(crate) fn property_columns(&self, mesh: usize, phase: f64) -> [f64; 4] {
+        self.properties[mesh].eval(phase, Limit::Plain)
     }
 
     /// μ, λ, T_F and T_C of the four meshes at stage-I phase `phi`, read like the right-hand side's columns.

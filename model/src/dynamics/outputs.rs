@@ -4,7 +4,7 @@ use nalgebra::SVector;
 use serde::Serialize;
 
 use super::lookup::Limit;
-use super::model::{GearTrainModel, Inputs, MeshTerms, dead_zone};
+use super::model::{GearTrainModel, Inputs, MeshProperties, MeshTerms, dead_zone};
 
 /// Contact state of a mesh from the backlash dead zone, eq. (37).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -90,14 +90,28 @@ impl<const S: usize> GearTrainModel<S> {
     /// right-hand side's lookup: the stiffness and the friction products the dynamics uses, and μ, λ and the
     /// temperatures with the same jumps and interpolation.
     pub fn outputs_with(&self, tau: f64, y: &SVector<f64, S>, inputs: &Inputs) -> Outputs {
+        let phi = y[Self::PHASE];
+        let terms = self.mesh_terms(phi, inputs, Limit::Plain);
+        self.outputs_from(tau, y, inputs, &terms, &self.mesh_properties(phi))
+    }
+
+    /// The outputs with the mesh terms `terms` and the reported quantities `properties` given (the mean-mesh
+    /// fidelity passes its cycle means, MODEL.md §14.9).
+    pub(crate) fn outputs_from(
+        &self,
+        tau: f64,
+        y: &SVector<f64, S>,
+        inputs: &Inputs,
+        terms: &MeshTerms,
+        properties: &[MeshProperties; 4],
+    ) -> Outputs {
         let c = self.constants();
         let m = Self::COORDS;
         let p = c.length_scale;
         let we = c.omega_e;
         let phi = y[Self::PHASE];
-        let terms = self.mesh_terms(phi, inputs, Limit::Plain);
+        let terms = *terms;
         let (g, acc) = self.groups_and_accelerations(y, &terms);
-        let properties = self.mesh_properties(phi);
         let meshes: Vec<MeshOutput> = (0..m)
             .map(|i| {
                 let j = Self::mesh_of(i);

@@ -22,10 +22,11 @@ use serde::{Deserialize, Serialize};
 use super::coupling::{FrictionProducts, accelerations};
 use super::error::DynamicsError;
 use super::lookup::Limit;
+use super::mean_mesh::MeanMesh;
 use super::model::{FourPlanetModel, Inputs, MeshTerms, dead_zone};
 use super::outputs::Outputs;
 use super::simulator::{advance_guarded, rescaled_state, reset_checked};
-use crate::params::{Coupling, Ports};
+use crate::params::{Coupling, Fidelity, Ports};
 use crate::solver::{AnyIntegrator, Method, Side, SolverParams, StepObserver, System};
 use crate::tables::TrainTables;
 use crate::tables::derived::{BaseRadii, Derived, Inertias};
@@ -76,6 +77,10 @@ struct Kinematics {
     torque_in: f64,
     torque_out: f64,
 }
+
+/// The speed of I1 [rad/s] below which the friction direction of the coupled modes ramps linearly through zero
+/// (MODEL.md §14.2): 4e-5 of the rig's 251 rad/s, the smoothing speed of the companion Load's breakaway torque.
+pub const STANDSTILL_SLIDING_SPEED: f64 = 0.01;
 
 /// A communication step may span at most this fraction of the period of the faster port-shaft mode of a coupled
 /// mode (MODEL.md §14.7): the neighbours see the shaft only at the communication points.
@@ -133,6 +138,10 @@ pub struct PortsModel {
     /// Teeth of I1.
     z_i1: f64,
     inputs: PortInputs,
+    /// `mean_mesh`: the cycle means in place of the tabulated terms (MODEL.md §14.9).
+    mean: Option<MeanMesh>,
+    /// Ω_I at [`STANDSTILL_SLIDING_SPEED`] [-]: below it the friction direction ramps through zero.
+    standstill_omega: f64,
 }
 
 impl PortsModel {
@@ -159,13 +168,17 @@ impl PortsModel {
         let train = FourPlanetModel::new(params, tables)?;
         let d = &train.tables().derived;
         let (radius, inertia) = (d.base_radius, d.inertia);
+        let mean = (ports.fidelity == Fidelity::MeanMesh).then(|| MeanMesh::of(&train));
+        let z_i1 = f64::from(params.gears.i1.teeth);
         Ok(PortsModel {
+            mean,
+            standstill_omega: z_i1 * STANDSTILL_SLIDING_SPEED / train.constants().omega_e,
             coupling: ports.coupling,
             ports,
             flange_inertia: ports.flange_inertia(&params.material),
             radius,
             inertia,
-            z_i1: f64::from(params.gears.i1.teeth),
+            z_i1,
             inputs: PortInputs {
                 input_speed: 0.0,
                 input_torque: d.input_torque,
@@ -240,16 +253,13 @@ impl PortsModel {
         Ok(y)
     }
 
-    /// The sign of the sliding at every mesh: the tables' λ holds for forward rotation (MODEL.md §14.2).
+    /// The direction of the sliding at every mesh: the tables' λ holds for forward rotation, reversed rotation
+    /// reverses it (MODEL.md §14.2). Within |θ̇_I1| < [`STANDSTILL_SLIDING_SPEED`] it ramps linearly through zero
+    /// (a regularised Coulomb law): a sign that flips at standstill would make a train held by a load torque
+    /// chatter about zero speed, with the integrator's steps shrinking at every flip.
     #[inline]
-    fn sliding_sign(omega: f64) -> f64 {
-        if omega > 0.0 {
-            1.0
-        } else if omega < 0.0 {
-            -1.0
-        } else {
-            0.0
-        }
+    fn sliding_sign(&self, omega: f64) -> f64 {
+        (omega / self.standstill_omega).clamp(-1.0, 1.0)
     }
 
     /// The mesh terms at the integrated phase and speed, torques still zero (they depend on the kinematics).
@@ -261,8 +271,11 @@ impl PortsModel {
             input_torque: 0.0,
             output_torque: 0.0,
         };
-        let mut t = self.train.mesh_terms(y[PHASE], &at, limit);
-        let s = Self::sliding_sign(omega);
+        let mut t = match &self.mean {
+            Some(mean) => mean.terms(&self.train, &at),
+            None => self.train.mesh_terms(y[PHASE], &at, limit),
+        };
+        let s = self.sliding_sign(omega);
         let f = &mut t.friction;
         *f = FrictionProducts {
             q1: s * f.q1,
@@ -410,7 +423,14 @@ impl PortsModel {
             input_torque: flanges.input_torque,
             output_torque: flanges.output_torque,
         };
-        (self.train.outputs_with(tau, &y21, &at), flanges)
+        let train = match &self.mean {
+            Some(mean) => {
+                let terms = mean.terms(&self.train, &at);
+                self.train.outputs_from(tau, &y21, &at, &terms, &mean.properties)
+            }
+            None => self.train.outputs_with(tau, &y21, &at),
+        };
+        (train, flanges)
     }
 
     /// Power into the gearbox at the input flange and out of it at the output flange [W]: the flange torque
@@ -492,7 +512,11 @@ impl System<26> for PortsModel {
 
     /// The next mesh-phase kink predicted at the current speed Ω_I (asked again before a step ends on it, so the
     /// speed's change over the step only shortens the last approach).
+    /// `mean_mesh` has no kinks.
     fn next_boundary(&self, t: f64, y: &SVector<f64, 26>) -> Option<f64> {
+        if self.mean.is_some() {
+            return None;
+        }
         self.train.next_kink(t, y[PHASE], y[OMEGA])
     }
 

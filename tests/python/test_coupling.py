@@ -1,0 +1,121 @@
+"""Coupling of the drive train beyond the fixed step (MODEL.md section 14.9, examples/drivetrain/): GearTrain's
+`fidelity` switches between mesh and mean_mesh at a communication point with the flange motion continuous, libcosim
+accepts and runs the ECCO system file, and short smoke runs of the step study's ECCO master and of the drive
+cycle."""
+
+import sys
+
+import numpy as np
+import pytest
+from conftest import REPO
+from fmpy.fmi2 import FMU2Slave
+
+pytest.importorskip("libcosimpy")
+sys.path.insert(0, str(REPO / "examples" / "drivetrain"))
+import cycle  # noqa: E402
+import run  # noqa: E402
+import step_study  # noqa: E402
+
+SPEED_TORQUE = 2
+MESH, MEAN_MESH = 1, 2
+W_IN = 80 * np.pi  # [rad/s], the rig's 40 Hz
+T_OUT = 265.0  # [N m]
+H = 1e-3  # [s]
+
+
+def flange_run(model_description, unzipdir, vr, fidelities):
+    """GearTrain in speed_torque at constant w_in and T_out, one step of H per entry of `fidelities` (the value set
+    before that step); returns the rows [output_shaft.phi, output_shaft.w, input_shaft.tau] after every step."""
+    fmu = FMU2Slave(
+        guid=model_description.guid, unzipDirectory=str(unzipdir), modelIdentifier="GearTrain", instanceName="f"
+    )
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.setInteger([vr["coupling"]], [SPEED_TORQUE])
+    fmu.setInteger([vr["fidelity"]], [fidelities[0]])
+    fmu.setReal([vr["w_in"], vr["T_out"]], [W_IN, T_OUT])
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    rows = []
+    for k, fidelity in enumerate(fidelities):
+        fmu.setInteger([vr["fidelity"]], [fidelity])
+        fmu.doStep(k * H, H)
+        rows.append(fmu.getReal([vr["output_shaft.phi"], vr["output_shaft.w"], vr["input_shaft.tau"]]))
+    fmu.terminate()
+    fmu.freeInstance()
+    return np.array(rows)
+
+
+def test_fidelity_switch_keeps_the_flanges_continuous(model_description, unzipdir, vr):
+    """mesh for 0.2 s, mean_mesh for 0.2 s, mesh again: the output flange angle carries on across both switches
+    (no jump: the advance of the first step after a switch is within the kick of the mesh-force jump, and the mean
+    speed of the next 100 ms within 2e-3 of the kinematic speed; the kick rings in the train's mode on the input
+    shaft, which a prescribed w_in leaves almost undamped, MODEL.md section 14.3). The efficiency and the speed
+    ratio of mean_mesh against mesh: model/tests/mean_mesh.rs."""
+    n = 200
+    rows = flange_run(model_description, unzipdir, vr, [MESH] * n + [MEAN_MESH] * n + [MESH] * n)
+    phi, w, _ = rows.T
+    ratio = (100 / 29) * (90 / 36) * (1 + 100 / 28)
+    nominal = W_IN / ratio
+    advance = np.diff(phi) / H
+    for k in [n, 2 * n]:  # the steps right after each switch
+        print(f"switch at step {k}: mean flange speed over the next steps / nominal - 1 = "
+              f"{advance[k - 1 : k + 4] / nominal - 1}")
+        # The mesh forces jump by the ripple and the transmission error's k e (MODEL.md section 14.9): the output
+        # flange takes a kick of about 1 % (measured 1.15 % at mesh -> mean_mesh, 0.78 % back).
+        assert abs(advance[k - 1] / nominal - 1) < 0.02, (k, advance[k - 2 : k + 2])
+        after = np.mean(advance[k : k + 100]) / nominal - 1
+        assert abs(after) < 2e-3, (k, after)
+    assert np.all(np.abs(w / nominal - 1) < 0.05)
+
+
+def test_fidelity_outside_its_range_is_rejected(model_description, unzipdir, vr):
+    fmu = FMU2Slave(
+        guid=model_description.guid, unzipDirectory=str(unzipdir), modelIdentifier="GearTrain", instanceName="r"
+    )
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    with pytest.raises(Exception):
+        fmu.setInteger([vr["fidelity"]], [3])
+    fmu.freeInstance()
+
+
+def test_libcosim_accepts_the_ecco_file(tmp_path):
+    """The ECCO structure loads (one power bond, the output flange: libcosim 0.0.6's parser refuses more) and runs
+    the first 0.3 s of the rig with the step adapted (more than one step size seen)."""
+    from libcosimpy.CosimEnums import CosimVariableType
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+
+    execution = CosimExecution.from_osp_config_file(osp_path=str(run.osp_variant(tmp_path, step=1e-4, ecco=True)))
+    index = {s.name.decode(): s.index for s in execution.slave_infos()}
+    refs = {n: {v.name.decode(): v.reference for v in execution.slave_variables(i)} for n, i in index.items()}
+    watch_all = CosimObserver.create_last_value()  # exposes the bonds' inputs, which ECCO reads
+    assert execution.add_observer(observer=watch_all)
+    series = CosimObserver.create_time_series(buffer_size=100_000)
+    assert execution.add_observer(observer=series)
+    vr_w = refs["gearbox"]["output_shaft.w"]
+    assert series.start_time_series(index["gearbox"], vr_w, CosimVariableType.REAL)
+    assert execution.simulate_until(target_time=round(0.3 * run.NS))
+    times, _, values = series.time_series_real_samples(index["gearbox"], vr_w, 1, 100_000)
+    steps = np.diff(np.asarray(times)) / run.NS
+    assert len(np.unique(np.round(steps, 9))) > 1, "ECCO kept a fixed step"
+    assert np.all(np.isfinite(values))
+
+
+def test_step_study_ecco_master_bonds_both_flanges(tmp_path, monkeypatch):
+    """The study's ECCO master (both flange bonds through the API) runs 0.3 s of the rig."""
+    monkeypatch.setattr(step_study, "STOP", 0.3)
+    r, cpu = step_study.run_libcosim(1e-3, tmp_path, ecco=True)
+    assert r["t"][-1] == pytest.approx(0.3, abs=1e-3)
+    assert np.all(np.isfinite(r["w_out"])) and cpu > 0
+
+
+def test_cycle_smoke(tmp_path):
+    """Two seconds of the drive cycle with a mesh window in it: the run finishes, the motor follows the
+    set-point of the profile (standstill in the first 11 s), both fidelities ran, and the powers are finite."""
+    table, energy, wall, simulated, _, _ = cycle.run_cycle(1e-3, 2.0, 0.1, [(1.0, 1.5)], False, tmp_path)
+    assert simulated[cycle.MESH] == pytest.approx(0.5) and simulated[cycle.MEAN_MESH] == pytest.approx(1.5)
+    assert np.all(np.isfinite(table[:, :6])) and np.all(np.isfinite(energy))
+    assert np.all(np.abs(table[:, 2]) < 1.0)  # the profile idles for 11 s
+    assert set(table[:, -1]) == {cycle.MESH, cycle.MEAN_MESH}
