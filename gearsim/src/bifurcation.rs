@@ -1,36 +1,34 @@
 //! `gearsim bifurcation`: the Ω_I sweep of MODEL.md §5 step 4 with the regime of every point computed —
 //! DIR/points.csv (`omega,u`: u_I at τ = nT, n = 401…800, streamed as points finish), DIR/regimes.csv
-//! (`omega,regime,lyapunov`), DIR/diagnostics.csv, DIR/intervals.json (merged regime intervals and their
-//! comparison with MODEL.md §7) and DIR/bifurcation.png coloured by regime.
+//! (`omega,regime,lyapunov,shape`: the classifier's regime and the look of the Poincaré map, MODEL.md §13),
+//! DIR/diagnostics.csv (with the shape's spread, clusters and thickness), DIR/intervals.json (merged regime
+//! intervals of both labellings and their comparison with MODEL.md §7) and DIR/bifurcation.png coloured by
+//! regime.
 
 use crate::case_arg::{CaseArg, CrackArgs, load_case_params};
 use crate::cli_error::{CliError, check_divergence_bound, invalid};
 use crate::files::{CsvFile, format_number, prepare_dir, write_json};
 use crate::progress_bar::PointsBar;
 use crate::units::Scales;
-use clap::{Args, ValueEnum};
-use gearsim::plot::bifurcation::{BifurcationDiagram, draw_bifurcation};
-use geartrain::analysis::classify::Regime;
+use clap::Args;
+use gearsim::plot::bifurcation::{
+    Band, BifurcationDiagram, draw_bifurcation, draw_bifurcation_over_bands,
+};
+use geartrain::analysis::classify::{Regime, RegimeFamily};
 use geartrain::analysis::gear_point::GearPoint;
 use geartrain::analysis::gear_sweep::{RegimeRow, sweep_gear_train};
 use geartrain::analysis::intervals::{
-    IntervalComparison, ReferenceCase, RegimeInterval, compare_intervals, merge_intervals,
-    reference_intervals,
+    IntervalComparison, ReferenceCase, RegimeInterval, compare_intervals, merge_family_intervals,
+    merge_intervals, reference_intervals,
 };
 use geartrain::analysis::operating_point::{POINT_ATOL, POINT_RTOL, TransientMode};
 use geartrain::analysis::sweep::{Direction, ParameterRange, SweepParams};
+use geartrain::analysis::sweep_setting::SweepSetting;
 use geartrain::dynamics::model::DEFAULT_DIVERGENCE_BOUND;
 use serde::Serialize;
 use std::io::BufRead;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-
-/// Sweep direction on the command line.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum DirectionArg {
-    Up,
-    Down,
-}
 
 #[derive(Args, Debug)]
 pub struct BifurcationArgs {
@@ -40,9 +38,10 @@ pub struct BifurcationArgs {
     /// Omega_I range START:STOP:STEP (inclusive), e.g. 0.01:2.5:0.01.
     #[arg(long, default_value = "0.01:2.5:0.01", allow_hyphen_values = true)]
     pub omega: String,
-    /// Continuation direction.
-    #[arg(long, value_enum, default_value = "up")]
-    pub direction: DirectionArg,
+    /// Sweep setting: continuation_up (each point from the end of the one below), continuation_down (from the
+    /// one above, visiting Omega_I downwards) or fixed_state (every point from its own static solution).
+    #[arg(long, default_value = "continuation_up", value_parser = gearsim::switch_arg::sweep_setting())]
+    pub sweep: SweepSetting,
     /// Parameter file (TOML or JSON); the case is applied on top of it.
     #[arg(long)]
     pub params: Option<PathBuf>,
@@ -89,14 +88,6 @@ fn check_tolerances(rtol: f64, atol: f64) -> Result<(), CliError> {
     Ok(())
 }
 
-/// The direction as the command line spells it.
-pub fn direction_name(direction: Direction) -> &'static str {
-    match direction {
-        Direction::Up => "up",
-        Direction::Down => "down",
-    }
-}
-
 /// Transient, kept window and divergence bound of every point of a sweep.
 #[derive(Debug, Clone, Copy)]
 pub struct SweepWindow {
@@ -139,13 +130,21 @@ pub fn transient_mode(full_transient: bool) -> TransientMode {
 #[derive(Debug, Clone, Serialize)]
 pub struct IntervalsFile {
     pub case: ReferenceCase,
+    /// The order the points were visited in (`up` also for `fixed_state`).
     pub direction: Direction,
+    /// How each point started.
+    pub sweep: SweepSetting,
     pub omega: String,
     pub points: usize,
     pub wall_seconds: f64,
     pub intervals: Vec<RegimeInterval>,
     /// Against MODEL.md §7 (merged by regime family, aligned in order).
     pub comparison_with_model_md: IntervalComparison,
+    /// The intervals of the shape labelling (`analysis::section_shape`: scattered counts as chaotic; a point
+    /// without a shape or with a compact one keeps the classifier's family).
+    pub shape_intervals: Vec<RegimeInterval>,
+    /// The shape labelling against MODEL.md §7.
+    pub shape_comparison_with_model_md: IntervalComparison,
 }
 
 /// The Ω_I values of `--omega START:STOP:STEP` (inclusive), START > 0.
@@ -179,12 +178,8 @@ pub fn run(args: &BifurcationArgs) -> Result<(), CliError> {
     let params = load_case_params(args.params.as_deref(), args.case, &args.crack)?;
     let point = GearPoint::new(&params)?;
     let scales = Scales::of(&point, params.gears.i1.teeth);
-    let direction = match args.direction {
-        DirectionArg::Up => Direction::Up,
-        DirectionArg::Down => Direction::Down,
-    };
     let sweep = SweepParams {
-        direction,
+        setting: args.sweep,
         segments: args.segments.unwrap_or_else(rayon::current_num_threads),
         progress: true,
         ..SweepParams::default()
@@ -193,7 +188,7 @@ pub fn run(args: &BifurcationArgs) -> Result<(), CliError> {
         "case {}{}: u_I at tau = nT, sweep {}",
         args.case,
         args.crack.describe(),
-        direction_name(direction)
+        args.sweep
     );
     let file = bifurcation_to_dir(
         &point,
@@ -287,28 +282,44 @@ pub fn bifurcation_to_dir(
     }
     let classified: Vec<(f64, Regime)> = rows.iter().map(|r| (r.omega, r.regime)).collect();
     let intervals = merge_intervals(&classified, 1);
+    let shape_intervals = merge_family_intervals(&shape_families(&rows), 1);
+    let reference = reference_intervals(case);
     let file = IntervalsFile {
         case,
-        direction: sweep.direction,
+        direction: sweep.setting.direction(),
+        sweep: sweep.setting,
         omega: omega_text.to_string(),
         points: rows.len(),
         wall_seconds,
-        comparison_with_model_md: compare_intervals(&intervals, &reference_intervals(case)),
+        comparison_with_model_md: compare_intervals(&intervals, &reference),
         intervals,
+        shape_comparison_with_model_md: compare_intervals(&shape_intervals, &reference),
+        shape_intervals,
     };
     write_json(&dir.join("intervals.json"), &file)?;
-    draw_from_points(
-        &points_path,
-        &rows,
-        title,
-        scales,
-        &dir.join("bifurcation.png"),
-    )?;
+    draw_from_points(&points_path, &rows, title, scales, case, dir)?;
     Ok(file)
 }
 
+/// The regime family of each row under the shape labelling: the shape's family, the classifier's where the
+/// point has no shape (diverged, no section points) or a compact one.
+pub fn shape_families(rows: &[RegimeRow]) -> Vec<(f64, RegimeFamily)> {
+    rows.iter()
+        .map(|r| {
+            let family = r
+                .shape
+                .and_then(|s| s.label.family())
+                .unwrap_or(r.regime.family());
+            (r.omega, family)
+        })
+        .collect()
+}
+
 fn write_regimes(dir: &Path, rows: &[RegimeRow]) -> Result<(), CliError> {
-    let mut regimes = CsvFile::create(&dir.join("regimes.csv"), &["omega", "regime", "lyapunov"])?;
+    let mut regimes = CsvFile::create(
+        &dir.join("regimes.csv"),
+        &["omega", "regime", "lyapunov", "shape"],
+    )?;
     let mut diagnostics = CsvFile::create(
         &dir.join("diagnostics.csv"),
         &[
@@ -321,12 +332,22 @@ fn write_regimes(dir: &Path, rows: &[RegimeRow]) -> Result<(), CliError> {
             "method",
             "transient_periods",
             "diverged_reason",
+            "shape",
+            "shape_spread",
+            "shape_clusters",
+            "shape_thickness",
         ],
     )?;
     let opt = |v: Option<f64>| v.map_or(String::new(), format_number);
     for r in rows {
         let (omega, regime) = (format_number(r.omega), r.regime.to_string());
-        regimes.record([omega.clone(), regime.clone(), opt(r.lyapunov)])?;
+        let shape = r.shape.map_or(String::new(), |s| s.label.to_string());
+        regimes.record([
+            omega.clone(),
+            regime.clone(),
+            opt(r.lyapunov),
+            shape.clone(),
+        ])?;
         diagnostics.record([
             omega,
             regime,
@@ -337,6 +358,10 @@ fn write_regimes(dir: &Path, rows: &[RegimeRow]) -> Result<(), CliError> {
             r.method.to_string(),
             r.transient_periods.to_string(),
             r.diverged_reason.clone().unwrap_or_default(),
+            shape,
+            opt(r.shape.map(|s| s.spread)),
+            r.shape.map_or(String::new(), |s| s.clusters.to_string()),
+            opt(r.shape.map(|s| s.thickness)),
         ])?;
     }
     regimes.finish()?;
@@ -344,13 +369,27 @@ fn write_regimes(dir: &Path, rows: &[RegimeRow]) -> Result<(), CliError> {
     Ok(())
 }
 
-/// Reads points.csv back (so the sweep itself never held the samples) and draws the diagram.
+/// The MODEL.md §7 intervals of `case` as bands of the diagram.
+pub fn paper_bands(case: ReferenceCase) -> Vec<Band> {
+    reference_intervals(case)
+        .iter()
+        .map(|iv| Band {
+            start: iv.start,
+            end: iv.end,
+            regime: iv.regime,
+        })
+        .collect()
+}
+
+/// Reads points.csv back (so the sweep itself never held the samples) and draws the diagram: DIR/bifurcation.png,
+/// and DIR/bifurcation_paper.png over the MODEL.md §7 intervals of `case` as pale bands.
 fn draw_from_points(
     points_path: &Path,
     rows: &[RegimeRow],
     title: &str,
     scales: &Scales,
-    png: &Path,
+    case: ReferenceCase,
+    dir: &Path,
 ) -> Result<(), CliError> {
     let file = std::fs::File::open(points_path).map_err(|e| CliError::Unwritable {
         what: "points file",
@@ -385,6 +424,17 @@ fn draw_from_points(
         y_label: scales.deflection_axis("u_I(nT)"),
         points: pts,
     };
-    draw_bifurcation(&diagram, png)?;
+    draw_bifurcation(&diagram, &dir.join("bifurcation.png"))?;
+    let bands = paper_bands(case);
+    let over_paper = BifurcationDiagram {
+        title: format!("{title}; bands: paper, case {case:?} (MODEL.md §7)"),
+        ..diagram
+    };
+    draw_bifurcation_over_bands(
+        &over_paper,
+        &bands,
+        "paper:",
+        &dir.join("bifurcation_paper.png"),
+    )?;
     Ok(())
 }

@@ -5,6 +5,7 @@
 //! writing its samples so far.
 
 mod bifurcation;
+mod boundary_chart;
 mod case_arg;
 mod cli_error;
 mod diagnose;

@@ -5,6 +5,7 @@
 //! model variants of the fidelity study (case B with one switch changed, `variants.rs`).
 
 use crate::bifurcation::{IntervalsFile, SweepWindow};
+use crate::boundary_chart::{boundary_panel, write_boundary_errors};
 use crate::case_arg::{CaseArg, CrackArgs, load_case_params, load_params, reference_name};
 use crate::cli_error::{CliError, invalid};
 use crate::experiment::{
@@ -23,14 +24,16 @@ use clap::Args;
 use geartrain::analysis::cases::Variant;
 use geartrain::analysis::classify::{Regime, RegimeFamily};
 use geartrain::analysis::gear_point::GearPoint;
-use geartrain::analysis::intervals::{ReferenceCase, RegimeInterval, reference_intervals};
+use geartrain::analysis::intervals::{
+    BoundaryMatch, ReferenceCase, RegimeInterval, reference_intervals,
+};
 use geartrain::analysis::observations::{PaperObservation, SIDEBAND_LABELS, paper_observations};
 use geartrain::analysis::operating_point::LyapunovMode;
 use geartrain::analysis::spectrum::{
     GEAR_TRAIN_LINES, IdentifiedLine, LineCriteria, VISIBLE_FRACTION, Window, amplitude_spectrum,
     identify_lines,
 };
-use geartrain::analysis::sweep::Direction;
+use geartrain::analysis::sweep_setting::SweepSetting;
 use geartrain::params::GearTrainParams;
 use geartrain::valid::ValidParams;
 use rayon::prelude::*;
@@ -355,7 +358,7 @@ fn paper_sections(
         let title = format!("{fig}: case {case}, u_I at tau = nT");
         let file = sweep_to_dir(
             &params,
-            Direction::Up,
+            SweepSetting::ContinuationUp,
             &omegas,
             &omega_text,
             &SweepWindow::paper(args.periods, args.full_transient),
@@ -366,6 +369,18 @@ fn paper_sections(
         )?;
         sweeps.insert(fig, file);
     }
+    write_boundary_errors(
+        dir,
+        "Boundary errors against MODEL.md §7, this run's reading",
+        in_paper_order(&sweeps)
+            .map(|(fig, file)| {
+                boundary_panel(
+                    &format!("{fig}: case {}", reference_name(file.case)),
+                    &[("this run".to_string(), &file.comparison_with_model_md)],
+                )
+            })
+            .collect(),
+    )?;
     let singles = single_points(args, dir, progress)?;
     // f_I ± f_d at the Fig. 12 point in the resolved companion window, case C and (for contrast) case B
     progress.note(&format!(
@@ -491,9 +506,21 @@ fn write_interval_tables(report: &mut String, sweeps: &BTreeMap<&'static str, In
             "## {fig}: case {} — regime intervals in Omega_I\n",
             reference_name(file.case)
         );
-        let _ = writeln!(report, "| MODEL.md §7 (paper) | ours |\n|---|---|");
+        let _ = writeln!(
+            report,
+            "Two labellings of our points: the classifier's (Lyapunov exponent, locked test, geometry) and the look \
+             of the Poincaré map alone (`analysis::section_shape`, MODEL.md §13: dots, curves, or scattered, which \
+             counts as the paper's chaos even where the exponent is below 0.01).\n"
+        );
+        let _ = writeln!(
+            report,
+            "| MODEL.md §7 (paper) | ours (classifier) | ours (map shape) |\n|---|---|---|"
+        );
         let reference = reference_intervals(file.case);
-        let n = reference.len().max(file.intervals.len());
+        let n = reference
+            .len()
+            .max(file.intervals.len())
+            .max(file.shape_intervals.len());
         let cell = |iv: Option<&RegimeInterval>| {
             iv.map_or(String::new(), |iv| {
                 format!(
@@ -507,9 +534,10 @@ fn write_interval_tables(report: &mut String, sweeps: &BTreeMap<&'static str, In
         for i in 0..n {
             let _ = writeln!(
                 report,
-                "| {} | {} |",
+                "| {} | {} | {} |",
                 cell(reference.get(i)),
-                cell(file.intervals.get(i))
+                cell(file.intervals.get(i)),
+                cell(file.shape_intervals.get(i))
             );
         }
         let c = &file.comparison_with_model_md;
@@ -519,20 +547,19 @@ fn write_interval_tables(report: &mut String, sweeps: &BTreeMap<&'static str, In
         );
         let _ = writeln!(
             report,
-            "| boundary | paper | ours | difference |\n|---|---|---|---|"
+            "| boundary | paper | ours (classifier) | difference | ours (map shape) | difference |\n\
+             |---|---|---|---|---|---|"
         );
-        for b in &c.boundaries {
-            let (ours, diff) = match b.simulated {
-                Some(s) => (
-                    format!("{s:.3}{}", if b.one_sided { " (one-sided)" } else { "" }),
-                    format!("{:+.3}", s - b.reference),
-                ),
-                None => ("not found".into(), "–".into()),
-            };
+        let s = &file.shape_comparison_with_model_md;
+        for (b, shape) in c.boundaries.iter().zip(&s.boundaries) {
             let _ = writeln!(
                 report,
-                "| {} → {} | {:.2} | {ours} | {diff} |",
-                b.from, b.to, b.reference
+                "| {} → {} | {:.2} | {} | {} |",
+                b.from,
+                b.to,
+                b.reference,
+                boundary_cells(b),
+                boundary_cells(shape)
             );
         }
         let _ = writeln!(
@@ -549,7 +576,50 @@ fn write_interval_tables(report: &mut String, sweeps: &BTreeMap<&'static str, In
             file.wall_seconds,
             file.points
         );
+        let _ = writeln!(
+            report,
+            "Map-shape labelling: mean absolute boundary error **{}**, {} including the one-sided ones; reference \
+             intervals without a counterpart: {}; extra intervals: {}; scattered (chaotic) inside the paper's \
+             first chaos window: {}.\n",
+            s.mean_abs_error
+                .map_or("n/a (nothing aligned)".into(), |e| format!("{e:.3}")),
+            s.mean_abs_error_with_one_sided
+                .map_or("n/a".into(), |e| format!("{e:.3}")),
+            s.unmatched_reference,
+            s.unmatched_simulated,
+            if overlaps_first_chaos(&file.shape_intervals, &reference) {
+                "yes"
+            } else {
+                "no"
+            }
+        );
     }
+}
+
+/// The cells `ours | difference` of one aligned boundary.
+fn boundary_cells(b: &BoundaryMatch) -> String {
+    match b.simulated {
+        Some(s) => format!(
+            "{s:.3}{} | {:+.3}",
+            if b.one_sided { " (one-sided)" } else { "" },
+            s - b.reference
+        ),
+        None => "not found | –".into(),
+    }
+}
+
+/// Whether a chaotic interval of `intervals` overlaps the first chaotic interval of `reference` (MODEL.md §7:
+/// 0.56–0.70 in case A).
+fn overlaps_first_chaos(intervals: &[RegimeInterval], reference: &[RegimeInterval]) -> bool {
+    let Some(window) = reference
+        .iter()
+        .find(|iv| iv.regime == RegimeFamily::Chaotic)
+    else {
+        return false;
+    };
+    intervals.iter().any(|iv| {
+        iv.regime == RegimeFamily::Chaotic && iv.end > window.start && iv.start < window.end
+    })
 }
 
 /// Total length of our intervals of `family` inside [lo, hi].

@@ -1,12 +1,18 @@
-//! The command line's values of a params switch: the switch's serde names, taken from the model's `ALL` and `name`,
+//! The command line's values of a params switch (and of the sweep setting): the switch's serde names, taken from the model's `ALL` and `name`,
 //! so that a switch reads the same in a parameter file and on the command line (`tests/switch_names.rs`).
 
 use clap::builder::{PossibleValuesParser, TypedValueParser};
+use geartrain::analysis::sweep_setting::SweepSetting;
 use geartrain::params::ThermalMode;
 
 /// `--flash m1`: a [`ThermalMode`] by its serde name (the arg's `ignore_case` applies).
 pub fn thermal_mode() -> impl TypedValueParser<Value = ThermalMode> {
     switch(&ThermalMode::ALL, ThermalMode::name)
+}
+
+/// `--sweep fixed_state`: a [`SweepSetting`] by its serde name.
+pub fn sweep_setting() -> impl TypedValueParser<Value = SweepSetting> {
+    switch(&SweepSetting::ALL, SweepSetting::name)
 }
 
 /// A parser over the values `all`, each spelled `name(value)`; clap lists the names in `--help` and in the error

@@ -4,6 +4,7 @@
 //! DIR/te_phase.md and stdout.
 
 use crate::bifurcation::{IntervalsFile, SweepWindow, sweep_omegas};
+use crate::boundary_chart::{boundary_panel, write_boundary_errors};
 use crate::case_arg::load_params;
 use crate::cli_error::{CliError, invalid};
 use crate::files::{prepare_dir, write_text};
@@ -12,8 +13,8 @@ use crate::variants::{jump_position, sweep_to_dir};
 use clap::Args;
 use geartrain::analysis::cases::case_params;
 use geartrain::analysis::classify::RegimeFamily;
-use geartrain::analysis::intervals::ReferenceCase;
-use geartrain::analysis::sweep::Direction;
+use geartrain::analysis::intervals::{IntervalComparison, ReferenceCase};
+use geartrain::analysis::sweep_setting::SweepSetting;
 use geartrain::dynamics::model::te_phase_radians;
 use geartrain::params::{GearTrainParams, TePhase};
 use geartrain::tables::build_tables;
@@ -37,7 +38,7 @@ pub struct TePhaseStudyArgs {
     #[arg(long, default_value_t = 8)]
     pub radians_count: usize,
     /// How many readings, best on case A first, are also swept on the held-out cases B and C (pair_entry, the
-    /// default, always is).
+    /// default, and shared always are).
     #[arg(long, default_value_t = 2)]
     pub held_out: usize,
     /// Parameter file (TOML or JSON) the readings and cases are applied to.
@@ -158,7 +159,7 @@ fn sweep(
     );
     let file = sweep_to_dir(
         &params,
-        Direction::Up,
+        SweepSetting::ContinuationUp,
         omegas,
         &args.omega,
         &SweepWindow::paper(args.periods, false),
@@ -200,12 +201,13 @@ pub fn run(args: &TePhaseStudyArgs) -> Result<(), CliError> {
         let key = |i: usize| case_a[i].mean_error().unwrap_or(f64::INFINITY);
         key(a).total_cmp(&key(b))
     });
-    let mut chosen: Vec<usize> = vec![0];
+    // pair_entry and shared (readings 0 and 1), then the best others
+    let mut chosen: Vec<usize> = vec![0, 1];
     chosen.extend(
         ranked
             .iter()
             .copied()
-            .filter(|&i| i != 0)
+            .filter(|&i| i > 1)
             .take(args.held_out),
     );
     let mut held_out = Vec::with_capacity(chosen.len());
@@ -230,6 +232,26 @@ pub fn run(args: &TePhaseStudyArgs) -> Result<(), CliError> {
         )?;
         held_out.push((i, b, c));
     }
+    let panel = |case: ReferenceCase, outcomes: Vec<&Outcome>| {
+        let readings: Vec<(String, &IntervalComparison)> = held_out
+            .iter()
+            .zip(outcomes)
+            .map(|(h, o)| (all[h.0].name.clone(), &o.file.comparison_with_model_md))
+            .collect();
+        boundary_panel(&format!("case {case:?}"), &readings)
+    };
+    write_boundary_errors(
+        &args.out,
+        "Boundary errors against MODEL.md §7 of the held-out readings",
+        vec![
+            panel(
+                ReferenceCase::A,
+                held_out.iter().map(|h| &case_a[h.0]).collect(),
+            ),
+            panel(ReferenceCase::B, held_out.iter().map(|h| &h.1).collect()),
+            panel(ReferenceCase::C, held_out.iter().map(|h| &h.2).collect()),
+        ],
+    )?;
     let report = report(args, &all, &case_a, &held_out);
     let path = args.out.join("te_phase.md");
     write_text(&path, &report)?;
@@ -287,7 +309,7 @@ fn report(
     }
     let _ = writeln!(
         s,
-        "\nHeld out: the default and the best {} of case A, unchanged on cases B and C.\n",
+        "\nHeld out: the default, shared and the best {} others of case A, unchanged on cases B and C.\n",
         args.held_out
     );
     let _ = writeln!(

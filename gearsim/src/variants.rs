@@ -11,18 +11,19 @@ use geartrain::analysis::cases::Variant;
 use geartrain::analysis::classify::RegimeFamily;
 use geartrain::analysis::gear_point::GearPoint;
 use geartrain::analysis::intervals::{ReferenceCase, reference_intervals};
-use geartrain::analysis::sweep::{Direction, SweepParams};
+use geartrain::analysis::sweep::SweepParams;
+use geartrain::analysis::sweep_setting::SweepSetting;
 use geartrain::params::GearTrainParams;
 use geartrain::valid::ValidParams;
 use std::fmt::Write as _;
 use std::path::Path;
 
-/// One bifurcation sweep of `params` in `direction` with its progress, every file of `gearsim bifurcation`
+/// One bifurcation sweep of `params` under the sweep `setting` with its progress, every file of `gearsim bifurcation`
 /// written into `dir`, compared with MODEL.md §7 `case`.
 #[allow(clippy::too_many_arguments)]
 pub fn sweep_to_dir(
     params: &ValidParams,
-    direction: Direction,
+    setting: SweepSetting,
     omegas: &[f64],
     omega_text: &str,
     window: &SweepWindow,
@@ -34,7 +35,7 @@ pub fn sweep_to_dir(
     let point = GearPoint::new(params)?;
     let scales = Scales::of(&point, params.gears.i1.teeth);
     let sweep = SweepParams {
-        direction,
+        setting,
         progress: true,
         ..SweepParams::default()
     };
@@ -76,7 +77,7 @@ pub fn sweep_variants(
         );
         let file = sweep_to_dir(
             &ValidParams::new(variant.params(base))?,
-            variant.direction(),
+            variant.sweep_setting(),
             omegas,
             omega_text,
             &SweepWindow::paper(periods, true),

@@ -192,3 +192,47 @@ fn analysis_plots_capture_errors() {
     chart.amplitude.pop();
     assert!(draw_spectrum(&chart, &dir.join("bad.png")).is_err());
 }
+
+#[test]
+fn boundary_error_charts_draw_bars_and_refuse_mismatched_readings() {
+    use gearsim::plot::boundary_errors::{
+        BoundaryErrorChart, BoundaryErrorPanel, READING_COLOURS, ReadingErrors,
+        draw_boundary_errors,
+    };
+    let dir = out_dir();
+    let panel = |errors: Vec<Option<(f64, bool)>>| BoundaryErrorPanel {
+        title: "case A".into(),
+        boundaries: vec!["P→C 0.56".into(), "C→QP 0.70".into(), "QP→2T 0.92".into()],
+        readings: vec![
+            ReadingErrors {
+                label: "default".into(),
+                errors: errors.clone(),
+            },
+            ReadingErrors {
+                label: "shared".into(),
+                errors: vec![Some((0.02, false)), None, Some((-0.03, false))],
+            },
+        ],
+    };
+    let chart = BoundaryErrorChart {
+        title: "boundary errors".into(),
+        panels: vec![panel(vec![
+            Some((0.065, true)),
+            Some((-0.075, false)),
+            Some((-0.105, false)),
+        ])],
+    };
+    let path = dir.join("boundary_errors.png");
+    draw_boundary_errors(&chart, &path).expect("bar chart");
+    assert!(is_png(&path));
+    let bad = BoundaryErrorChart {
+        title: "bad".into(),
+        panels: vec![panel(vec![Some((0.1, false))])],
+    };
+    let err = draw_boundary_errors(&bad, &dir.join("bad_bars.png")).unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "chart `case A`, series `default`: 3 x values but 1 y values"
+    );
+    assert_eq!(READING_COLOURS.len(), 6);
+}

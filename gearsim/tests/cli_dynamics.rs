@@ -9,7 +9,8 @@ use std::path::Path;
 use std::process::Output;
 
 mod common;
-use common::{check_error_cell, gearsim, json, markdown_cells, scratch};
+use common::{check_error_cell, decode_png, gearsim, json, markdown_cells, scratch};
+use gearsim::plot::boundary_errors::READING_COLOURS;
 
 fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
@@ -236,7 +237,7 @@ fn short_sweep_writes_points_regimes_and_intervals() {
     assert_eq!(points.lines().next(), Some("omega,u"));
     assert_eq!(points.lines().count(), 1 + 3 * 20);
     let regimes = std::fs::read_to_string(out.join("regimes.csv")).unwrap();
-    assert_eq!(regimes.lines().next(), Some("omega,regime,lyapunov"));
+    assert_eq!(regimes.lines().next(), Some("omega,regime,lyapunov,shape"));
     assert_eq!(regimes.lines().count(), 4);
     let intervals: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("intervals.json")).unwrap())
@@ -543,6 +544,32 @@ fn reproduce_writes_the_model_variants_table_and_files() {
     for heading in ["## fig6a: case A", "## fig6b: case B", "## fig11: case C"] {
         assert!(report.contains(heading), "comparison.md lacks {heading}");
     }
+    // both labellings beside the paper: the three-column interval table and the shape's error line, per case
+    assert_eq!(
+        report
+            .matches("| MODEL.md §7 (paper) | ours (classifier) | ours (map shape) |")
+            .count(),
+        3
+    );
+    assert_eq!(
+        report.matches("Map-shape labelling: mean absolute").count(),
+        3
+    );
+    for fig in ["fig6a", "fig6b", "fig11"] {
+        let file = json(&out.join(fig).join("intervals.json"));
+        assert!(
+            file["shape_intervals"]
+                .as_array()
+                .is_some_and(|a| !a.is_empty())
+        );
+        let png = decode_png(&out.join(fig).join("bifurcation_paper.png"));
+        assert_eq!((png.width, png.height), (1400, 800), "{fig}");
+        assert!(png.pale_fraction() > 0.3, "{fig}: {}", png.pale_fraction());
+    }
+    let chart = decode_png(&out.join("boundary_errors.png"));
+    assert_eq!((chart.width, chart.height), (1400, 60 + 3 * 360));
+    assert!(chart.count(&READING_COLOURS[0]) >= 3 * 200);
+    assert!(chart.colours > 10, "{} colours", chart.colours);
     for variant in Variant::ALL {
         let name = variant.name();
         let dir = out.join("variants").join(name);
@@ -560,6 +587,7 @@ fn reproduce_writes_the_model_variants_table_and_files() {
             "up"
         };
         assert_eq!(file["direction"], direction, "{name}");
+        assert_eq!(file["sweep"], variant.sweep_setting().name(), "{name}");
         let cells = variant_row(&report, name);
         // variant | change | mean error | with one-sided | intervals | jump | unmatched | wall time
         assert_eq!(cells.len(), 8, "{name}: {cells:?}");

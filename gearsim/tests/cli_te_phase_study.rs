@@ -2,7 +2,8 @@
 //! C, and te_phase.md (also on stdout) whose cells agree with each sweep's intervals.json; bad input exits 2.
 
 mod common;
-use common::{check_error_cell, gearsim, json, markdown_cells, scratch};
+use common::{check_error_cell, decode_png, gearsim, json, markdown_cells, scratch};
+use gearsim::plot::boundary_errors::READING_COLOURS;
 
 /// The cells of the table row of te_phase.md that starts with `| name |`, in the table after `heading`.
 fn row(report: &str, heading: &str, name: &str) -> Vec<String> {
@@ -81,11 +82,11 @@ fn coarse_study_writes_every_reading_and_the_held_out_cases() {
             _ => assert!(psi.iter().all(|p| *p != 0.0), "{psi:?}"),
         }
     }
-    // held out: the default and the best other reading of case A
-    let best = (1..readings.len())
+    // held out: the default, shared and the best other reading of case A
+    let best = (2..readings.len())
         .min_by(|&a, &b| errors[a].total_cmp(&errors[b]))
         .unwrap();
-    for i in [0, best] {
+    for i in [0, 1, best] {
         let name = readings[i];
         let cells = row(&report, "| reading | A mean error", name);
         assert_eq!(cells.len(), 10, "{name}: {cells:?}");
@@ -95,6 +96,17 @@ fn coarse_study_writes_every_reading_and_the_held_out_cases() {
                 .join(format!("{i:02}_{}", name.replace(' ', "_")));
             let file = json(&dir.join("intervals.json"));
             assert_eq!(file["case"], case);
+            // the diagram over the paper's intervals: the bands' pale colours and the points' regime colours
+            let png = decode_png(&dir.join("bifurcation_paper.png"));
+            assert_eq!((png.width, png.height), (1400, 800), "{name} {case}");
+            assert!(png.colours > 20, "{name} {case}: {} colours", png.colours);
+            let pale = png.pale_fraction();
+            assert!(pale > 0.3, "{name} {case}: bands cover {pale}");
+            let plain = decode_png(&dir.join("bifurcation.png")).pale_fraction();
+            assert!(
+                plain < 0.05,
+                "{name} {case}: bifurcation.png has {plain} pale"
+            );
             check_error_cell(
                 cell,
                 &file["comparison_with_model_md"]["mean_abs_error"],
@@ -109,7 +121,15 @@ fn coarse_study_writes_every_reading_and_the_held_out_cases() {
         .lines()
         .filter(|l| l.starts_with("| ") && !l.starts_with("|---"))
         .count();
-    assert_eq!(held_out_rows, 2, "{report}");
+    assert_eq!(held_out_rows, 3, "{report}");
+    // the bar chart of the three held-out readings on A, B, C: three panels, a bar colour per reading
+    let chart = decode_png(&out.join("boundary_errors.png"));
+    assert_eq!((chart.width, chart.height), (1400, 60 + 3 * 360));
+    // each reading's colour at least in its legend key of each panel (20 × 12 pixels) or in its bars
+    for colour in &READING_COLOURS[..3] {
+        let pixels = chart.count(colour);
+        assert!(pixels >= 3 * 200, "{colour:?}: {pixels} pixels");
+    }
 }
 
 #[test]

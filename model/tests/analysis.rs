@@ -17,6 +17,7 @@ use geartrain::analysis::spectrum::{
 use geartrain::analysis::sweep::{
     Direction, ParameterRange, PointOutcome, SweepParams, balanced_segments, run_sweep,
 };
+use geartrain::analysis::sweep_setting::SweepSetting;
 use std::f64::consts::PI;
 
 // ---------- helpers: a fixed-step RK4 for x'' = f(t, x, x') ----------
@@ -442,9 +443,10 @@ fn sweep_runs_every_point_with_continuation() {
         .values("r")
         .expect("values");
     assert_eq!(values.len(), 120);
-    for direction in [Direction::Up, Direction::Down] {
+    for setting in [SweepSetting::ContinuationUp, SweepSetting::ContinuationDown] {
+        let direction = setting.direction();
         let params = SweepParams {
-            direction,
+            setting,
             segments: 3,
             overlap: 2,
             progress: false,

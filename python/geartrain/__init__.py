@@ -131,7 +131,7 @@ def sweep(
     params: Params | None,
     omegas: Sequence[float] | np.ndarray,
     *,
-    direction: str = "up",
+    sweep: str = "continuation_up",
     segments: int | None = None,
     overlap: int = 3,
     transient_periods: int = 400,
@@ -141,9 +141,12 @@ def sweep(
     rtol: float = _native.POINT_RTOL,
     atol: float = _native.POINT_ATOL,
 ) -> dict[str, Any]:
-    """The bifurcation sweep over the ascending Ω_I values ``omegas``: warm-start continuation in ``direction``,
-    ``segments`` contiguous segments in parallel on Rust threads (default one per core; each later segment
-    starts ``overlap`` points early and drops them), exactly the computation of ``gearsim bifurcation``.
+    """The bifurcation sweep over the ascending Ω_I values ``omegas`` under the sweep setting ``sweep``
+    (``gearsim bifurcation --sweep``): ``"continuation_up"`` (warm-start continuation upwards),
+    ``"continuation_down"`` (downwards) or ``"fixed_state"`` (every point from its own static solution, the
+    same as independent runs); ``segments`` contiguous segments in parallel on Rust threads (default one per core;
+    under continuation each later segment starts ``overlap`` points early and drops them), exactly the
+    computation of ``gearsim bifurcation``.
     ``transient="auto"`` (the CLI's default): a point that continues from an excitation-locked one first tries a
     short transient and keeps it only if the kept window passes the locked test; ``"full"`` discards
     ``transient_periods`` at every point (``--full-transient``). ``rtol``, ``atol``: the integrator's tolerances
@@ -154,12 +157,15 @@ def sweep(
 
     Returns a dict of per-point arrays in Ω order (``omega``, ``regime``, ``family``, ``lyapunov``,
     ``locked_ratio``, ``diverged_at``, ``diverged_reason``, ``rhs_calls``, ``method``: the integration method
-    that ran, ``transient_periods``: the periods discarded) and the Poincaré samples u_I(nT) as ``sample_omega``, ``sample_u``. A diverged point is a result
+    that ran, ``transient_periods``: the periods discarded; ``shape``: the look of the Poincaré map,
+    ``"periodic-n"``, ``"quasi-periodic"``, ``"2T-quasi-periodic"``, ``"nT-quasi-periodic"`` or ``"scattered"``, None
+    for a diverged point, with ``shape_spread``, ``shape_clusters`` and ``shape_thickness``, docs/MODEL.md §13) and
+    the Poincaré samples u_I(nT) as ``sample_omega``, ``sample_u``. A diverged point is a result
     (regime ``diverged`` with its reason)."""
     return _native.sweep(
         params,
         [float(w) for w in omegas],
-        direction=direction,
+        sweep=sweep,
         segments=segments,
         overlap=int(overlap),
         transient_periods=int(transient_periods),
@@ -171,10 +177,10 @@ def sweep(
     )
 
 
-def segment_ranges(omegas: Sequence[float], segments: int, direction: str = "up") -> list[tuple[int, int]]:
+def segment_ranges(omegas: Sequence[float], segments: int, sweep: str = "continuation_up") -> list[tuple[int, int]]:
     """The contiguous segments ``[start, end)`` (indices in sweep order) that :func:`sweep` and
     ``gearsim bifurcation --segments`` cut ``omegas`` into, balanced by the expected cost of each point."""
-    return _native.segment_ranges([float(w) for w in omegas], int(segments), direction)
+    return _native.segment_ranges([float(w) for w in omegas], int(segments), sweep)
 
 
 def omega_range(start: float, stop: float, step: float, name: str = "omega") -> list[float]:

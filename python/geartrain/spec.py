@@ -11,7 +11,7 @@ Example (see examples/studies/)::
     transient = "auto"          # optional: "full" discards transient_periods at every point (--full-transient)
     periods = 400
     segments = 1                # contiguous Omega_I segments per sweep (tasks); results depend on it, not on workers
-    direction = "up"
+    sweep = "continuation_up"   # or "continuation_down", "fixed_state" (every point from its static solution)
 
     [omega]
     start = 0.4
@@ -44,10 +44,10 @@ from typing import Any
 import geartrain
 
 from . import study_params
-from .tasks import Window
+from .tasks import SWEEP_SETTINGS, Window
 
 _TOP_KEYS = {
-    "name", "case", "params_file", "params", "transient_periods", "transient", "periods", "divergence_bound", "direction",
+    "name", "case", "params_file", "params", "transient_periods", "transient", "periods", "divergence_bound", "sweep",
     "segments", "overlap", "omega", "grid", "sampling",
 }
 
@@ -190,9 +190,9 @@ def load(path: str) -> Study:
     omegas = [float(w) for w in _range("omega", spec["omega"])]
     if any(not (w > 0) for w in omegas) or any(b <= a for a, b in zip(omegas, omegas[1:])):
         raise SpecError(f"omega values must be > 0 and strictly ascending, got {omegas[:5]}…")
-    direction = spec.get("direction", "up")
-    if direction not in ("up", "down"):
-        raise SpecError(f"`direction` = {direction!r} is not one of \"up\", \"down\"")
+    sweep = spec.get("sweep", SWEEP_SETTINGS[0])
+    if sweep not in SWEEP_SETTINGS:
+        raise SpecError(f"`sweep` = {sweep!r} is not one of {', '.join(map(repr, SWEEP_SETTINGS))}")
     transient = spec.get("transient", "auto")
     if transient not in ("auto", "full"):
         raise SpecError(f"`transient` = {transient!r} is not one of \"auto\", \"full\"")
@@ -203,7 +203,7 @@ def load(path: str) -> Study:
         transient_periods=_int(spec, "transient_periods", 400, 0),
         periods=_int(spec, "periods", 400, 8),
         divergence_bound=float(bound),
-        direction=direction,
+        sweep=sweep,
         segments=_int(spec, "segments", 1, 1),
         overlap=_int(spec, "overlap", 3, 0),
         transient=transient,

@@ -40,7 +40,7 @@ def window_of(args: argparse.Namespace) -> tuple[list[float], Window]:
         raise SpecError(f"--periods = {args.periods} is outside the allowed range >= 8")
     if args.transient_periods < 0:
         raise SpecError(f"--transient-periods = {args.transient_periods} is outside the allowed range >= 0")
-    return omegas, Window(args.transient_periods, args.periods, geartrain._native.DIVERGENCE_BOUND, "up", 1, 3)
+    return omegas, Window(args.transient_periods, args.periods, geartrain._native.DIVERGENCE_BOUND, "continuation_up", 1, 3)
 
 
 def make_study(name: str, base: dict[str, Any], designs: list[dict[str, Any]], omegas: list[float],

@@ -1,8 +1,8 @@
-"""One task of a distributed study: a contiguous segment of one Ω_I sweep, run with warm-start continuation on a
-worker (the Rust sweep with one segment), its points and Poincaré samples as two pandas tables.
+"""One task of a distributed study: a contiguous segment of one Ω_I sweep, run under the study's sweep setting on
+a worker (the Rust sweep with one segment), its points and Poincaré samples as two pandas tables.
 
-A segment after the first starts ``overlap`` points early, exactly like a segment of ``gearsim bifurcation``; those
-warm-up points are computed and dropped. So a study whose sweeps are cut into the segments of
+Under continuation a segment after the first starts ``overlap`` points early, exactly like a segment of
+``gearsim bifurcation``; those warm-up points are computed and dropped (``fixed_state`` has none). So a study whose sweeps are cut into the segments of
 :func:`geartrain.segment_ranges` gives the points of ``gearsim bifurcation --segments N`` bit for bit.
 """
 
@@ -18,14 +18,18 @@ import pandas as pd
 import geartrain
 
 
+SWEEP_SETTINGS = ("continuation_up", "continuation_down", "fixed_state")
+"""The sweep settings of :func:`geartrain.sweep` (``analysis::sweep_setting``), the default first."""
+
+
 @dataclasses.dataclass(frozen=True)
 class Window:
-    """Periods and divergence bound of every point, the sweep direction and the segmentation."""
+    """Periods and divergence bound of every point, the sweep setting and the segmentation."""
 
     transient_periods: int
     periods: int
     divergence_bound: float
-    direction: str
+    sweep: str
     segments: int
     overlap: int
     transient: str = "auto"
@@ -48,10 +52,10 @@ def segment_tasks(
     sweep_index: int, values: dict[str, Any], params: dict[str, Any], omegas: list[float], window: Window
 ) -> list[SegmentTask]:
     """The tasks of one sweep over the ascending ``omegas``, cut like the Rust sweep cuts its segments."""
-    ordered = omegas if window.direction == "up" else omegas[::-1]
+    ordered = omegas[::-1] if window.sweep == "continuation_down" else omegas
     tasks = []
-    for k, (start, end) in enumerate(geartrain.segment_ranges(omegas, window.segments, window.direction)):
-        warm_from = start if k == 0 else max(0, start - window.overlap)
+    for k, (start, end) in enumerate(geartrain.segment_ranges(omegas, window.segments, window.sweep)):
+        warm_from = start if k == 0 or window.sweep == "fixed_state" else max(0, start - window.overlap)
         tasks.append(
             SegmentTask(
                 task_id=f"sweep{sweep_index:05d}_seg{k:03d}",
@@ -76,7 +80,8 @@ def _rows(task: SegmentTask, result: dict[str, Any] | None, reason: str | None, 
         for w in task.kept:
             points.append(
                 {**base, "omega": w, "regime": "failed", "family": "failed", "lyapunov": np.nan,
-                 "locked_ratio": np.nan, "diverged_at": np.nan, "reason": reason, "rhs_calls": 0,
+                 "locked_ratio": np.nan, "diverged_at": np.nan, "reason": reason, "rhs_calls": 0, "shape": None,
+                 "shape_spread": np.nan, "shape_clusters": 0,
                  "u_min": np.nan, "u_max": np.nan, "u_mean": np.nan, "u_amplitude": np.nan, "n_samples": 0,
                  "task_seconds": wall, "task_cpu_seconds": cpu}
             )
@@ -92,7 +97,9 @@ def _rows(task: SegmentTask, result: dict[str, Any] | None, reason: str | None, 
                 {**base, "omega": w, "regime": result["regime"][i], "family": result["family"][i],
                  "lyapunov": float(result["lyapunov"][i]), "locked_ratio": float(result["locked_ratio"][i]),
                  "diverged_at": float(result["diverged_at"][i]), "reason": result["diverged_reason"][i],
-                 "rhs_calls": int(result["rhs_calls"][i]),
+                 "rhs_calls": int(result["rhs_calls"][i]), "shape": result["shape"][i],
+                 "shape_spread": float(result["shape_spread"][i]),
+                 "shape_clusters": int(result["shape_clusters"][i]),
                  "u_min": float(u.min()) if u.size else np.nan, "u_max": float(u.max()) if u.size else np.nan,
                  "u_mean": float(u.mean()) if u.size else np.nan,
                  "u_amplitude": float(0.5 * (u.max() - u.min())) if u.size else np.nan, "n_samples": int(u.size),
@@ -118,7 +125,7 @@ def run_segment(task: SegmentTask) -> tuple[pd.DataFrame, pd.DataFrame]:
         result = geartrain.sweep(
             task.params,
             list(task.run),
-            direction=w.direction,
+            sweep=w.sweep,
             segments=1,
             transient_periods=w.transient_periods,
             periods=w.periods,

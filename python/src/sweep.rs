@@ -8,19 +8,24 @@ use geartrain::analysis::gear_point::GearPoint;
 use geartrain::analysis::gear_sweep::{point_cost, sweep_gear_train};
 use geartrain::analysis::operating_point::{POINT_ATOL, POINT_RTOL, TransientMode};
 use geartrain::analysis::sweep::{Direction, ParameterRange, SweepParams, balanced_segments};
+use geartrain::analysis::sweep_setting::SweepSetting;
 use geartrain::dynamics::model::DEFAULT_DIVERGENCE_BOUND;
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-fn direction_of(text: &str) -> PyResult<Direction> {
-    match text {
-        "up" => Ok(Direction::Up),
-        "down" => Ok(Direction::Down),
-        other => Err(value_error(format!(
-            "direction = {other:?} is not one of \"up\", \"down\""
-        ))),
-    }
+/// `sweep`: a [`SweepSetting`] by its name.
+fn sweep_setting_of(text: &str) -> PyResult<SweepSetting> {
+    SweepSetting::parse(text).ok_or_else(|| {
+        let names: Vec<String> = SweepSetting::ALL
+            .iter()
+            .map(|s| format!("{:?}", s.name()))
+            .collect();
+        value_error(format!(
+            "sweep = {text:?} is not one of {}",
+            names.join(", ")
+        ))
+    })
 }
 
 /// `transient`: "auto" (the CLI's default: a point continuing from an excitation-locked one tries a short
@@ -82,11 +87,11 @@ pub fn parameter_range(name: &str, start: f64, stop: f64, step: f64) -> PyResult
 }
 
 #[pyfunction]
-#[pyo3(signature = (omegas, segments, direction="up"))]
+#[pyo3(signature = (omegas, segments, sweep="continuation_up"))]
 pub fn segment_ranges(
     omegas: Vec<f64>,
     segments: usize,
-    direction: &str,
+    sweep: &str,
 ) -> PyResult<Vec<(usize, usize)>> {
     check_omegas(&omegas)?;
     if segments == 0 {
@@ -95,7 +100,7 @@ pub fn segment_ranges(
         ));
     }
     let mut ordered = omegas;
-    if direction_of(direction)? == Direction::Down {
+    if sweep_setting_of(sweep)?.direction() == Direction::Down {
         ordered.reverse();
     }
     let costs: Vec<f64> = ordered.iter().map(|&w| point_cost(w)).collect();
@@ -106,7 +111,7 @@ pub fn segment_ranges(
 }
 
 #[pyfunction]
-#[pyo3(signature = (params, omegas, *, direction="up", segments=None, overlap=3, transient_periods=400,
+#[pyo3(signature = (params, omegas, *, sweep="continuation_up", segments=None, overlap=3, transient_periods=400,
                     periods=400, divergence_bound=DEFAULT_DIVERGENCE_BOUND, transient="auto", rtol=POINT_RTOL,
                     atol=POINT_ATOL))]
 #[allow(clippy::too_many_arguments)]
@@ -114,7 +119,7 @@ pub fn sweep<'py>(
     py: Python<'py>,
     params: Option<&Bound<'py, PyAny>>,
     omegas: Vec<f64>,
-    direction: &str,
+    sweep: &str,
     segments: Option<usize>,
     overlap: usize,
     transient_periods: u64,
@@ -135,7 +140,7 @@ pub fn sweep<'py>(
         ));
     }
     let sweep = SweepParams {
-        direction: direction_of(direction)?,
+        setting: sweep_setting_of(sweep)?,
         segments: segments.unwrap_or_else(rayon::current_num_threads),
         overlap,
         progress: false,
@@ -167,7 +172,7 @@ pub fn sweep<'py>(
     let n = omegas.len();
     let mut by_omega: Vec<Vec<f64>> = vec![Vec::new(); n];
     for (order, u) in samples {
-        let index = if sweep.direction == Direction::Down {
+        let index = if sweep.setting.direction() == Direction::Down {
             n - 1 - order
         } else {
             order
@@ -229,6 +234,39 @@ pub fn sweep<'py>(
     out.set_item(
         "transient_periods",
         PyArray1::from_vec(py, rows.iter().map(|r| r.transient_periods).collect()),
+    )?;
+    out.set_item(
+        "shape",
+        rows.iter()
+            .map(|r| r.shape.map(|s| s.label.to_string()))
+            .collect::<Vec<_>>(),
+    )?;
+    out.set_item(
+        "shape_spread",
+        PyArray1::from_vec(
+            py,
+            rows.iter()
+                .map(|r| nan(r.shape.map(|s| s.spread)))
+                .collect(),
+        ),
+    )?;
+    out.set_item(
+        "shape_clusters",
+        PyArray1::from_vec(
+            py,
+            rows.iter()
+                .map(|r| r.shape.map_or(0, |s| s.clusters as u64))
+                .collect(),
+        ),
+    )?;
+    out.set_item(
+        "shape_thickness",
+        PyArray1::from_vec(
+            py,
+            rows.iter()
+                .map(|r| nan(r.shape.map(|s| s.thickness)))
+                .collect(),
+        ),
     )?;
     out.set_item("sample_omega", PyArray1::from_vec(py, sample_omega))?;
     out.set_item("sample_u", PyArray1::from_vec(py, sample_u))?;

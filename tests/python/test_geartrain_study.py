@@ -172,7 +172,7 @@ def test_a_failing_task_records_its_points_and_reason():
     bad = geartrain.default_params()
     bad["operating"]["damping_ratio"] = 3.0  # rejected by the model inside the task
     task = SegmentTask("t", 0, (("operating.damping_ratio", 3.0),), bad, (0.9, 1.0), (0.9, 1.0),
-                       Window(8, 8, 1e3, "up", 1, 3))
+                       Window(8, 8, 1e3, "continuation_up", 1, 3))
     points, samples = run_segment(task)
     assert list(points["regime"]) == ["failed", "failed"]
     assert "operating.damping_ratio" in points["reason"].iloc[0] and "[0, 1]" in points["reason"].iloc[0]

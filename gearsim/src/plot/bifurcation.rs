@@ -1,5 +1,6 @@
 //! Bifurcation diagram: section samples against the swept parameter, each point coloured by the regime the
-//! classifier gave its parameter value (the paper's Figs 6 and 11, with the regimes computed rather than by eye).
+//! classifier gave its parameter value (the paper's Figs 6 and 11, with the regimes computed rather than by eye),
+//! optionally over the paper's regime intervals as pale bands in the same colours.
 
 use super::axes::{AxesStyle, backend_error, draw_axes};
 use super::{PlotError, finite_range};
@@ -15,6 +16,17 @@ pub struct BifurcationDiagram {
     pub y_label: String,
     pub points: Vec<(f64, f64, RegimeFamily)>,
 }
+
+/// A reference regime interval drawn as a pale band over the full height.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Band {
+    pub start: f64,
+    pub end: f64,
+    pub regime: RegimeFamily,
+}
+
+/// Opacity of a band's regime colour over white.
+const BAND_OPACITY: f64 = 0.18;
 
 /// Colour of a regime family (also used by the legend).
 pub fn regime_colour(regime: RegimeFamily) -> RGBColor {
@@ -37,6 +49,26 @@ const FAMILIES: [RegimeFamily; 5] = [
 
 /// Draws the diagram to a 1400 × 800 PNG. Non-finite samples are skipped.
 pub fn draw_bifurcation(diagram: &BifurcationDiagram, path: &Path) -> Result<(), PlotError> {
+    draw(diagram, &[], "", path)
+}
+
+/// Draws the diagram over `bands` (each a pale band of its regime colour, in the legend as `band_label` and the
+/// regime), to a 1400 × 800 PNG.
+pub fn draw_bifurcation_over_bands(
+    diagram: &BifurcationDiagram,
+    bands: &[Band],
+    band_label: &str,
+    path: &Path,
+) -> Result<(), PlotError> {
+    draw(diagram, bands, band_label, path)
+}
+
+fn draw(
+    diagram: &BifurcationDiagram,
+    bands: &[Band],
+    band_label: &str,
+    path: &Path,
+) -> Result<(), PlotError> {
     let finite = || {
         diagram
             .points
@@ -60,10 +92,27 @@ pub fn draw_bifurcation(diagram: &BifurcationDiagram, path: &Path) -> Result<(),
         &diagram.title,
         labels,
         x0..x1,
-        y_range,
+        y_range.clone(),
         None,
         path,
     )?;
+    for family in FAMILIES {
+        let colour = regime_colour(family).mix(BAND_OPACITY);
+        let mut subset = bands.iter().filter(|b| b.regime == family).peekable();
+        if subset.peek().is_none() {
+            continue;
+        }
+        let (lo, hi) = (y_range.start, y_range.end);
+        ctx.draw_series(subset.map(|b| {
+            Rectangle::new(
+                [(b.start.max(x0), lo), (b.end.min(x1), hi)],
+                colour.filled(),
+            )
+        }))
+        .map_err(|e| err(&e))?
+        .label(format!("{band_label} {family}"))
+        .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 20, y + 6)], colour.filled()));
+    }
     for family in FAMILIES {
         let colour = regime_colour(family);
         let mut subset = finite().filter(|p| p.2 == family).peekable();

@@ -5,6 +5,7 @@
 
 pub mod axes;
 pub mod bifurcation;
+pub mod boundary_errors;
 pub mod campbell;
 pub mod layout;
 pub mod lines;

@@ -53,3 +53,54 @@ pub fn markdown_cells(line: &str) -> Vec<String> {
         .map(|c| c.trim().to_string())
         .collect()
 }
+
+/// A decoded PNG: its size, its RGB pixels and the number of distinct colours.
+pub struct DecodedPng {
+    pub width: u32,
+    pub height: u32,
+    pub pixels: Vec<[u8; 3]>,
+    pub colours: usize,
+}
+
+impl DecodedPng {
+    /// The fraction of the pixels that are a pale tint: light (every channel ≥ 150), coloured (channels differ by
+    /// ≥ 15), not white: the regime bands of a diagram over the paper's intervals.
+    pub fn pale_fraction(&self) -> f64 {
+        let pale = self
+            .pixels
+            .iter()
+            .filter(|p| {
+                let (lo, hi) = (*p.iter().min().unwrap(), *p.iter().max().unwrap());
+                lo >= 150 && hi - lo >= 15
+            })
+            .count();
+        pale as f64 / self.pixels.len() as f64
+    }
+
+    /// The pixels of exactly `colour`.
+    pub fn count(&self, colour: &plotters::style::RGBColor) -> usize {
+        self.pixels
+            .iter()
+            .filter(|p| **p == [colour.0, colour.1, colour.2])
+            .count()
+    }
+}
+
+/// The PNG at `path`, decoded.
+pub fn decode_png(path: &Path) -> DecodedPng {
+    let image = image::open(path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+        .to_rgb8();
+    let (width, height) = image.dimensions();
+    let pixels: Vec<[u8; 3]> = image.pixels().map(|p| p.0).collect();
+    let colours = pixels
+        .iter()
+        .collect::<std::collections::HashSet<_>>()
+        .len();
+    DecodedPng {
+        width,
+        height,
+        pixels,
+        colours,
+    }
+}

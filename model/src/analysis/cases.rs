@@ -2,7 +2,7 @@
 //! of the fidelity study: case B with one modelling switch changed (MODEL.md §12, §13).
 
 use crate::analysis::intervals::ReferenceCase;
-use crate::analysis::sweep::Direction;
+use crate::analysis::sweep_setting::SweepSetting;
 use crate::params::{
     CarrierFriction, Crack, DampingForm, DampingMass, FoundationConvention, FrictionModel,
     GearTrainParams, StiffnessAmplitude, TePhase, ThermalMode,
@@ -70,6 +70,8 @@ pub enum Variant {
     CarrierConsistent,
     /// The default model swept down in Ω_I (MODEL.md §13: hysteresis at the jump).
     SweepDown,
+    /// The default model with every point from its static solution (no continuation, MODEL.md §13).
+    SweepFixedState,
     /// The transmission error of every mesh with the phase of its stiffness harmonic (A14).
     TePhaseShared,
     /// The transmission error of every mesh largest where its stiffness is smallest (A14).
@@ -82,7 +84,7 @@ pub enum Variant {
 
 impl Variant {
     /// Every variant, the baseline first.
-    pub const ALL: [Variant; 11] = [
+    pub const ALL: [Variant; 12] = [
         Variant::Default,
         Variant::ThermalM2,
         Variant::DampingGear,
@@ -90,6 +92,7 @@ impl Variant {
         Variant::ConstantMu,
         Variant::CarrierConsistent,
         Variant::SweepDown,
+        Variant::SweepFixedState,
         Variant::TePhaseShared,
         Variant::TePhaseLoadedSte,
         Variant::DampingStiffnessProportional,
@@ -106,6 +109,7 @@ impl Variant {
             Variant::ConstantMu => "constant_mu",
             Variant::CarrierConsistent => "carrier_consistent",
             Variant::SweepDown => "sweep_down",
+            Variant::SweepFixedState => "sweep_fixed_state",
             Variant::TePhaseShared => "te_phase_shared",
             Variant::TePhaseLoadedSte => "te_phase_loaded_ste",
             Variant::DampingStiffnessProportional => "damping_stiffness_proportional",
@@ -125,6 +129,9 @@ impl Variant {
             Variant::ConstantMu => "constant friction μ = 0.06",
             Variant::CarrierConsistent => "carrier friction `consistent`",
             Variant::SweepDown => "sweep direction down",
+            Variant::SweepFixedState => {
+                "sweep `fixed_state` (every point from its static solution)"
+            }
             Variant::TePhaseShared => "TE phase `shared` (ψ_j = ϕ_j)",
             Variant::TePhaseLoadedSte => "TE phase `loaded_ste` (ψ_j = ϕ_j − π/2)",
             Variant::DampingStiffnessProportional => {
@@ -140,7 +147,7 @@ impl Variant {
     pub fn apply(self, params: &mut GearTrainParams) {
         let o = &mut params.options;
         match self {
-            Variant::Default | Variant::SweepDown => {}
+            Variant::Default | Variant::SweepDown | Variant::SweepFixedState => {}
             Variant::ThermalM2 => o.thermal_mode = ThermalMode::M2,
             Variant::DampingGear => o.damping_mass = DampingMass::Gear,
             Variant::FoundationSainsot => o.foundation = FoundationConvention::Sainsot,
@@ -157,11 +164,12 @@ impl Variant {
         }
     }
 
-    /// The continuation direction of the variant's sweep.
-    pub fn direction(self) -> Direction {
+    /// The sweep setting of the variant's sweep.
+    pub fn sweep_setting(self) -> SweepSetting {
         match self {
-            Variant::SweepDown => Direction::Down,
-            _ => Direction::Up,
+            Variant::SweepDown => SweepSetting::ContinuationDown,
+            Variant::SweepFixedState => SweepSetting::FixedState,
+            _ => SweepSetting::ContinuationUp,
         }
     }
 

@@ -1,9 +1,10 @@
 //! The bifurcation sweep of the gear train over Ω_I (MODEL.md §5 step 4): warm-start continuation in the sweep
-//! direction, parallel contiguous segments, section samples streamed to a sink as each point finishes.
+//! direction (or every point from its static solution), parallel contiguous segments, section samples streamed to a sink as each point finishes.
 
 use super::classify::Regime;
 use super::gear_point::{GearPoint, STATE};
 use super::operating_point::{Method, PointSettings, TransientMode};
+use super::section_shape::{SectionShape, amplitude_about, section_shape};
 use super::sweep::{PointOutcome, SweepParams, run_sweep};
 use nalgebra::SVector;
 use serde::Serialize;
@@ -27,6 +28,22 @@ pub struct RegimeRow {
     /// The transient periods discarded (shorter than the settings' for a locked point when the transient was
     /// allowed to end early).
     pub transient_periods: u64,
+    /// What the Poincaré map looks like (the second labelling, [`gear_section_shape`]); `None` for a diverged
+    /// point or one without section points.
+    pub shape: Option<SectionShape>,
+}
+
+/// The shape of the section `sections` (u_I, du_I/dτ) at Ω_I = `omega`, in the plane (u_I, du_I/dτ / Ω_I) where
+/// harmonic motion at the mesh frequency is a circle, against the vibration amplitude about the static solution
+/// (its u_I, velocity 0).
+pub fn gear_section_shape(
+    point: &GearPoint,
+    omega: f64,
+    sections: &[[f64; 2]],
+) -> Option<SectionShape> {
+    let centre = [point.static_start(omega).ok()?[0], 0.0];
+    let plane: Vec<[f64; 2]> = sections.iter().map(|p| [p[0], p[1] / omega]).collect();
+    section_shape(&plane, amplitude_about(&plane, centre))
 }
 
 /// One finished point as the sink sees it: its row and its section samples u_I(nT).
@@ -47,7 +64,9 @@ pub fn point_cost(omega: f64) -> f64 {
     1.0 / omega.max(1e-3) + 1.9
 }
 
-/// Sweeps Ω_I over `omegas` (ascending) in `params.direction`; `settings(omega)` gives each point's settings.
+/// Sweeps Ω_I over `omegas` (ascending) under `params.setting`; `settings(omega)` gives each point's settings.
+/// Under [`SweepSetting::FixedState`](super::sweep_setting::SweepSetting) every point is
+/// [`GearPoint::run_from_static`] with its settings.
 /// Every finished point goes to `sink` at once; the rows are returned sorted by Ω_I. A [`TransientMode::Auto`]
 /// point tries a short transient only if the point it continues from was excitation-locked (a point that is not
 /// locked would pay for the short try and then the full run).
@@ -77,6 +96,7 @@ pub fn sweep_gear_train(
                     rhs_calls: 0,
                     method: Method::Auto,
                     transient_periods: 0,
+                    shape: None,
                 },
                 Vec::new(),
             ),
@@ -104,6 +124,11 @@ pub fn sweep_gear_train(
                     rhs_calls: run.stats.n_function,
                     method: run.method,
                     transient_periods: run.transient_periods,
+                    shape: run
+                        .divergence
+                        .is_none()
+                        .then(|| gear_section_shape(point, omega, &run.sections))
+                        .flatten(),
                 };
                 let u = run.sections.iter().map(|p| p[0]).collect();
                 PointOutcome {

@@ -19,8 +19,16 @@ pub struct RegimeInterval {
 /// lies midway between their neighbouring points; the outer ends are the first and last values.
 /// Runs shorter than `min_points` are absorbed into the preceding run (1 keeps every run).
 pub fn merge_intervals(points: &[(f64, Regime)], min_points: usize) -> Vec<RegimeInterval> {
-    let mut sorted: Vec<(f64, RegimeFamily)> =
-        points.iter().map(|&(v, r)| (v, r.family())).collect();
+    let families: Vec<(f64, RegimeFamily)> = points.iter().map(|&(v, r)| (v, r.family())).collect();
+    merge_family_intervals(&families, min_points)
+}
+
+/// [`merge_intervals`] of points already labelled by family (e.g. by the shape of their sections).
+pub fn merge_family_intervals(
+    points: &[(f64, RegimeFamily)],
+    min_points: usize,
+) -> Vec<RegimeInterval> {
+    let mut sorted = points.to_vec();
     sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut runs: Vec<(RegimeFamily, usize, usize)> = Vec::new(); // (family, first index, last index)
     for (i, &(_, family)) in sorted.iter().enumerate() {

@@ -2,8 +2,10 @@
 //! contiguous segments (rayon), streaming every finished point to a sink so memory stays flat.
 //!
 //! Generic over the point computation: `point(value, start_state)` returns a result and the state the next point
-//! starts from (`None`: cold restart, e.g. after the divergence guard stopped a run).
+//! starts from (`None`: cold restart, e.g. after the divergence guard stopped a run). Under
+//! [`SweepSetting::FixedState`] every point starts cold and the returned state is not used.
 
+use super::sweep_setting::SweepSetting;
 use rayon::prelude::*;
 use std::sync::mpsc;
 use thiserror::Error;
@@ -113,7 +115,7 @@ impl ParameterRange {
     }
 }
 
-/// Sweep direction.
+/// The order a sweep visits its values in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Direction {
@@ -126,11 +128,13 @@ pub enum Direction {
 /// How the sweep is run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SweepParams {
-    pub direction: Direction,
+    /// Continuation up or down, or every point from its cold start.
+    pub setting: SweepSetting,
     /// Number of contiguous segments run in parallel (each starts cold); 1 gives one continuous continuation.
     pub segments: usize,
     /// Points run before each segment's first point (except the first segment) to settle onto the branch the
-    /// continuation from the previous segment would have reached; their results are dropped.
+    /// continuation from the previous segment would have reached; their results are dropped. Not run under
+    /// [`SweepSetting::FixedState`], where no point depends on another.
     pub overlap: usize,
     /// Show the progress on stderr as plain lines (every tenth of the points, with the elapsed time), readable in a
     /// log file too. A front end that draws its own progress (a terminal bar) leaves this off and counts the points
@@ -141,7 +145,7 @@ pub struct SweepParams {
 impl Default for SweepParams {
     fn default() -> Self {
         Self {
-            direction: Direction::Up,
+            setting: SweepSetting::default(),
             segments: rayon::current_num_threads(),
             overlap: 3,
             progress: false,
@@ -225,7 +229,8 @@ pub fn balanced_segments(costs: &[f64], segments: usize) -> Vec<std::ops::Range<
     ranges
 }
 
-/// Runs `point` over `values` in the sweep direction with warm-start continuation inside each segment and hands
+/// Runs `point` over `values` in the setting's direction with warm-start continuation inside each segment (or,
+/// under [`SweepSetting::FixedState`], every point from `cold_start`) and hands
 /// every finished point to `sink` as soon as it is done (in completion order; `SweepPoint::order` gives the sweep
 /// order). `cold_start(value)` gives the state a segment starts from; `cost(value)` the expected relative cost of
 /// a point, used to balance the segments. Returns the number of points delivered.
@@ -242,7 +247,7 @@ where
     S: Send,
 {
     let mut ordered: Vec<f64> = values.to_vec();
-    if params.direction == Direction::Down {
+    if params.setting.direction() == Direction::Down {
         ordered.reverse();
     }
     let costs: Vec<f64> = ordered.iter().map(|&v| cost(v).max(0.0)).collect();
@@ -250,6 +255,7 @@ where
     let plain = PlainProgress::new(params.progress, ordered.len());
     let (tx, rx) = mpsc::channel::<SweepPoint<R>>();
     let mut delivered = 0;
+    let continues = params.setting.continues();
     std::thread::scope(|scope| {
         let ordered = &ordered;
         let (cold_start, point) = (&cold_start, &point);
@@ -258,7 +264,7 @@ where
                 .into_par_iter()
                 .enumerate()
                 .for_each_with(tx, |tx, (segment, range)| {
-                    let warm_from = if segment == 0 {
+                    let warm_from = if segment == 0 || !continues {
                         range.start
                     } else {
                         range.start.saturating_sub(params.overlap)
@@ -266,8 +272,13 @@ where
                     let mut state = cold_start(ordered[warm_from]);
                     for order in warm_from..range.end {
                         let value = ordered[order];
+                        if !continues && order > warm_from {
+                            state = cold_start(value);
+                        }
                         let outcome = point(value, &state);
-                        state = outcome.next_start.unwrap_or_else(|| cold_start(value));
+                        if continues {
+                            state = outcome.next_start.unwrap_or_else(|| cold_start(value));
+                        }
                         if order >= range.start
                             && tx
                                 .send(SweepPoint {
