@@ -55,6 +55,7 @@ def diagnose(
     crack_steps: int | None = None,
     healthy_runs: int | None = None,
     load_scatter: float | None = None,
+    te_phase_scatter: float | None = None,
     noise: float | None = None,
     band_sigmas: float | None = None,
     revolutions: int | None = None,
@@ -62,6 +63,7 @@ def diagnose(
     samples_per_mesh: int | None = None,
     seed: int | None = None,
 ) -> dict[str, Any]: ...
+def deepest_crack_mm(params: Params | None = None) -> float: ...
 def synchronous_average(
     signal: npt.NDArray[np.float64], angle: npt.NDArray[np.float64], samples_per_revolution: int
 ) -> dict[str, Any]: ...
