@@ -9,8 +9,11 @@ source from SystemStructure.ssd) and the masters that read SSP themselves (examp
   relative and on the efficiency;
 * the constructs the system files avoid, each with the master that needs the form they use instead."""
 
+import shutil
+import subprocess
 import sys
 import zipfile
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -24,8 +27,9 @@ import ssp_masters  # noqa: E402
 
 RATIO = (100 / 29) * (90 / 36) * (1 + 100 / 28)  # the kinematic ratio of Table 1's teeth
 SPEED_AGREEMENT = 1e-4  # relative, between masters (issue 24)
-# Efficiency P_out / P_in: the masters differ in their initialisation only, so after 3.5 s they agree to far below
-# this (measured 5e-6); the steady value itself is 0.95858 (examples/drivetrain/README.md).
+# Efficiency P_out / P_in: the masters differ in their initialisation and in when they read the direct-feedthrough
+# input_shaft.tau, and agree to far below this (measured 4e-7); the steady value is 0.95858
+# (examples/drivetrain/README.md).
 EFFICIENCY_AGREEMENT = 1e-4
 # The crack lowers k_I while the cracked tooth meshes: the window's minimum drops by 4.1 % (2.5698e8 -> 2.4652e8 N/m,
 # the same in every master, examples/drivetrain/ssp_masters.py); half of that is the bound.
@@ -138,6 +142,17 @@ def _archive_with(tmp_path, ssd=None, ssv=None):
     return path
 
 
+def _healthy_set_for_simulate_ssp(without=None):
+    """healthy.ssv as simulate_ssp's parameter_set (names prefixed with the component), less the parameter `without`."""
+    from fmpy.ssp.ssd import Parameter, ParameterSet
+
+    bound = ParameterSet(name="healthy")
+    for name, (kind, value) in run.parameter_set("healthy").items():
+        if name != without:
+            bound.parameters.append(Parameter(name=f"gearbox.{name}", type=kind, value=value))
+    return bound
+
+
 def test_ecos_applies_only_a_set_named_at_init(archives):
     """Ecos (0.7.2) keeps every parameter set, inline or by source, under its ssv:ParameterSet name and applies one
     only when init(parameter_set=...) names it: without the name GearTrain stays in coupling = 1 and no error is
@@ -183,12 +198,8 @@ def test_fmpy_simulate_ssp_needs_the_standstill_start_speed(tmp_path):
     (with its start value 265 N.m the run goes through, but the output flange jumps to 1.2 rad/s in the first
     step)."""
     from fmpy.ssp.simulation import simulate_ssp
-    from fmpy.ssp.ssd import Parameter, ParameterSet
 
-    bound = ParameterSet(name="healthy")
-    for name, (kind, value) in run.parameter_set("healthy").items():
-        if name != "w_in":
-            bound.parameters.append(Parameter(name=f"gearbox.{name}", type=kind, value=value))
+    bound = _healthy_set_for_simulate_ssp(without="w_in")
     with pytest.raises(Exception, match="fmi2DoStep failed"):
         simulate_ssp(str(_archive_with(tmp_path)), stop_time=1.5, step_size=run.STEP, parameter_set=bound)
 
@@ -198,14 +209,30 @@ def test_fmpy_simulate_ssp_needs_every_input_connector_connected(tmp_path):
     connection found last (get_connections keeps the previous match), here the load torque, and GearTrain refuses
     its first negative value as a crack length. The bound set sets crack.length by its FMU name, as SSP allows."""
     from fmpy.ssp.simulation import simulate_ssp
-    from fmpy.ssp.ssd import Parameter, ParameterSet
 
     connector = '<ssd:Connector name="T_out" kind="input"><ssc:Real unit="N.m"/></ssd:Connector>'
     ssd = run.ssd_for("healthy")
     assert connector in ssd
-    ssd = ssd.replace(connector, connector + '<ssd:Connector name="crack.length" kind="input"><ssc:Real/></ssd:Connector>')
-    bound = ParameterSet(name="healthy")
-    for name, (kind, value) in run.parameter_set("healthy").items():
-        bound.parameters.append(Parameter(name=f"gearbox.{name}", type=kind, value=value))
+    unconnected = '<ssd:Connector name="crack.length" kind="input"><ssc:Real/></ssd:Connector>'
+    ssd = ssd.replace(connector, connector + unconnected)
+    bound = _healthy_set_for_simulate_ssp()
     with pytest.raises(Exception, match="fmi2SetReal failed"):
         simulate_ssp(str(_archive_with(tmp_path, ssd=ssd)), stop_time=0.01, step_size=run.STEP, parameter_set=bound)
+
+
+def test_fmucontainer_takes_no_parameter_binding(archives, tmp_path, capfd):
+    """`fmucontainer -container drivetrain.ssp:1e-4` builds the container from the SSD's components and connections
+    only: GearTrain stays in coupling = 1 (prescribed) and its first step refuses the motor's start speed, so
+    ssp_masters.build_container gives the bound set to the container as start values."""
+    from fmpy import simulate_fmu
+
+    shutil.copy(archives["healthy"], tmp_path)
+    fmucontainer = shutil.which("fmucontainer") or str(Path(sys.executable).parent / "fmucontainer")
+    done = subprocess.run([fmucontainer, "-container", f"drivetrain.ssp:{run.STEP}", "-fmu-directory", str(tmp_path)],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stdout + done.stderr
+    capfd.readouterr()
+    with pytest.raises(Exception, match="fmi2DoStep failed"):
+        simulate_fmu(str(tmp_path / "drivetrain.fmu"), stop_time=0.01, step_size=run.STEP)
+    log = capfd.readouterr()
+    assert "in coupling = prescribed" in log.out + log.err, log
