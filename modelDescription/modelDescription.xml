@@ -13,7 +13,9 @@
     canHandleVariableCommunicationStepSize="true"
     canNotUseMemoryManagementFunctions="true"
     canGetAndSetFMUstate="true"
-    canSerializeFMUstate="true"/>
+    canSerializeFMUstate="true"
+    canInterpolateInputs="true"
+    maxOutputDerivativeOrder="1"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
     <Unit name="m">
@@ -46,6 +48,8 @@
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>
     <Unit name="Hz"><BaseUnit s="-1"/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="W"><BaseUnit kg="1" m="2" s="-3"/></Unit>
+    <Unit name="J"><BaseUnit kg="1" m="2" s="-2"/></Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="Torque"><Real quantity="Torque" unit="N.m"/></SimpleType>
@@ -61,6 +65,8 @@
     <SimpleType name="ThermodynamicTemperature"><Real quantity="ThermodynamicTemperature" unit="K" displayUnit="degC"/></SimpleType>
     <SimpleType name="TemperatureDifference"><Real quantity="TemperatureDifference" unit="K"/></SimpleType>
     <SimpleType name="Frequency"><Real quantity="Frequency" unit="Hz"/></SimpleType>
+    <SimpleType name="Power"><Real quantity="Power" unit="W"/></SimpleType>
+    <SimpleType name="Energy"><Real quantity="Energy" unit="J"/></SimpleType>
     <SimpleType name="ContactState">
       <Enumeration>
         <Item name="back_side" value="-1" description="Teeth in contact on the back flank (x &lt; -b)"/>
@@ -699,6 +705,30 @@
       description="Integration method of fmi2DoStep: 1 = Dormand-Prince 5(4), 2 = classical Runge-Kutta 4(3) (faster where the steps sit at the explicit stability limit: about 1.3x at Omega_I = 0.01, slower from Omega_I = 0.2 at the default tolerances; model documentation §11), 3 = DOP853. An Integer, not an Enumeration, so that libcosim can set it">
       <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="P_loss" valueReference="1224" causality="output" variability="continuous"
+      description="Power dissipated in the gearbox, averaged over the last communication step (its integral over the step is exact to the integration tolerance): mesh friction and mesh damping, and in the coupled modes the port-shaft dampers; before the first step the value at the start state. The energy balance P_in - P_out - P_loss = dE_stored/dt holds in speed_torque and torque_torque; in prescribed the speed is a kinematic constraint and it does not (model documentation §14.9)">
+      <Real declaredType="Power" unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="efficiency" valueReference="1225" causality="output" variability="continuous"
+      description="Efficiency of the last communication step from its energy balance, W_out / (W_in - dE_stored) (power flowing from the output flange to the input: W_in / (W_out + dE_stored)); 0 when no power flows through; before the first step P_out / (P_out + P_loss)">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P_in" valueReference="1226" causality="output" variability="continuous"
+      description="Power into the gearbox at the input flange, averaged over the last communication step (speed_torque: input_shaft.tau w_in; torque_torque: T_in input_shaft.w; prescribed: T_in times the I1 speed)">
+      <Real declaredType="Power" unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="P_out" valueReference="1227" causality="output" variability="continuous"
+      description="Power out of the gearbox at the output flange, T_out output_shaft.w, averaged over the last communication step (prescribed: T_out times the carrier speed)">
+      <Real declaredType="Power" unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="E_stored" valueReference="1228" causality="output" variability="continuous"
+      description="Mechanical energy stored in the gearbox: kinetic energy of every body and flange, elastic energy of the meshes and the port shafts">
+      <Real declaredType="Energy" unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="Q_flow" valueReference="1229" causality="output" variability="continuous"
+      description="Heat flow from the gearbox to the housing and the oil (= P_loss: every dissipated watt becomes heat)">
+      <Real declaredType="Power" unit="W"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -822,6 +852,12 @@
       <Unknown index="147" dependencies="" dependenciesKind=""/>
       <Unknown index="148" dependencies="" dependenciesKind=""/>
       <Unknown index="149" dependencies="" dependenciesKind=""/>
+      <Unknown index="151" dependencies="" dependenciesKind=""/>
+      <Unknown index="152" dependencies="" dependenciesKind=""/>
+      <Unknown index="153" dependencies="" dependenciesKind=""/>
+      <Unknown index="154" dependencies="" dependenciesKind=""/>
+      <Unknown index="155" dependencies="" dependenciesKind=""/>
+      <Unknown index="156" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -944,6 +980,12 @@
       <Unknown index="147" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="148" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="149" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="151" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="152" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="153" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="154" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="155" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="156" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

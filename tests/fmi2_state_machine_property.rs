@@ -789,10 +789,11 @@ fn status_function(rng: &mut Rng, c: fmi2Component, m: &Model) -> Outcome {
     )
 }
 
-/// The functions this FMU does not provide, and fmi2CancelStep: Error in every state.
+/// The functions this FMU does not provide, fmi2CancelStep, and the derivative functions with an order outside
+/// their range: Error in every state.
 fn unsupported_function(rng: &mut Rng, c: fmi2Component) -> Outcome {
     let vrs = [vr("T_in")];
-    let order = [1];
+    let order = [3];
     let mut x = [0.0];
     let status = unsafe {
         match rng.below(4) {

@@ -77,7 +77,7 @@ fn parse_number(base: BaseType, text: &str) -> Result<f64, String> {
 pub fn check(md: &ModelDescription) -> Result<CheckedDescription, Vec<String>> {
     let mut errors = Vec::new();
     check_header(md, &mut errors);
-    let model_identifier = check_co_simulation(md, &mut errors);
+    let (model_identifier, derivatives) = check_co_simulation(md, &mut errors);
     check_default_experiment(md, &mut errors);
     let units = declared_units(md, &mut errors);
     let enumerations = declared_enumerations(md, &mut errors);
@@ -99,6 +99,8 @@ pub fn check(md: &ModelDescription) -> Result<CheckedDescription, Vec<String>> {
         enumerations: enumerations.items,
         default_tolerance: de.and_then(|d| d.tolerance),
         default_step_size: de.and_then(|d| d.step_size),
+        can_interpolate_inputs: derivatives.0,
+        max_output_derivative_order: derivatives.1,
     })
 }
 
@@ -123,11 +125,12 @@ fn check_header(md: &ModelDescription, errors: &mut Vec<String>) {
     }
 }
 
-/// `<CoSimulation>`: a C-identifier `modelIdentifier` (returned) and the capability flags the layer implements.
-fn check_co_simulation(md: &ModelDescription, errors: &mut Vec<String>) -> String {
+/// `<CoSimulation>`: a C-identifier `modelIdentifier` and the capability flags the layer implements. Returns the
+/// identifier and the derivative flags (`canInterpolateInputs`, `maxOutputDerivativeOrder`).
+fn check_co_simulation(md: &ModelDescription, errors: &mut Vec<String>) -> (String, (bool, u32)) {
     let Some(cs) = &md.co_simulation else {
         errors.push("<CoSimulation> is missing".to_string());
-        return String::new();
+        return (String::new(), (false, 0));
     };
     if !is_c_identifier(&cs.model_identifier) {
         errors.push(format!(
@@ -145,10 +148,26 @@ fn check_co_simulation(md: &ModelDescription, errors: &mut Vec<String>) -> Strin
             ));
         }
     }
-    if cs.can_interpolate_inputs.as_deref() == Some("true") {
-        errors.push("canInterpolateInputs=\"true\": inputs are held over a step here".to_string());
-    }
-    cs.model_identifier.clone()
+    let interpolates = match cs.can_interpolate_inputs.as_deref() {
+        None | Some("false") => false,
+        Some("true") => true,
+        Some(other) => {
+            errors.push(format!(
+                "<CoSimulation canInterpolateInputs=\"{other}\"> must be \"true\" or \"false\""
+            ));
+            false
+        }
+    };
+    let order = match cs.max_output_derivative_order.as_deref() {
+        None => 0,
+        Some(text) => text.trim().parse::<u32>().unwrap_or_else(|_| {
+            errors.push(format!(
+                "<CoSimulation maxOutputDerivativeOrder=\"{text}\"> is not an unsigned integer"
+            ));
+            0
+        }),
+    };
+    (cs.model_identifier.clone(), (interpolates, order))
 }
 
 /// `<DefaultExperiment>` is present (FMPy takes its step from it) and consistent.

@@ -52,4 +52,8 @@ pub struct CheckedDescription {
     pub enumerations: Vec<Enumeration>,
     pub default_tolerance: Option<f64>,
     pub default_step_size: Option<f64>,
+    /// `<CoSimulation canInterpolateInputs>`: `fmi2SetRealInputDerivatives` takes the continuous inputs' derivatives.
+    pub can_interpolate_inputs: bool,
+    /// `<CoSimulation maxOutputDerivativeOrder>` (0 when absent).
+    pub max_output_derivative_order: u32,
 }

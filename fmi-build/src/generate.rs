@@ -87,6 +87,21 @@ pub fn generate(d: &CheckedDescription) -> String {
         d.default_step_size
             .map_or("None".to_string(), |t| format!("Some({})", rust_f64(t)))
     );
+    let _ = writeln!(
+        w,
+        "/// `<CoSimulation canInterpolateInputs>`: `fmi2SetRealInputDerivatives` takes the continuous inputs' derivatives."
+    );
+    let _ = writeln!(
+        w,
+        "pub const CAN_INTERPOLATE_INPUTS: bool = {};",
+        d.can_interpolate_inputs
+    );
+    let _ = writeln!(w, "/// `<CoSimulation maxOutputDerivativeOrder>`.");
+    let _ = writeln!(
+        w,
+        "pub const MAX_OUTPUT_DERIVATIVE_ORDER: u32 = {};",
+        d.max_output_derivative_order
+    );
     let _ = writeln!(w, "/// The `<LogCategories>` names.");
     let _ = writeln!(
         w,
@@ -204,6 +219,7 @@ pub fn generate(d: &CheckedDescription) -> String {
         w,
         "pub const DESCRIPTION: Description = Description {{ guid: GUID, model_identifier: MODEL_IDENTIFIER, \
          model_name: MODEL_NAME, default_tolerance: DEFAULT_TOLERANCE, default_step_size: DEFAULT_STEP_SIZE, \
+         can_interpolate_inputs: CAN_INTERPOLATE_INPUTS, max_output_derivative_order: MAX_OUTPUT_DERIVATIVE_ORDER, \
          log_categories: LOG_CATEGORIES, variables: VARIABLES }};"
     );
     out

@@ -47,6 +47,8 @@ pub struct CoSimulation {
     pub can_serialize_fmu_state: Option<String>,
     #[serde(rename = "@canInterpolateInputs", default)]
     pub can_interpolate_inputs: Option<String>,
+    #[serde(rename = "@maxOutputDerivativeOrder", default)]
+    pub max_output_derivative_order: Option<String>,
 }
 
 #[derive(Debug, Deserialize, Default)]

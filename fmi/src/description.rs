@@ -93,6 +93,11 @@ pub struct Description {
     pub default_tolerance: Option<f64>,
     /// `<DefaultExperiment stepSize>` [s].
     pub default_step_size: Option<f64>,
+    /// `<CoSimulation canInterpolateInputs>`: `fmi2SetRealInputDerivatives` takes the derivatives of the
+    /// continuous Real inputs, and the model ramps those inputs over a step.
+    pub can_interpolate_inputs: bool,
+    /// `<CoSimulation maxOutputDerivativeOrder>`: the highest order `fmi2GetRealOutputDerivatives` serves (0: none).
+    pub max_output_derivative_order: u32,
     /// The `<LogCategories>` names.
     pub log_categories: &'static [&'static str],
     /// Every variable, in `<ModelVariables>` order (index i is the XML index i + 1).

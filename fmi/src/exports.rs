@@ -347,6 +347,60 @@ pub unsafe fn set_string<M: Model>(
     }
 }
 
+/// `fmi2SetRealInputDerivatives`: `value[k]` is the derivative of order `order[k]` of input `vr[k]`; every entry is
+/// checked before any is stored; `nvr = 0` is fine with NULL arrays.
+pub unsafe fn set_real_input_derivatives<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    let call = Call::SetRealInputDerivatives;
+    unsafe {
+        dispatch(c, call, |inst: &mut ModelInstance<M>| {
+            let (vrs, orders, values) = match (
+                try_slice(vr, nvr, MAX_ARRAY_ELEMENTS),
+                try_slice(order, nvr, MAX_ARRAY_ELEMENTS),
+                try_slice(value, nvr, MAX_ARRAY_ELEMENTS),
+            ) {
+                (Ok(vrs), Ok(orders), Ok(values)) => (vrs, orders, values),
+                (Err(e), _, _) | (_, Err(e), _) | (_, _, Err(e)) => {
+                    return bad_argument(inst, call, "vr, order or value", e);
+                }
+            };
+            inst.set_input_derivatives(vrs, orders, values)
+        })
+    }
+}
+
+/// `fmi2GetRealOutputDerivatives`: `value[k]` receives the derivative of order `order[k]` of output `vr[k]`; written
+/// only on success; `nvr = 0` is fine with NULL arrays.
+pub unsafe fn get_real_output_derivatives<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    let call = Call::GetRealOutputDerivatives;
+    unsafe {
+        dispatch(c, call, |inst: &mut ModelInstance<M>| {
+            let (vrs, orders, out) = match (
+                try_slice(vr, nvr, MAX_ARRAY_ELEMENTS),
+                try_slice(order, nvr, MAX_ARRAY_ELEMENTS),
+                try_slice_mut(value, nvr, MAX_ARRAY_ELEMENTS),
+            ) {
+                (Ok(vrs), Ok(orders), Ok(out)) => (vrs, orders, out),
+                (Err(e), _, _) | (_, Err(e), _) | (_, _, Err(e)) => {
+                    return bad_argument(inst, call, "vr, order or value", e);
+                }
+            };
+            inst.get_output_derivatives(vrs, orders, out)
+        })
+    }
+}
+
 /// Store a saved state into `*state`: a new `Box` when `*state` is NULL, otherwise over the state it points to
 /// (one returned before by this FMU).
 unsafe fn put_state<M: Model>(state: *mut fmi2FMUstate, saved: SavedState<M>) {
@@ -933,40 +987,28 @@ macro_rules! export_fmi2 {
             }
         }
 
-        /// `fmi2SetRealInputDerivatives`: not supported (`canInterpolateInputs` is false; inputs are held).
+        /// `fmi2SetRealInputDerivatives`: the derivatives of continuous inputs (with `canInterpolateInputs`).
         #[unsafe(export_name = "fmi2SetRealInputDerivatives")]
         pub unsafe extern "C" fn fmi2_set_real_input_derivatives(
             c: fmi2Component,
-            _vr: *const fmi2ValueReference,
-            _nvr: usize,
-            _order: *const fmi2Integer,
-            _value: *const fmi2Real,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            order: *const fmi2Integer,
+            value: *const fmi2Real,
         ) -> fmi2Status {
-            unsafe {
-                __fmi_exports::unsupported::<$model>(
-                    c,
-                    __Call::SetRealInputDerivatives,
-                    "not supported (canInterpolateInputs=false: inputs are held over a step)",
-                )
-            }
+            unsafe { __fmi_exports::set_real_input_derivatives::<$model>(c, vr, nvr, order, value) }
         }
 
-        /// `fmi2GetRealOutputDerivatives`: not supported (`maxOutputDerivativeOrder` is 0).
+        /// `fmi2GetRealOutputDerivatives`: time derivatives of outputs (up to `maxOutputDerivativeOrder`).
         #[unsafe(export_name = "fmi2GetRealOutputDerivatives")]
         pub unsafe extern "C" fn fmi2_get_real_output_derivatives(
             c: fmi2Component,
-            _vr: *const fmi2ValueReference,
-            _nvr: usize,
-            _order: *const fmi2Integer,
-            _value: *mut fmi2Real,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            order: *const fmi2Integer,
+            value: *mut fmi2Real,
         ) -> fmi2Status {
-            unsafe {
-                __fmi_exports::unsupported::<$model>(
-                    c,
-                    __Call::GetRealOutputDerivatives,
-                    "not supported (maxOutputDerivativeOrder=0)",
-                )
-            }
+            unsafe { __fmi_exports::get_real_output_derivatives::<$model>(c, vr, nvr, order, value) }
         }
 
         /// `fmi2DoStep`: to exactly `currentCommunicationPoint + communicationStepSize` [s], inputs held;

@@ -11,7 +11,9 @@ use crate::model::{Context, Model, StepFailure};
 use crate::pending::Pending;
 use crate::status::{Fmi2Error, Fmi2Res, Fmi2Result};
 use crate::sys::fmi2Status;
-use crate::variables::{Value, VariableIndex, VariableStore, check_value};
+use crate::variables::{
+    MAX_INPUT_DERIVATIVE_ORDER, Value, VariableIndex, VariableStore, check_value,
+};
 use serde::{Deserialize, Serialize};
 use std::ffi::CString;
 use std::path::PathBuf;
@@ -331,6 +333,9 @@ impl<M: Model> ModelInstance<M> {
         if self.model.is_some() && !self.pending.rebuild {
             return Ok(Fmi2Res::OK);
         }
+        // Inputs set before the first step are anchored at the start time; a failed build changes nothing.
+        let unresolved = self.store.clone();
+        self.store.resolve_anchors(self.experiment.start_time);
         let context = context!(self);
         match M::build(&context, &mut self.store) {
             Ok(model) => {
@@ -338,7 +343,10 @@ impl<M: Model> ModelInstance<M> {
                 self.pending = Pending::default();
                 Ok(Fmi2Res::OK)
             }
-            Err(message) => self.error(&message),
+            Err(message) => {
+                self.store = unresolved;
+                self.error(&message)
+            }
         }
     }
 
@@ -486,12 +494,141 @@ impl<M: Model> ModelInstance<M> {
         for (k, &vr) in vrs.iter().enumerate() {
             let i = self.index.find(accessor, vr).ok_or(Fmi2Error::Error)?;
             self.store.set(i, value(k));
+            if M::DESCRIPTION.variables[i].causality == Causality::Input {
+                self.store.anchor(i, self.anchor_time());
+            }
             match (self.state, M::DESCRIPTION.variables[i].causality) {
                 (ModelState::StepComplete, Causality::Input) => self.pending.inputs = true,
                 (ModelState::StepComplete, _) => self.pending.tunables = true,
                 _ => self.pending.rebuild = true,
             }
         }
+        Ok(Fmi2Res::OK)
+    }
+
+    /// Where an input value or derivative set now is anchored: the communication point, or the start time
+    /// (`None`) before the first step.
+    fn anchor_time(&self) -> Option<f64> {
+        (self.state == ModelState::StepComplete).then_some(self.time)
+    }
+
+    /// `fmi2SetRealInputDerivatives`: checks every entry first (a continuous Real input, an order in
+    /// 1..=[`MAX_INPUT_DERIVATIVE_ORDER`], a finite value; `canInterpolateInputs` declared), then stores all of them
+    /// and anchors each input's polynomial at the current communication point.
+    pub fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Fmi2Result {
+        let call = Call::SetRealInputDerivatives;
+        if !M::DESCRIPTION.can_interpolate_inputs {
+            return self.error(&format!(
+                "{}: not supported (canInterpolateInputs=false: inputs are held over a step)",
+                call.name()
+            ));
+        }
+        self.resolve(call, Kind::Real, vrs)?;
+        let mut entries = Vec::with_capacity(vrs.len());
+        for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
+            let i = self.index.find(Kind::Real, vr).ok_or(Fmi2Error::Error)?;
+            let v = &M::DESCRIPTION.variables[i];
+            if v.causality != Causality::Input {
+                return self.error(&format!(
+                    "{}: \"{}\" (value reference {vr}) is not an input: only the continuous inputs take derivatives",
+                    call.name(),
+                    v.name
+                ));
+            }
+            if v.variability != Variability::Continuous {
+                return self.error(&format!(
+                    "{}: \"{}\" is a discrete input: it changes only at communication points and has no derivative",
+                    call.name(),
+                    v.name
+                ));
+            }
+            let max = MAX_INPUT_DERIVATIVE_ORDER as i32;
+            if !(1..=max).contains(&order) {
+                return self.error(&format!(
+                    "{}: order {order} of \"{}\" is outside the allowed range [1, {max}]",
+                    call.name(),
+                    v.name
+                ));
+            }
+            if !value.is_finite() {
+                return self.error(&format!(
+                    "{}: derivative of order {order} of \"{}\" = {value} is not a finite number",
+                    call.name(),
+                    v.name
+                ));
+            }
+            entries.push((i, order as usize, value));
+        }
+        let anchor = self.anchor_time();
+        for (i, order, value) in entries {
+            self.store.set_derivative(i, order, value);
+            self.store.anchor(i, anchor);
+        }
+        if !vrs.is_empty() {
+            match self.state {
+                ModelState::StepComplete => self.pending.inputs = true,
+                _ => self.pending.rebuild = true,
+            }
+        }
+        Ok(Fmi2Res::OK)
+    }
+
+    /// `fmi2GetRealOutputDerivatives`: checks every entry first (a Real output, an order in
+    /// 1..=`maxOutputDerivativeOrder`), then asks the model for each; `values` is written only on success.
+    pub fn get_output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &mut [f64],
+    ) -> Fmi2Result {
+        let call = Call::GetRealOutputDerivatives;
+        let max = M::DESCRIPTION.max_output_derivative_order;
+        if max == 0 {
+            return self.error(&format!(
+                "{}: not supported (maxOutputDerivativeOrder=0)",
+                call.name()
+            ));
+        }
+        self.resolve(call, Kind::Real, vrs)?;
+        let mut entries = Vec::with_capacity(vrs.len());
+        for (&vr, &order) in vrs.iter().zip(orders) {
+            let i = self.index.find(Kind::Real, vr).ok_or(Fmi2Error::Error)?;
+            let v = &M::DESCRIPTION.variables[i];
+            if v.causality != Causality::Output {
+                return self.error(&format!(
+                    "{}: \"{}\" (value reference {vr}) is not an output",
+                    call.name(),
+                    v.name
+                ));
+            }
+            if !(order >= 1 && order as u32 <= max) {
+                return self.error(&format!(
+                    "{}: order {order} of \"{}\" is outside the allowed range [1, {max}] (maxOutputDerivativeOrder)",
+                    call.name(),
+                    v.name
+                ));
+            }
+            entries.push((i, order as u32));
+        }
+        let Some(model) = self.model.as_mut() else {
+            return self.error(&format!("{}: the model was not set up", call.name()));
+        };
+        if self.pending.inputs {
+            model.stage_inputs(&self.store);
+        }
+        let mut results = Vec::with_capacity(entries.len());
+        for (i, order) in entries {
+            match model.output_derivative(i, order, &self.store) {
+                Ok(x) => results.push(x),
+                Err(message) => return self.error(&format!("{}: {message}", call.name())),
+            }
+        }
+        values.copy_from_slice(&results);
         Ok(Fmi2Res::OK)
     }
 

@@ -81,7 +81,24 @@ pub trait Model: Sized + 'static {
     /// importer set them, for outputs that depend directly on an input (declared in `dependencies`).
     fn output(&mut self, variable: usize, store: &VariableStore) -> Value;
 
-    /// Integrate to exactly `target` [s] with the inputs held. A `Discard` keeps the last good state.
+    /// The time derivative of order `order` of the Real output `variable` at the current time
+    /// (`fmi2GetRealOutputDerivatives`; the layer has checked that `variable` is an output and `order` is in
+    /// 1..=`maxOutputDerivativeOrder`). `Err` says why this output has none, naming it. Default: none has one.
+    fn output_derivative(
+        &mut self,
+        variable: usize,
+        _order: u32,
+        _store: &VariableStore,
+    ) -> Result<f64, String> {
+        Err(format!(
+            "output \"{}\" has no time derivative here",
+            Self::DESCRIPTION.variables[variable].name
+        ))
+    }
+
+    /// Integrate to exactly `target` [s]: the inputs held, or, where the importer set input derivatives
+    /// (`canInterpolateInputs`), each continuous input following its polynomial ([`crate::variables::InputDerivatives`]).
+    /// A `Discard` keeps the last good state.
     fn advance_to(&mut self, target: f64) -> Result<(), StepFailure>;
 
     fn snapshot(&self) -> Self::Snapshot;

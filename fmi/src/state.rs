@@ -25,8 +25,8 @@ use serde::{Deserialize, Serialize};
 /// The first bytes of every serialized state.
 pub const MAGIC: &[u8; 8] = b"FMI2STAT";
 /// Incremented whenever the layout or the meaning of a field changes (2: the generic layer's framing, the
-/// `tunables` flag of the pending changes).
-pub const FORMAT_VERSION: u32 = 2;
+/// `tunables` flag of the pending changes; 3: the input derivatives of the store).
+pub const FORMAT_VERSION: u32 = 3;
 
 /// Why a blob was rejected.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -68,14 +68,36 @@ pub enum Value {
     String(String),
 }
 
+/// The highest derivative order `fmi2SetRealInputDerivatives` takes: a continuous input is a polynomial of this
+/// degree over the communication step (1: a linear ramp, 2: a quadratic one).
+pub const MAX_INPUT_DERIVATIVE_ORDER: usize = 2;
+
+/// A continuous Real input as a polynomial in time: u(t) = u_a + u̇ (t − t_a) + ½ ü (t − t_a)², with u_a the set
+/// value and t_a the anchor, the communication point at which the value or one of its derivatives was last set.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct InputDerivatives {
+    /// [u̇, ü] in the input's unit per second and per second².
+    pub orders: [f64; MAX_INPUT_DERIVATIVE_ORDER],
+    /// t_a [s]; `None` until the value or a derivative is set (set before the model is built: the start time).
+    pub anchor: Option<f64>,
+}
+
+impl InputDerivatives {
+    /// No derivative set: the input is held.
+    pub fn is_held(&self) -> bool {
+        self.orders.iter().all(|d| *d == 0.0)
+    }
+}
+
 /// The current values of all inputs and parameters of one model description (entries of other variables are
-/// unused), and whether the importer set each one explicitly (so a model can tell an explicit value from a start
-/// value).
+/// unused), whether the importer set each one explicitly (so a model can tell an explicit value from a start
+/// value), and the derivatives of the continuous inputs.
 #[derive(Clone)]
 pub struct VariableStore {
     description: &'static Description,
     values: Vec<Value>,
     set_explicitly: Vec<bool>,
+    derivatives: Vec<InputDerivatives>,
 }
 
 impl std::fmt::Debug for VariableStore {
@@ -84,22 +106,26 @@ impl std::fmt::Debug for VariableStore {
             .field("model", &self.description.model_identifier)
             .field("values", &self.values)
             .field("set_explicitly", &self.set_explicitly)
+            .field("derivatives", &self.derivatives)
             .finish()
     }
 }
 
 impl PartialEq for VariableStore {
     fn eq(&self, other: &Self) -> bool {
-        self.values == other.values && self.set_explicitly == other.set_explicitly
+        self.values == other.values
+            && self.set_explicitly == other.set_explicitly
+            && self.derivatives == other.derivatives
     }
 }
 
-/// What the serialized FMU state holds of a store: the values and the explicit-set marks (the description is the
-/// FMU's own, identified by the GUID beside them).
+/// What the serialized FMU state holds of a store: the values, the explicit-set marks and the input derivatives
+/// (the description is the FMU's own, identified by the GUID beside them).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct StoredValues {
     values: Vec<Value>,
     set_explicitly: Vec<bool>,
+    derivatives: Vec<InputDerivatives>,
 }
 
 /// The start value of a variable (the type's zero when it has none).
@@ -126,6 +152,7 @@ impl VariableStore {
             description,
             values: variables.iter().map(start_value).collect(),
             set_explicitly: vec![false; variables.len()],
+            derivatives: vec![InputDerivatives::default(); variables.len()],
         }
     }
 
@@ -134,6 +161,7 @@ impl VariableStore {
         StoredValues {
             values: self.values.clone(),
             set_explicitly: self.set_explicitly.clone(),
+            derivatives: self.derivatives.clone(),
         }
     }
 
@@ -143,13 +171,16 @@ impl VariableStore {
         stored: StoredValues,
     ) -> Result<Self, String> {
         let variables = description.variables;
-        if stored.values.len() != variables.len() || stored.set_explicitly.len() != variables.len()
+        let n = variables.len();
+        if stored.values.len() != n
+            || stored.set_explicitly.len() != n
+            || stored.derivatives.len() != n
         {
             return Err(format!(
-                "{} values and {} marks for the {} variables of {}",
+                "{} values, {} marks and {} derivative sets for the {n} variables of {}",
                 stored.values.len(),
                 stored.set_explicitly.len(),
-                variables.len(),
+                stored.derivatives.len(),
                 description.model_identifier
             ));
         }
@@ -157,6 +188,7 @@ impl VariableStore {
             description,
             values: stored.values,
             set_explicitly: stored.set_explicitly,
+            derivatives: stored.derivatives,
         })
     }
 
@@ -169,6 +201,34 @@ impl VariableStore {
     pub fn set(&mut self, i: usize, value: Value) {
         self.values[i] = value;
         self.set_explicitly[i] = true;
+    }
+
+    /// Move the anchor of input `i`'s polynomial to `time` [s] (its value or a derivative was set there; `None`
+    /// before the first step).
+    pub fn anchor(&mut self, i: usize, time: Option<f64>) {
+        self.derivatives[i].anchor = time;
+    }
+
+    /// Anchor every input set before the first step (`None`) at the start time `start_time` [s].
+    pub fn resolve_anchors(&mut self, start_time: f64) {
+        for (d, explicit) in self.derivatives.iter_mut().zip(&self.set_explicitly) {
+            if d.anchor.is_none() && (*explicit || !d.is_held()) {
+                d.anchor = Some(start_time);
+            }
+        }
+    }
+
+    /// Store the derivative of order `order` (1..=[`MAX_INPUT_DERIVATIVE_ORDER`], checked by the caller) of input
+    /// `i`.
+    pub fn set_derivative(&mut self, i: usize, order: usize, value: f64) {
+        self.derivatives[i].orders[order - 1] = value;
+    }
+
+    /// The derivatives of the Real input `vr` and their anchor time [s] (0 for an input never set, whose
+    /// derivatives are 0).
+    pub fn derivatives(&self, vr: u32) -> ([f64; MAX_INPUT_DERIVATIVE_ORDER], f64) {
+        let d = self.derivatives[self.position(vr, Kind::Real)];
+        (d.orders, d.anchor.unwrap_or(0.0))
     }
 
     /// Replace the value of variable `i` without marking it as set by the importer (a model writes back the values

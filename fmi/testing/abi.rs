@@ -242,6 +242,39 @@ impl Fmu {
         }
     }
 
+    /// `fmi2SetRealInputDerivatives` of the named inputs.
+    pub fn set_input_derivatives(&self, names: &[&str], orders: &[i32], values: &[f64]) -> fmi2Status {
+        let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
+        unsafe {
+            fmi2_set_real_input_derivatives(
+                self.c,
+                vrs.as_ptr(),
+                vrs.len(),
+                orders.as_ptr(),
+                values.as_ptr(),
+            )
+        }
+    }
+
+    /// `fmi2GetRealOutputDerivatives` of order `order` of the named outputs.
+    pub fn output_derivatives(&self, names: &[&str], order: i32) -> Result<Vec<f64>, fmi2Status> {
+        let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
+        let orders = vec![order; vrs.len()];
+        let mut out = vec![f64::NAN; vrs.len()];
+        match unsafe {
+            fmi2_get_real_output_derivatives(
+                self.c,
+                vrs.as_ptr(),
+                vrs.len(),
+                orders.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        } {
+            fmi2Status::fmi2OK => Ok(out),
+            s => Err(s),
+        }
+    }
+
     /// The FMU state, serialized.
     pub fn serialize_state(&self) -> Vec<u8> {
         unsafe {

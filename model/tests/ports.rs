@@ -45,14 +45,15 @@ fn simulator(params: &GearTrainParams, ports: Ports, solver: SolverParams) -> Po
 fn integrate(
     sim: &mut PortSimulator,
     tau_end: f64,
-    mut integrands: impl FnMut(&SVector<f64, 26>) -> Vec<f64>,
+    mut integrands: impl FnMut(f64, &SVector<f64, 26>) -> Vec<f64>,
 ) -> Vec<f64> {
     let we = sim.model().train().constants().omega_e;
     let mut sums: Vec<f64> = Vec::new();
     let mut observer = |step: &DenseStep<26>, _: &SVector<f64, 26>| {
         for (x, w) in GAUSS {
-            let y = step.eval(step.t0 + 0.5 * step.h * (1.0 + x));
-            let values = integrands(&y);
+            let tau = step.t0 + 0.5 * step.h * (1.0 + x);
+            let y = step.eval(tau);
+            let values = integrands(tau, &y);
             sums.resize(values.len(), 0.0);
             for (s, v) in sums.iter_mut().zip(values) {
                 *s += 0.5 * step.h / we * w * v;
@@ -63,6 +64,26 @@ fn integrate(
     sim.advance_with(tau_end, &mut observer)
         .expect("integration");
     sums
+}
+
+/// The power of the time-varying mesh stiffness ½ Σ (dk_j/dφ_I)(dφ_I/dt) (p f(u_j))² [W], dk/dφ by a central
+/// difference.
+fn stiffness_work(model: &geartrain::dynamics::PortsModel, y: &SVector<f64, 26>) -> f64 {
+    let c = model.train().constants();
+    let (we, p, beta) = (c.omega_e, c.length_scale, c.beta);
+    let (phi, eps) = (y[20], 1e-6);
+    let (k_plus, k_minus) = (
+        model.train().stiffness_at(phi + eps),
+        model.train().stiffness_at(phi - eps),
+    );
+    let phase_rate = y[21] * we / std::f64::consts::TAU;
+    let mut p_k = 0.0;
+    for i in 0..10 {
+        let j = geartrain::dynamics::FourPlanetModel::mesh_of(i);
+        let f = p * geartrain::dynamics::dead_zone(y[i], beta[j]);
+        p_k += 0.5 * (k_plus[j] - k_minus[j]) / (2.0 * eps) * phase_rate * f * f;
+    }
+    p_k
 }
 
 /// With friction, mesh damping and transmission error off and the shaft damping negligible, the work done at the
@@ -88,27 +109,12 @@ fn energy_balance_without_losses() {
         ports.output_shaft.damping *= 1e-12;
         let mut sim = simulator(&params, ports, solver.clone());
         let we = sim.model().train().constants().omega_e;
-        let p = sim.model().train().constants().length_scale;
-        let beta = sim.model().train().constants().beta;
         let e0 = sim.model().stored_energy(sim.state());
         let t_end = 0.05;
         let model = sim.model().clone();
-        let sums = integrate(&mut sim, we * t_end, |y| {
-            let (p_in, p_out) = model.port_power(y);
-            // ½ Σ (dk_j/dφ_I)(dφ_I/dt) (p f(u_j))², dk/dφ by a central difference.
-            let (phi, eps) = (y[20], 1e-6);
-            let (k_plus, k_minus) = (
-                model.train().stiffness_at(phi + eps),
-                model.train().stiffness_at(phi - eps),
-            );
-            let phase_rate = y[21] * we / std::f64::consts::TAU;
-            let mut p_k = 0.0;
-            for i in 0..10 {
-                let j = geartrain::dynamics::FourPlanetModel::mesh_of(i);
-                let f = p * geartrain::dynamics::dead_zone(y[i], beta[j]);
-                p_k += 0.5 * (k_plus[j] - k_minus[j]) / (2.0 * eps) * phase_rate * f * f;
-            }
-            vec![p_in, p_out, p_k, p_in.abs()]
+        let sums = integrate(&mut sim, we * t_end, |tau, y| {
+            let (p_in, p_out) = model.port_power(tau, y);
+            vec![p_in, p_out, stiffness_work(&model, y), p_in.abs()]
         });
         let e1 = sim.model().stored_energy(sim.state());
         let residual = (e1 - e0) - (sums[0] - sums[1] + sums[2]);
@@ -145,8 +151,8 @@ fn efficiency_over(sim: &mut PortSimulator, t0: f64, t1: f64) -> (f64, f64, f64)
     sim.advance_to(we * t0).expect("run-in");
     let e0 = sim.model().stored_energy(sim.state());
     let model = sim.model().clone();
-    let w = integrate(sim, we * t1, |y| {
-        let (p_in, p_out) = model.port_power(y);
+    let w = integrate(sim, we * t1, |tau, y| {
+        let (p_in, p_out) = model.port_power(tau, y);
         vec![p_in, p_out]
     });
     let e1 = sim.model().stored_energy(sim.state());
@@ -174,13 +180,13 @@ fn efficiency_and_speed_ratio_with_everything_on() {
             ..Ports::default()
         };
         let mut sim = simulator(&params, ports, SolverParams::default());
-        let start = sim.model().flanges(sim.state());
+        let start = sim.model().flanges(sim.tau(), sim.state());
         let windows = [(0.05, 0.15), (0.15, 0.25), (0.25, 1.25)];
         let figures: Vec<_> = windows
             .iter()
             .map(|&(t0, t1)| efficiency_over(&mut sim, t0, t1))
             .collect();
-        let end = sim.model().flanges(sim.state());
+        let end = sim.model().flanges(sim.tau(), sim.state());
         let ratio = (end.input_angle - start.input_angle) / (end.output_angle - start.output_angle);
         let kinematic = sim.model().kinematic_ratio();
         for (&(t0, t1), (eta, raw, torque)) in windows.iter().zip(&figures) {
@@ -257,4 +263,62 @@ fn default_shafts_follow_the_derivation() {
         message.contains("output_shaft.damping") && message.contains("(0, inf"),
         "{message}"
     );
+}
+
+/// With friction (Benedict–Kelley, consistent carrier friction), mesh damping and the shaft dampers on and the
+/// transmission error off, the
+/// dissipation of `power_flows` closes the balance: E(t1) − E(t0) = ∫ (P_in − P_out − P_loss + ½ Σ k̇_j f_j²) dt
+/// (MODEL.md §14.9), and the `advance_metered` quadrature gives the same works as the dense-output integral here.
+#[test]
+fn energy_balance_with_losses() {
+    let mut params = GearTrainParams::default();
+    params.operating.te_amplitude = [0.0; 4];
+    // The FMU's coupled modes (MODEL.md §14.2); the balance closes with `paper` too, whose planetary friction then
+    // makes the net dissipation negative.
+    params.options.carrier_friction = geartrain::params::CarrierFriction::Consistent;
+    let solver = SolverParams {
+        rtol: 1e-10,
+        atol: 1e-13,
+        ..SolverParams::default()
+    };
+    for coupling in [Coupling::SpeedTorque, Coupling::TorqueTorque] {
+        let ports = Ports {
+            coupling,
+            ..Ports::default()
+        };
+        let mut sim = simulator(&params, ports, solver.clone());
+        let we = sim.model().train().constants().omega_e;
+        sim.advance_to(we * 0.01).expect("run-in");
+        let e0 = sim.model().stored_energy(sim.state());
+        let mut metered = sim.clone();
+        let model = sim.model().clone();
+        let t_span = 0.05;
+        let tau_end = sim.tau() + we * t_span;
+        let sums = integrate(&mut sim, tau_end, |tau, y| {
+            let flows = model.power_flows(tau, y);
+            vec![flows.input, flows.output, flows.loss, stiffness_work(&model, y)]
+        });
+        let e1 = sim.model().stored_energy(sim.state());
+        let residual = (e1 - e0) - (sums[0] - sums[1] - sums[2] + sums[3]);
+        let work = metered.advance_metered(tau_end).expect("metered");
+        eprintln!(
+            "{coupling:?}: ΔE = {:.9e} J, ∫P_in = {:.9e} J, ∫P_out = {:.9e} J, ∫P_loss = {:.9e} J, ∫P_k = {:.3e} J, \
+             residual {residual:.3e} J ({:.2e} of ∫P_loss); metered {work:?}",
+            e1 - e0,
+            sums[0],
+            sums[1],
+            sums[2],
+            sums[3],
+            residual / sums[2]
+        );
+        assert!(sums[2] > 1.0, "the gearbox dissipates: {sums:?}");
+        assert!(
+            residual.abs() <= 1e-6 * sums[2],
+            "{coupling:?}: energy residual {residual:e} J of ∫P_loss = {} J",
+            sums[2]
+        );
+        for (metered, dense) in [work.input, work.output, work.loss].iter().zip(&sums) {
+            assert!((metered - dense).abs() <= 1e-9 * dense.abs(), "{metered} vs {dense}");
+        }
+    }
 }

@@ -1,7 +1,7 @@
 //! GearTrain as a model of the generic FMI layer: builds the co-simulation facade from the importer's values, hands
 //! it inputs and tunable parameters at communication points, and reads its outputs.
 
-use super::description::{DESCRIPTION, Description, VariableInfo};
+use super::description::*;
 use super::variables::{
     GearTrainValues, OutputSlots, VariableStore, check_strictly_positive, output_value,
 };
@@ -38,6 +38,9 @@ impl Model for GearTrainSlave {
         }
         let mut cosim = CoSimulation::new(&configuration, &store.inputs(), experiment.start_time)
             .map_err(|e| format!("cannot set up the model: {e}"))?;
+        cosim
+            .set_input_ramps(&store.input_ramps())
+            .map_err(|e| format!("input derivatives rejected: {e}"))?;
         store.write_back(&cosim.effective_parameters());
         context.event(&format!(
             "mesh tables built; static solution at t = {} s, omega_e = {} rad/s",
@@ -72,15 +75,21 @@ impl Model for GearTrainSlave {
         }
         if pending.inputs {
             let inputs = store.inputs();
-            // Inputs set again to the values they have change nothing (and keep the integrator's derivative).
-            let change = if inputs == *cosim.inputs() {
+            let ramps = store.input_ramps();
+            // Inputs set again to the values and derivatives they have change nothing (and keep the integrator's
+            // derivative).
+            let change = if inputs == *cosim.inputs() && ramps == *cosim.input_ramps() {
                 InputChange {
                     tables_rebuilt: false,
                 }
             } else {
-                cosim
+                let change = cosim
                     .set_inputs(&inputs)
-                    .map_err(|e| format!("inputs rejected at t = {} s: {e}", context.time))?
+                    .map_err(|e| format!("inputs rejected at t = {} s: {e}", context.time))?;
+                cosim.set_input_ramps(&ramps).map_err(|e| {
+                    format!("input derivatives rejected at t = {} s: {e}", context.time)
+                })?;
+                change
             };
             if change.tables_rebuilt {
                 context.event(&format!(
@@ -93,9 +102,14 @@ impl Model for GearTrainSlave {
         Ok(())
     }
 
-    /// In `speed_torque` a new `w_in` acts on `input_shaft.w` and `.tau` at once (their declared dependencies).
+    /// In `speed_torque` a new `w_in` acts on `input_shaft.w` and `.tau` at once (their declared dependencies);
+    /// new input derivatives act on the output derivatives at once (`input_shaft.w`'s is `w_in`'s there).
     fn stage_inputs(&mut self, store: &VariableStore) {
         self.cosim.stage_inputs(&store.inputs());
+        // The layer stored only finite derivatives, which the facade accepts.
+        let _ = self
+            .cosim
+            .set_input_ramps(&store.input_ramps());
     }
 
     fn output(&mut self, variable: usize, _store: &VariableStore) -> Value {
@@ -103,6 +117,28 @@ impl Model for GearTrainSlave {
             Some(slot) => output_value(self.cosim.outputs(), slot),
             // Not reached: the layer asks only for outputs, and every output has a slot.
             None => Value::Real(f64::NAN),
+        }
+    }
+
+    /// The first time derivatives of the flange outputs `input_shaft.*` and `output_shaft.*`.
+    fn output_derivative(
+        &mut self,
+        variable: usize,
+        _order: u32,
+        _store: &VariableStore,
+    ) -> Result<f64, String> {
+        let rates = self.cosim.flange_rates();
+        match VARIABLES[variable].value_reference {
+            VR_INPUT_SHAFT_PHI => Ok(rates.input_angle),
+            VR_INPUT_SHAFT_W => Ok(rates.input_speed),
+            VR_INPUT_SHAFT_TAU => Ok(rates.input_torque),
+            VR_OUTPUT_SHAFT_PHI => Ok(rates.output_angle),
+            VR_OUTPUT_SHAFT_W => Ok(rates.output_speed),
+            VR_OUTPUT_SHAFT_TAU => Ok(rates.output_torque),
+            _ => Err(format!(
+                "output \"{}\" has no time derivative: only the flange outputs input_shaft.* and output_shaft.* have one",
+                VARIABLES[variable].name
+            )),
         }
     }
 

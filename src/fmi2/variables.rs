@@ -4,7 +4,8 @@
 
 use super::description::*;
 use geartrain::cosim::{
-    self, Configuration, EffectiveParameters, Inputs, Outputs, Overrides, SolverSettings, Tunables,
+    self, Configuration, EffectiveParameters, InputRamp, InputRamps, Inputs, Outputs, Overrides,
+    SolverSettings, Tunables,
 };
 use geartrain::params::{Coupling, Ports};
 use geartrain::solver::Method;
@@ -70,6 +71,8 @@ const TE_AMPLITUDE: [u32; 4] = [
 pub trait GearTrainValues {
     /// The co-simulation inputs.
     fn inputs(&self) -> Inputs;
+    /// How the continuous inputs move over a step (their derivatives about their anchors).
+    fn input_ramps(&self) -> InputRamps;
     /// The tunable physics parameters as stored.
     fn tunables(&self) -> Tunables;
     /// The integrator settings.
@@ -96,6 +99,23 @@ impl GearTrainValues for VariableStore {
             shaft_speed: self.real(VR_W_IN),
             crack_length: self.real(VR_CRACK_LENGTH),
             crack_angle: self.real(VR_CRACK_ANGLE),
+        }
+    }
+
+    fn input_ramps(&self) -> InputRamps {
+        let ramp = |vr: u32| {
+            let ([rate, curvature], anchor) = self.derivatives(vr);
+            InputRamp {
+                anchor,
+                rate,
+                curvature,
+            }
+        };
+        InputRamps {
+            input_torque: ramp(VR_T_IN),
+            output_torque: ramp(VR_T_OUT),
+            omega: ramp(VR_OMEGA),
+            shaft_speed: ramp(VR_W_IN),
         }
     }
 

@@ -9,6 +9,7 @@
 pub mod integrator;
 pub mod load;
 pub mod motor;
+pub mod ramp;
 
 /// A value outside its range: the message names the parameter, the value and the allowed range.
 pub fn out_of_range(name: &str, value: f64, unit: &str, range: &str) -> String {

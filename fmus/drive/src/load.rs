@@ -18,6 +18,7 @@
 //! tanh smooths the breakaway torque T0 through ω = 0 over ±ω_s, so the right-hand side stays Lipschitz.
 
 use crate::integrator::rk4;
+use crate::ramp::InputSignal;
 use crate::{finite, non_negative, positive};
 use serde::{Deserialize, Serialize};
 
@@ -68,12 +69,12 @@ pub struct LoadState {
     pub speed: f64,
 }
 
-/// One load: parameters, state, and the flange speed held over the current step.
+/// One load: parameters, state, and the flange speed over the current step (held, or ramped by its derivatives).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Load {
     params: LoadParams,
     state: LoadState,
-    flange_speed: f64,
+    flange_speed: InputSignal,
 }
 
 impl Load {
@@ -95,7 +96,7 @@ impl Load {
                 angle: 0.0,
                 speed: initial_speed,
             },
-            flange_speed,
+            flange_speed: InputSignal::held(flange_speed),
         })
     }
 
@@ -116,9 +117,25 @@ impl Load {
 
     /// Hold the flange speed [rad/s] from now on; a non-finite value is rejected and changes nothing.
     pub fn set_flange_speed(&mut self, flange_speed: f64) -> Result<(), String> {
-        finite("flange.w", flange_speed, "rad/s")?;
-        self.flange_speed = flange_speed;
+        self.set_flange_speed_signal(InputSignal::held(flange_speed))
+    }
+
+    /// Let the flange speed [rad/s] follow `signal` from now on; a non-finite coefficient is rejected and changes
+    /// nothing.
+    pub fn set_flange_speed_signal(&mut self, signal: InputSignal) -> Result<(), String> {
+        signal.check("flange.w", "rad/s")?;
+        self.flange_speed = signal;
         Ok(())
+    }
+
+    /// dτ_c/dt [N m/s] at the current state with the flange speed following `flange`: k (ω_f − ω) + d (ω̇_f − ω̇),
+    /// ω̇ = (τ_c − T_L(ω)) / J.
+    pub fn flange_torque_rate(&self, flange: &InputSignal) -> f64 {
+        let (p, s) = (&self.params, &self.state);
+        let w_f = flange.at(s.time);
+        let acceleration = (self.flange_torque(w_f) - p.load_torque(s.speed)) / p.inertia;
+        p.coupling_stiffness * (w_f - s.speed)
+            + p.coupling_damping * (flange.slope(s.time) - acceleration)
     }
 
     /// τ_c [N m] for a flange angle and speed and the load's angle and speed.
@@ -127,14 +144,14 @@ impl Load {
         p.coupling_stiffness * (flange_angle - angle) + p.coupling_damping * (flange_speed - speed)
     }
 
-    /// Integrate to `t` [s] with the flange speed held. A non-finite result leaves the state unchanged.
+    /// Integrate to `t` [s] with the flange speed held or ramped. A non-finite result leaves the state unchanged.
     pub fn advance_to(&mut self, t: f64) -> Result<(), String> {
         let p = self.params;
         let start = self.state;
-        let w_f = self.flange_speed;
         let mut y = [start.flange_angle, start.angle, start.speed];
         rk4(
-            |_, y| {
+            |t, y| {
+                let w_f = self.flange_speed.at(t);
                 let torque = self.coupling_torque(y[0], w_f, y[1], y[2]);
                 [w_f, y[2], (torque - p.load_torque(y[2])) / p.inertia]
             },

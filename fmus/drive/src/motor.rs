@@ -17,6 +17,7 @@
 //! and the ramp have kinks only), so the fixed-step RK4 of [`crate::integrator`] converges at its order.
 
 use crate::integrator::rk4;
+use crate::ramp::InputSignal;
 use crate::{finite, non_negative, positive};
 use serde::{Deserialize, Serialize};
 
@@ -114,12 +115,12 @@ pub struct MotorState {
     pub integral: f64,
 }
 
-/// One motor: parameters, state, and the load torque held over the current step.
+/// One motor: parameters, state, and the load torque over the current step (held, or ramped by its derivatives).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Motor {
     params: MotorParams,
     state: MotorState,
-    load_torque: f64,
+    load_torque: InputSignal,
 }
 
 impl Motor {
@@ -141,7 +142,7 @@ impl Motor {
                 speed: initial_speed,
                 integral: 0.0,
             },
-            load_torque,
+            load_torque: InputSignal::held(load_torque),
         })
     }
 
@@ -162,9 +163,21 @@ impl Motor {
 
     /// Hold `load_torque` [N m] from now on; a non-finite value is rejected and changes nothing.
     pub fn set_load_torque(&mut self, load_torque: f64) -> Result<(), String> {
-        finite("shaft.tau", load_torque, "N.m")?;
-        self.load_torque = load_torque;
+        self.set_load_torque_signal(InputSignal::held(load_torque))
+    }
+
+    /// Let the load torque [N m] follow `signal` from now on; a non-finite coefficient is rejected and changes
+    /// nothing.
+    pub fn set_load_torque_signal(&mut self, signal: InputSignal) -> Result<(), String> {
+        signal.check("shaft.tau", "N.m")?;
+        self.load_torque = signal;
         Ok(())
+    }
+
+    /// dω/dt at the current state [rad/s²]: (τ_airgap − τ_load) / J.
+    pub fn acceleration(&self) -> f64 {
+        let s = &self.state;
+        (self.airgap_torque() - self.load_torque.at(s.time)) / self.params.rotor_inertia
     }
 
     /// (τ_cmd, τ_airgap) [N m] at time `t`, speed `speed` and integrator `integral`.
@@ -174,7 +187,7 @@ impl Motor {
         (commanded, commanded.clamp(-p.torque_limit, p.torque_limit))
     }
 
-    /// Integrate to `t` [s] with the load torque held. A non-finite result leaves the state unchanged and says so.
+    /// Integrate to `t` [s] with the load torque held or ramped. A non-finite result leaves the state unchanged and says so.
     pub fn advance_to(&mut self, t: f64) -> Result<(), String> {
         let p = self.params;
         let start = self.state;
@@ -185,7 +198,7 @@ impl Motor {
                 let error = p.setpoint.at(t) - y[1];
                 [
                     y[1],
-                    (airgap - self.load_torque) / p.rotor_inertia,
+                    (airgap - self.load_torque.at(t)) / p.rotor_inertia,
                     p.ki * error + (airgap - commanded) / p.tracking_time,
                 ]
             },

@@ -13,7 +13,9 @@
     canHandleVariableCommunicationStepSize="true"
     canNotUseMemoryManagementFunctions="true"
     canGetAndSetFMUstate="true"
-    canSerializeFMUstate="true"/>
+    canSerializeFMUstate="true"
+    canInterpolateInputs="true"
+    maxOutputDerivativeOrder="1"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>

@@ -109,3 +109,45 @@ fn the_damper_feeds_the_input_through_at_once() {
 fn declared_dependencies_are_the_true_ones() {
     checks::outputs_change_only_through_declared_dependencies(Path::new(XML));
 }
+
+/// The flange speed takes derivatives and follows them inside a step; the flange outputs' derivatives are those of
+/// the right-hand side (dφ_f/dt = ω_f, dτ_c/dt against the difference quotient); bad requests name the variable.
+#[test]
+fn input_and_output_derivatives() {
+    let fmu = Fmu::new("load derivatives");
+    assert_eq!(fmu.set_real(&[vr("flange.w")], &[50.0]), fmi2Status::fmi2OK);
+    fmu.initialize();
+    assert_eq!(fmu.do_step(0.0, 1e-2), fmi2Status::fmi2OK);
+    assert_eq!(
+        fmu.set_input_derivatives(&["flange.w"], &[1], &[30.0]),
+        fmi2Status::fmi2OK
+    );
+    let rates = fmu.output_derivatives(&["flange.phi", "flange.tau"], 1).unwrap();
+    let before = fmu.get_real(&[vr("flange.phi"), vr("flange.tau")]).unwrap();
+    assert_eq!(rates[0], 50.0, "dφ_f/dt = ω_f");
+    let delta = 1e-7;
+    assert_eq!(fmu.do_step(1e-2, delta), fmi2Status::fmi2OK);
+    let after = fmu.get_real(&[vr("flange.phi"), vr("flange.tau")]).unwrap();
+    let quotient = (after[1] - before[1]) / delta;
+    assert!(
+        (quotient - rates[1]).abs() <= 1e-3 * rates[1].abs().max(1.0),
+        "dτ/dt {} vs difference quotient {quotient}",
+        rates[1]
+    );
+    // The flange angle moved with the ramped speed, ∫ (50 + 30 s) ds over δ.
+    let moved = after[0] - before[0];
+    assert!((moved - (50.0 * delta + 15.0 * delta * delta)).abs() < 1e-12, "{moved}");
+    let calls: [(&dyn Fn() -> fmi2Status, &[&str]); 2] = [
+        (&|| fmu.set_input_derivatives(&["flange.w"], &[0], &[1.0]), &["order 0", "flange.w"][..]),
+        (
+            &|| fmu.output_derivatives(&["load.tau"], 1).map_or_else(|s| s, |_| fmi2Status::fmi2OK),
+            &["load.tau", "no time derivative"][..],
+        ),
+    ];
+    for (call, words) in calls {
+        fmu.clear_log();
+        assert_eq!(call(), fmi2Status::fmi2Error);
+        let message = fmu.last_error();
+        assert!(words.iter().all(|w| message.contains(w)), "{message}");
+    }
+}

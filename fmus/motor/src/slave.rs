@@ -3,18 +3,30 @@
 
 use crate::description::*;
 use drive::motor::{Motor, MotorParams, SpeedRamp};
+use drive::ramp::InputSignal;
 use fmi::model::{Context, Model, StepFailure};
 use fmi::pending::Pending;
 use fmi::variables::{Value, VariableStore};
 use serde::{Deserialize, Serialize};
 
-/// Incremented when the serialized motor state changes its meaning.
-const SNAPSHOT_FORMAT: u32 = 1;
+/// Incremented when the serialized motor state changes its meaning (2: the load torque's derivatives).
+const SNAPSHOT_FORMAT: u32 = 2;
 
 /// One running motor (its own FMU-state snapshot: plain data).
 #[derive(Clone, Serialize, Deserialize)]
 pub struct MotorSlave {
     motor: Motor,
+}
+
+/// The load torque input as the importer set it, with its derivatives.
+fn load_torque(store: &VariableStore) -> InputSignal {
+    let ([rate, curvature], anchor) = store.derivatives(VR_SHAFT_TAU);
+    InputSignal {
+        value: store.real(VR_SHAFT_TAU),
+        anchor,
+        rate,
+        curvature,
+    }
 }
 
 /// The motor's parameters as the importer set them.
@@ -43,12 +55,13 @@ impl Model for MotorSlave {
 
     fn build(context: &Context<'_>, store: &mut VariableStore) -> Result<Self, String> {
         let start = context.experiment.start_time;
-        let motor = Motor::new(
+        let mut motor = Motor::new(
             params(store),
             start,
             store.real(VR_SHAFT_W_START),
             store.real(VR_SHAFT_TAU),
         )?;
+        motor.set_load_torque_signal(load_torque(store))?;
         let ramp = motor.params().setpoint;
         context.event(&format!(
             "motor set up at t = {start} s: set-point {} rad/s, run-up from {} s over {} s",
@@ -68,7 +81,7 @@ impl Model for MotorSlave {
             pending.tunables = false;
         }
         if pending.inputs {
-            self.motor.set_load_torque(store.real(VR_SHAFT_TAU))?;
+            self.motor.set_load_torque_signal(load_torque(store))?;
             pending.inputs = false;
         }
         Ok(())
@@ -85,6 +98,24 @@ impl Model for MotorSlave {
             // Not reached: the layer asks only for outputs (the drift test checks that each has a value).
             _ => f64::NAN,
         })
+    }
+
+    /// The first time derivatives of the flange outputs: dφ/dt = ω and dω/dt = (τ_airgap − τ_load) / J.
+    fn output_derivative(
+        &mut self,
+        variable: usize,
+        _order: u32,
+        _store: &VariableStore,
+    ) -> Result<f64, String> {
+        let m = &self.motor;
+        match VARIABLES[variable].value_reference {
+            VR_SHAFT_PHI => Ok(m.state().speed),
+            VR_SHAFT_W => Ok(m.acceleration()),
+            _ => Err(format!(
+                "output \"{}\" has no time derivative: only the flange outputs shaft.phi and shaft.w have one",
+                VARIABLES[variable].name
+            )),
+        }
     }
 
     fn advance_to(&mut self, target: f64) -> Result<(), StepFailure> {

@@ -177,3 +177,58 @@ fn serialized_state_continues_bit_for_bit_in_a_fresh_instance() {
 fn declared_dependencies_are_the_true_ones() {
     checks::outputs_change_only_through_declared_dependencies(Path::new(XML));
 }
+
+/// The load torque takes derivatives and follows them inside a step; the flange outputs' derivatives are those of
+/// the right-hand side (dφ/dt = ω, dω/dt against the difference quotient); bad requests name the variable.
+#[test]
+fn input_and_output_derivatives() {
+    let fmu = Fmu::new("motor derivatives");
+    fmu.initialize();
+    assert_eq!(fmu.do_step(0.0, 1e-2), fmi2Status::fmi2OK);
+    assert_eq!(
+        fmu.set_input_derivatives(&["shaft.tau"], &[1], &[200.0]),
+        fmi2Status::fmi2OK
+    );
+    let rates = fmu.output_derivatives(&["shaft.phi", "shaft.w"], 1).unwrap();
+    let before = fmu.get_real(&[vr("shaft.phi"), vr("shaft.w")]).unwrap();
+    assert_eq!(rates[0], before[1], "dφ/dt = ω");
+    let delta = 1e-7;
+    assert_eq!(fmu.do_step(1e-2, delta), fmi2Status::fmi2OK);
+    let after = fmu.get_real(&[vr("shaft.w")]).unwrap()[0];
+    let quotient = (after - before[1]) / delta;
+    assert!(
+        (quotient - rates[1]).abs() <= 1e-4 * rates[1].abs().max(1.0),
+        "dω/dt {} vs difference quotient {quotient}",
+        rates[1]
+    );
+    // The ramp acts: the same step with the torque held ends at another speed.
+    let held = Fmu::new("motor held");
+    held.initialize();
+    assert_eq!(held.do_step(0.0, 1e-2), fmi2Status::fmi2OK);
+    assert_eq!(held.do_step(1e-2, delta), fmi2Status::fmi2OK);
+    assert_eq!(held.do_step(1e-2 + delta, 1e-2), fmi2Status::fmi2OK);
+    assert_eq!(fmu.do_step(1e-2 + delta, 1e-2), fmi2Status::fmi2OK);
+    let (w_ramp, w_held) = (
+        fmu.get_real(&[vr("shaft.w")]).unwrap()[0],
+        held.get_real(&[vr("shaft.w")]).unwrap()[0],
+    );
+    assert!(w_ramp < w_held, "a rising load torque slows the motor: {w_ramp} vs {w_held}");
+    let calls: [(&dyn Fn() -> fmi2Status, &[&str]); 4] = [
+        (&|| fmu.set_input_derivatives(&["shaft.tau"], &[3], &[1.0]), &["order 3", "shaft.tau"][..]),
+        (&|| fmu.set_input_derivatives(&["rotor.J"], &[1], &[1.0]), &["rotor.J", "not an input"][..]),
+        (
+            &|| fmu.output_derivatives(&["current"], 1).map_or_else(|s| s, |_| fmi2Status::fmi2OK),
+            &["current", "no time derivative"][..],
+        ),
+        (
+            &|| fmu.output_derivatives(&["shaft.w"], 2).map_or_else(|s| s, |_| fmi2Status::fmi2OK),
+            &["order 2", "shaft.w"][..],
+        ),
+    ];
+    for (call, words) in calls {
+        fmu.clear_log();
+        assert_eq!(call(), fmi2Status::fmi2Error);
+        let message = fmu.last_error();
+        assert!(words.iter().all(|w| message.contains(w)), "{message}");
+    }
+}

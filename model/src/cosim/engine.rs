@@ -1,7 +1,7 @@
 //! The dynamics behind the facade, one of two: the paper's model in `prescribed`, the ports model in the coupled
 //! modes (MODEL.md §14).
 
-use crate::dynamics::{DynamicsError, PortSimulator, Simulator};
+use crate::dynamics::{DynamicsError, PortSimulator, PowerFlows, Simulator, Work};
 use crate::solver::Method;
 
 /// The dynamics behind the facade: the paper's model, or the ports model of a coupled mode.
@@ -33,10 +33,30 @@ impl Engine {
         }
     }
 
-    pub(super) fn advance_to(&mut self, tau_end: f64) -> Result<(), DynamicsError> {
+    /// Integrates to `tau_end` and returns the work of the power flows over the call (MODEL.md §14.9; `z_i1`
+    /// teeth on I1).
+    pub(super) fn advance_metered(&mut self, tau_end: f64, z_i1: f64) -> Result<Work, DynamicsError> {
         match self {
-            Engine::Prescribed(sim) => sim.advance_to(tau_end),
-            Engine::Ports(sim) => sim.advance_to(tau_end),
+            Engine::Prescribed(sim) => sim.advance_metered(tau_end, |model, tau, y| {
+                model.prescribed_flows(tau, y, z_i1)
+            }),
+            Engine::Ports(sim) => sim.advance_metered(tau_end),
+        }
+    }
+
+    /// The power flows at the current state [W].
+    pub(super) fn power_flows(&self, z_i1: f64) -> PowerFlows {
+        match self {
+            Engine::Prescribed(sim) => sim.model().prescribed_flows(sim.tau(), sim.state(), z_i1),
+            Engine::Ports(sim) => sim.model().power_flows(sim.tau(), sim.state()),
+        }
+    }
+
+    /// The stored energy at the current state [J].
+    pub(super) fn stored_energy(&self, z_i1: f64) -> f64 {
+        match self {
+            Engine::Prescribed(sim) => sim.model().prescribed_energy(sim.tau(), sim.state(), z_i1),
+            Engine::Ports(sim) => sim.model().stored_energy(sim.state()),
         }
     }
 

@@ -13,6 +13,7 @@
 //!   (torque_torque) and `T_out`. In `torque_torque` `w_in` is only the start speed. The flange outputs exist in
 //!   every mode; in `prescribed` they are the nominal kinematics and the mesh reaction torques.
 
+mod balance;
 mod engine;
 mod outputs;
 mod parameters;
@@ -20,6 +21,7 @@ mod snapshot;
 mod values;
 
 pub use crate::dynamics::ports::PORT_STEP_FRACTION;
+pub use balance::StepBalance;
 pub use outputs::{
     ContactState, GLOBAL_OUTPUTS, MESH_QUANTITIES, MESHES, N_REAL_OUTPUTS, OutputSources,
     OutputSpec, Outputs, integer_output_slot, real_output_slot,
@@ -27,11 +29,13 @@ pub use outputs::{
 pub use snapshot::{SNAPSHOT_FORMAT, Snapshot};
 pub use values::{
     CoSimError, Configuration, DEFAULT_MU_CONSTANT, EffectiveParameters, Excitation, InputChange,
-    Inputs, Overrides, ParameterChange, SolverSettings, Tunables,
+    InputRamp, InputRamps, Inputs, Overrides, ParameterChange, SolverSettings, Tunables,
 };
 
-use crate::dynamics::ports::max_communication_step;
-use crate::dynamics::{self, DynamicsError, PortInputs, PortSimulator, Simulator};
+use crate::dynamics::ports::{max_communication_step, nominal_flange_rates};
+use crate::dynamics::{
+    self, DynamicsError, Flanges, PortInputs, PortSimulator, Ramp, Ramps, Simulator,
+};
 use crate::params::{Coupling, FrictionModel, GearTrainParams, Ports};
 use crate::tables::{TrainTables, build_tables};
 use crate::valid::ValidParams;
@@ -87,6 +91,10 @@ pub struct CoSimulation {
     outputs: Option<Outputs>,
     /// `speed_torque`: an input speed set after the last step, shown by the flange outputs before the next.
     staged_speed: Option<f64>,
+    /// How the continuous inputs move over a step (the importer's input derivatives); held unless set.
+    ramps: InputRamps,
+    /// The energy balance of the last step; `None` before the first (the outputs then show the start state's).
+    balance: Option<StepBalance>,
 }
 
 impl CoSimulation {
@@ -179,6 +187,8 @@ impl CoSimulation {
             tau_origin: 0.0,
             outputs: None,
             staged_speed: None,
+            ramps: InputRamps::default(),
+            balance: None,
         })
     }
 
@@ -320,6 +330,9 @@ impl CoSimulation {
             .map_err(|e| CoSimError::Parameters(e.to_string()))?;
         next.t_origin = self.time;
         next.tau_origin = tau;
+        next.ramps = self.ramps;
+        next.apply_ramps()?;
+        next.balance = self.balance;
         *self = next;
         Ok(())
     }
@@ -345,8 +358,79 @@ impl CoSimulation {
             .map_err(|e| CoSimError::Parameters(e.to_string()))?;
         next.t_origin = self.t_origin;
         next.tau_origin = self.tau_origin;
+        next.ramps = self.ramps;
+        next.apply_ramps()?;
+        next.balance = self.balance;
         *self = next;
         Ok(())
+    }
+
+    /// How the continuous inputs move over the following steps.
+    pub fn input_ramps(&self) -> &InputRamps {
+        &self.ramps
+    }
+
+    /// Let the continuous inputs follow `ramps` from now on (each about its own anchor time, MODEL.md §14.10):
+    /// `omega` (with `excitation_input = Omega`) or `shaft_speed` drive Ω_I in `prescribed`, `shaft_speed` the
+    /// input flange of `speed_torque`, the torques act where the mode reads them. A rejected ramp changes nothing.
+    pub fn set_input_ramps(&mut self, ramps: &InputRamps) -> Result<(), CoSimError> {
+        ramps.validate()?;
+        let previous = std::mem::replace(&mut self.ramps, *ramps);
+        if let Err(e) = self.apply_ramps() {
+            self.ramps = previous;
+            return Err(e);
+        }
+        self.outputs = None;
+        Ok(())
+    }
+
+    /// Hand [`Self::ramps`] to the dynamics in τ (per τ and per τ², anchors on the current time scale).
+    fn apply_ramps(&mut self) -> Result<(), CoSimError> {
+        let we = self.omega_e();
+        let (t_origin, tau_origin) = (self.t_origin, self.tau_origin);
+        let to_tau = |r: &InputRamp, scale: f64| {
+            if r.rate == 0.0 && r.curvature == 0.0 {
+                return Ramp::default();
+            }
+            Ramp {
+                anchor: tau_origin + we * (r.anchor - t_origin),
+                rate: scale * r.rate / we,
+                curvature: scale * r.curvature / (we * we),
+            }
+        };
+        let r = &self.ramps;
+        let z_i1 = f64::from(self.params.gears.i1.teeth);
+        let bad = |e: DynamicsError| CoSimError::Parameters(e.to_string());
+        let torques = |speed: Ramp| Ramps {
+            speed,
+            input_torque: to_tau(&r.input_torque, 1.0),
+            output_torque: to_tau(&r.output_torque, 1.0),
+        };
+        match &mut self.engine {
+            Engine::Prescribed(sim) => {
+                let speed = match self.excitation {
+                    Excitation::Omega => to_tau(&r.omega, 1.0),
+                    Excitation::ShaftSpeed => to_tau(&r.shaft_speed, z_i1 / we),
+                };
+                sim.set_ramps(torques(speed)).map_err(bad)
+            }
+            Engine::Ports(sim) => sim.set_ramps(torques(to_tau(&r.shaft_speed, 1.0))).map_err(bad),
+        }
+    }
+
+    /// The time derivatives of the flange outputs at the current time [unit/s] (`input_shaft.*`,
+    /// `output_shaft.*`; [`crate::dynamics::ports::PortsModel::flange_rates`], and in `prescribed`
+    /// [`crate::dynamics::ports::nominal_flange_rates`]).
+    pub fn flange_rates(&self) -> Flanges {
+        match &self.engine {
+            Engine::Prescribed(sim) => nominal_flange_rates(
+                sim.model(),
+                sim.tau(),
+                sim.state(),
+                f64::from(self.params.gears.i1.teeth),
+            ),
+            Engine::Ports(sim) => sim.model().flange_rates(sim.tau(), sim.state()),
+        }
     }
 
     /// Integrate to exactly `t` [s] with the inputs held. On failure the last accepted state is kept and the error
@@ -375,8 +459,19 @@ impl CoSimulation {
         }
         let tau_end = self.tau_origin + self.omega_e() * (t - self.t_origin);
         self.outputs = None;
-        match self.engine.advance_to(tau_end) {
-            Ok(()) => {
+        let z_i1 = f64::from(self.params.gears.i1.teeth);
+        let energy_start = self.engine.stored_energy(z_i1);
+        match self.engine.advance_metered(tau_end, z_i1) {
+            Ok(work) => {
+                let energy_end = self.engine.stored_energy(z_i1);
+                if t > self.time {
+                    self.balance = Some(StepBalance::of_step(
+                        t - self.time,
+                        work,
+                        energy_start,
+                        energy_end,
+                    ));
+                }
                 self.time = t;
                 Ok(())
             }
@@ -396,12 +491,24 @@ impl CoSimulation {
         self.time
     }
 
+    /// The energy balance of the last step (before the first: the start state's instantaneous flows).
+    pub fn balance(&self) -> StepBalance {
+        let z_i1 = f64::from(self.params.gears.i1.teeth);
+        self.balance.unwrap_or_else(|| {
+            StepBalance::at_start(
+                self.engine.power_flows(z_i1),
+                self.engine.stored_energy(z_i1),
+            )
+        })
+    }
+
     /// The outputs at the current time (computed once per state).
     pub fn outputs(&mut self) -> &Outputs {
         let z_i1 = f64::from(self.params.gears.i1.teeth);
+        let balance = self.balance();
         let (engine, staged) = (&self.engine, self.staged_speed);
         self.outputs
-            .get_or_insert_with(|| compute_outputs(engine, z_i1, staged))
+            .get_or_insert_with(|| compute_outputs(engine, z_i1, staged, balance))
     }
 
     /// The parameter values in use.

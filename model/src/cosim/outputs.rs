@@ -1,6 +1,7 @@
 //! The FMU's output table: every real output as one row (name, unit, how its value is read from the dynamics), the
 //! per-mesh quantities, the contact states, and the outputs of one instant computed from the engine.
 
+use super::balance::StepBalance;
 use super::engine::Engine;
 use crate::dynamics::ports::nominal_flanges;
 use crate::dynamics::{self, Contact, Flanges, MeshOutput};
@@ -51,6 +52,8 @@ pub struct OutputSources {
     pub ratio: [f64; 4],
     /// The flange ports.
     pub flanges: Flanges,
+    /// The energy balance of the last step.
+    pub balance: StepBalance,
 }
 
 impl OutputSources {
@@ -67,7 +70,7 @@ impl OutputSources {
 }
 
 /// The real outputs that are not per mesh, in output order.
-pub const GLOBAL_OUTPUTS: [OutputSpec<OutputSources>; 20] = [
+pub const GLOBAL_OUTPUTS: [OutputSpec<OutputSources>; 26] = [
     output("omega_e", "rad/s", |s| s.outputs.omega_e),
     output("Omega_I", "1", |s| s.outputs.omega),
     output("f_mesh.I", "Hz", |s| s.f_mesh_i()),
@@ -92,6 +95,12 @@ pub const GLOBAL_OUTPUTS: [OutputSpec<OutputSources>; 20] = [
     output("output_shaft.phi", "rad", |s| s.flanges.output_angle),
     output("output_shaft.w", "rad/s", |s| s.flanges.output_speed),
     output("output_shaft.tau", "N.m", |s| s.flanges.output_torque),
+    output("P_loss", "W", |s| s.balance.loss),
+    output("efficiency", "1", |s| s.balance.efficiency()),
+    output("P_in", "W", |s| s.balance.input),
+    output("P_out", "W", |s| s.balance.output),
+    output("E_stored", "J", |s| s.balance.energy),
+    output("Q_flow", "W", |s| s.balance.loss),
 ];
 /// Number of real outputs.
 pub const N_REAL_OUTPUTS: usize = GLOBAL_OUTPUTS.len() + MESHES.len() * MESH_QUANTITIES.len();
@@ -142,7 +151,12 @@ impl Outputs {
 
 /// The facade's outputs from the engine's, in the order of [`GLOBAL_OUTPUTS`] and [`MESH_QUANTITIES`]. In
 /// `speed_torque` an input speed set since the last step (`staged_speed`) acts on the input flange at once.
-pub(super) fn compute_outputs(engine: &Engine, z_i1: f64, staged_speed: Option<f64>) -> Outputs {
+pub(super) fn compute_outputs(
+    engine: &Engine,
+    z_i1: f64,
+    staged_speed: Option<f64>,
+    balance: StepBalance,
+) -> Outputs {
     let sources = match engine {
         Engine::Prescribed(sim) => {
             let outputs = sim.outputs();
@@ -152,6 +166,7 @@ pub(super) fn compute_outputs(engine: &Engine, z_i1: f64, staged_speed: Option<f
                 outputs,
                 ratio,
                 flanges,
+                balance,
             }
         }
         Engine::Ports(sim) => {
@@ -164,6 +179,7 @@ pub(super) fn compute_outputs(engine: &Engine, z_i1: f64, staged_speed: Option<f
                 outputs,
                 ratio,
                 flanges,
+                balance,
             }
         }
     };

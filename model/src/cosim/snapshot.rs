@@ -1,5 +1,6 @@
 //! The saved state of a co-simulation and its versioned byte form (the FMU state of `fmi2SerializeFMUstate`).
 
+use super::balance::StepBalance;
 use super::engine::Engine;
 use super::{CoSimError, CoSimulation};
 use crate::dynamics::{PortSimulatorState, SimulatorState};
@@ -8,10 +9,11 @@ use crate::tables::build_tables;
 use crate::valid::ValidParams;
 use serde::{Deserialize, Serialize};
 
-use super::values::{Excitation, Inputs, SolverSettings};
+use super::values::{Excitation, InputRamps, Inputs, SolverSettings};
 
-/// Version of the byte form of [`Snapshot::to_bytes`]; incremented when its content changes.
-pub const SNAPSHOT_FORMAT: u32 = 3;
+/// Version of the byte form of [`Snapshot::to_bytes`]; incremented when its content changes (4: the input ramps
+/// and the last step's energy balance).
+pub const SNAPSHOT_FORMAT: u32 = 4;
 
 /// A saved co-simulation state: a clone of everything that evolves (the tables are shared, not copied).
 #[derive(Debug, Clone)]
@@ -30,6 +32,8 @@ struct SnapshotData {
     t_origin: f64,
     tau_origin: f64,
     simulator: EngineState,
+    ramps: InputRamps,
+    balance: Option<StepBalance>,
 }
 
 /// The restorable state of the engine.
@@ -57,6 +61,8 @@ impl Snapshot {
                 Engine::Prescribed(sim) => EngineState::Prescribed(sim.snapshot()),
                 Engine::Ports(sim) => EngineState::Ports(sim.snapshot()),
             },
+            ramps: c.ramps,
+            balance: c.balance,
         };
         // Plain data with finite numbers serializes; a non-finite state (never kept after a failure) would give
         // an empty blob, which `from_bytes` rejects.
@@ -85,6 +91,10 @@ impl Snapshot {
             data.solver,
             data.time,
         )?;
+        c.t_origin = data.t_origin;
+        c.tau_origin = data.tau_origin;
+        // The ramps first: the restored integrator then keeps its derivative at the end of the last step.
+        c.set_input_ramps(&data.ramps)?;
         let restored = match (&mut c.engine, &data.simulator) {
             (Engine::Prescribed(sim), EngineState::Prescribed(state)) => sim.restore(state),
             (Engine::Ports(sim), EngineState::Ports(state)) => sim.restore(state),
@@ -95,8 +105,7 @@ impl Snapshot {
             }
         };
         restored.map_err(|e| CoSimError::Format(format!("model state rejected: {e}")))?;
-        c.t_origin = data.t_origin;
-        c.tau_origin = data.tau_origin;
+        c.balance = data.balance;
         Ok(Snapshot(c))
     }
 }

@@ -24,6 +24,47 @@ pub struct Inputs {
     pub crack_angle: f64,
 }
 
+/// How one continuous input moves over a communication step: u(t) = u_a + rate (t − t_a) + ½ curvature (t − t_a)²,
+/// with u_a its value in [`Inputs`] and t_a the anchor, the communication point at which the value or a derivative
+/// was last set (the importer's input derivatives). Zero rates hold the input.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct InputRamp {
+    /// t_a [s].
+    pub anchor: f64,
+    /// du/dt at the anchor [unit/s].
+    pub rate: f64,
+    /// d²u/dt² [unit/s²].
+    pub curvature: f64,
+}
+
+/// The ramps of the continuous inputs, field by field as in [`Inputs`].
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct InputRamps {
+    pub input_torque: InputRamp,
+    pub output_torque: InputRamp,
+    pub omega: InputRamp,
+    pub shaft_speed: InputRamp,
+}
+
+impl InputRamps {
+    /// Finite coefficients; the error names the input.
+    pub fn validate(&self) -> Result<(), CoSimError> {
+        for (name, ramp) in [
+            ("T_in", self.input_torque),
+            ("T_out", self.output_torque),
+            ("Omega", self.omega),
+            ("w_in", self.shaft_speed),
+        ] {
+            for value in [ramp.anchor, ramp.rate, ramp.curvature] {
+                if !value.is_finite() {
+                    return Err(CoSimError::NotFinite { name, value });
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
 /// Which input sets the excitation frequency.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Excitation {

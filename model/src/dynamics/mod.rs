@@ -18,18 +18,22 @@
 
 pub mod coupling;
 pub mod cycles;
+pub mod energy;
 pub mod error;
 pub mod lookup;
 pub mod modal;
 pub mod model;
 pub mod outputs;
 pub mod ports;
+pub mod ramp;
 pub mod simulator;
 pub mod static_solution;
 
+pub use energy::{PowerFlows, Work, WorkMeter};
 pub use error::DynamicsError;
 pub use model::{FourPlanetModel, GearTrainModel, Inputs, ModelConstants, dead_zone};
 pub use outputs::{BodyAccelerations, Contact, MeshOutput, Outputs};
 pub use ports::{Flanges, PortInputs, PortSimulator, PortSimulatorState, PortsModel};
+pub use ramp::{Ramp, Ramps};
 pub use simulator::{FourPlanetSimulator, Simulator, SimulatorState, default_solver_params};
 pub use static_solution::StaticSolution;

@@ -16,6 +16,7 @@ use super::coupling::{Forcing, FrictionProducts, InverseMasses, accelerations};
 use super::cycles::{floor, sin_cos_cycles_lanes};
 use super::error::DynamicsError;
 use super::lookup::{COLUMNS, Interpolation, JumpTable, Limit};
+use super::ramp::Ramps;
 use crate::params::{
     CarrierFriction, DampingForm, StiffnessAmplitude, StiffnessRepresentation, TableInterpolation,
     TePhase,
@@ -331,6 +332,8 @@ pub struct GearTrainModel<const S: usize> {
     /// Sorted kink phases inside one cycle of each mesh, empty if the mesh's columns are smooth.
     kinks: [Vec<f64>; 4],
     inputs: Inputs,
+    /// How the inputs move within an integration call (`speed` ramps Ω_I); flat unless set.
+    ramps: Ramps,
 }
 
 /// The model with the paper's four planets.
@@ -387,6 +390,7 @@ impl<const S: usize> GearTrainModel<S> {
             properties,
             kinks,
             inputs,
+            ramps: Ramps::default(),
         })
     }
 
@@ -481,6 +485,32 @@ impl<const S: usize> GearTrainModel<S> {
         }
         self.inputs = inputs;
         Ok(())
+    }
+
+    /// How the inputs move about their held values within an integration call (`speed` ramps Ω_I).
+    pub fn ramps(&self) -> &Ramps {
+        &self.ramps
+    }
+
+    /// Sets the input ramps (finite coefficients); flat ramps hold the inputs.
+    pub fn set_ramps(&mut self, ramps: Ramps) -> Result<(), DynamicsError> {
+        self.ramps = ramps.checked()?;
+        Ok(())
+    }
+
+    /// The inputs at τ: the held inputs moved along their ramps (Ω_I not below 0: the paper's model turns
+    /// forward only). Exactly the held inputs when every ramp is flat.
+    #[inline]
+    pub fn inputs_at(&self, tau: f64) -> Inputs {
+        if self.ramps.is_flat() {
+            return self.inputs;
+        }
+        let (i, r) = (&self.inputs, &self.ramps);
+        Inputs {
+            omega: r.speed.value(i.omega, tau).max(0.0),
+            input_torque: r.input_torque.value(i.input_torque, tau),
+            output_torque: r.output_torque.value(i.output_torque, tau),
+        }
     }
 
     /// The interpolated lookup columns of mesh `mesh` (0..4) at its own phase `phase` [cycles]: [stiffness part,
@@ -600,9 +630,11 @@ impl<const S: usize> GearTrainModel<S> {
         }
     }
 
-    fn rhs_with(&self, y: &SVector<f64, S>, dy: &mut SVector<f64, S>, limit: Limit) {
+    fn rhs_with(&self, tau: f64, y: &SVector<f64, S>, dy: &mut SVector<f64, S>, limit: Limit) {
         let m = Self::COORDS;
-        let (k, fr, forcing) = self.mesh_state(y[Self::PHASE], limit);
+        let inputs = self.inputs_at(tau);
+        let t = self.mesh_terms(y[Self::PHASE], &inputs, limit);
+        let (k, fr, forcing) = (t.k, t.friction, t.forcing);
         let mut g = [0.0; S];
         self.force_groups(y, &k, &mut g[..m]);
         let mut acc = [0.0; S];
@@ -617,7 +649,7 @@ impl<const S: usize> GearTrainModel<S> {
         // the velocities, then the accelerations
         dy.as_mut_slice()[..m].copy_from_slice(&y.as_slice()[m..2 * m]);
         dy.as_mut_slice()[m..2 * m].copy_from_slice(&acc[..m]);
-        dy[Self::PHASE] = self.inputs.omega / TAU;
+        dy[Self::PHASE] = inputs.omega / TAU;
     }
 
     /// The force groups G(j) [kg] and the accelerations ü_j [-] at state `y` with the mesh terms `t` (for
@@ -658,22 +690,22 @@ impl<const S: usize> GearTrainModel<S> {
 
 impl<const S: usize> System<S> for GearTrainModel<S> {
     #[inline]
-    fn rhs(&self, _t: f64, y: &SVector<f64, S>, dy: &mut SVector<f64, S>) {
-        self.rhs_with(y, dy, Limit::Plain)
+    fn rhs(&self, t: f64, y: &SVector<f64, S>, dy: &mut SVector<f64, S>) {
+        self.rhs_with(t, y, dy, Limit::Plain)
     }
 
-    fn rhs_on_boundary(&self, _t: f64, y: &SVector<f64, S>, dy: &mut SVector<f64, S>, side: Side) {
+    fn rhs_on_boundary(&self, t: f64, y: &SVector<f64, S>, dy: &mut SVector<f64, S>, side: Side) {
         let limit = match side {
             Side::Before => Limit::Left,
             Side::After => Limit::Right,
         };
-        self.rhs_with(y, dy, limit)
+        self.rhs_with(t, y, dy, limit)
     }
 
     /// The next mesh-phase kink (contact-zone change, pitch point, pair entry) of any mesh whose tabulated
     /// columns are not all zero. None at standstill.
     fn next_boundary(&self, t: f64, y: &SVector<f64, S>) -> Option<f64> {
-        self.next_kink(t, y[Self::PHASE], self.inputs.omega)
+        self.next_kink(t, y[Self::PHASE], self.inputs_at(t).omega)
     }
 
     /// ∂f/∂y without the column of the phase φ_I: the accelerations are linear in the force groups G(j), which

@@ -80,9 +80,9 @@ pub struct Outputs {
 }
 
 impl<const S: usize> GearTrainModel<S> {
-    /// The outputs at time `tau` and state `y`.
+    /// The outputs at time `tau` and state `y` (the inputs at `tau`, [`GearTrainModel::inputs_at`]).
     pub fn outputs(&self, tau: f64, y: &SVector<f64, S>) -> Outputs {
-        self.outputs_with(tau, y, self.inputs())
+        self.outputs_with(tau, y, &self.inputs_at(tau))
     }
 
     /// The outputs at explicit inputs (Ω and the torques on I1 and the carrier; the ports model passes its

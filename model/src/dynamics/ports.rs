@@ -20,10 +20,12 @@ use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 use super::coupling::{FrictionProducts, accelerations};
+use super::energy::{BodySpeeds, PowerFlows, Work, WorkMeter};
 use super::error::DynamicsError;
 use super::lookup::Limit;
-use super::model::{FourPlanetModel, Inputs, MeshTerms, dead_zone};
+use super::model::{FourPlanetModel, Inputs, MeshTerms};
 use super::outputs::Outputs;
+use super::ramp::Ramps;
 use super::simulator::{advance_guarded, rescaled_state, reset_checked};
 use crate::params::{Coupling, Ports};
 use crate::solver::{AnyIntegrator, Method, Side, SolverParams, StepObserver, System};
@@ -72,9 +74,22 @@ struct Kinematics {
     i2: f64,
     sun: f64,
     carrier: f64,
+    planets: [f64; FourPlanetModel::PLANETS],
     flange_in: f64,
     torque_in: f64,
     torque_out: f64,
+}
+
+impl Kinematics {
+    fn speeds(&self) -> BodySpeeds {
+        BodySpeeds {
+            i1: self.i1,
+            i2: self.i2,
+            sun: self.sun,
+            carrier: self.carrier,
+            planets: self.planets,
+        }
+    }
 }
 
 /// A communication step may span at most this fraction of the period of the faster port-shaft mode of a coupled
@@ -102,7 +117,7 @@ pub fn max_communication_step(ports: &Ports, derived: &Derived) -> f64 {
 pub fn nominal_flanges(model: &FourPlanetModel, o: &Outputs, z_i1: f64) -> Flanges {
     let d = &model.tables().derived;
     let ratio = kinematic_ratio(&d.base_radius);
-    let inputs = model.inputs();
+    let inputs = model.inputs_at(o.tau);
     let angle = TAU * o.phase / z_i1;
     let speed = o.omega * o.omega_e / z_i1;
     Flanges {
@@ -112,6 +127,41 @@ pub fn nominal_flanges(model: &FourPlanetModel, o: &Outputs, z_i1: f64) -> Flang
         output_angle: angle / ratio,
         output_speed: speed / ratio,
         output_torque: inputs.output_torque + d.inertia.carrier * o.angular_acceleration.carrier,
+    }
+}
+
+/// Step ε in τ of the difference quotient of [`nominal_flange_rates`]: a mesh period is ≈ 4, so the truncation
+/// error O((Ω ε)²) stays near 1e-8 of the torque ripple's rate and the round-off of τ ± ε (1e-10 at τ = 1e6) below
+/// 1e-6 of ε.
+const FLANGE_RATE_STEP: f64 = 1e-4;
+
+/// The time derivatives of [`nominal_flanges`] at time `tau` and state `y` (SI per second): the angles' rates are
+/// the nominal speeds, the speeds' rate follows the ramp of Ω_I, and the torques' rates (the mesh reactions, which
+/// depend on the tabulated stiffness and friction along the phase) are a central difference quotient along the
+/// right-hand side, (g(τ + ε, y + ε f) − g(τ − ε, y − ε f)) / 2ε.
+pub fn nominal_flange_rates(
+    model: &FourPlanetModel,
+    tau: f64,
+    y: &SVector<f64, 21>,
+    z_i1: f64,
+) -> Flanges {
+    let we = model.constants().omega_e;
+    let ratio = kinematic_ratio(&model.tables().derived.base_radius);
+    let here = nominal_flanges(model, &model.outputs(tau, y), z_i1);
+    let mut f = SVector::<f64, 21>::zeros();
+    model.rhs(tau, y, &mut f);
+    let eps = FLANGE_RATE_STEP;
+    let at = |s: f64| nominal_flanges(model, &model.outputs(tau + s, &(y + f * s)), z_i1);
+    let (ahead, behind) = (at(eps), at(-eps));
+    let omega_rate = model.ramps().speed.slope(tau);
+    let speed_rate = we * we * omega_rate / z_i1;
+    Flanges {
+        input_angle: here.input_speed,
+        input_speed: speed_rate,
+        input_torque: we * (ahead.input_torque - behind.input_torque) / (2.0 * eps),
+        output_angle: here.output_speed,
+        output_speed: speed_rate / ratio,
+        output_torque: we * (ahead.output_torque - behind.output_torque) / (2.0 * eps),
     }
 }
 
@@ -133,6 +183,8 @@ pub struct PortsModel {
     /// Teeth of I1.
     z_i1: f64,
     inputs: PortInputs,
+    /// How the flange inputs move within an integration call (`speed` ramps the input flange speed [rad/s]).
+    ramps: Ramps,
 }
 
 impl PortsModel {
@@ -171,6 +223,7 @@ impl PortsModel {
                 input_torque: d.input_torque,
                 output_torque: d.output_torque,
             },
+            ramps: Ramps::default(),
             train,
         })
     }
@@ -215,6 +268,31 @@ impl PortsModel {
         }
         self.inputs = inputs;
         Ok(())
+    }
+
+    /// How the flange inputs move about their held values within an integration call.
+    pub fn ramps(&self) -> &Ramps {
+        &self.ramps
+    }
+
+    /// Sets the input ramps (finite coefficients; `speed` in rad/s per τ and per τ²); flat ramps hold the inputs.
+    pub fn set_ramps(&mut self, ramps: Ramps) -> Result<(), DynamicsError> {
+        self.ramps = ramps.checked()?;
+        Ok(())
+    }
+
+    /// The flange inputs at τ: the held inputs moved along their ramps (exactly the held inputs when flat).
+    #[inline]
+    pub fn inputs_at(&self, tau: f64) -> PortInputs {
+        if self.ramps.is_flat() {
+            return self.inputs;
+        }
+        let (i, r) = (&self.inputs, &self.ramps);
+        PortInputs {
+            input_speed: r.speed.value(i.input_speed, tau),
+            input_torque: r.input_torque.value(i.input_torque, tau),
+            output_torque: r.output_torque.value(i.output_torque, tau),
+        }
     }
 
     /// The start state at input speed `speed` [rad/s]: the train rotating rigidly at the kinematic ratio with the
@@ -280,48 +358,36 @@ impl PortsModel {
         t
     }
 
-    /// dx/dτ of the transmission error of mesh j divided by p: (e_j/p) Ω_j cos(2πφ_j + ψ_j).
-    #[inline(always)]
-    fn te_rate(&self, t: &MeshTerms, omega: f64, j: usize) -> f64 {
-        let c = self.train.constants();
-        c.te[j] * c.ratio[j] * omega * t.te_cos[j]
-    }
-
-    /// Body speeds from the relative velocities and θ'_I1 = Ω_I / z_I1 (eqs (31)–(34) differentiated; the carrier
-    /// from the mean over the planets), and the two shaft torques.
+    /// Body speeds from the relative velocities and θ'_I1 = Ω_I / z_I1 ([`FourPlanetModel::body_speeds`]), and the
+    /// two shaft torques.
     #[inline(always)]
     fn kinematics(&self, y: &SVector<f64, 26>, t: &MeshTerms, input_speed: f64) -> Kinematics {
-        let c = self.train.constants();
-        let (p, we, r) = (c.length_scale, c.omega_e, &self.radius);
-        let n = FourPlanetModel::PLANETS;
+        let we = self.train.constants().omega_e;
         let omega = y[OMEGA];
-        let i1 = omega / self.z_i1;
-        let i2 = (r.i1 * i1 - p * (y[M] + self.te_rate(t, omega, 0))) / r.i2;
-        let sun = (r.ii1 * i2 - p * (y[M + 1] + self.te_rate(t, omega, 1))) / r.ii2;
-        let planets: f64 = (0..n).map(|k| y[M + 2 + k] + y[M + 2 + n + k]).sum::<f64>() / n as f64;
-        let te_planetary = self.te_rate(t, omega, 2) + self.te_rate(t, omega, 3);
-        let carrier = (r.sun * sun - p * (planets + te_planetary)) / (2.0 * r.carrier);
+        let b = self.train.body_speeds(y.as_slice(), omega, omega / self.z_i1, t);
         let flange_in = match self.coupling {
             Coupling::SpeedTorque => input_speed / we,
             _ => y[FLANGE_IN],
         };
         let (si, so) = (&self.ports.input_shaft, &self.ports.output_shaft);
         Kinematics {
-            i1,
-            i2,
-            sun,
-            carrier,
+            i1: b.i1,
+            i2: b.i2,
+            sun: b.sun,
+            carrier: b.carrier,
+            planets: b.planets,
             flange_in,
-            torque_in: si.stiffness * y[TWIST_IN] + si.damping * we * (flange_in - i1),
-            torque_out: so.stiffness * y[TWIST_OUT] + so.damping * we * (carrier - y[FLANGE_OUT]),
+            torque_in: si.stiffness * y[TWIST_IN] + si.damping * we * (flange_in - b.i1),
+            torque_out: so.stiffness * y[TWIST_OUT] + so.damping * we * (b.carrier - y[FLANGE_OUT]),
         }
     }
 
-    fn rhs_with(&self, y: &SVector<f64, 26>, dy: &mut SVector<f64, 26>, limit: Limit) {
+    fn rhs_with(&self, tau: f64, y: &SVector<f64, 26>, dy: &mut SVector<f64, 26>, limit: Limit) {
         let c = self.train.constants();
         let we2 = c.omega_e * c.omega_e;
+        let inputs = self.inputs_at(tau);
         let mut t = self.terms(y, limit);
-        let v = self.kinematics(y, &t, self.inputs.input_speed);
+        let v = self.kinematics(y, &t, inputs.input_speed);
         t.forcing.input = c.input_per_torque * v.torque_in;
         t.forcing.output = c.output_per_torque * v.torque_out;
         let y21: SVector<f64, 21> = y.fixed_rows::<21>(0).into_owned();
@@ -353,11 +419,10 @@ impl PortsModel {
         dy[TWIST_IN] = v.flange_in - v.i1;
         dy[FLANGE_IN] = match self.coupling {
             Coupling::SpeedTorque => 0.0,
-            _ => (self.inputs.input_torque - v.torque_in) / (self.flange_inertia[0] * we2),
+            _ => (inputs.input_torque - v.torque_in) / (self.flange_inertia[0] * we2),
         };
         dy[TWIST_OUT] = v.carrier - y[FLANGE_OUT];
-        dy[FLANGE_OUT] =
-            (v.torque_out - self.inputs.output_torque) / (self.flange_inertia[1] * we2);
+        dy[FLANGE_OUT] = (v.torque_out - inputs.output_torque) / (self.flange_inertia[1] * we2);
     }
 
     /// Absolute angles [rad] of I1 and the carrier: θ_I1 = 2π φ_I / z_I1 (φ_I = 0 at θ_I1 = 0) and eqs (31)–(34).
@@ -374,9 +439,9 @@ impl PortsModel {
         (i1, carrier)
     }
 
-    /// The flange quantities at state `y` (SI).
-    pub fn flanges(&self, y: &SVector<f64, 26>) -> Flanges {
-        self.flanges_at_speed(y, self.inputs.input_speed)
+    /// The flange quantities at time `tau` and state `y` (SI).
+    pub fn flanges(&self, tau: f64, y: &SVector<f64, 26>) -> Flanges {
+        self.flanges_at_speed(y, self.inputs_at(tau).input_speed)
     }
 
     /// [`Self::flanges`] with another input flange speed [rad/s] (`speed_torque`: the speed and the shaft torque
@@ -400,10 +465,56 @@ impl PortsModel {
         }
     }
 
+    /// The time derivatives of the flange quantities at time `tau` and state `y` (SI per second), exact from the
+    /// right-hand side: the angles' rates are the flange speeds, the speeds' rates the flange accelerations (in
+    /// `speed_torque` the input speed's rate is its ramp's), and the shaft torques' rates k δ' + c δ'' with the
+    /// body accelerations of eqs (31)–(34) differentiated twice (the transmission error's included).
+    pub fn flange_rates(&self, tau: f64, y: &SVector<f64, 26>) -> Flanges {
+        let c = self.train.constants();
+        let (p, we, r) = (c.length_scale, c.omega_e, &self.radius);
+        let (m, n) = (M, FourPlanetModel::PLANETS);
+        let mut dy = SVector::<f64, 26>::zeros();
+        self.rhs_with(tau, y, &mut dy, Limit::Plain);
+        let t = self.terms(y, Limit::Plain);
+        let inputs = self.inputs_at(tau);
+        let v = self.kinematics(y, &t, inputs.input_speed);
+        let (omega, omega_rate) = (y[OMEGA], dy[OMEGA]);
+        // d/dτ of (e_j/p) Ω_j cos(2πφ_j + ψ_j), with dφ_j/dτ = Ω_j / 2π.
+        let te_acceleration = |j: usize| {
+            c.te[j] * c.ratio[j] * (omega_rate * t.te_cos[j] - c.ratio[j] * omega * omega * t.te_sin[j])
+        };
+        let i1 = omega_rate / self.z_i1;
+        let i2 = (r.i1 * i1 - p * (dy[m] + te_acceleration(0))) / r.i2;
+        let sun = (r.ii1 * i2 - p * (dy[m + 1] + te_acceleration(1))) / r.ii2;
+        let planets: f64 = (0..n).map(|k| dy[m + 2 + k] + dy[m + 2 + n + k]).sum::<f64>() / n as f64;
+        let carrier = (r.sun * sun - p * (planets + te_acceleration(2) + te_acceleration(3)))
+            / (2.0 * r.carrier);
+        let flange_in_rate = match self.coupling {
+            Coupling::SpeedTorque => self.ramps.speed.slope(tau) / we,
+            _ => dy[FLANGE_IN],
+        };
+        let (si, so) = (&self.ports.input_shaft, &self.ports.output_shaft);
+        let torque_in_rate = si.stiffness * dy[TWIST_IN] + si.damping * we * (flange_in_rate - i1);
+        let torque_out_rate =
+            so.stiffness * dy[TWIST_OUT] + so.damping * we * (carrier - dy[FLANGE_OUT]);
+        let we2 = we * we;
+        Flanges {
+            input_angle: match self.coupling {
+                Coupling::SpeedTorque => inputs.input_speed,
+                _ => we * v.flange_in,
+            },
+            input_speed: we2 * flange_in_rate,
+            input_torque: we * torque_in_rate,
+            output_angle: we * y[FLANGE_OUT],
+            output_speed: we2 * dy[FLANGE_OUT],
+            output_torque: we * torque_out_rate,
+        }
+    }
+
     /// The outputs of the train (meshes, body accelerations with the shaft torques on I1 and the carrier) and of
     /// the flanges at time `tau` and state `y`.
     pub fn outputs(&self, tau: f64, y: &SVector<f64, 26>) -> (Outputs, Flanges) {
-        let flanges = self.flanges(y);
+        let flanges = self.flanges(tau, y);
         let y21: SVector<f64, 21> = y.fixed_rows::<21>(0).into_owned();
         let at = Inputs {
             omega: y[OMEGA],
@@ -413,52 +524,51 @@ impl PortsModel {
         (self.train.outputs_with(tau, &y21, &at), flanges)
     }
 
-    /// Power into the gearbox at the input flange and out of it at the output flange [W]: the flange torque
-    /// applied from outside (the shaft torque for a speed input, T_in for a torque input; T_out at the output)
-    /// times the flange speed.
-    pub fn port_power(&self, y: &SVector<f64, 26>) -> (f64, f64) {
-        let f = self.flanges(y);
+    /// Power into the gearbox at the input flange and out of it at the output flange [W] at time `tau` and state
+    /// `y`: the flange torque applied from outside (the shaft torque for a speed input, T_in for a torque input;
+    /// T_out at the output) times the flange speed.
+    pub fn port_power(&self, tau: f64, y: &SVector<f64, 26>) -> (f64, f64) {
+        let inputs = self.inputs_at(tau);
+        let f = self.flanges_at_speed(y, inputs.input_speed);
         let input = match self.coupling {
             Coupling::SpeedTorque => f.input_torque * f.input_speed,
-            _ => self.inputs.input_torque * f.input_speed,
+            _ => inputs.input_torque * f.input_speed,
         };
-        (input, self.inputs.output_torque * f.output_speed)
+        (input, inputs.output_torque * f.output_speed)
     }
 
     /// Kinetic energy of every body and flange plus the elastic energy of the meshes (½ k_j f(x_j)²) and of the
-    /// two shafts [J] (MODEL.md §14.6).
+    /// two shafts [J] (MODEL.md §14.6). The input flange of `speed_torque` has no inertia, so no time enters.
     pub fn stored_energy(&self, y: &SVector<f64, 26>) -> f64 {
-        let c = self.train.constants();
-        let (p, we, r, j) = (c.length_scale, c.omega_e, &self.radius, &self.inertia);
-        let n = FourPlanetModel::PLANETS;
+        let we = self.train.constants().omega_e;
         let t = self.terms(y, Limit::Plain);
         let v = self.kinematics(y, &t, self.inputs.input_speed);
-        let omega = y[OMEGA];
-        let mut kinetic = j.i1 * v.i1 * v.i1
-            + j.i2_ii1 * v.i2 * v.i2
-            + j.ii2_sun * v.sun * v.sun
-            + j.carrier * v.carrier * v.carrier
-            + self.flange_inertia[1] * y[FLANGE_OUT] * y[FLANGE_OUT];
+        let mut flanges = self.flange_inertia[1] * y[FLANGE_OUT] * y[FLANGE_OUT];
         if self.coupling == Coupling::TorqueTorque {
-            kinetic += self.flange_inertia[0] * y[FLANGE_IN] * y[FLANGE_IN];
-        }
-        for k in 0..n {
-            // θ_pn = (x_rpn + r_bc θ_c + e_rp) / r_bp.
-            let planet = (p * (y[M + 2 + n + k] + self.te_rate(&t, omega, 3))
-                + r.carrier * v.carrier)
-                / r.planet;
-            kinetic += j.planet * planet * planet;
-        }
-        let mut elastic = 0.0;
-        for i in 0..M {
-            let mesh = FourPlanetModel::mesh_of(i);
-            let f = p * dead_zone(y[i], c.beta[mesh]);
-            elastic += t.k[mesh] * f * f;
+            flanges += self.flange_inertia[0] * y[FLANGE_IN] * y[FLANGE_IN];
         }
         let (si, so) = (&self.ports.input_shaft, &self.ports.output_shaft);
-        elastic +=
+        let shafts =
             si.stiffness * y[TWIST_IN] * y[TWIST_IN] + so.stiffness * y[TWIST_OUT] * y[TWIST_OUT];
-        0.5 * (kinetic * we * we + elastic)
+        self.train.train_energy(y.as_slice(), &v.speeds(), &t) + 0.5 * (flanges * we * we + shafts)
+    }
+
+    /// The power flows at time `tau` and state `y` [W] (MODEL.md §14.9): [`Self::port_power`] at the flanges, and
+    /// the dissipation of the meshes (friction, damping) and of the two shaft dampers.
+    pub fn power_flows(&self, tau: f64, y: &SVector<f64, 26>) -> PowerFlows {
+        let we = self.train.constants().omega_e;
+        let inputs = self.inputs_at(tau);
+        let t = self.terms(y, Limit::Plain);
+        let v = self.kinematics(y, &t, inputs.input_speed);
+        let (input, output) = self.port_power(tau, y);
+        let (si, so) = (&self.ports.input_shaft, &self.ports.output_shaft);
+        let (slip_in, slip_out) = (we * (v.flange_in - v.i1), we * (v.carrier - y[FLANGE_OUT]));
+        let shafts = si.damping * slip_in * slip_in + so.damping * slip_out * slip_out;
+        PowerFlows {
+            input,
+            output,
+            loss: self.train.train_dissipation(y.as_slice(), &v.speeds(), &t) + shafts,
+        }
     }
 
     /// Largest |u_j|, or infinity if any state component is not finite (the divergence guard).
@@ -472,13 +582,13 @@ impl PortsModel {
 
 impl System<26> for PortsModel {
     #[inline]
-    fn rhs(&self, _t: f64, y: &SVector<f64, 26>, dy: &mut SVector<f64, 26>) {
-        self.rhs_with(y, dy, Limit::Plain)
+    fn rhs(&self, t: f64, y: &SVector<f64, 26>, dy: &mut SVector<f64, 26>) {
+        self.rhs_with(t, y, dy, Limit::Plain)
     }
 
     fn rhs_on_boundary(
         &self,
-        _t: f64,
+        t: f64,
         y: &SVector<f64, 26>,
         dy: &mut SVector<f64, 26>,
         side: Side,
@@ -487,7 +597,7 @@ impl System<26> for PortsModel {
             Side::Before => Limit::Left,
             Side::After => Limit::Right,
         };
-        self.rhs_with(y, dy, limit)
+        self.rhs_with(t, y, dy, limit)
     }
 
     /// The next mesh-phase kink predicted at the current speed Ω_I (asked again before a step ends on it, so the
@@ -569,6 +679,15 @@ impl PortSimulator {
         Ok(())
     }
 
+    /// Changes how the flange inputs move from the current time on ([`PortsModel::set_ramps`]).
+    pub fn set_ramps(&mut self, ramps: Ramps) -> Result<(), DynamicsError> {
+        if ramps != self.model.ramps {
+            self.model.set_ramps(ramps)?;
+            self.solver.invalidate_derivative();
+        }
+        Ok(())
+    }
+
     /// Restarts at `tau` from `y`.
     pub fn reset(&mut self, tau: f64, y: SVector<f64, 26>) -> Result<(), DynamicsError> {
         reset_checked(&mut self.solver, tau, y)
@@ -593,6 +712,23 @@ impl PortSimulator {
             PortsModel::displacement_norm,
             observer,
         )
+    }
+
+    /// Integrates to exactly `tau_end` and returns the work of [`PortsModel::power_flows`] over the call
+    /// ([`WorkMeter`]; the steps are those of [`Self::advance_to`]).
+    pub fn advance_metered(&mut self, tau_end: f64) -> Result<Work, DynamicsError> {
+        let model = &self.model;
+        let we = model.train.constants().omega_e;
+        let mut meter = WorkMeter::new(|tau, y: &SVector<f64, 26>| model.power_flows(tau, y), we);
+        advance_guarded(
+            &mut self.solver,
+            model,
+            tau_end,
+            self.divergence_bound,
+            PortsModel::displacement_norm,
+            &mut meter,
+        )?;
+        Ok(meter.work())
     }
 
     /// The outputs at the current state.

@@ -115,6 +115,14 @@ impl<const S: usize> Simulator<S> {
     pub fn method(&self) -> Method {
         self.solver.method()
     }
+    /// Changes how the inputs move from the current time on ([`GearTrainModel::set_ramps`]).
+    pub fn set_ramps(&mut self, ramps: super::ramp::Ramps) -> Result<(), DynamicsError> {
+        if ramps != *self.model.ramps() {
+            self.model.set_ramps(ramps)?;
+            self.solver.invalidate_derivative();
+        }
+        Ok(())
+    }
     /// Continues with `method` from the current state ([`AnyIntegrator::set_method`]).
     pub fn set_method(&mut self, method: Method) {
         self.solver.set_method(method);
@@ -182,6 +190,28 @@ impl<const S: usize> Simulator<S> {
             GearTrainModel::<S>::displacement_norm,
             observer,
         )
+    }
+
+    /// Integrates to exactly `tau_end` and returns the work of `flows(model, τ, y)` [W] over the call
+    /// ([`super::energy::WorkMeter`]: Gauss–Legendre on every accepted step's interpolant; the steps are those of
+    /// [`Self::advance_to`]).
+    pub fn advance_metered(
+        &mut self,
+        tau_end: f64,
+        flows: impl Fn(&GearTrainModel<S>, f64, &SVector<f64, S>) -> super::energy::PowerFlows,
+    ) -> Result<super::energy::Work, DynamicsError> {
+        let model = &self.model;
+        let we = model.constants().omega_e;
+        let mut meter = super::energy::WorkMeter::new(|tau, y: &SVector<f64, S>| flows(model, tau, y), we);
+        advance_guarded(
+            &mut self.solver,
+            model,
+            tau_end,
+            self.divergence_bound,
+            GearTrainModel::<S>::displacement_norm,
+            &mut meter,
+        )?;
+        Ok(meter.work())
     }
 
     /// Integrates to exactly `tau_end` and calls `sample(τ_k, y(τ_k))` at every τ_k = origin + k·spacing with
