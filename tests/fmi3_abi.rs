@@ -120,7 +120,9 @@ fn time_is_the_independent_variable() {
 fn per_planet_quantities_are_arrays_of_four() {
     let x_sp = variable3("x_sp");
     assert_eq!(x_sp.elements.len(), 4);
-    assert!(variable3("contact_rp").elements.len() == 4 && variable3("alpha.p").elements.len() == 4);
+    assert!(
+        variable3("contact_rp").elements.len() == 4 && variable3("alpha.p").elements.len() == 4
+    );
     // alpha.I1 and alpha.I2 are two gears, not an array.
     assert_eq!(variable3("alpha.I1").elements.len(), 1);
     let fmu = Fmu3::new("arrays");
@@ -129,7 +131,10 @@ fn per_planet_quantities_are_arrays_of_four() {
     let both = fmu.get_float64(&[vr3("x_I"), vr3("x_sp")], 5).unwrap();
     assert!(both.iter().all(|x| x.is_finite()), "{both:?}");
     let contacts = fmu.get_int64(&[vr3("contact_sp")], 4).unwrap();
-    assert!(contacts.iter().all(|c| [-1, 0, 1].contains(c)), "{contacts:?}");
+    assert!(
+        contacts.iter().all(|c| [-1, 0, 1].contains(c)),
+        "{contacts:?}"
+    );
 }
 
 #[test]
@@ -166,7 +171,11 @@ fn bad_value_references_and_counts_are_errors_naming_them() {
     for (call, expected) in cases {
         fmu.clear_log();
         assert_eq!(call(), fmi3Status::fmi3Error, "{expected}");
-        assert!(fmu.last_error().starts_with(expected), "{expected}\n{}", fmu.last_error());
+        assert!(
+            fmu.last_error().starts_with(expected),
+            "{expected}\n{}",
+            fmu.last_error()
+        );
     }
     // Nothing was stored by the refused calls; the instance goes on.
     assert_eq!(fmu.do_step(0.0, 1e-4).status, fmi3Status::fmi3OK);
@@ -203,18 +212,29 @@ fn calls_out_of_sequence_are_errors_naming_the_function() {
         "fmi3DoStep: Illegal call sequence (state = Instantiated)"
     );
     assert_eq!(fmu.exit(), fmi3Status::fmi3Error);
-    assert!(fmu.last_error().starts_with("fmi3ExitInitializationMode: Illegal call sequence"));
+    assert!(
+        fmu.last_error()
+            .starts_with("fmi3ExitInitializationMode: Illegal call sequence")
+    );
     fmu.initialize();
     assert_eq!(fmu.enter(0.0, None), fmi3Status::fmi3Error);
-    assert!(fmu.last_error().starts_with("fmi3EnterInitializationMode: Illegal call sequence"));
+    assert!(
+        fmu.last_error()
+            .starts_with("fmi3EnterInitializationMode: Illegal call sequence")
+    );
     // A fixed parameter after initialization.
-    assert_eq!(fmu.set_int32(&[vr3("coupling")], &[2]), fmi3Status::fmi3Error);
+    assert_eq!(
+        fmu.set_int32(&[vr3("coupling")], &[2]),
+        fmi3Status::fmi3Error
+    );
     assert_eq!(
         fmu.last_error(),
         "fmi3SetInt32: fixed parameter \"coupling\" cannot be set after initialization"
     );
     assert_eq!(fmu.do_step(1.0, 1e-4).status, fmi3Status::fmi3Error);
-    assert!(fmu.last_error().starts_with("fmi3DoStep: currentCommunicationPoint = 1.0000000000000000e0 does not match"));
+    assert!(fmu.last_error().starts_with(
+        "fmi3DoStep: currentCommunicationPoint = 1.0000000000000000e0 does not match"
+    ));
     assert_eq!(unsafe { fmi3_terminate(fmu.instance) }, fmi3Status::fmi3OK);
     assert_eq!(fmu.do_step(0.0, 1e-4).status, fmi3Status::fmi3Error);
     assert_eq!(unsafe { fmi3_reset(fmu.instance) }, fmi3Status::fmi3OK);
@@ -224,7 +244,18 @@ fn calls_out_of_sequence_are_errors_naming_the_function() {
 #[test]
 fn null_arguments_are_errors_naming_them() {
     assert_eq!(
-        unsafe { fmi3_do_step(std::ptr::null_mut(), 0.0, 1e-4, 0, std::ptr::null_mut(), std::ptr::null_mut(), std::ptr::null_mut(), std::ptr::null_mut()) },
+        unsafe {
+            fmi3_do_step(
+                std::ptr::null_mut(),
+                0.0,
+                1e-4,
+                0,
+                std::ptr::null_mut(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut(),
+            )
+        },
         fmi3Status::fmi3Error
     );
     let fmu = Fmu3::new("nulls");
@@ -249,10 +280,19 @@ fn null_arguments_are_errors_naming_them() {
         )
     };
     assert_eq!(step, fmi3Status::fmi3Error);
-    assert!(fmu.last_error().starts_with("fmi3DoStep: eventHandlingNeeded"));
+    assert!(
+        fmu.last_error()
+            .starts_with("fmi3DoStep: eventHandlingNeeded")
+    );
     let string = [std::ptr::null()];
     let set_string = unsafe {
-        fmi3_set_string(fmu.instance, [vr3("params_file")].as_ptr(), 1, string.as_ptr(), 1)
+        fmi3_set_string(
+            fmu.instance,
+            [vr3("params_file")].as_ptr(),
+            1,
+            string.as_ptr(),
+            1,
+        )
     };
     assert_eq!(set_string, fmi3Status::fmi3Error);
     let state = unsafe { fmi3_get_fmu_state(fmu.instance, std::ptr::null_mut()) };
@@ -302,16 +342,28 @@ fn undeclared_capabilities_are_errors_naming_the_flag() {
 #[test]
 fn parameters_of_every_type_round_trip() {
     let fmu = Fmu3::new("parameters");
-    assert_eq!(fmu.get_string(&[vr3("params_file")]).unwrap_err(), fmi3Status::fmi3Error);
+    assert_eq!(
+        fmu.get_string(&[vr3("params_file")]).unwrap_err(),
+        fmi3Status::fmi3Error
+    );
     assert_eq!(fmu.enter(0.0, None), fmi3Status::fmi3OK);
     assert_eq!(fmu.get_boolean(&[vr3("flash")], 1).unwrap(), [true]);
     assert_eq!(fmu.get_int64(&[vr3("thermal_mode")], 1).unwrap(), [1]);
     assert_eq!(fmu.get_int32(&[vr3("coupling")], 1).unwrap(), [1]);
     assert_eq!(fmu.get_string(&[vr3("params_file")]).unwrap(), [""]);
-    assert_eq!(fmu.set_int64(&[vr3("thermal_mode")], &[2]), fmi3Status::fmi3OK);
+    assert_eq!(
+        fmu.set_int64(&[vr3("thermal_mode")], &[2]),
+        fmi3Status::fmi3OK
+    );
     assert_eq!(fmu.get_int64(&[vr3("thermal_mode")], 1).unwrap(), [2]);
-    assert_eq!(fmu.set_int64(&[vr3("thermal_mode")], &[9]), fmi3Status::fmi3Error);
-    assert!(fmu.last_error().starts_with("fmi3SetInt64: thermal_mode = 9 is not an item"));
+    assert_eq!(
+        fmu.set_int64(&[vr3("thermal_mode")], &[9]),
+        fmi3Status::fmi3Error
+    );
+    assert!(
+        fmu.last_error()
+            .starts_with("fmi3SetInt64: thermal_mode = 9 is not an item")
+    );
     assert_eq!(fmu.exit(), fmi3Status::fmi3OK, "{:?}", fmu.log());
 }
 
@@ -346,7 +398,10 @@ fn fmu_state_restores_the_run_bit_for_bit() {
     let mut broken = bytes.clone();
     broken[0] ^= 1;
     assert_eq!(fmu.deserialize(&broken).unwrap_err(), fmi3Status::fmi3Error);
-    assert!(fmu.last_error().starts_with("fmi3DeserializeFMUState: serialized FMU state has a wrong magic"));
+    assert!(
+        fmu.last_error()
+            .starts_with("fmi3DeserializeFMUState: serialized FMU state has a wrong magic")
+    );
 }
 
 /// A step the model cannot complete: fmi3Discard, `terminateSimulation`, the last good time, and the state kept.

@@ -11,7 +11,9 @@ use std::path::{Path, PathBuf};
 const MODEL_DESCRIPTION: &str = "modelDescription/modelDescription.xml";
 
 fn fmi3_model_description() -> String {
-    let xml = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(MODEL_DESCRIPTION)).unwrap();
+    let xml =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(MODEL_DESCRIPTION))
+            .unwrap();
     fmi_build::fmi3::model_description(&xml).unwrap_or_else(|e| panic!("{e:#?}"))
 }
 
@@ -31,15 +33,21 @@ fn archive(dir: &Path) -> PathBuf {
     let tuple = format!("{}-{}", std::env::consts::ARCH, std::env::consts::OS);
     let path = dir.join("GearTrain-fmi3.fmu");
     let mut zip = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
-    let options = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Stored);
+    let options =
+        zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Stored);
     let entries: [(String, Vec<u8>); 3] = [
-        ("modelDescription.xml".into(), fmi3_model_description().into_bytes()),
+        (
+            "modelDescription.xml".into(),
+            fmi3_model_description().into_bytes(),
+        ),
         (
             format!("binaries/{tuple}/GearTrain{}", std::env::consts::DLL_SUFFIX),
             std::fs::read(library()).unwrap(),
         ),
-        ("resources/README.txt".into(), b"GearTrain resources\n".to_vec()),
+        (
+            "resources/README.txt".into(),
+            b"GearTrain resources\n".to_vec(),
+        ),
     ];
     for (name, bytes) in entries {
         zip.start_file(name, options).unwrap();
@@ -51,8 +59,9 @@ fn archive(dir: &Path) -> PathBuf {
 
 #[test]
 fn fmi_rs_validates_the_generated_model_description() {
-    let md = fmi_rs::model_description::fmi3::ModelDescription::from_string(&fmi3_model_description())
-        .expect("fmi-rs reads the FMI 3.0 model description");
+    let md =
+        fmi_rs::model_description::fmi3::ModelDescription::from_string(&fmi3_model_description())
+            .expect("fmi-rs reads the FMI 3.0 model description");
     let problems = md.validate();
     assert!(problems.is_empty(), "fmi-rs found problems: {problems:#?}");
 }
@@ -64,14 +73,27 @@ fn fmi_rs_loads_and_steps_the_fmi3_archive() {
     let mut builder = FMU3Builder::new(&archive(&dir)).expect("fmi-rs opens the archive");
     // GearTrain has no Event Mode (hasEventMode = false), so the importer does not use it.
     builder.eventModeUsed = false;
-    let fmu = builder.instantiate_cs("fmi-rs").expect("fmi-rs instantiates it");
-    assert_eq!(fmu.enterInitializationMode(None, 0.0, Some(0.05)), fmi3Status::Ok);
+    let fmu = builder
+        .instantiate_cs("fmi-rs")
+        .expect("fmi-rs instantiates it");
+    assert_eq!(
+        fmu.enterInitializationMode(None, 0.0, Some(0.05)),
+        fmi3Status::Ok
+    );
     assert_eq!(fmu.exitInitializationMode(), fmi3Status::Ok);
     let h = 1e-4;
     let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
     for k in 0..100 {
         let (t0, t1) = (k as f64 * h, (k + 1) as f64 * h);
-        let status = fmu.doStep(t0, t1 - t0, true, &mut event, &mut terminate, &mut early, &mut last);
+        let status = fmu.doStep(
+            t0,
+            t1 - t0,
+            true,
+            &mut event,
+            &mut terminate,
+            &mut early,
+            &mut last,
+        );
         assert_eq!(status, fmi3Status::Ok);
         assert!(!event && !terminate && !early);
         assert_eq!(last, t1);

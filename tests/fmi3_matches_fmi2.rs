@@ -45,15 +45,34 @@ fn outputs(fmu2: &Fmu, fmu3: &Fmu3) -> (Vec<u64>, Vec<u64>) {
         let n = v.elements.len();
         match v.fmi3_type {
             Fmi3Type::Float64 => {
-                a.extend(fmu2.get_real(v.elements).unwrap().iter().map(|x| x.to_bits()));
-                b.extend(fmu3.get_float64(&[v.value_reference], n).unwrap().iter().map(|x| x.to_bits()));
+                a.extend(
+                    fmu2.get_real(v.elements)
+                        .unwrap()
+                        .iter()
+                        .map(|x| x.to_bits()),
+                );
+                b.extend(
+                    fmu3.get_float64(&[v.value_reference], n)
+                        .unwrap()
+                        .iter()
+                        .map(|x| x.to_bits()),
+                );
             }
             Fmi3Type::Enumeration | Fmi3Type::Int32 => {
-                a.extend(fmu2.get_integer(v.elements).unwrap().iter().map(|&x| x as i64 as u64));
+                a.extend(
+                    fmu2.get_integer(v.elements)
+                        .unwrap()
+                        .iter()
+                        .map(|&x| x as i64 as u64),
+                );
                 let values = if v.fmi3_type == Fmi3Type::Enumeration {
                     fmu3.get_int64(&[v.value_reference], n).unwrap()
                 } else {
-                    fmu3.get_int32(&[v.value_reference], n).unwrap().iter().map(|&x| x as i64).collect()
+                    fmu3.get_int32(&[v.value_reference], n)
+                        .unwrap()
+                        .iter()
+                        .map(|&x| x as i64)
+                        .collect()
                 };
                 b.extend(values.iter().map(|&x| x as u64));
             }
@@ -89,7 +108,10 @@ fn default_run_is_bit_identical() {
 fn speed_torque_run_is_bit_identical() {
     const H: f64 = 1e-4;
     let fmu2 = Fmu::new("fmi2");
-    assert_eq!(fmu2.set_integer(&[vr("coupling")], &[2]), fmi2Status::fmi2OK);
+    assert_eq!(
+        fmu2.set_integer(&[vr("coupling")], &[2]),
+        fmi2Status::fmi2OK
+    );
     let fmu3 = Fmu3::new("fmi3");
     assert_eq!(fmu3.set_int32(&[vr3("coupling")], &[2]), fmi3Status::fmi3OK);
     fmu2.initialize();
@@ -98,13 +120,24 @@ fn speed_torque_run_is_bit_identical() {
         // A drive that slows through zero and reverses, and a load torque that steps at 0.02 s.
         let w = 30.0 - 0.2 * k as f64;
         let t_out = if k < 200 { 50.0 } else { 120.0 };
-        assert_eq!(fmu2.set_real(&[vr("w_in"), vr("T_out")], &[w, t_out]), fmi2Status::fmi2OK);
-        assert_eq!(fmu3.set_float64(&[vr3("w_in"), vr3("T_out")], &[w, t_out]), fmi3Status::fmi3OK);
+        assert_eq!(
+            fmu2.set_real(&[vr("w_in"), vr("T_out")], &[w, t_out]),
+            fmi2Status::fmi2OK
+        );
+        assert_eq!(
+            fmu3.set_float64(&[vr3("w_in"), vr3("T_out")], &[w, t_out]),
+            fmi3Status::fmi3OK
+        );
         let (a, b) = outputs(&fmu2, &fmu3);
         assert_eq!(a, b, "before step {k}");
         let t = k as f64 * H;
         assert_eq!(fmu2.do_step(t, H), fmi2Status::fmi2OK, "{:?}", fmu2.log());
-        assert_eq!(fmu3.do_step(t, H).status, fmi3Status::fmi3OK, "{:?}", fmu3.log());
+        assert_eq!(
+            fmu3.do_step(t, H).status,
+            fmi3Status::fmi3OK,
+            "{:?}",
+            fmu3.log()
+        );
     }
     let (a, b) = outputs(&fmu2, &fmu3);
     assert_eq!(a, b, "at the end");

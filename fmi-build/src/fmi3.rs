@@ -116,18 +116,20 @@ pub fn layout(d: &CheckedDescription) -> Result<Vec<Fmi3Variable<'_>>, Vec<Strin
     }];
     let mut i = 0;
     while i < vars.len() {
-        let run = indexed(&vars[i].name).filter(|&(_, k)| k == 1).and_then(|(stem, _)| {
-            let members: Vec<&CheckedVariable> = vars[i..]
-                .iter()
-                .take(ARRAY_LENGTH + 1)
-                .enumerate()
-                .take_while(|(k, v)| {
-                    indexed(&v.name) == Some((stem, k + 1)) && same_kind(&vars[i], v)
-                })
-                .map(|(_, v)| v)
-                .collect();
-            (members.len() == ARRAY_LENGTH).then_some((stem, members))
-        });
+        let run = indexed(&vars[i].name)
+            .filter(|&(_, k)| k == 1)
+            .and_then(|(stem, _)| {
+                let members: Vec<&CheckedVariable> = vars[i..]
+                    .iter()
+                    .take(ARRAY_LENGTH + 1)
+                    .enumerate()
+                    .take_while(|(k, v)| {
+                        indexed(&v.name) == Some((stem, k + 1)) && same_kind(&vars[i], v)
+                    })
+                    .map(|(_, v)| v)
+                    .collect();
+                (members.len() == ARRAY_LENGTH).then_some((stem, members))
+            });
         let (name, members) = match run {
             Some((stem, members)) => (stem.to_string(), members),
             None => (vars[i].name.clone(), vec![&vars[i]]),
@@ -160,7 +162,10 @@ pub fn layout(d: &CheckedDescription) -> Result<Vec<Fmi3Variable<'_>>, Vec<Strin
             ));
         }
         if !names.insert(v.name.clone()) {
-            errors.push(format!("FMI 3.0 variable name \"{}\" is used twice", v.name));
+            errors.push(format!(
+                "FMI 3.0 variable name \"{}\" is used twice",
+                v.name
+            ));
         }
     }
     if errors.is_empty() {
@@ -267,7 +272,12 @@ fn element_text<'x>(xml: &'x str, name: &str) -> Option<&'x str> {
 fn array_description(stem: &str, members: &[&CheckedVariable]) -> String {
     let texts: Vec<Vec<char>> = members
         .iter()
-        .map(|m| m.description.replace(&m.name, &format!("{stem}[i]")).chars().collect())
+        .map(|m| {
+            m.description
+                .replace(&m.name, &format!("{stem}[i]"))
+                .chars()
+                .collect()
+        })
         .collect();
     let first = &texts[0];
     if texts.iter().any(|t| t.len() != first.len()) {
@@ -285,10 +295,7 @@ fn array_description(stem: &str, members: &[&CheckedVariable]) -> String {
 }
 
 /// The FMI 3.0 value references that an FMI 2.0 `dependencies` list of indices names.
-fn translate_dependencies(
-    text: &str,
-    by_index: &BTreeMap<usize, u32>,
-) -> Result<Vec<u32>, String> {
+fn translate_dependencies(text: &str, by_index: &BTreeMap<usize, u32>) -> Result<Vec<u32>, String> {
     let mut references = Vec::new();
     for item in text.split_whitespace() {
         let index: usize = item

@@ -14,8 +14,8 @@
 
 mod check;
 mod checked;
-mod generate;
 pub mod fmi3;
+mod generate;
 mod names;
 mod parse;
 

@@ -175,7 +175,12 @@ impl Fmu3 {
 
     /// Enter and exit initialization at t = 0 without a stop time; panics unless both succeed.
     pub fn initialize(&self) {
-        assert_eq!(self.enter(0.0, None), fmi3Status::fmi3OK, "{:?}", self.log());
+        assert_eq!(
+            self.enter(0.0, None),
+            fmi3Status::fmi3OK,
+            "{:?}",
+            self.log()
+        );
         assert_eq!(self.exit(), fmi3Status::fmi3OK, "{:?}", self.log());
     }
 
@@ -204,7 +209,8 @@ impl Fmu3 {
 
     pub fn get_float64(&self, vrs: &[u32], n: usize) -> Result<Vec<f64>, fmi3Status> {
         let mut v = vec![f64::NAN; n];
-        match unsafe { fmi3_get_float64(self.instance, vrs.as_ptr(), vrs.len(), v.as_mut_ptr(), n) } {
+        match unsafe { fmi3_get_float64(self.instance, vrs.as_ptr(), vrs.len(), v.as_mut_ptr(), n) }
+        {
             fmi3Status::fmi3OK => Ok(v),
             s => Err(s),
         }
@@ -212,7 +218,13 @@ impl Fmu3 {
 
     pub fn set_float64(&self, vrs: &[u32], values: &[f64]) -> fmi3Status {
         unsafe {
-            fmi3_set_float64(self.instance, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len())
+            fmi3_set_float64(
+                self.instance,
+                vrs.as_ptr(),
+                vrs.len(),
+                values.as_ptr(),
+                values.len(),
+            )
         }
     }
 
@@ -225,7 +237,15 @@ impl Fmu3 {
     }
 
     pub fn set_int32(&self, vrs: &[u32], values: &[i32]) -> fmi3Status {
-        unsafe { fmi3_set_int32(self.instance, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) }
+        unsafe {
+            fmi3_set_int32(
+                self.instance,
+                vrs.as_ptr(),
+                vrs.len(),
+                values.as_ptr(),
+                values.len(),
+            )
+        }
     }
 
     pub fn get_int64(&self, vrs: &[u32], n: usize) -> Result<Vec<i64>, fmi3Status> {
@@ -237,12 +257,21 @@ impl Fmu3 {
     }
 
     pub fn set_int64(&self, vrs: &[u32], values: &[i64]) -> fmi3Status {
-        unsafe { fmi3_set_int64(self.instance, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) }
+        unsafe {
+            fmi3_set_int64(
+                self.instance,
+                vrs.as_ptr(),
+                vrs.len(),
+                values.as_ptr(),
+                values.len(),
+            )
+        }
     }
 
     pub fn get_boolean(&self, vrs: &[u32], n: usize) -> Result<Vec<bool>, fmi3Status> {
         let mut v = vec![0u8; n];
-        match unsafe { fmi3_get_boolean(self.instance, vrs.as_ptr(), vrs.len(), v.as_mut_ptr(), n) } {
+        match unsafe { fmi3_get_boolean(self.instance, vrs.as_ptr(), vrs.len(), v.as_mut_ptr(), n) }
+        {
             fmi3Status::fmi3OK => Ok(v.into_iter().map(|b| b != 0).collect()),
             s => Err(s),
         }
@@ -251,7 +280,13 @@ impl Fmu3 {
     pub fn get_string(&self, vrs: &[u32]) -> Result<Vec<String>, fmi3Status> {
         let mut v = vec![std::ptr::null(); vrs.len()];
         match unsafe {
-            fmi3_get_string(self.instance, vrs.as_ptr(), vrs.len(), v.as_mut_ptr(), vrs.len())
+            fmi3_get_string(
+                self.instance,
+                vrs.as_ptr(),
+                vrs.len(),
+                v.as_mut_ptr(),
+                vrs.len(),
+            )
         } {
             fmi3Status::fmi3OK => Ok(v
                 .iter()
@@ -265,7 +300,13 @@ impl Fmu3 {
         let owned: Vec<CString> = values.iter().map(|s| CString::new(*s).unwrap()).collect();
         let pointers: Vec<fmi3String> = owned.iter().map(|s| s.as_ptr()).collect();
         unsafe {
-            fmi3_set_string(self.instance, vrs.as_ptr(), vrs.len(), pointers.as_ptr(), pointers.len())
+            fmi3_set_string(
+                self.instance,
+                vrs.as_ptr(),
+                vrs.len(),
+                pointers.as_ptr(),
+                pointers.len(),
+            )
         }
     }
 

@@ -60,14 +60,16 @@ fn efficiency_over(sim: &mut PortSimulator, t0: f64, t1: f64) -> f64 {
     let mut w = [0.0; 2];
     let mut observer = |step: &DenseStep<26>, _: &nalgebra::SVector<f64, 26>| {
         for k in 0..8 {
-            let y = step.eval(step.t0 + step.h * (k as f64 + 0.5) / 8.0);
-            let (p_in, p_out) = model.port_power(&y);
+            let tau = step.t0 + step.h * (k as f64 + 0.5) / 8.0;
+            let y = step.eval(tau);
+            let (p_in, p_out) = model.port_power(tau, &y);
             w[0] += step.h / 8.0 / we * p_in;
             w[1] += step.h / 8.0 / we * p_out;
         }
         ControlFlow::Continue(())
     };
-    sim.advance_with(we * t1, &mut observer).expect("integration");
+    sim.advance_with(we * t1, &mut observer)
+        .expect("integration");
     let e1 = sim.model().stored_energy(sim.state());
     w[1] / (w[0] - (e1 - e0))
 }
@@ -80,11 +82,15 @@ fn efficiency_over(sim: &mut PortSimulator, t0: f64, t1: f64) -> f64 {
 #[test]
 fn mean_mesh_keeps_efficiency_and_speed_ratio() {
     let mut figures = Vec::new();
-    for (fidelity, te) in [(Fidelity::Mesh, false), (Fidelity::MeanMesh, false), (Fidelity::Mesh, true)] {
+    for (fidelity, te) in [
+        (Fidelity::Mesh, false),
+        (Fidelity::MeanMesh, false),
+        (Fidelity::Mesh, true),
+    ] {
         let mut sim = simulator(fidelity, te);
-        let start = sim.model().flanges(sim.state());
+        let start = sim.model().flanges(sim.tau(), sim.state());
         let eta = efficiency_over(&mut sim, 0.25, 0.75);
-        let end = sim.model().flanges(sim.state());
+        let end = sim.model().flanges(sim.tau(), sim.state());
         let ratio = (end.input_angle - start.input_angle) / (end.output_angle - start.output_angle);
         let steps = sim.stats().n_accepted + sim.stats().n_rejected;
         eprintln!(
@@ -95,9 +101,24 @@ fn mean_mesh_keeps_efficiency_and_speed_ratio() {
         figures.push((eta, ratio, steps));
     }
     let (mesh, mean, with_te) = (figures[0], figures[1], figures[2]);
-    assert!(with_te.0 > mesh.0, "the transmission error's work: {} vs {}", with_te.0, mesh.0);
-    assert!((mean.0 - mesh.0).abs() < 2e-3, "efficiency {} vs {}", mean.0, mesh.0);
-    assert!((mean.1 / mesh.1 - 1.0).abs() < 2e-4, "ratio {} vs {}", mean.1, mesh.1);
+    assert!(
+        with_te.0 > mesh.0,
+        "the transmission error's work: {} vs {}",
+        with_te.0,
+        mesh.0
+    );
+    assert!(
+        (mean.0 - mesh.0).abs() < 2e-3,
+        "efficiency {} vs {}",
+        mean.0,
+        mesh.0
+    );
+    assert!(
+        (mean.1 / mesh.1 - 1.0).abs() < 2e-4,
+        "ratio {} vs {}",
+        mean.1,
+        mesh.1
+    );
     assert!(20 * mean.2 <= mesh.2, "steps {} vs {}", mean.2, mesh.2);
 }
 
@@ -111,20 +132,40 @@ fn switch_maps_the_state_continuously() {
     let mean = simulator(Fidelity::MeanMesh, true);
     let y = *mesh.state();
     let y_mean = map_state(mesh.model().train(), &y, Fidelity::Mesh, Fidelity::MeanMesh);
-    let (a, b) = (mesh.model().flanges(&y), mean.model().flanges(&y_mean));
+    let tau = mesh.tau();
+    let (a, b) = (mesh.model().flanges(tau, &y), mean.model().flanges(tau, &y_mean));
     for (name, x, z) in [
         ("input_angle", a.input_angle, b.input_angle),
         ("input_speed", a.input_speed, b.input_speed),
         ("output_angle", a.output_angle, b.output_angle),
         ("output_speed", a.output_speed, b.output_speed),
     ] {
-        assert!((x - z).abs() <= 1e-12 * x.abs().max(1.0), "{name}: {x} vs {z}");
+        assert!(
+            (x - z).abs() <= 1e-12 * x.abs().max(1.0),
+            "{name}: {x} vs {z}"
+        );
     }
     // The output shaft torque holds the carrier speed, which follows the TE-corrected relative velocities.
-    assert!((a.output_torque - b.output_torque).abs() < 1e-9 * a.output_torque.abs(), "{a:?} {b:?}");
-    assert_ne!(y, y_mean, "the transmission error is on by default, so u must move");
-    let back = map_state(mesh.model().train(), &y_mean, Fidelity::MeanMesh, Fidelity::Mesh);
+    assert!(
+        (a.output_torque - b.output_torque).abs() < 1e-9 * a.output_torque.abs(),
+        "{a:?} {b:?}"
+    );
+    assert_ne!(
+        y, y_mean,
+        "the transmission error is on by default, so u must move"
+    );
+    let back = map_state(
+        mesh.model().train(),
+        &y_mean,
+        Fidelity::MeanMesh,
+        Fidelity::Mesh,
+    );
     for i in 0..26 {
-        assert!((back[i] - y[i]).abs() <= 1e-12 * y[i].abs().max(1e-9), "entry {i}: {} vs {}", back[i], y[i]);
+        assert!(
+            (back[i] - y[i]).abs() <= 1e-12 * y[i].abs().max(1e-9),
+            "entry {i}: {} vs {}",
+            back[i],
+            y[i]
+        );
     }
 }

@@ -237,8 +237,9 @@ impl Package<'_> {
         let mut xml = String::from_utf8(read(&md_dir.join("modelDescription.xml"))?)
             .map_err(|e| format!("{}: {e}", md_dir.display()))?;
         if standard == Standard::Fmi3 {
-            xml = model_description::fmi3::model_description(&xml)
-                .map_err(|errors| format!("{id}: FMI 3.0 model description: {}", errors.join("; ")))?;
+            xml = model_description::fmi3::model_description(&xml).map_err(|errors| {
+                format!("{id}: FMI 3.0 model description: {}", errors.join("; "))
+            })?;
         }
         let release = metadata::release(&self.root.join(fmu.package_dir), id, self.epoch)?;
         let mut entries = vec![(

@@ -146,7 +146,9 @@ impl Platform {
                 if self == Platform::Aarch64Linux {
                     missing.extend(debian_rustc_missing());
                     if !runs(AARCH64_STRIP, &["--version"]) {
-                        missing.push(format!("{AARCH64_STRIP} (Debian binutils-aarch64-linux-gnu)"));
+                        missing.push(format!(
+                            "{AARCH64_STRIP} (Debian binutils-aarch64-linux-gnu)"
+                        ));
                     }
                 }
                 if !zigbuild(root).exists() {

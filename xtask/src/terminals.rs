@@ -72,11 +72,16 @@ mod tests {
             let md_dir = root.join(fmu.model_description_dir);
             let checked = fmi_build::read_and_check(&md_dir.join("modelDescription.xml")).unwrap();
             let names = checked.variables.iter().map(|v| v.name.as_str());
-            let (path, bytes) = entry(&md_dir, names).unwrap().expect("every FMU has terminals");
+            let (path, bytes) = entry(&md_dir, names)
+                .unwrap()
+                .expect("every FMU has terminals");
             assert_eq!(path, ARCHIVE_PATH);
             assert!(!bytes.is_empty());
             let err = entry(&md_dir, std::iter::empty()).unwrap_err();
-            assert!(err.contains("not a variable of the model description"), "{err}");
+            assert!(
+                err.contains("not a variable of the model description"),
+                "{err}"
+            );
         }
     }
 }

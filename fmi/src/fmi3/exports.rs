@@ -96,7 +96,9 @@ fn resource_directory(path: Option<&str>) -> Result<Option<PathBuf>, String> {
         return Err(format!("resourcePath \"{path}\" is not an absolute path"));
     }
     if !directory.is_dir() {
-        return Err(format!("resourcePath \"{path}\" is not an existing directory"));
+        return Err(format!(
+            "resourcePath \"{path}\" is not an existing directory"
+        ));
     }
     Ok(Some(directory))
 }
@@ -228,14 +230,18 @@ pub unsafe fn enter_initialization_mode<M: Model>(
     stop_time: fmi3Float64,
 ) -> fmi3Status {
     unsafe {
-        run(c, Call::EnterInitializationMode, |inst: &mut ModelInstance<M>| {
-            inst.setup_experiment(
-                (tolerance_defined != fmi3False).then_some(tolerance),
-                start_time,
-                (stop_time_defined != fmi3False).then_some(stop_time),
-            )?;
-            inst.enter_initialization_mode()
-        })
+        run(
+            c,
+            Call::EnterInitializationMode,
+            |inst: &mut ModelInstance<M>| {
+                inst.setup_experiment(
+                    (tolerance_defined != fmi3False).then_some(tolerance),
+                    start_time,
+                    (stop_time_defined != fmi3False).then_some(stop_time),
+                )?;
+                inst.enter_initialization_mode()
+            },
+        )
     }
 }
 
@@ -355,7 +361,9 @@ pub unsafe fn get_values<M: Model, T: Copy>(
             let elements = resolve(inst, table, call, fmi3_type, vrs, n_values, false)?;
             let fmi2_vrs = variables(&elements);
             let mut got = Vec::with_capacity(fmi2_vrs.len());
-            inst.get(call, accessor(fmi3_type), &fmi2_vrs, |_, v| got.push(to_c(v)))?;
+            inst.get(call, accessor(fmi3_type), &fmi2_vrs, |_, v| {
+                got.push(to_c(v))
+            })?;
             let mut got = got.into_iter();
             for (slot, element) in out.iter_mut().zip(&elements) {
                 *slot = match element {
@@ -473,8 +481,15 @@ pub unsafe fn get_string<M: Model>(
                 Ok(out) => out,
                 Err(e) => return bad_argument(inst, function, "values", e),
             };
-            let elements =
-                resolve(inst, table, Call::GetString, Fmi3Type::String, vrs, n_values, false)?;
+            let elements = resolve(
+                inst,
+                table,
+                Call::GetString,
+                Fmi3Type::String,
+                vrs,
+                n_values,
+                false,
+            )?;
             let pointers = inst.get_strings(&variables(&elements))?;
             out.copy_from_slice(&pointers);
             Ok(Fmi2Res::OK)
@@ -502,8 +517,15 @@ pub unsafe fn set_string<M: Model>(
                 Ok(input) => input,
                 Err(e) => return bad_argument(inst, function, "values", e),
             };
-            let elements =
-                resolve(inst, table, Call::SetString, Fmi3Type::String, vrs, n_values, true)?;
+            let elements = resolve(
+                inst,
+                table,
+                Call::SetString,
+                Fmi3Type::String,
+                vrs,
+                n_values,
+                true,
+            )?;
             let mut strings = Vec::with_capacity(input.len());
             for &s in input {
                 match copy_string(s) {

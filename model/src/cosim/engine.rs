@@ -1,7 +1,9 @@
 //! The dynamics behind the facade: one [`Simulation`] over the paper's model in `prescribed`, or over the ports
 //! model in the coupled modes (MODEL.md §14). What the facade asks of either goes through [`Engine::driver`].
 
-use crate::dynamics::{DynamicsError, PortSimulator, SimulatedModel, Simulation, Simulator};
+use crate::dynamics::{
+    DynamicsError, MeteredModel, PortSimulator, PowerFlows, Simulation, Simulator, Work,
+};
 use crate::solver::Method;
 
 /// The dynamics behind the facade: the paper's model, or the ports model of a coupled mode.
@@ -19,13 +21,19 @@ pub(super) trait Driver {
     fn length_scale(&self) -> f64;
     fn tau(&self) -> f64;
     fn set_method(&mut self, method: Method);
-    fn advance_to(&mut self, tau_end: f64) -> Result<(), DynamicsError>;
+    /// Integrates to `tau_end` and returns the work of the power flows over the call (MODEL.md §14.10; `z_i1`
+    /// teeth on I1).
+    fn advance_metered(&mut self, tau_end: f64, z_i1: f64) -> Result<Work, DynamicsError>;
+    /// The power flows at the current state [W].
+    fn power_flows(&self, z_i1: f64) -> PowerFlows;
+    /// The stored energy at the current state [J].
+    fn stored_energy(&self, z_i1: f64) -> f64;
     /// The state for new scales ([`Simulation::rescaled_state`]).
     fn rescaled_state(&self, length: f64, speed: f64) -> Vec<f64>;
     fn reset(&mut self, tau: f64, y: &[f64]) -> Result<(), DynamicsError>;
 }
 
-impl<D: SimulatedModel<N>, const N: usize> Driver for Simulation<D, N> {
+impl<D: MeteredModel<N>, const N: usize> Driver for Simulation<D, N> {
     fn omega_e(&self) -> f64 {
         self.model().constants().omega_e
     }
@@ -38,8 +46,14 @@ impl<D: SimulatedModel<N>, const N: usize> Driver for Simulation<D, N> {
     fn set_method(&mut self, method: Method) {
         Simulation::set_method(self, method)
     }
-    fn advance_to(&mut self, tau_end: f64) -> Result<(), DynamicsError> {
-        Simulation::advance_to(self, tau_end)
+    fn advance_metered(&mut self, tau_end: f64, z_i1: f64) -> Result<Work, DynamicsError> {
+        Simulation::advance_metered(self, tau_end, z_i1)
+    }
+    fn power_flows(&self, z_i1: f64) -> PowerFlows {
+        self.model().power_flows(self.tau(), self.state(), z_i1)
+    }
+    fn stored_energy(&self, z_i1: f64) -> f64 {
+        self.model().stored_energy(self.tau(), self.state(), z_i1)
     }
     fn rescaled_state(&self, length: f64, speed: f64) -> Vec<f64> {
         Simulation::rescaled_state(self, length, speed)

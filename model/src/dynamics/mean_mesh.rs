@@ -20,8 +20,8 @@ use nalgebra::SVector;
 
 use super::coupling::{Forcing, FrictionProducts};
 use super::lookup::COLUMNS;
-use super::model::{FourPlanetModel, Inputs, MeshProperties, MeshTerms};
 use super::lookup::Limit;
+use super::model::{FourPlanetModel, Inputs, MeshProperties, MeshTerms};
 use crate::params::{Coupling, Fidelity, Ports};
 use crate::solver::Method;
 

@@ -18,6 +18,7 @@
 
 pub mod coupling;
 pub mod cycles;
+pub mod energy;
 pub mod error;
 pub mod lookup;
 pub mod mean_mesh;
@@ -26,15 +27,18 @@ pub mod modal;
 pub mod model;
 pub mod outputs;
 pub mod ports;
+pub mod ramp;
 pub mod simulation;
 pub mod static_solution;
 
+pub use energy::{PowerFlows, Work, WorkMeter};
 pub use error::DynamicsError;
 pub use model::{FourPlanetModel, GearTrainModel, Inputs, ModelConstants, dead_zone};
 pub use outputs::{BodyAccelerations, Contact, MeshOutput, Outputs};
 pub use ports::{Flanges, PortInputs, PortsModel};
+pub use ramp::{Ramp, Ramps};
 pub use simulation::{
-    FourPlanetSimulator, PortSimulator, PortSimulatorState, SimulatedModel, Simulation,
-    SimulationState, Simulator, SimulatorState, default_solver_params,
+    FourPlanetSimulator, MeteredModel, PortSimulator, PortSimulatorState, SimulatedModel,
+    Simulation, SimulationState, Simulator, SimulatorState, default_solver_params,
 };
 pub use static_solution::StaticSolution;

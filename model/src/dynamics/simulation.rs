@@ -22,11 +22,13 @@ use nalgebra::SVector;
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
+use super::energy::{PowerFlows, Work, WorkMeter};
 use super::error::DynamicsError;
 use super::method_choice::auto_method;
 use super::model::{DEFAULT_DIVERGENCE_BOUND, GearTrainModel, Inputs, ModelConstants};
 use super::outputs::Outputs;
 use super::ports::{Flanges, PortInputs, PortsModel};
+use super::ramp::Ramps;
 use super::static_solution::StaticSolution;
 use crate::params::Ports;
 use crate::solver::{
@@ -54,8 +56,20 @@ pub trait SimulatedModel<const N: usize>: System<N> + Clone + Debug {
     fn displacement_norm(y: &SVector<f64, N>) -> f64;
     /// The stage-I mesh speed Ω_I at state `y` (dimensionless).
     fn mesh_speed(&self, y: &SVector<f64, N>) -> f64;
+    /// How the inputs move within an integration call (flat: held).
+    fn ramps(&self) -> &Ramps;
+    /// Sets the input ramps (finite coefficients).
+    fn set_ramps(&mut self, ramps: Ramps) -> Result<(), DynamicsError>;
     /// The train's constants (the scales ω_e and p among them).
     fn constants(&self) -> &ModelConstants;
+}
+
+/// A model whose power flows and stored energy the driver can meter over an integration call (MODEL.md §14.9).
+pub trait MeteredModel<const N: usize>: SimulatedModel<N> {
+    /// The power flows at (τ, y) [W] (`z_i1` teeth on I1, for the prescribed input speed).
+    fn power_flows(&self, tau: f64, y: &SVector<f64, N>, z_i1: f64) -> PowerFlows;
+    /// The energy stored at (τ, y) [J].
+    fn stored_energy(&self, tau: f64, y: &SVector<f64, N>, z_i1: f64) -> f64;
 }
 
 /// The restorable state of a [`Simulation`]: the method asked for (possibly [`Method::Auto`]), the integrator
@@ -196,23 +210,20 @@ impl<D: SimulatedModel<N>, const N: usize> Simulation<D, N> {
         observer: &mut O,
     ) -> Result<(), DynamicsError> {
         self.choose_method();
-        let bound = self.divergence_bound;
-        let mut diverged: Option<f64> = None;
-        let mut guard = |step: &DenseStep<N>, y: &SVector<f64, N>| {
-            let value = D::displacement_norm(y);
-            if value > bound {
-                diverged = Some(value);
-                return ControlFlow::Break(());
-            }
-            observer.on_step(step, y)
-        };
-        let outcome = self.solver.advance_to(&self.model, tau_end, &mut guard)?;
-        if let (Advance::Stopped { t }, Some(value)) = (outcome, diverged) {
-            return Err(DynamicsError::Diverged {
-                tau: t,
-                value,
-                bound,
-            });
+        advance_guarded(
+            &mut self.solver,
+            &self.model,
+            tau_end,
+            self.divergence_bound,
+            observer,
+        )
+    }
+
+    /// Changes how the inputs move from the current time on ([`SimulatedModel::set_ramps`]).
+    pub fn set_ramps(&mut self, ramps: Ramps) -> Result<(), DynamicsError> {
+        if ramps != *self.model.ramps() {
+            self.model.set_ramps(ramps)?;
+            self.solver.invalidate_derivative();
         }
         Ok(())
     }
@@ -296,6 +307,29 @@ impl<D: SimulatedModel<N>, const N: usize> Simulation<D, N> {
             chosen => chosen,
         };
         self.solver.set_method(method);
+    }
+}
+
+impl<D: MeteredModel<N>, const N: usize> Simulation<D, N> {
+    /// Integrates to exactly `tau_end` and returns the work of [`MeteredModel::power_flows`] over the call
+    /// ([`WorkMeter`]: Gauss–Legendre on every accepted step's interpolant; the steps are those of
+    /// [`Simulation::advance_to`]).
+    pub fn advance_metered(&mut self, tau_end: f64, z_i1: f64) -> Result<Work, DynamicsError> {
+        self.choose_method();
+        let model = &self.model;
+        let we = model.constants().omega_e;
+        let mut meter = WorkMeter::new(
+            |tau, y: &SVector<f64, N>| model.power_flows(tau, y, z_i1),
+            we,
+        );
+        advance_guarded(
+            &mut self.solver,
+            model,
+            tau_end,
+            self.divergence_bound,
+            &mut meter,
+        )?;
+        Ok(meter.work())
     }
 }
 
@@ -390,4 +424,33 @@ pub fn rescaled_state<const N: usize>(
         y[i] *= speed;
     }
     y
+}
+
+/// Integrates `model` to exactly `tau_end`, stopping with [`DynamicsError::Diverged`] after the first accepted step
+/// whose displacement norm exceeds `bound` (the solver then stays where it stopped).
+fn advance_guarded<D: SimulatedModel<N>, const N: usize, O: StepObserver<N> + ?Sized>(
+    solver: &mut AnyIntegrator<N>,
+    model: &D,
+    tau_end: f64,
+    bound: f64,
+    observer: &mut O,
+) -> Result<(), DynamicsError> {
+    let mut diverged: Option<f64> = None;
+    let mut guard = |step: &DenseStep<N>, y: &SVector<f64, N>| {
+        let value = D::displacement_norm(y);
+        if value > bound {
+            diverged = Some(value);
+            return ControlFlow::Break(());
+        }
+        observer.on_step(step, y)
+    };
+    let outcome = solver.advance_to(model, tau_end, &mut guard)?;
+    if let (Advance::Stopped { t }, Some(value)) = (outcome, diverged) {
+        return Err(DynamicsError::Diverged {
+            tau: t,
+            value,
+            bound,
+        });
+    }
+    Ok(())
 }
