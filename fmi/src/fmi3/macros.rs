@@ -164,197 +164,16 @@ macro_rules! export_fmi3 {
             unsafe { __fmi3::reset::<$model>(instance) }
         }
 
-        /// `fmi3GetFloat64` (the Float64 variables): the elements of `valueReferences[0]`, then of `[1]`, …; written only on success.
-        #[unsafe(export_name = "fmi3GetFloat64")]
-        pub unsafe extern "C" fn fmi3_get_float64(
-            instance: fmi3Instance,
-            value_references: *const fmi3ValueReference,
-            n_value_references: usize,
-            values: *mut fmi3Float64,
-            n_values: usize,
-        ) -> fmi3Status {
-            unsafe {
-                __fmi3::get_values::<$model, _>(
-                    instance,
-                    &__FMI3_TABLE,
-                    __Call::GetReal,
-                    __Fmi3Type::Float64,
-                    value_references,
-                    n_value_references,
-                    values,
-                    n_values,
-                    __fmi3::float64_to_c,
-                )
-            }
-        }
 
-        /// `fmi3SetFloat64` (the Float64 variables): every element is checked before any is stored.
-        #[unsafe(export_name = "fmi3SetFloat64")]
-        pub unsafe extern "C" fn fmi3_set_float64(
-            instance: fmi3Instance,
-            value_references: *const fmi3ValueReference,
-            n_value_references: usize,
-            values: *const fmi3Float64,
-            n_values: usize,
-        ) -> fmi3Status {
-            unsafe {
-                __fmi3::set_values::<$model, _>(
-                    instance,
-                    &__FMI3_TABLE,
-                    __Call::SetReal,
-                    __Fmi3Type::Float64,
-                    value_references,
-                    n_value_references,
-                    values,
-                    n_values,
-                    __fmi3::float64_from_c,
-                )
-            }
-        }
-
-        /// `fmi3GetInt32` (the Int32 variables): the elements of `valueReferences[0]`, then of `[1]`, …; written only on success.
-        #[unsafe(export_name = "fmi3GetInt32")]
-        pub unsafe extern "C" fn fmi3_get_int32(
-            instance: fmi3Instance,
-            value_references: *const fmi3ValueReference,
-            n_value_references: usize,
-            values: *mut fmi3Int32,
-            n_values: usize,
-        ) -> fmi3Status {
-            unsafe {
-                __fmi3::get_values::<$model, _>(
-                    instance,
-                    &__FMI3_TABLE,
-                    __Call::GetInteger,
-                    __Fmi3Type::Int32,
-                    value_references,
-                    n_value_references,
-                    values,
-                    n_values,
-                    __fmi3::int32_to_c,
-                )
-            }
-        }
-
-        /// `fmi3SetInt32` (the Int32 variables): every element is checked before any is stored.
-        #[unsafe(export_name = "fmi3SetInt32")]
-        pub unsafe extern "C" fn fmi3_set_int32(
-            instance: fmi3Instance,
-            value_references: *const fmi3ValueReference,
-            n_value_references: usize,
-            values: *const fmi3Int32,
-            n_values: usize,
-        ) -> fmi3Status {
-            unsafe {
-                __fmi3::set_values::<$model, _>(
-                    instance,
-                    &__FMI3_TABLE,
-                    __Call::SetInteger,
-                    __Fmi3Type::Int32,
-                    value_references,
-                    n_value_references,
-                    values,
-                    n_values,
-                    __fmi3::int32_from_c,
-                )
-            }
-        }
-
-        /// `fmi3GetInt64` (the enumerations): the elements of `valueReferences[0]`, then of `[1]`, …; written only on success.
-        #[unsafe(export_name = "fmi3GetInt64")]
-        pub unsafe extern "C" fn fmi3_get_int64(
-            instance: fmi3Instance,
-            value_references: *const fmi3ValueReference,
-            n_value_references: usize,
-            values: *mut fmi3Int64,
-            n_values: usize,
-        ) -> fmi3Status {
-            unsafe {
-                __fmi3::get_values::<$model, _>(
-                    instance,
-                    &__FMI3_TABLE,
-                    __Call::GetInt64,
-                    __Fmi3Type::Enumeration,
-                    value_references,
-                    n_value_references,
-                    values,
-                    n_values,
-                    __fmi3::int64_to_c,
-                )
-            }
-        }
-
-        /// `fmi3SetInt64` (the enumerations): every element is checked before any is stored.
-        #[unsafe(export_name = "fmi3SetInt64")]
-        pub unsafe extern "C" fn fmi3_set_int64(
-            instance: fmi3Instance,
-            value_references: *const fmi3ValueReference,
-            n_value_references: usize,
-            values: *const fmi3Int64,
-            n_values: usize,
-        ) -> fmi3Status {
-            unsafe {
-                __fmi3::set_values::<$model, _>(
-                    instance,
-                    &__FMI3_TABLE,
-                    __Call::SetInt64,
-                    __Fmi3Type::Enumeration,
-                    value_references,
-                    n_value_references,
-                    values,
-                    n_values,
-                    __fmi3::int64_from_c,
-                )
-            }
-        }
-
-        /// `fmi3GetBoolean` (the Boolean variables): the elements of `valueReferences[0]`, then of `[1]`, …; written only on success.
-        #[unsafe(export_name = "fmi3GetBoolean")]
-        pub unsafe extern "C" fn fmi3_get_boolean(
-            instance: fmi3Instance,
-            value_references: *const fmi3ValueReference,
-            n_value_references: usize,
-            values: *mut fmi3Boolean,
-            n_values: usize,
-        ) -> fmi3Status {
-            unsafe {
-                __fmi3::get_values::<$model, _>(
-                    instance,
-                    &__FMI3_TABLE,
-                    __Call::GetBoolean,
-                    __Fmi3Type::Boolean,
-                    value_references,
-                    n_value_references,
-                    values,
-                    n_values,
-                    __fmi3::boolean_to_c,
-                )
-            }
-        }
-
-        /// `fmi3SetBoolean` (the Boolean variables): every element is checked before any is stored.
-        #[unsafe(export_name = "fmi3SetBoolean")]
-        pub unsafe extern "C" fn fmi3_set_boolean(
-            instance: fmi3Instance,
-            value_references: *const fmi3ValueReference,
-            n_value_references: usize,
-            values: *const fmi3Boolean,
-            n_values: usize,
-        ) -> fmi3Status {
-            unsafe {
-                __fmi3::set_values::<$model, _>(
-                    instance,
-                    &__FMI3_TABLE,
-                    __Call::SetBoolean,
-                    __Fmi3Type::Boolean,
-                    value_references,
-                    n_value_references,
-                    values,
-                    n_values,
-                    __fmi3::boolean_from_c,
-                )
-            }
-        }
+        // The getters and setters of the types the variables have (Int64: the enumerations).
+        $crate::__fmi3_get!($model, "fmi3GetFloat64", fmi3_get_float64, fmi3Float64, GetReal, Float64, float64_to_c);
+        $crate::__fmi3_set!($model, "fmi3SetFloat64", fmi3_set_float64, fmi3Float64, SetReal, Float64, float64_from_c);
+        $crate::__fmi3_get!($model, "fmi3GetInt32", fmi3_get_int32, fmi3Int32, GetInteger, Int32, int32_to_c);
+        $crate::__fmi3_set!($model, "fmi3SetInt32", fmi3_set_int32, fmi3Int32, SetInteger, Int32, int32_from_c);
+        $crate::__fmi3_get!($model, "fmi3GetInt64", fmi3_get_int64, fmi3Int64, GetInt64, Enumeration, int64_to_c);
+        $crate::__fmi3_set!($model, "fmi3SetInt64", fmi3_set_int64, fmi3Int64, SetInt64, Enumeration, int64_from_c);
+        $crate::__fmi3_get!($model, "fmi3GetBoolean", fmi3_get_boolean, fmi3Boolean, GetBoolean, Boolean, boolean_to_c);
+        $crate::__fmi3_set!($model, "fmi3SetBoolean", fmi3_set_boolean, fmi3Boolean, SetBoolean, Boolean, boolean_from_c);
 
         /// `fmi3GetString`: the returned pointers stay valid until the next call on this instance.
         #[unsafe(export_name = "fmi3GetString")]
@@ -576,6 +395,69 @@ macro_rules! __fmi3_unsupported {
         #[unsafe(export_name = $c_name)]
         pub unsafe extern "C" fn $rust(instance: fmi3Instance, $($arg: $ty),*) -> fmi3Status {
             unsafe { __fmi3::unsupported::<$model>(instance, $c_name, $reason) }
+        }
+    };
+}
+
+/// The getter of one type the variables have, for [`export_fmi3!`]: the elements of `valueReferences[0]`, then of
+/// `[1]`, …; written only on success.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi3_get {
+    ($model:ty, $c_name:literal, $rust:ident, $c_type:ty, $call:ident, $fmi3_type:ident, $to_c:ident) => {
+        #[doc = concat!("`", $c_name, "`: the elements of each value reference in turn; written only on success.")]
+        #[unsafe(export_name = $c_name)]
+        pub unsafe extern "C" fn $rust(
+            instance: fmi3Instance,
+            value_references: *const fmi3ValueReference,
+            n_value_references: usize,
+            values: *mut $c_type,
+            n_values: usize,
+        ) -> fmi3Status {
+            unsafe {
+                __fmi3::get_values::<$model, _>(
+                    instance,
+                    &__FMI3_TABLE,
+                    __Call::$call,
+                    __Fmi3Type::$fmi3_type,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                    __fmi3::$to_c,
+                )
+            }
+        }
+    };
+}
+
+/// The setter of one type the variables have, for [`export_fmi3!`]: every element is checked before any is stored.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi3_set {
+    ($model:ty, $c_name:literal, $rust:ident, $c_type:ty, $call:ident, $fmi3_type:ident, $from_c:ident) => {
+        #[doc = concat!("`", $c_name, "`: every element is checked before any is stored.")]
+        #[unsafe(export_name = $c_name)]
+        pub unsafe extern "C" fn $rust(
+            instance: fmi3Instance,
+            value_references: *const fmi3ValueReference,
+            n_value_references: usize,
+            values: *const $c_type,
+            n_values: usize,
+        ) -> fmi3Status {
+            unsafe {
+                __fmi3::set_values::<$model, _>(
+                    instance,
+                    &__FMI3_TABLE,
+                    __Call::$call,
+                    __Fmi3Type::$fmi3_type,
+                    value_references,
+                    n_value_references,
+                    values,
+                    n_values,
+                    __fmi3::$from_c,
+                )
+            }
         }
     };
 }
