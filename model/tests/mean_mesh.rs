@@ -133,7 +133,10 @@ fn switch_maps_the_state_continuously() {
     let y = *mesh.state();
     let y_mean = map_state(mesh.model().train(), &y, Fidelity::Mesh, Fidelity::MeanMesh);
     let tau = mesh.tau();
-    let (a, b) = (mesh.model().flanges(tau, &y), mean.model().flanges(tau, &y_mean));
+    let (a, b) = (
+        mesh.model().flanges(tau, &y),
+        mean.model().flanges(tau, &y_mean),
+    );
     for (name, x, z) in [
         ("input_angle", a.input_angle, b.input_angle),
         ("input_speed", a.input_speed, b.input_speed),
