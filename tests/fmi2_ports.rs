@@ -82,6 +82,7 @@ fn changed_input(name: &str) -> f64 {
         "w_in" => 200.0,
         "crack.length" => 1e-4,
         "crack.angle" => 1.0,
+        "T_oil" => 353.15,
         _ => unreachable!("{name}"),
     }
 }

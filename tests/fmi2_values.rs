@@ -81,7 +81,7 @@ fn non_finite_inputs_are_rejected_on_every_input() {
         .iter()
         .filter(|v| v.causality == Causality::Input)
         .collect();
-    assert_eq!(inputs.len(), 6);
+    assert_eq!(inputs.len(), 7);
     for v in inputs {
         let before = fmu.get_real(&[v.value_reference]).unwrap();
         for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {

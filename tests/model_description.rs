@@ -238,7 +238,13 @@ fn every_input_and_parameter_reaches_the_cosimulation() {
         let c = s
             .configuration(None, None)
             .expect("start values form a configuration");
-        format!("{:?} {:?} {:?}", s.inputs(), c, s.solver(None))
+        format!(
+            "{:?} {:?} {:?} {:?}",
+            s.inputs(),
+            s.oil_temperature(),
+            c,
+            s.solver(None)
+        )
     };
     let reference = view(&base);
     for (i, v) in VARIABLES.iter().enumerate() {

@@ -21,3 +21,4 @@ pub mod tables;
 pub mod thermal;
 pub mod tribology;
 pub mod valid;
+pub mod viscosity;

@@ -31,6 +31,7 @@ fn coupled(overrides: Overrides, coupling: Coupling) -> Configuration {
             max_steps: 1_000_000,
             method: Method::DormandPrince,
         },
+        oil: Default::default(),
         ports: Ports {
             coupling,
             ..Ports::default()

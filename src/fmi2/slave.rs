@@ -41,6 +41,18 @@ impl Model for GearTrainSlave {
         cosim
             .set_input_ramps(&store.input_ramps())
             .map_err(|e| format!("input derivatives rejected: {e}"))?;
+        match store.oil_temperature() {
+            Some(kelvin) => {
+                cosim
+                    .set_oil_temperature(kelvin)
+                    .map_err(|e| format!("cannot set up the model: {e}"))?;
+            }
+            // The parameter set's bulk temperature is the oil temperature in use.
+            None => store.replace(
+                store.position(VR_T_OIL, Kind::Real),
+                Value::Real(cosim.oil_temperature()),
+            ),
+        }
         store.write_back(&cosim.effective_parameters());
         context.event(&format!(
             "mesh tables built; static solution at t = {} s, omega_e = {} rad/s",
@@ -74,6 +86,16 @@ impl Model for GearTrainSlave {
             pending.tunables = false;
         }
         if pending.inputs {
+            let t_oil = store.real(VR_T_OIL);
+            let changed = cosim
+                .set_oil_temperature(t_oil)
+                .map_err(|e| format!("T_oil rejected at t = {} s: {e}", context.time))?;
+            if changed {
+                context.event(&format!(
+                    "t = {} s: T_oil = {t_oil} K; the tribology and flash-temperature rows rebuilt",
+                    context.time
+                ));
+            }
             let inputs = store.inputs();
             let ramps = store.input_ramps();
             // Inputs set again to the values and derivatives they have change nothing (and keep the integrator's

@@ -9,6 +9,7 @@ use geartrain::cosim::{
 };
 use geartrain::params::{Coupling, Ports};
 use geartrain::solver::Method;
+use geartrain::viscosity::WaltherLaw;
 use std::path::{Path, PathBuf};
 
 pub use fmi::variables::{Value, VariableIndex, VariableStore};
@@ -73,6 +74,8 @@ pub trait GearTrainValues {
     fn inputs(&self) -> Inputs;
     /// How the continuous inputs move over a step (their derivatives about their anchors).
     fn input_ramps(&self) -> InputRamps;
+    /// The oil temperature `T_oil` [K] when the importer set it (otherwise the parameter set's is used).
+    fn oil_temperature(&self) -> Option<f64>;
     /// The tunable physics parameters as stored.
     fn tunables(&self) -> Tunables;
     /// The integrator settings.
@@ -117,6 +120,10 @@ impl GearTrainValues for VariableStore {
             omega: ramp(VR_OMEGA),
             shaft_speed: ramp(VR_W_IN),
         }
+    }
+
+    fn oil_temperature(&self) -> Option<f64> {
+        self.real_override(VR_T_OIL)
     }
 
     /// The tunable physics parameters as stored.
@@ -212,6 +219,12 @@ impl GearTrainValues for VariableStore {
             overrides,
             solver: self.solver(experiment_tolerance)?,
             ports: self.ports()?,
+            oil: WaltherLaw {
+                temperature_1: self.real(VR_OIL_T_1),
+                viscosity_1: self.real(VR_OIL_NU_1),
+                temperature_2: self.real(VR_OIL_T_2),
+                viscosity_2: self.real(VR_OIL_NU_2),
+            },
         })
     }
 

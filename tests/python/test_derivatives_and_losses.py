@@ -1,5 +1,5 @@
-"""Input derivatives and the energy balance of GearTrain.fmu through FMPy (model documentation sections 14.9 and
-14.10): simulate_fmu(set_input_derivatives=True) is accepted on a w_in ramp and, at a 1e-3 s step, lands closer to a
+"""Input derivatives, the energy balance and the oil temperature of GearTrain.fmu through FMPy (model documentation
+sections 14.9 to 14.11): simulate_fmu(set_input_derivatives=True) is accepted on a w_in ramp and, at a 1e-3 s step, lands closer to a
 1e-5 s reference than the same run with the inputs held; in speed_torque and torque_torque the step-averaged outputs
 close P_in - P_out - P_loss - dE_stored/dt over a steady window."""
 
@@ -100,3 +100,26 @@ def test_the_step_averaged_energy_balance_closes(fmu_path, coupling):
     assert abs(residual) < 1e-3 * w_loss, residual
     assert 0.9 < eta < 1.0
     assert np.all(np.isfinite(result["efficiency"]))
+
+
+def test_an_oil_temperature_step_moves_friction_and_contact_temperature(fmu_path):
+    """T_oil up by 20 K: the oil thins (Walther law), so the Benedict-Kelley friction coefficient rises (it grows as
+    the viscosity falls), and the contact temperature rises with the bulk temperature and the larger flash."""
+    step_time, stop = 0.02, 0.04
+    signal = np.array([(0.0, 373.15), (step_time, 373.15), (step_time, 393.15), (stop, 393.15)],
+                      dtype=[("time", float), ("T_oil", float)])
+    result = simulate_fmu(
+        str(fmu_path),
+        start_time=0.0,
+        stop_time=stop,
+        output_interval=1e-4,
+        start_values={"coupling": SPEED_TORQUE},
+        input=signal,
+        output=["mu_I", "T_contact_I"],
+    )
+    t = result["time"]
+    before, after = (t > 0.01) & (t <= step_time), t > step_time + 0.005
+    for name in ["mu_I", "T_contact_I"]:
+        print(name, result[name][before].mean(), result[name][after].mean())
+    assert result["mu_I"][after].mean() > result["mu_I"][before].mean()
+    assert result["T_contact_I"][after].mean() > result["T_contact_I"][before].mean() + 20.0

@@ -29,7 +29,8 @@ pub use outputs::{
 pub use snapshot::{SNAPSHOT_FORMAT, Snapshot};
 pub use values::{
     CoSimError, Configuration, DEFAULT_MU_CONSTANT, EffectiveParameters, Excitation, InputChange,
-    InputRamp, InputRamps, Inputs, Overrides, ParameterChange, SolverSettings, Tunables,
+    InputRamp, InputRamps, Inputs, OilTemperature, Overrides, ParameterChange, SolverSettings,
+    Tunables, ZERO_CELSIUS,
 };
 
 use crate::dynamics::ports::{max_communication_step, nominal_flange_rates};
@@ -95,6 +96,8 @@ pub struct CoSimulation {
     ramps: InputRamps,
     /// The energy balance of the last step; `None` before the first (the outputs then show the start state's).
     balance: Option<StepBalance>,
+    /// The oil temperature in use and the law that sets the viscosity from it.
+    oil: OilTemperature,
 }
 
 impl CoSimulation {
@@ -107,6 +110,7 @@ impl CoSimulation {
     ) -> Result<Self, CoSimError> {
         inputs.validate(configuration.ports.coupling)?;
         configuration.ports.validate()?;
+        configuration.oil.validate().map_err(CoSimError::Parameters)?;
         let mut params = base_parameters(configuration)?;
         params.crack = inputs.crack();
         let params = ValidParams::new(params)?;
@@ -120,6 +124,7 @@ impl CoSimulation {
             configuration.solver,
             start_time,
         )?;
+        cosim.oil.law = configuration.oil;
         if let Engine::Prescribed(sim) = &mut cosim.engine {
             let bad = |e: DynamicsError| CoSimError::Parameters(e.to_string());
             let start = sim.static_solution().map_err(bad)?;
@@ -175,7 +180,6 @@ impl CoSimulation {
         let mut engine = engine;
         engine.set_method(solver.method);
         Ok(CoSimulation {
-            params,
             tables,
             engine,
             ports,
@@ -189,6 +193,8 @@ impl CoSimulation {
             staged_speed: None,
             ramps: InputRamps::default(),
             balance: None,
+            oil: OilTemperature::of(&params, Default::default()),
+            params,
         })
     }
 
@@ -333,8 +339,45 @@ impl CoSimulation {
         next.ramps = self.ramps;
         next.apply_ramps()?;
         next.balance = self.balance;
+        next.oil = self.oil;
         *self = next;
         Ok(())
+    }
+
+    /// The oil temperature in use [K].
+    pub fn oil_temperature(&self) -> f64 {
+        self.oil.kelvin
+    }
+
+    /// Set the oil temperature [K] from now on: the bulk temperature of the tribology and the flash-temperature
+    /// model, and the viscosity by the oil's law (MODEL.md §14.11). The rows that depend on them are rebuilt (the
+    /// stiffness of the teeth is kept, `tables::cache`) and the physical state is carried over. Returns whether
+    /// anything changed; a rejected temperature changes nothing.
+    pub fn set_oil_temperature(&mut self, kelvin: f64) -> Result<bool, CoSimError> {
+        if !kelvin.is_finite() {
+            return Err(CoSimError::NotFinite {
+                name: "T_oil",
+                value: kelvin,
+            });
+        }
+        if !(kelvin > 0.0) {
+            return Err(CoSimError::OutOfRange {
+                name: "T_oil",
+                value: kelvin,
+                range: "(0, inf) K",
+            });
+        }
+        if kelvin == self.oil.kelvin {
+            return Ok(false);
+        }
+        let (celsius, viscosity) = self.oil.state_at(kelvin);
+        let mut params = self.params.params().clone();
+        params.operating.bulk_temperature = celsius;
+        params.lubricant.viscosity = viscosity;
+        self.replace_parameters(params, self.inputs)?;
+        self.oil.kelvin = kelvin;
+        self.outputs = None;
+        Ok(true)
     }
 
     /// Replace the integrator settings: a new integrator continues from the current state (its step-size
@@ -361,6 +404,7 @@ impl CoSimulation {
         next.ramps = self.ramps;
         next.apply_ramps()?;
         next.balance = self.balance;
+        next.oil = self.oil;
         *self = next;
         Ok(())
     }

@@ -3,6 +3,7 @@
 
 use super::balance::StepBalance;
 use super::engine::Engine;
+use super::values::ZERO_CELSIUS;
 use crate::dynamics::ports::nominal_flanges;
 use crate::dynamics::{self, Contact, Flanges, MeshOutput};
 use serde::{Deserialize, Serialize};
@@ -41,7 +42,7 @@ pub const MESH_QUANTITIES: [OutputSpec<MeshOutput>; 9] = [
     output("k", "N/m", |m| m.k_sum),
     output("mu", "1", |m| m.mu),
     output("T_flash", "K", |m| m.t_flash),
-    output("T_contact", "K", |m| m.t_contact + 273.15),
+    output("T_contact", "K", |m| m.t_contact + ZERO_CELSIUS),
 ];
 
 /// What the outputs that are not per mesh are read from at one instant.

@@ -9,7 +9,7 @@ use crate::tables::build_tables;
 use crate::valid::ValidParams;
 use serde::{Deserialize, Serialize};
 
-use super::values::{Excitation, InputRamps, Inputs, SolverSettings};
+use super::values::{Excitation, InputRamps, Inputs, OilTemperature, SolverSettings};
 
 /// Version of the byte form of [`Snapshot::to_bytes`]; incremented when its content changes (4: the input ramps
 /// and the last step's energy balance).
@@ -34,6 +34,7 @@ struct SnapshotData {
     simulator: EngineState,
     ramps: InputRamps,
     balance: Option<StepBalance>,
+    oil: OilTemperature,
 }
 
 /// The restorable state of the engine.
@@ -63,6 +64,7 @@ impl Snapshot {
             },
             ramps: c.ramps,
             balance: c.balance,
+            oil: c.oil,
         };
         // Plain data with finite numbers serializes; a non-finite state (never kept after a failure) would give
         // an empty blob, which `from_bytes` rejects.
@@ -106,6 +108,7 @@ impl Snapshot {
         };
         restored.map_err(|e| CoSimError::Format(format!("model state rejected: {e}")))?;
         c.balance = data.balance;
+        c.oil = data.oil;
         Ok(Snapshot(c))
     }
 }

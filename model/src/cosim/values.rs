@@ -4,6 +4,7 @@
 use crate::dynamics::{self, DynamicsError};
 use crate::params::{Coupling, Crack, FrictionKind, ParamError, Ports, ThermalMode};
 use crate::solver::{Method, SolverParams};
+use crate::viscosity::WaltherLaw;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -62,6 +63,46 @@ impl InputRamps {
             }
         }
         Ok(())
+    }
+}
+
+/// The oil temperature of the tribology and the flash-temperature model (the input `T_oil`, MODEL.md §14.11): the
+/// parameter set's bulk temperature and viscosity, the law between them and the temperature in use.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct OilTemperature {
+    pub law: WaltherLaw,
+    /// `operating.bulk_temperature` of the parameter set [°C] and `lubricant.viscosity` there [Pa s].
+    pub set_celsius: f64,
+    pub set_viscosity: f64,
+    /// The temperature in use [K].
+    pub kelvin: f64,
+}
+
+/// 0 °C [K].
+pub const ZERO_CELSIUS: f64 = 273.15;
+
+impl OilTemperature {
+    /// At the parameter set's temperature.
+    pub fn of(params: &crate::params::GearTrainParams, law: WaltherLaw) -> Self {
+        OilTemperature {
+            law,
+            set_celsius: params.operating.bulk_temperature,
+            set_viscosity: params.lubricant.viscosity,
+            kelvin: params.operating.bulk_temperature + ZERO_CELSIUS,
+        }
+    }
+
+    /// The bulk temperature [°C] and the dynamic viscosity [Pa s] at `kelvin`: the parameter set's own values at
+    /// its temperature, else the viscosity scaled by the law's ν(T) / ν(T_set).
+    pub fn state_at(&self, kelvin: f64) -> (f64, f64) {
+        let set_kelvin = self.set_celsius + ZERO_CELSIUS;
+        if kelvin == set_kelvin {
+            return (self.set_celsius, self.set_viscosity);
+        }
+        (
+            kelvin - ZERO_CELSIUS,
+            self.set_viscosity * self.law.ratio(kelvin, set_kelvin),
+        )
     }
 }
 
@@ -139,6 +180,8 @@ pub struct Configuration {
     pub solver: SolverSettings,
     /// Coupling mode and port shafts (MODEL.md §14).
     pub ports: Ports,
+    /// The oil's viscosity–temperature law (MODEL.md §14.11).
+    pub oil: WaltherLaw,
 }
 
 /// The parameter values in use after the overrides were applied (what a getter should report).
