@@ -9,7 +9,7 @@ use crate::tables::build_tables;
 use crate::valid::ValidParams;
 use serde::{Deserialize, Serialize};
 
-use super::values::{Excitation, InputRamps, Inputs, SolverSettings};
+use super::values::{Excitation, InputRamps, Inputs, OilTemperature, SolverSettings};
 
 /// Version of the byte form of [`Snapshot::to_bytes`]; incremented when its content changes.
 pub const SNAPSHOT_FORMAT: u32 = 5;
@@ -33,6 +33,7 @@ struct SnapshotData {
     simulator: EngineState,
     ramps: InputRamps,
     balance: Option<StepBalance>,
+    oil: OilTemperature,
 }
 
 /// The restorable state of the engine.
@@ -62,6 +63,7 @@ impl Snapshot {
             },
             ramps: c.ramps,
             balance: c.balance,
+            oil: c.oil,
         };
         // Plain data with finite numbers serializes; a non-finite state (never kept after a failure) would give
         // an empty blob, which `from_bytes` rejects.
@@ -105,6 +107,7 @@ impl Snapshot {
         };
         restored.map_err(|e| CoSimError::Format(format!("model state rejected: {e}")))?;
         c.balance = data.balance;
+        c.oil = data.oil;
         Ok(Snapshot(c))
     }
 }
