@@ -177,7 +177,6 @@ fn package_fmus(platforms: &[Platform], linux64: Linux64Build) -> Result<Vec<Pat
             root: &root,
             work_dir: &work_dir,
             epoch,
-            platforms,
         };
         let fmi2: Vec<&Binary> = built.iter().filter(|b| b.platform.in_fmi2()).collect();
         if !fmi2.is_empty() {
@@ -219,7 +218,6 @@ struct Package<'a> {
     work_dir: &'a Path,
     /// The source time (SOURCE_DATE_EPOCH or the commit date) of every entry and of `generationDateAndTime`.
     epoch: i64,
-    platforms: &'a [Platform],
 }
 
 impl Package<'_> {
