@@ -246,23 +246,24 @@ def run_fmpy(run_up, stop, crack, step=STEP, record=True, derivatives=False, sig
     for s in slaves.values():
         s.enterInitializationMode()
 
-    def exchange():
+    def exchange(with_derivatives):
         values = [slaves[a].getReal([refs[a][x]])[0] for a, x, _, _ in connections]
         for (_, _, b, y), v in zip(connections, values):
             slaves[b].setReal([refs[b][y]], [v])
-        if derivatives:
+        if with_derivatives:
             rates = [slaves[a].getRealOutputDerivatives([refs[a][x]], [1])[0] for a, x, _, _ in connections]
             for (_, _, b, y), r in zip(connections, rates):
                 slaves[b].setRealInputDerivatives([refs[b][y]], [1], [r])
 
-    exchange()
+    # fmi2GetRealOutputDerivatives is not allowed in Initialization Mode (FMI 2.0 §4.2.4): the values alone there
+    exchange(False)
     for s in slaves.values():
         s.exitInitializationMode()
     n = round(stop / step)
     rows = np.empty((n, len(signals))) if record else None
     cpu = time.process_time()
     for i in range(n):
-        exchange()
+        exchange(derivatives)
         t0 = i * step
         for s in slaves.values():
             s.doStep(currentCommunicationPoint=t0, communicationStepSize=step)
