@@ -64,7 +64,7 @@ pub trait SimulatedModel<const N: usize>: System<N> + Clone + Debug {
     fn constants(&self) -> &ModelConstants;
 }
 
-/// A model whose power flows and stored energy the driver can meter over an integration call (MODEL.md §14.9).
+/// A model whose power flows and stored energy the driver can meter over an integration call (MODEL.md §14.10).
 pub trait MeteredModel<const N: usize>: SimulatedModel<N> {
     /// The power flows at (τ, y) [W] (`z_i1` teeth on I1, for the prescribed input speed).
     fn power_flows(&self, tau: f64, y: &SVector<f64, N>, z_i1: f64) -> PowerFlows;
