@@ -130,7 +130,8 @@ def test_aarch64_run_equals_the_recording_bit_for_bit(aarch64_run, model_descrip
         rows = list(csv.reader(f))
     header, recorded = rows[0], np.array([[float(c) for c in r] for r in rows[1:]])
     _, names = outputs(model_description3)
-    assert header == ["time", *names]
-    got = decode(aarch64_run, model_description3)
+    # the recorded columns come first (outputs added since are not in the recording, as in tests/golden_default_run.rs)
+    assert header == ["time", *names[: len(header) - 1]]
+    got = decode(aarch64_run, model_description3)[:, : len(header)]
     assert got.shape == recorded.shape
     assert np.array_equal(got, recorded)

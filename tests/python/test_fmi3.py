@@ -118,6 +118,7 @@ def test_default_run_equals_the_recording_bit_for_bit():
     result = simulate_fmu(str(path), fmi_type="CoSimulation", stop_time=0.05, output_interval=1e-4)
     columns = fmi2_columns(result[::10], md)
     assert np.array_equal(np.asarray(result["time"][::10]), recorded[:, 0])
-    assert set(names[1:]) == set(columns), set(names[1:]) ^ set(columns)
+    # every recorded output is there (outputs added since are not in the recording, as in tests/golden_default_run.rs)
+    assert set(names[1:]) <= set(columns), set(names[1:]) - set(columns)
     for c, name in enumerate(names[1:], start=1):
         assert np.array_equal(columns[name].astype(np.float64), recorded[:, c]), name

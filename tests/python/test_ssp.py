@@ -220,19 +220,20 @@ def test_fmpy_simulate_ssp_needs_every_input_connector_connected(tmp_path):
         simulate_ssp(str(_archive_with(tmp_path, ssd=ssd)), stop_time=0.01, step_size=run.STEP, parameter_set=bound)
 
 
-def test_fmucontainer_takes_no_parameter_binding(archives, tmp_path, capfd):
+def test_fmucontainer_takes_no_parameter_binding(archives, tmp_path):
     """`fmucontainer -container drivetrain.ssp:1e-4` builds the container from the SSD's components and connections
     only: GearTrain stays in coupling = 1 (prescribed) and its first step refuses the motor's start speed, so
     ssp_masters.build_container gives the bound set to the container as start values."""
-    from fmpy import simulate_fmu
-
     shutil.copy(archives["healthy"], tmp_path)
     fmucontainer = shutil.which("fmucontainer") or str(Path(sys.executable).parent / "fmucontainer")
     done = subprocess.run([fmucontainer, "-container", f"drivetrain.ssp:{run.STEP}", "-fmu-directory", str(tmp_path)],
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stdout + done.stderr
-    capfd.readouterr()
-    with pytest.raises(Exception, match="fmi2DoStep failed"):
-        simulate_fmu(str(tmp_path / "drivetrain.fmu"), stop_time=0.01, step_size=run.STEP)
-    log = capfd.readouterr()
-    assert "in coupling = prescribed" in log.out + log.err, log
+    # in a process of its own: after the other FMUs of the session, FMPy's logger callback can fail to take the
+    # container's forwarded messages ("TypeError: cannot build parameter") and the log would be lost
+    script = (f"from fmpy import simulate_fmu; simulate_fmu({str(tmp_path / 'drivetrain.fmu')!r}, "
+              f"stop_time=0.01, step_size={run.STEP!r})")
+    sim = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+    log = sim.stdout + sim.stderr
+    assert sim.returncode != 0 and "fmi2DoStep failed" in log, log
+    assert "in coupling = prescribed" in log, log

@@ -251,6 +251,18 @@ pub fn entries(crates: &[Crate], package: &str, model: &str) -> Vec<(String, Vec
         crates.len()
     );
     let mut out = Vec::new();
+    // The project's own texts are always written in full, so they are the copy the others name.
+    let mut written: std::collections::HashMap<Vec<u8>, String> = own
+        .into_iter()
+        .flat_map(|c| {
+            c.files.iter().map(move |(name, bytes)| {
+                (
+                    bytes.clone(),
+                    format!("documentation/licenses/{}/{name}", c.folder()),
+                )
+            })
+        })
+        .collect();
     for c in crates {
         let links: Vec<String> = c
             .files
@@ -273,10 +285,21 @@ pub fn entries(crates: &[Crate], package: &str, model: &str) -> Vec<(String, Vec
             html_escape(&c.repository)
         ));
         for (name, bytes) in &c.files {
-            out.push((
-                format!("documentation/licenses/{}/{name}", c.folder()),
-                bytes.clone(),
-            ));
+            let path = format!("documentation/licenses/{}/{name}", c.folder());
+            // A text identical to one already in the archive is written once; the others name that copy (the
+            // archive stays within its size limit, and every crate's folder still says where its text is).
+            let content = match written.get(bytes) {
+                Some(first) if *first != path => format!(
+                    "The licence text of {} {} ({name}) is word for word the one in {first}, included once.\n",
+                    c.name, c.version
+                )
+                .into_bytes(),
+                _ => {
+                    written.insert(bytes.clone(), path.clone());
+                    bytes.clone()
+                }
+            };
+            out.push((path, content));
         }
     }
     html.push_str("</table>\n</body>\n</html>\n");
