@@ -119,3 +119,20 @@ def test_cycle_smoke(tmp_path):
     assert np.all(np.isfinite(table[:, :6])) and np.all(np.isfinite(energy))
     assert np.all(np.abs(table[:, 2]) < 1.0)  # the profile idles for 11 s
     assert set(table[:, -1]) == {cycle.MESH, cycle.MEAN_MESH}
+
+
+def test_derivative_master_hands_output_derivatives_on_as_input_derivatives():
+    """run.py's FMPy master with first-order extrapolation (every FMU declares canInterpolateInputs and
+    maxOutputDerivativeOrder 1): the run passes (the derivatives are exchanged from the first step on, not in
+    Initialization Mode, where fmi2GetRealOutputDerivatives is not allowed), differs from the held exchange (the
+    ramps act) and at a 1e-4 s step stays within 1 % of its output speed over the run-up's first 0.2 s (measured:
+    0.32 %): the two exchanges differ in their inputs by O(h), while a rate in the wrong unit (per τ instead of per
+    second: a factor ω_e ≈ 3668) would ramp the inputs far from their sources within a step."""
+    held = run.run_fmpy(2.0, 0.2, 0.0, step=1e-4, derivatives=False)
+    ramped = run.run_fmpy(2.0, 0.2, 0.0, step=1e-4, derivatives=True)
+    w_held, w_ramped = held["gear_w_out"], ramped["gear_w_out"]
+    assert np.all(np.isfinite(w_ramped))
+    assert not np.array_equal(w_held, w_ramped)
+    scale = np.max(np.abs(w_held))
+    assert scale > 0.0
+    assert np.max(np.abs(w_ramped - w_held)) <= 1e-2 * scale, np.max(np.abs(w_ramped - w_held)) / scale
