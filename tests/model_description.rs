@@ -508,3 +508,23 @@ fn min_and_max_of_the_parameters_are_the_ranges_of_their_fields() {
         );
     }
 }
+
+/// The `fidelity` Integer's range is the codes of `params::Fidelity` (one table, `Fidelity::ALL`), and its
+/// description names every code.
+#[test]
+fn fidelity_range_and_description_are_the_model_enum() {
+    use geartrain::params::Fidelity;
+    let v = VARIABLES
+        .iter()
+        .find(|v| v.name == "fidelity")
+        .expect("fidelity is declared");
+    assert_eq!(v.min, Some(1.0));
+    assert_eq!(v.max, Some(Fidelity::ALL.len() as f64));
+    let xml = xml();
+    let at = xml.find("name=\"fidelity\"").expect("fidelity in the XML");
+    let element = &xml[at..at + xml[at..].find("</ScalarVariable>").expect("element end")];
+    for f in Fidelity::ALL {
+        let item = format!("{} = {}", f.code(), f.name());
+        assert!(element.contains(&item), "the description of fidelity names {item}");
+    }
+}

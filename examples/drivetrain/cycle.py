@@ -1,25 +1,28 @@
 """A drive cycle through Motor.fmu -> GearTrain.fmu (coupling = speed_torque) -> Load.fmu in libcosim: the NEDC's
-shape (four ECE-15 urban parts and the EUDC, 1180 s) scaled to the rig, GearTrain at `fidelity = mean_mesh` outside
-the windows of interest and `mesh` inside them.
+shape (four ECE-15 urban parts and the EUDC, 1180 s) scaled to the rig, GearTrain at a fast fidelity (`rigid_mesh`
+by default, or `mean_mesh`) outside the windows of interest and `mesh` inside them.
 
-    cargo xtask fmu --platform linux64 && scripts/python-env.sh --examples
+    cargo xtask fmu --native && scripts/python-env.sh --examples
     .venv/bin/python examples/drivetrain/cycle.py [--out results/drivetrain/cycle] [--stop 1180] [--step 1e-3]
-        [--windows 300:301,1100:1101] [--mesh-only]
+        [--windows 150:152,1100:1102] [--fast rigid_mesh|mean_mesh] [--mesh-only]
 
 The profile (cycles/nedc_rig.csv, written by `--write-profile` from the segment table below): vehicle speed v [km/h]
 piecewise linear between the segment ends; the motor set-point is 2 pi 40 Hz * v / 120 km/h, so that the cycle's top
 speed is the rig's operating point (motor 40 Hz). The torque is the Load's road-load law T0 tanh(w/w_s) + c w|w|
 (265 N.m at the top speed, Load defaults) and the inertia of the train. The set-point is handed to the Motor's
-tunable `setpoint.speed` (with a zero run-up: a step) by libcosim's override manipulator every `--chunk` seconds.
+tunable `setpoint.speed` (with a zero run-up: a step) by libcosim's override manipulator every `--chunk` seconds;
+GearTrain's `fidelity` is switched the same way at the window edges.
 
-Prints the wall time and the real-time factor of the cycle and of its parts at each fidelity, the energies through
-the flanges and the cycle's energy balance; writes `cycle.csv` (per chunk: time, set-point, motor speed, output
-speed, flange powers, P_loss, efficiency, T_contact_I, fidelity) and `cycle.png` (speed, loss, temperature).
+Prints the wall time and the real-time factor of the whole run and of the time spent at each fidelity (the `mesh`
+figure is that of the windows), and the energy balance of the cycle from GearTrain's step-averaged outputs
+(MODEL.md section 14.10): W = sum of P h over the steps for P_in, P_out, P_loss, dE the change of E_stored, the
+residual W_in - W_out - W_loss - dE against W_loss, per fidelity segment and for the whole run. Writes `cycle.csv`
+(per chunk: time, set-point, motor speed, output speed, the chunk's mean P_in, P_out, P_loss, its efficiency
+W_out / (W_in - dE), T_contact_I, T_contact_II, fidelity) and `cycle.png` (speeds, loss, temperatures, efficiency).
 """
 
 import argparse
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -31,7 +34,23 @@ import run  # noqa: E402
 
 PROFILE = HERE / "cycles" / "nedc_rig.csv"
 TOP_SPEED_KMH = 120.0  # the cycle's top speed, mapped to the rig's motor 40 Hz
-MESH, MEAN_MESH = 1, 2  # codes of GearTrain's `fidelity`
+# Motor's and Load's largest RK4 step in the cycle [s] (their default 1e-5 s): the fastest of their own modes, the
+# motor's speed-loop pole K_p / J = 5366 1/s and the load coupling's 316 rad/s, at h |lambda| <= 0.54, inside RK4's
+# stability limit (2.8) with the truncation error of that decaying pole near 6e-4 per step.
+DRIVE_MAX_STEP = 1e-4
+
+
+def fidelity_codes(fmu=run.FMU_DIR / "GearTrain.fmu"):
+    """{name: code} of GearTrain's `fidelity` Integer, read from the description of the variable in the FMU's
+    modelDescription.xml ("1 = mesh (...), 2 = mean_mesh (...), ..."; tests/model_description.rs holds it to the
+    model's enum)."""
+    import re
+
+    from fmpy import read_model_description
+
+    variable = next(v for v in read_model_description(str(fmu)).modelVariables if v.name == "fidelity")
+    return {name: int(code) for code, name in re.findall(r"(\d+) = ([a-z_]+) \(", variable.description)}
+
 
 # The NEDC (UN ECE R83 / R101 type I test): the ECE-15 urban part (195 s) and the extra-urban part EUDC (400 s),
 # each as (time from the part's start [s], speed [km/h]) at the segment ends, linear in between.
@@ -84,40 +103,74 @@ def in_window(t, windows):
 # Per-step series from libcosim's time-series observer: (column, instance, variable).
 SERIES = [
     ("motor_w", "motor", "shaft.w"),
-    ("tau_in", "gearbox", "input_shaft.tau"),
     ("w_out", "gearbox", "output_shaft.w"),
-    ("tau_out", "load", "flange.tau"),
+    ("P_in", "gearbox", "P_in"),
+    ("P_out", "gearbox", "P_out"),
+    ("P_loss", "gearbox", "P_loss"),
+    ("E_stored", "gearbox", "E_stored"),
 ]
 # Sampled at the end of every chunk (last-value observer).
 CHUNK_VALUES = [
     ("T_contact_I", "gearbox", "T_contact_I"),
-    ("P_loss", "gearbox", "P_loss"),
-    ("efficiency", "gearbox", "efficiency"),
+    ("T_contact_II", "gearbox", "T_contact_II"),
 ]
+COLUMNS = "t,setpoint,motor_w,w_out,P_in,P_out,P_loss,efficiency,T_contact_I,T_contact_II,fidelity"
 
 
-def run_cycle(step, stop, chunk, windows, mesh_only, out):
-    """The cycle in libcosim's fixed-step algorithm at `step` [s]; returns the per-chunk table, the energies and
-    the timing."""
+class Segment:
+    """The works [J] of a stretch at one fidelity (sums of GearTrain's step averages times the step) and its
+    stored energy at both ends [J]: at the start the E_stored of the last step before it (so a switch's change of
+    the stored energy counts in the segment that follows it)."""
+
+    def __init__(self, fidelity, t0, e0):
+        self.fidelity, self.t0, self.t1, self.e0, self.e1 = fidelity, t0, t0, e0, e0
+        self.w_in = self.w_out = self.w_loss = 0.0
+
+    def add(self, h, cols, t1):
+        self.w_in += h * np.sum(cols["P_in"])
+        self.w_out += h * np.sum(cols["P_out"])
+        self.w_loss += h * np.sum(cols["P_loss"])
+        self.e1, self.t1 = cols["E_stored"][-1], t1
+
+    def residual(self):
+        """W_in - W_out - W_loss - dE [J]."""
+        return self.w_in - self.w_out - self.w_loss - (self.e1 - self.e0)
+
+
+def run_cycle(step, stop, chunk, windows, fast, mesh_only, out, drive_max_step=None):
+    """The cycle in libcosim's fixed-step algorithm at `step` [s], GearTrain at fidelity `fast` (a name) outside
+    `windows` and `mesh` inside (everywhere with `mesh_only`), Motor's and Load's internal RK4 step at most
+    `drive_max_step` [s] (None: their default). Returns the per-chunk table (COLUMNS), the fidelity
+    segments, the wall time and simulated time per fidelity name, and the whole run's wall and CPU time (the
+    process time of every thread: libcosim steps the FMUs on a thread pool)."""
     from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimManipulator import CosimManipulator
     from libcosimpy.CosimObserver import CosimObserver
 
+    codes = fidelity_codes()
+    if fast not in codes:
+        raise ValueError(f"fast fidelity {fast!r} is not one of GearTrain's {sorted(codes)}")
     log_output_level(CosimLogLevel.WARNING)
     osp = run.osp_variant(out, step=step)
     execution = CosimExecution.from_osp_config_file(osp_path=str(osp))
     index = {s.name.decode(): s.index for s in execution.slave_infos()}
     refs = {n: {v.name.decode(): v.reference for v in execution.slave_variables(i)} for n, i in index.items()}
     gb, motor = index["gearbox"], index["motor"]
-    available = [c for c in CHUNK_VALUES if c[2] in refs[c[1]]]
     t_profile, w_profile = read_profile()
     # The set-point is a step at t = 0 (no ramp); the profile starts at standstill.
     assert execution.real_initial_value(motor, refs["motor"]["setpoint.run_up_duration"], 0.0)
     assert execution.real_initial_value(motor, refs["motor"]["setpoint.speed"], 0.0)
-    start_fidelity = MESH if mesh_only or in_window(0.0, windows) else MEAN_MESH
-    assert execution.integer_initial_value(gb, refs["gearbox"]["fidelity"], start_fidelity)
+    if drive_max_step is not None:
+        for name in ("motor", "load"):
+            assert execution.real_initial_value(index[name], refs[name]["solver.max_step"], drive_max_step)
+
+    def wanted(t):
+        return "mesh" if mesh_only or in_window(t, windows) else fast
+
+    fidelity = wanted(0.0)
+    assert execution.integer_initial_value(gb, refs["gearbox"]["fidelity"], codes[fidelity])
     override = CosimManipulator.create_override()
     assert execution.add_manipulator(manipulator=override)
     last = CosimObserver.create_last_value()
@@ -127,19 +180,24 @@ def run_cycle(step, stop, chunk, windows, mesh_only, out):
     for _, instance, var in SERIES:
         assert series.start_time_series(index[instance], refs[instance][var], CosimVariableType.REAL)
 
-    rows, energy = [], np.zeros(2)  # [W_in, W_out] [J]
-    prev = None  # the last sample (t, P_in, P_out) for the trapezoid
-    wall = {MESH: 0.0, MEAN_MESH: 0.0}
-    simulated = {MESH: 0.0, MEAN_MESH: 0.0}
-    fidelity = start_fidelity
-    n_chunks = round(stop / chunk)
+    def samples(first, n):
+        cols = {}
+        for name, instance, var in SERIES:
+            _, _, values = series.time_series_real_samples(index[instance], refs[instance][var], first, n)
+            cols[name] = np.asarray(values)
+        return cols
+
+    rows, segments = [], []
+    wall = dict.fromkeys(codes, 0.0)
+    simulated = dict.fromkeys(codes, 0.0)
+    n = round(chunk / step)
     step_no = 0
-    wall_total = time.perf_counter()
-    for k in range(n_chunks):
+    wall_total, cpu_total = time.perf_counter(), time.process_time()
+    for k in range(round(stop / chunk)):
         t0, t1 = k * chunk, (k + 1) * chunk
-        want = MESH if mesh_only or in_window(t0, windows) else MEAN_MESH
+        want = wanted(t0)
         if want != fidelity:
-            assert override.slave_integer_values(gb, [refs["gearbox"]["fidelity"]], [want])
+            assert override.slave_integer_values(gb, [refs["gearbox"]["fidelity"]], [codes[want]])
             fidelity = want
         setpoint = float(np.interp(t0 + 0.5 * chunk, t_profile, w_profile))
         assert override.slave_real_values(motor, [refs["motor"]["setpoint.speed"]], [setpoint])
@@ -147,59 +205,85 @@ def run_cycle(step, stop, chunk, windows, mesh_only, out):
         assert execution.simulate_until(target_time=round(t1 * run.NS))
         wall[fidelity] += time.perf_counter() - w0
         simulated[fidelity] += chunk
-        n = round(chunk / step)
-        cols = {}
-        for name, instance, var in SERIES:
-            tp, steps, values = series.time_series_real_samples(index[instance], refs[instance][var], step_no + 1, n)
-            cols[name] = np.asarray(values)
-            cols["t"] = np.asarray(tp) / run.NS
+        if k == 0:
+            cols = samples(0, n + 1)  # the start state's values first
+            e_start = cols["E_stored"][0]
+            cols = {name: v[1:] for name, v in cols.items()}
+        else:
+            cols = samples(step_no + 1, n)
         step_no += n
-        p_in = cols["tau_in"] * cols["motor_w"]
-        p_out = cols["tau_out"] * cols["w_out"]
-        t = cols["t"]
-        if prev is not None:
-            t = np.r_[prev[0], t]
-            p_in, p_out = np.r_[prev[1], p_in], np.r_[prev[2], p_out]
-        energy += [np.trapezoid(p_in, t), np.trapezoid(p_out, t)]
-        prev = (t[-1], p_in[-1], p_out[-1])
-        values = {c[0]: last.last_real_values(index[c[1]], [refs[c[1]][c[2]]])[0] for c in available}
-        rows.append([t1, setpoint, cols["motor_w"][-1], cols["w_out"][-1], p_in[-1], p_out[-1],
-                     values.get("P_loss", np.nan), values.get("efficiency", np.nan),
-                     values.get("T_contact_I", np.nan), fidelity])
-    wall_total = time.perf_counter() - wall_total
-    return np.array(rows), energy, wall, simulated, wall_total, bool(available)
-
-
-COLUMNS = "t,setpoint,motor_w,w_out,P_in,P_out,P_loss,efficiency,T_contact_I,fidelity"
+        if not segments or segments[-1].fidelity != fidelity:
+            segments.append(Segment(fidelity, t0, segments[-1].e1 if segments else e_start))
+        e_before = segments[-1].e1
+        segments[-1].add(step, cols, t1)
+        w_in, w_out = step * np.sum(cols["P_in"]), step * np.sum(cols["P_out"])
+        supplied = w_in - (cols["E_stored"][-1] - e_before)
+        values = {c[0]: last.last_real_values(index[c[1]], [refs[c[1]][c[2]]])[0] for c in CHUNK_VALUES}
+        rows.append([t1, setpoint, cols["motor_w"][-1], cols["w_out"][-1], w_in / chunk, w_out / chunk,
+                     np.mean(cols["P_loss"]), w_out / supplied if supplied > 0 else np.nan,
+                     values["T_contact_I"], values["T_contact_II"], codes[fidelity]])
+    wall_total, cpu_total = time.perf_counter() - wall_total, time.process_time() - cpu_total
+    return np.array(rows), segments, wall, simulated, (wall_total, cpu_total)
 
 
 def plot(path, table, windows):
+    import matplotlib
+
+    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     t = table[:, 0]
     fig, axes = plt.subplots(4, 1, figsize=(11, 10), sharex=True)
-    axes[0].plot(t, table[:, 1], lw=0.6, label="set-point")
+    axes[0].plot(t, table[:, 1], lw=0.6, label="motor set-point")
     axes[0].plot(t, table[:, 2], lw=0.6, label="motor")
     axes[0].set_ylabel("motor speed [rad/s]")
-    axes[1].plot(t, table[:, 3], lw=0.6)
-    axes[1].set_ylabel("output speed [rad/s]")
-    axes[2].plot(t, table[:, 4] - table[:, 5], lw=0.6, label="P_in - P_out (flanges)")
-    if np.isfinite(table[:, 6]).any():
-        axes[2].plot(t, table[:, 6], lw=0.6, label="P_loss (GearTrain)")
-    axes[2].set_ylabel("loss [W]")
-    axes[3].plot(t, table[:, 8], lw=0.6)
-    axes[3].set_ylabel("T_contact_I [K]")
+    out = axes[0].twinx()
+    out.plot(t, table[:, 3], lw=0.6, color="tab:green", label="gearbox output")
+    out.set_ylabel("output speed [rad/s]", color="tab:green")
+    axes[1].plot(t, table[:, 6], lw=0.6)
+    axes[1].set_ylabel("P_loss [W]")
+    axes[2].plot(t, table[:, 8] - 273.15, lw=0.6, label="stage I")
+    axes[2].plot(t, table[:, 9] - 273.15, lw=0.6, label="stage II")
+    axes[2].set_ylabel("contact temperature [°C]")
+    axes[3].plot(t, table[:, 7], lw=0.6)
+    axes[3].set_ylabel("efficiency of 0.1 s")
+    axes[3].set_ylim(0.8, 1.0)
     for ax in axes:
         for a, b in windows:
-            ax.axvspan(a, b, color="tab:red", alpha=0.15)
+            ax.axvspan(a, b, color="tab:red", alpha=0.3)
         ax.grid(alpha=0.3)
-    axes[0].legend(fontsize=8)
-    axes[2].legend(fontsize=8)
+    axes[0].legend(fontsize=8, loc="upper left")
+    axes[2].legend(fontsize=8, loc="upper left")
     axes[-1].set_xlabel("t [s]  (shaded: fidelity = mesh)")
     fig.suptitle("NEDC shape on the rig: Motor -> GearTrain (speed_torque) -> Load, libcosim")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def report(segments, wall, simulated, times, stop, step):
+    """The printed figures: timing, then the energy balance per segment and of the whole run."""
+    wall_total, cpu_total = times
+    print(f"cycle 0-{stop:g} s at step {step:g} s in libcosim: wall {wall_total:.1f} s, real-time factor "
+          f"{stop / wall_total:.1f}x (CPU {cpu_total:.1f} s: {stop / cpu_total:.1f}x)")
+    for name in wall:
+        if simulated[name] > 0:
+            where = " (the mesh windows)" if name == "mesh" else ""
+            print(f"  {name}{where}: {simulated[name]:.1f} s simulated in {wall[name]:.1f} s wall "
+                  f"({simulated[name] / wall[name]:.2f}x real time)")
+    print("energy balance from GearTrain's step averages (residual = W_in - W_out - W_loss - dE):")
+    for s in segments:
+        print(f"  {s.t0:7.1f}-{s.t1:7.1f} s {s.fidelity:>10}: W_in {s.w_in:11.1f} J, W_out {s.w_out:11.1f} J, "
+              f"W_loss {s.w_loss:9.1f} J, dE {s.e1 - s.e0:9.3f} J, residual {s.residual():9.3f} J = "
+              f"{s.residual() / s.w_loss if s.w_loss else np.nan:.2e} of W_loss")
+    total = {k: sum(getattr(s, k) for s in segments) for k in ("w_in", "w_out", "w_loss")}
+    de = segments[-1].e1 - segments[0].e0
+    residual = total["w_in"] - total["w_out"] - total["w_loss"] - de
+    print(f"  whole run: W_in {total['w_in']:.1f} J, W_out {total['w_out']:.1f} J, W_loss {total['w_loss']:.1f} J, "
+          f"dE {de:.3f} J, residual {residual:.3f} J = {residual / total['w_loss']:.2e} of W_loss "
+          f"({residual / total['w_in']:.2e} of W_in); cycle efficiency W_out / (W_in - dE) = "
+          f"{total['w_out'] / (total['w_in'] - de):.5f}")
+    return residual / total["w_loss"]
 
 
 def main(argv=None):
@@ -208,8 +292,11 @@ def main(argv=None):
     parser.add_argument("--stop", type=float, default=1180.0, help="end of the run [s] (the cycle is 1180 s)")
     parser.add_argument("--step", type=float, default=1e-3, help="communication step [s]")
     parser.add_argument("--chunk", type=float, default=0.1, help="set-point update and trace interval [s]")
-    parser.add_argument("--windows", default="300:301,1100:1101", help="mesh windows a:b,c:d [s]")
+    parser.add_argument("--windows", default="150:152,1100:1102", help="mesh windows a:b,c:d [s]")
+    parser.add_argument("--fast", default="rigid_mesh", help="GearTrain's fidelity outside the windows")
     parser.add_argument("--mesh-only", action="store_true", help="fidelity = mesh all the way")
+    parser.add_argument("--drive-max-step", type=float, default=DRIVE_MAX_STEP,
+                        help="Motor's and Load's solver.max_step [s] (0: their default)")
     parser.add_argument("--write-profile", action="store_true", help=f"write {PROFILE.name} and stop")
     args = parser.parse_args(argv)
     if args.write_profile:
@@ -218,22 +305,12 @@ def main(argv=None):
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     windows = parse_windows(args.windows)
-    table, energy, wall, simulated, wall_total, has_loss = run_cycle(
-        args.step, args.stop, args.chunk, windows, args.mesh_only, out
+    table, segments, wall, simulated, times = run_cycle(
+        args.step, args.stop, args.chunk, windows, args.fast, args.mesh_only, out, args.drive_max_step or None
     )
     np.savetxt(out / "cycle.csv", table, delimiter=",", header=COLUMNS, comments="")
-    plot(out / "cycle.png", table, windows)
-    print(f"cycle 0-{args.stop:g} s at step {args.step:g} s: wall {wall_total:.1f} s, real-time factor "
-          f"{args.stop / wall_total:.1f}x")
-    for code, name in [(MEAN_MESH, "mean_mesh"), (MESH, "mesh")]:
-        if simulated[code] > 0:
-            print(f"  {name}: {simulated[code]:.1f} s simulated in {wall[code]:.1f} s wall "
-                  f"({simulated[code] / wall[code]:.1f}x real time)")
-    w_in, w_out = energy
-    print(f"energies through the flanges: W_in = {w_in:.1f} J, W_out = {w_out:.1f} J, "
-          f"W_in - W_out = {w_in - w_out:.1f} J, cycle efficiency W_out / W_in = {w_out / w_in:.5f}")
-    if has_loss:
-        print("(P_loss traces are sampled per chunk; the balance uses the flanges' per-step powers)")
+    plot(out / "cycle.png", table, [w for w in windows if w[0] < args.stop] if not args.mesh_only else [])
+    report(segments, wall, simulated, times, args.stop, args.step)
     print(f"wrote {out / 'cycle.csv'}, {out / 'cycle.png'}")
 
 

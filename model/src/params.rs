@@ -1225,7 +1225,8 @@ pub enum Coupling {
 }
 
 /// How finely the coupled modes resolve the meshes (MODEL.md §14.9). The serde names are the mode names of the
-/// FMU's `fidelity` parameter (codes 1, 2 in this order). `prescribed` always resolves the meshes.
+/// FMU's `fidelity` parameter, its codes [`Fidelity::code`] (1, 2, 3 in [`Fidelity::ALL`]'s order).
+/// `prescribed` always resolves the meshes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Fidelity {
@@ -1237,6 +1238,44 @@ pub enum Fidelity {
     /// its stiffness and friction products, no transmission error, integrated by ROS34PW2 (not held to the
     /// planet modes' explicit stability limit).
     MeanMesh,
+    /// The meshes of `mean_mesh` held at their quasi-static deflection: the train a rigid chain at the kinematic
+    /// ratios between its port shafts, with its inertia and the mean friction losses; no mesh mode.
+    RigidMesh,
+}
+
+impl Fidelity {
+    /// Every fidelity, in the order of its code.
+    pub const ALL: [Fidelity; 3] = [Fidelity::Mesh, Fidelity::MeanMesh, Fidelity::RigidMesh];
+
+    /// The code of the FMU's `fidelity` Integer: 1 + the position in [`Fidelity::ALL`].
+    pub fn code(self) -> i32 {
+        1 + Self::ALL.iter().position(|f| *f == self).unwrap_or(0) as i32
+    }
+
+    /// The fidelity of a code, `None` outside [1, `ALL.len()`].
+    pub fn from_code(code: i32) -> Option<Fidelity> {
+        usize::try_from(code - 1)
+            .ok()
+            .and_then(|i| Self::ALL.get(i).copied())
+    }
+
+    /// The serde name (`mesh`, `mean_mesh`, `rigid_mesh`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Fidelity::Mesh => "mesh",
+            Fidelity::MeanMesh => "mean_mesh",
+            Fidelity::RigidMesh => "rigid_mesh",
+        }
+    }
+
+    /// The allowed codes and their names, for messages: "[1, 3] (1 = mesh, 2 = mean_mesh, 3 = rigid_mesh)".
+    pub fn allowed() -> String {
+        let names: Vec<String> = Self::ALL
+            .iter()
+            .map(|f| format!("{} = {}", f.code(), f.name()))
+            .collect();
+        format!("[1, {}] ({})", Self::ALL.len(), names.join(", "))
+    }
 }
 
 /// A compliant port shaft between a flange and the first / last gear member (MODEL.md §14.3).

@@ -131,8 +131,8 @@ fn switch_maps_the_state_continuously() {
     mesh.advance_to(we * 0.0123).expect("run");
     let mean = simulator(Fidelity::MeanMesh, true);
     let y = *mesh.state();
-    let y_mean = map_state(mesh.model().train(), &y, Fidelity::Mesh, Fidelity::MeanMesh);
     let tau = mesh.tau();
+    let y_mean = map_state(mesh.model(), tau, &y, Fidelity::MeanMesh);
     let (a, b) = (
         mesh.model().flanges(tau, &y),
         mean.model().flanges(tau, &y_mean),
@@ -157,12 +157,7 @@ fn switch_maps_the_state_continuously() {
         y, y_mean,
         "the transmission error is on by default, so u must move"
     );
-    let back = map_state(
-        mesh.model().train(),
-        &y_mean,
-        Fidelity::MeanMesh,
-        Fidelity::Mesh,
-    );
+    let back = map_state(mean.model(), tau, &y_mean, Fidelity::Mesh);
     for i in 0..26 {
         assert!(
             (back[i] - y[i]).abs() <= 1e-12 * y[i].abs().max(1e-9),

@@ -268,13 +268,13 @@ impl GearTrainValues for VariableStore {
 
     /// The mesh resolution of the coupled modes (the codes of the `fidelity` Integer, modelDescription.xml).
     fn fidelity(&self) -> Result<Fidelity, String> {
-        match self.integer(VR_FIDELITY) {
-            1 => Ok(Fidelity::Mesh),
-            2 => Ok(Fidelity::MeanMesh),
-            other => Err(format!(
-                "fidelity = {other} is outside the allowed range [1, 2] (1 = mesh, 2 = mean_mesh)"
-            )),
-        }
+        let code = self.integer(VR_FIDELITY);
+        Fidelity::from_code(code).ok_or_else(|| {
+            format!(
+                "fidelity = {code} is outside the allowed range {}",
+                Fidelity::allowed()
+            )
+        })
     }
 
     /// After the co-simulation is built, store the parameter values in use, so that the getters report what the

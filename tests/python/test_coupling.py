@@ -17,7 +17,7 @@ import run  # noqa: E402
 import step_study  # noqa: E402
 
 SPEED_TORQUE = 2
-MESH, MEAN_MESH = 1, 2
+MESH, MEAN_MESH = 1, 2  # GearTrain's `fidelity` codes (cycle.fidelity_codes checks them)
 W_IN = 80 * np.pi  # [rad/s], the rig's 40 Hz
 T_OUT = 265.0  # [N m]
 H = 1e-3  # [s]
@@ -69,15 +69,22 @@ def test_fidelity_switch_keeps_the_flanges_continuous(model_description, unzipdi
     assert np.all(np.abs(w / nominal - 1) < 0.05)
 
 
-def test_fidelity_outside_its_range_is_rejected(model_description, unzipdir, vr):
+def test_fidelity_outside_its_range_is_rejected(model_description, unzipdir, vr, messages):
+    """One past the last code (the description's, read by cycle.fidelity_codes) is refused, and the message names
+    the variable, the value and the range."""
+    codes = cycle.fidelity_codes()
+    assert codes == {"mesh": 1, "mean_mesh": 2, "rigid_mesh": 3}
+    bad = max(codes.values()) + 1
     fmu = FMU2Slave(
         guid=model_description.guid, unzipDirectory=str(unzipdir), modelIdentifier="GearTrain", instanceName="r"
     )
-    fmu.instantiate()
+    fmu.instantiate(callbacks=messages.callbacks, loggingOn=True)
     fmu.setupExperiment(startTime=0.0)
     with pytest.raises(Exception):
-        fmu.setInteger([vr["fidelity"]], [3])
+        fmu.setInteger([vr["fidelity"]], [bad])
     fmu.freeInstance()
+    text = messages.last_error()
+    assert "fidelity" in text and str(bad) in text and "[1, 3]" in text, text
 
 
 def test_libcosim_accepts_the_ecco_file(tmp_path):
@@ -114,11 +121,29 @@ def test_step_study_ecco_master_bonds_both_flanges(tmp_path, monkeypatch):
 def test_cycle_smoke(tmp_path):
     """Two seconds of the drive cycle with a mesh window in it: the run finishes, the motor follows the
     set-point of the profile (standstill in the first 11 s), both fidelities ran, and the powers are finite."""
-    table, energy, wall, simulated, _, _ = cycle.run_cycle(1e-3, 2.0, 0.1, [(1.0, 1.5)], False, tmp_path)
-    assert simulated[cycle.MESH] == pytest.approx(0.5) and simulated[cycle.MEAN_MESH] == pytest.approx(1.5)
-    assert np.all(np.isfinite(table[:, :6])) and np.all(np.isfinite(energy))
+    table, segments, wall, simulated, _ = cycle.run_cycle(1e-3, 2.0, 0.1, [(1.0, 1.5)], "rigid_mesh", False, tmp_path)
+    assert simulated["mesh"] == pytest.approx(0.5) and simulated["rigid_mesh"] == pytest.approx(1.5)
+    assert np.all(np.isfinite(table[:, :7]))
     assert np.all(np.abs(table[:, 2]) < 1.0)  # the profile idles for 11 s
-    assert set(table[:, -1]) == {cycle.MESH, cycle.MEAN_MESH}
+    assert [s.fidelity for s in segments] == ["rigid_mesh", "mesh", "rigid_mesh"]
+
+
+def test_cycle_balance_closes_at_the_fast_fidelity(tmp_path):
+    """Four seconds of the cycle's first acceleration (11-15 s: the set-point steps every 0.1 s as the profile
+    rises to 15 km/h) through the three FMUs in libcosim, GearTrain at rigid_mesh all the way: the energy balance of
+    GearTrain's step averages, W_in - W_out - W_loss - dE, closes to 1e-4 of W_loss (the reduced model is
+    energy-consistent, model/tests/rigid_mesh.rs; what is left is the integration tolerance), and the gearbox
+    turns at the kinematic ratio."""
+    table, segments, _, _, _ = cycle.run_cycle(1e-3, 15.0, 0.1, [], "rigid_mesh", False, tmp_path)
+    (segment,) = segments
+    w_loss = segment.w_loss
+    print(f"W_in {segment.w_in:.2f} J, W_out {segment.w_out:.2f} J, W_loss {w_loss:.3f} J, residual "
+          f"{segment.residual():.3e} J = {segment.residual() / w_loss:.2e} of W_loss")
+    assert w_loss > 1.0 and segment.w_out > 0.0
+    assert abs(segment.residual()) < 1e-4 * w_loss
+    moving = table[:, 0] > 13.0
+    ratio = (100 / 29) * (90 / 36) * (1 + 100 / 28)
+    assert np.allclose(table[moving, 2] / table[moving, 3], ratio, rtol=5e-3)
 
 
 def test_derivative_master_hands_output_derivatives_on_as_input_derivatives():

@@ -344,9 +344,9 @@ impl CoSimulation {
         Ok(())
     }
 
-    /// Switch the coupled modes between the mesh-resolved and the mean-mesh dynamics at the current time
-    /// (MODEL.md §14.9). The state is mapped so that every body angle and speed is continuous
-    /// ([`map_state`]); the integrator's step-size controller starts afresh. In `prescribed` the value is kept
+    /// Switch the coupled modes between the mesh-resolved, the mean-mesh and the rigid-mesh dynamics at the
+    /// current time (MODEL.md §14.9). The state is mapped so that the rigid rotation, the shafts and the flanges
+    /// are continuous ([`map_state`]); the integrator's step-size controller starts afresh. In `prescribed` the value is kept
     /// and has no effect. Returns whether the dynamics changed.
     pub fn set_fidelity(&mut self, fidelity: Fidelity) -> Result<bool, CoSimError> {
         if fidelity == self.ports.fidelity {
@@ -356,13 +356,8 @@ impl CoSimulation {
             self.ports.fidelity = fidelity;
             return Ok(false);
         };
-        let y = map_state(
-            sim.model().train(),
-            sim.state(),
-            self.ports.fidelity,
-            fidelity,
-        );
         let tau = sim.tau();
+        let y = map_state(sim.model(), tau, sim.state(), fidelity);
         let ports = Ports {
             fidelity,
             ..self.ports

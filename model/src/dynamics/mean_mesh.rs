@@ -12,7 +12,7 @@
 //! with a constant mesh force the mean friction torque on every body, and so the mean loss, is that of the mesh
 //! model. What the product of the force ripple and the friction ripple adds in the mesh model is gone.
 //!
-//! The state is the same vector in both fidelities. [`map_state`] moves the transmission error between the
+//! The state is the same vector in every fidelity. [`map_state`] moves the transmission error between the
 //! relative coordinates and the body motion (u = x / p − e / p in the mesh model, x / p here), so that every body
 //! angle and speed is continuous across a switch; the mesh forces then jump by the ripple.
 
@@ -22,6 +22,7 @@ use super::coupling::{Forcing, FrictionProducts};
 use super::lookup::COLUMNS;
 use super::lookup::Limit;
 use super::model::{FourPlanetModel, Inputs, MeshProperties, MeshTerms};
+use super::ports::PortsModel;
 use crate::params::{Coupling, Fidelity, Ports};
 use crate::solver::Method;
 
@@ -109,30 +110,60 @@ impl MeanMesh {
     }
 }
 
-/// The integrator of the dynamics behind `ports`: ROS34PW2 in `mean_mesh` (without the mesh excitation the
-/// steps are long, and the planet modes at about 61 ω_e would hold an explicit method to its stability limit),
-/// else `configured` (`solver.method`).
+/// The integrator of the dynamics behind `ports`: ROS34PW2 in `mean_mesh` and `rigid_mesh` (without the mesh
+/// excitation the steps are long, and the planet modes at about 61 ω_e of `mean_mesh`, the input flange mode at
+/// 12 ω_e of `torque_torque` would hold an explicit method to its stability limit), else `configured`
+/// (`solver.method`).
 pub fn integrator_method(ports: &Ports, configured: Method) -> Method {
     match (ports.coupling, ports.fidelity) {
-        (Coupling::SpeedTorque | Coupling::TorqueTorque, Fidelity::MeanMesh) => Method::Rosenbrock,
+        (
+            Coupling::SpeedTorque | Coupling::TorqueTorque,
+            Fidelity::MeanMesh | Fidelity::RigidMesh,
+        ) => Method::Rosenbrock,
         _ => configured,
     }
 }
 
-/// The state `y` of the ports model over `train` taken from fidelity `from` to `to`: u and u' gain (mesh →
-/// mean) or lose (mean → mesh) the transmission error e_j / p and its rate at the state's phase and speed, so
-/// that the body angles and speeds (eqs (31)–(34)) do not change. Every other entry is kept.
-pub fn map_state<const N: usize>(
-    train: &FourPlanetModel,
-    y: &SVector<f64, N>,
-    from: Fidelity,
+/// The state `y` at time `tau` of `model` (its fidelity the one the state belongs to) mapped to fidelity `to`.
+/// * mesh ↔ mean_mesh: u and u' gain (mesh → mean) or lose (mean → mesh) the transmission error e_j / p and its
+///   rate at the state's phase and speed, so that the body angles and speeds (eqs (31)–(34)) do not change.
+/// * from rigid_mesh: u takes the quasi-static deflection under the shaft torques ([`PortsModel::resolved`]) and
+///   u' = 0, then as from mean_mesh: every body angle and speed and the mesh forces are continuous.
+/// * to rigid_mesh: u' = 0 (the mesh vibration's velocity is dropped; the rigid rotation Ω_I, the shafts and the
+///   flanges are kept, so the body speeds other than I1's lose their vibratory part).
+///
+/// Every other entry is kept.
+pub fn map_state(
+    model: &PortsModel,
+    tau: f64,
+    y: &SVector<f64, 26>,
     to: Fidelity,
-) -> SVector<f64, N> {
-    let sign = match (from, to) {
-        (Fidelity::Mesh, Fidelity::MeanMesh) => 1.0,
-        (Fidelity::MeanMesh, Fidelity::Mesh) => -1.0,
-        _ => return *y,
+) -> SVector<f64, 26> {
+    let from = model.ports().fidelity;
+    if from == to {
+        return *y;
+    }
+    let train = model.train();
+    // The state without the transmission error in its relative coordinates (the mean-mesh convention).
+    let mean = match from {
+        Fidelity::Mesh => shift_te(train, y, 1.0),
+        Fidelity::MeanMesh => *y,
+        Fidelity::RigidMesh => model.resolved(y, model.inputs_at(tau).input_speed),
     };
+    match to {
+        Fidelity::Mesh => shift_te(train, &mean, -1.0),
+        Fidelity::MeanMesh => mean,
+        Fidelity::RigidMesh => {
+            let mut out = mean;
+            out.fixed_rows_mut::<{ FourPlanetModel::COORDS }>(FourPlanetModel::COORDS)
+                .fill(0.0);
+            out
+        }
+    }
+}
+
+/// `y` with `sign` × the transmission error e_j / p and its rate added to u and u' at the state's phase and speed.
+fn shift_te(train: &FourPlanetModel, y: &SVector<f64, 26>, sign: f64) -> SVector<f64, 26> {
     let m = FourPlanetModel::COORDS;
     let (phase, omega) = (y[FourPlanetModel::PHASE], y[FourPlanetModel::PHASE + 1]);
     let at = Inputs {

@@ -28,6 +28,7 @@ pub mod model;
 pub mod outputs;
 pub mod ports;
 pub mod ramp;
+pub mod rigid_mesh;
 pub mod simulation;
 pub mod static_solution;
 

@@ -16,7 +16,7 @@
 use std::f64::consts::TAU;
 use std::sync::Arc;
 
-use nalgebra::SVector;
+use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
 use super::coupling::{FrictionProducts, accelerations};
@@ -27,8 +27,10 @@ use super::mean_mesh::MeanMesh;
 use super::model::{FourPlanetModel, Inputs, MeshTerms, ModelConstants};
 use super::outputs::Outputs;
 use super::ramp::Ramps;
+use super::rigid_mesh::quasi_static_state;
 use super::simulation::{MeteredModel, SimulatedModel};
 use crate::params::{Coupling, Fidelity, Ports};
+use crate::solver::stability::jacobian_columns;
 use crate::solver::{Side, System};
 use crate::tables::TrainTables;
 use crate::tables::derived::{BaseRadii, Derived, Inertias};
@@ -188,8 +190,10 @@ pub struct PortsModel {
     /// Teeth of I1.
     z_i1: f64,
     inputs: PortInputs,
-    /// `mean_mesh`: the cycle means in place of the tabulated terms (MODEL.md §14.9).
+    /// `mean_mesh` and `rigid_mesh`: the cycle means in place of the tabulated terms (MODEL.md §14.9).
     mean: Option<MeanMesh>,
+    /// `rigid_mesh`: the meshes at their quasi-static deflection, the train a rigid chain.
+    rigid: bool,
     /// Ω_I at [`STANDSTILL_SLIDING_SPEED`] [-]: below it the friction direction ramps through zero.
     standstill_omega: f64,
     /// How the flange inputs move within an integration call (`speed` ramps the input flange speed [rad/s]).
@@ -220,10 +224,12 @@ impl PortsModel {
         let train = FourPlanetModel::new(params, tables)?;
         let d = &train.tables().derived;
         let (radius, inertia) = (d.base_radius, d.inertia);
-        let mean = (ports.fidelity == Fidelity::MeanMesh).then(|| MeanMesh::of(&train));
+        let mean = matches!(ports.fidelity, Fidelity::MeanMesh | Fidelity::RigidMesh)
+            .then(|| MeanMesh::of(&train));
         let z_i1 = f64::from(params.gears.i1.teeth);
         Ok(PortsModel {
             mean,
+            rigid: ports.fidelity == Fidelity::RigidMesh,
             standstill_omega: z_i1 * STANDSTILL_SLIDING_SPEED / train.constants().omega_e,
             coupling: ports.coupling,
             ports,
@@ -397,10 +403,29 @@ impl PortsModel {
         }
     }
 
+    /// The state the equations see at input flange speed `input_speed` [rad/s]: `y` itself, and in `rigid_mesh`
+    /// `y` with its relative coordinates at the quasi-static deflection under the shaft torques of `y`, at rest
+    /// (MODEL.md §14.9).
+    #[inline(always)]
+    pub fn resolved(&self, y: &SVector<f64, 26>, input_speed: f64) -> SVector<f64, 26> {
+        if !self.rigid {
+            return *y;
+        }
+        let mut at_rest = *y;
+        at_rest.fixed_rows_mut::<M>(M).fill(0.0);
+        let c = self.train.constants();
+        let mut t = self.terms(&at_rest, Limit::Plain);
+        let v = self.kinematics(&at_rest, &t, input_speed);
+        t.forcing.input = c.input_per_torque * v.torque_in;
+        t.forcing.output = c.output_per_torque * v.torque_out;
+        quasi_static_state(c, &t, &at_rest)
+    }
+
     fn rhs_with(&self, tau: f64, y: &SVector<f64, 26>, dy: &mut SVector<f64, 26>, limit: Limit) {
         let c = self.train.constants();
         let we2 = c.omega_e * c.omega_e;
         let inputs = self.inputs_at(tau);
+        let y = &self.resolved(y, inputs.input_speed);
         let mut t = self.terms(y, limit);
         let v = self.kinematics(y, &t, inputs.input_speed);
         t.forcing.input = c.input_per_torque * v.torque_in;
@@ -438,6 +463,10 @@ impl PortsModel {
         };
         dy[TWIST_OUT] = v.carrier - y[FLANGE_OUT];
         dy[FLANGE_OUT] = (v.torque_out - inputs.output_torque) / (self.flange_inertia[1] * we2);
+        if self.rigid {
+            // The relative coordinates follow the deflection by `resolved`, not by integration.
+            dy.fixed_rows_mut::<{ 2 * M }>(0).fill(0.0);
+        }
     }
 
     /// Absolute angles [rad] of I1 and the carrier: θ_I1 = 2π φ_I / z_I1 (φ_I = 0 at θ_I1 = 0) and eqs (31)–(34).
@@ -462,6 +491,7 @@ impl PortsModel {
     /// [`Self::flanges`] with another input flange speed [rad/s] (`speed_torque`: the speed and the shaft torque
     /// follow a newly set speed at once, a direct feedthrough; MODEL.md §14.4).
     pub fn flanges_at_speed(&self, y: &SVector<f64, 26>, input_speed: f64) -> Flanges {
+        let y = &self.resolved(y, input_speed);
         let t = self.terms(y, Limit::Plain);
         let v = self.kinematics(y, &t, input_speed);
         let (i1, carrier) = self.angles(y, &t);
@@ -490,8 +520,9 @@ impl PortsModel {
         let (m, n) = (M, FourPlanetModel::PLANETS);
         let mut dy = SVector::<f64, 26>::zeros();
         self.rhs_with(tau, y, &mut dy, Limit::Plain);
-        let t = self.terms(y, Limit::Plain);
         let inputs = self.inputs_at(tau);
+        let y = &self.resolved(y, inputs.input_speed);
+        let t = self.terms(y, Limit::Plain);
         let v = self.kinematics(y, &t, inputs.input_speed);
         let (omega, omega_rate) = (y[OMEGA], dy[OMEGA]);
         // d/dτ of (e_j/p) Ω_j cos(2πφ_j + ψ_j), with dφ_j/dτ = Ω_j / 2π.
@@ -535,6 +566,7 @@ impl PortsModel {
     /// the flanges at time `tau` and state `y`.
     pub fn outputs(&self, tau: f64, y: &SVector<f64, 26>) -> (Outputs, Flanges) {
         let flanges = self.flanges(tau, y);
+        let y = &self.resolved(y, self.inputs_at(tau).input_speed);
         let y21: SVector<f64, 21> = y.fixed_rows::<21>(0).into_owned();
         let at = Inputs {
             omega: y[OMEGA],
@@ -565,10 +597,12 @@ impl PortsModel {
         (input, inputs.output_torque * f.output_speed)
     }
 
-    /// Kinetic energy of every body and flange plus the elastic energy of the meshes (½ k_j f(x_j)²) and of the
-    /// two shafts [J] (MODEL.md §14.6). The input flange of `speed_torque` has no inertia, so no time enters.
+    /// Kinetic energy of every body and flange plus the elastic energy of the meshes (½ k_j f(x_j)², none in
+    /// `rigid_mesh`) and of the two shafts [J] (MODEL.md §14.6, §14.9). The input flange of `speed_torque` has no
+    /// inertia, so no time enters.
     pub fn stored_energy(&self, y: &SVector<f64, 26>) -> f64 {
         let we = self.train.constants().omega_e;
+        let y = &self.resolved(y, self.inputs.input_speed);
         let t = self.terms(y, Limit::Plain);
         let v = self.kinematics(y, &t, self.inputs.input_speed);
         let mut flanges = self.flange_inertia[1] * y[FLANGE_OUT] * y[FLANGE_OUT];
@@ -578,7 +612,14 @@ impl PortsModel {
         let (si, so) = (&self.ports.input_shaft, &self.ports.output_shaft);
         let shafts =
             si.stiffness * y[TWIST_IN] * y[TWIST_IN] + so.stiffness * y[TWIST_OUT] * y[TWIST_OUT];
-        self.train.train_energy(y.as_slice(), &v.speeds(), &t) + 0.5 * (flanges * we * we + shafts)
+        // rigid_mesh: the meshes do no work on the rigid chain, so their quasi-static ½ k f² is no stored energy
+        // of it (with it, every jump of the shaft torques would change E without work).
+        let mut meshes = *y;
+        if self.rigid {
+            meshes.fixed_rows_mut::<M>(0).fill(0.0);
+        }
+        self.train.train_energy(meshes.as_slice(), &v.speeds(), &t)
+            + 0.5 * (flanges * we * we + shafts)
     }
 
     /// The power flows at time `tau` and state `y` [W] (MODEL.md §14.10): [`Self::port_power`] at the flanges, and
@@ -586,9 +627,10 @@ impl PortsModel {
     pub fn power_flows(&self, tau: f64, y: &SVector<f64, 26>) -> PowerFlows {
         let we = self.train.constants().omega_e;
         let inputs = self.inputs_at(tau);
+        let (input, output) = self.port_power(tau, y);
+        let y = &self.resolved(y, inputs.input_speed);
         let t = self.terms(y, Limit::Plain);
         let v = self.kinematics(y, &t, inputs.input_speed);
-        let (input, output) = self.port_power(tau, y);
         let (si, so) = (&self.ports.input_shaft, &self.ports.output_shaft);
         let (slip_in, slip_out) = (we * (v.flange_in - v.i1), we * (v.carrier - y[FLANGE_OUT]));
         let shafts = si.damping * slip_in * slip_in + so.damping * slip_out * slip_out;
@@ -630,6 +672,14 @@ impl System<26> for PortsModel {
             return None;
         }
         self.train.next_kink(t, y[PHASE], y[OMEGA])
+    }
+
+    /// Forward differences ([`jacobian_columns`]); in `rigid_mesh` the right-hand side reads neither u nor u'
+    /// (they are resolved), so only the columns of the rigid rotation, the shafts and the flanges are differenced
+    /// and the others are zero.
+    fn jacobian(&self, t: f64, y: &SVector<f64, 26>, jac: &mut SMatrix<f64, 26, 26>) {
+        let first = if self.rigid { PHASE } else { 0 };
+        *jac = jacobian_columns(self, t, y, first..Self::STATE);
     }
 
     fn n_events(&self) -> usize {

@@ -132,11 +132,22 @@ pub fn jacobian<const N: usize, S: System<N> + ?Sized>(
     t: f64,
     y: &SVector<f64, N>,
 ) -> SMatrix<f64, N, N> {
+    jacobian_columns(system, t, y, 0..N)
+}
+
+/// The columns `columns` of ∂f/∂y of `system` at (t, y) by forward differences, the others zero (for a system
+/// whose right-hand side does not read the other entries).
+pub fn jacobian_columns<const N: usize, S: System<N> + ?Sized>(
+    system: &S,
+    t: f64,
+    y: &SVector<f64, N>,
+    columns: std::ops::Range<usize>,
+) -> SMatrix<f64, N, N> {
     let mut f0 = SVector::<f64, N>::zeros();
     system.rhs(t, y, &mut f0);
     let mut jac = SMatrix::<f64, N, N>::zeros();
     let mut f1 = SVector::<f64, N>::zeros();
-    for j in 0..N {
+    for j in columns {
         let delta = 1e-7 * y[j].abs().max(1e-3);
         let mut yp = *y;
         yp[j] += delta;
