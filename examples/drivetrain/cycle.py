@@ -148,6 +148,7 @@ def run_cycle(step, stop, chunk, windows, fast, mesh_only, out, drive_max_step=N
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimManipulator import CosimManipulator
     from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy._internal import get_last_error_message
 
     codes = fidelity_codes()
     if fast not in codes:
@@ -202,7 +203,9 @@ def run_cycle(step, stop, chunk, windows, fast, mesh_only, out, drive_max_step=N
         setpoint = float(np.interp(t0 + 0.5 * chunk, t_profile, w_profile))
         assert override.slave_real_values(motor, [refs["motor"]["setpoint.speed"]], [setpoint])
         w0 = time.perf_counter()
-        assert execution.simulate_until(target_time=round(t1 * run.NS))
+        if not execution.simulate_until(target_time=round(t1 * run.NS)):
+            raise RuntimeError(f"libcosim stopped between t = {t0:g} and {t1:g} s (GearTrain at {fidelity}): "
+                               f"{get_last_error_message()}")
         wall[fidelity] += time.perf_counter() - w0
         simulated[fidelity] += chunk
         if k == 0:

@@ -244,8 +244,9 @@ fn switches_map_the_state_continuously() {
         b.output_torque,
         b.output_angle - a.output_angle
     );
+    // Measured 2e-4 N m at 0.0123 s: the carrier's vibratory speed is small once the start transient has passed.
     assert!(
-        (a.output_torque - b.output_torque).abs() < 0.05 * LOAD,
+        (a.output_torque - b.output_torque).abs() < 1e-2,
         "{a:?} {b:?}"
     );
 }
@@ -266,5 +267,40 @@ fn fidelity_codes_and_names_are_one_table() {
     assert_eq!(
         Fidelity::allowed(),
         "[1, 3] (1 = mesh, 2 = mean_mesh, 3 = rigid_mesh)"
+    );
+}
+
+/// Integrator steps per communication step of 1 ms under a master's zero-order hold (the input speed ±1 %, the
+/// load ±5 % jumping at every communication point, the FMU's default tolerances): every jump sets the mean-mesh
+/// model's lightly damped mesh modes ringing, which ROS34PW2 resolves; the rigid chain has no mesh mode left to
+/// ring. Figures for MODEL.md §14.9.
+#[test]
+fn rigid_mesh_needs_far_fewer_steps_under_a_zero_order_hold() {
+    let mut steps = Vec::new();
+    for fidelity in [Fidelity::MeanMesh, Fidelity::RigidMesh] {
+        let mut sim = simulator(fidelity, Coupling::SpeedTorque, SolverParams::default().rtol);
+        let we = sim.model().train().constants().omega_e;
+        sim.advance_to(we * 0.05).expect("run-in");
+        let before = sim.stats().n_accepted + sim.stats().n_rejected;
+        for k in 0..100 {
+            let wave = if k % 2 == 0 { 1.0 } else { -1.0 };
+            sim.set_inputs(PortInputs {
+                input_speed: SPEED * (1.0 + 0.01 * wave),
+                input_torque: 0.0,
+                output_torque: LOAD * (1.0 - 0.05 * wave),
+            })
+            .expect("inputs");
+            sim.advance_to(we * (0.05 + 1e-3 * (k + 1) as f64))
+                .expect("integration");
+        }
+        let per_step = (sim.stats().n_accepted + sim.stats().n_rejected - before) as f64 / 100.0;
+        eprintln!("{fidelity:?}: {per_step:.1} integrator steps per 1 ms communication step");
+        steps.push(per_step);
+    }
+    assert!(
+        5.0 * steps[1] < steps[0],
+        "rigid {} vs mean {}",
+        steps[1],
+        steps[0]
     );
 }

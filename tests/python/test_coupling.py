@@ -129,21 +129,22 @@ def test_cycle_smoke(tmp_path):
 
 
 def test_cycle_balance_closes_at_the_fast_fidelity(tmp_path):
-    """Four seconds of the cycle's first acceleration (11-15 s: the set-point steps every 0.1 s as the profile
-    rises to 15 km/h) through the three FMUs in libcosim, GearTrain at rigid_mesh all the way: the energy balance of
+    """The cycle's first 22 s (standstill to 11 s, the set-point stepping every 0.1 s up to 15 km/h at 15 s, held
+    to 23 s) through the three FMUs in libcosim, GearTrain at rigid_mesh all the way: the energy balance of
     GearTrain's step averages, W_in - W_out - W_loss - dE, closes to 1e-4 of W_loss (the reduced model is
-    energy-consistent, model/tests/rigid_mesh.rs; what is left is the integration tolerance), and the gearbox
-    turns at the kinematic ratio."""
-    table, segments, _, _, _ = cycle.run_cycle(1e-3, 15.0, 0.1, [], "rigid_mesh", False, tmp_path)
+    energy-consistent, model/tests/rigid_mesh.rs; what is left is the integration tolerance; measured 6e-5 over
+    0-15 s), and at the held speed (17-22 s) the flanges turn at the kinematic ratio within 1e-3 (while the speed
+    rises the train's mode on its shafts, about 24 rad/s, rings under the set-point steps: -1.3 % in the mean)."""
+    table, segments, _, _, _ = cycle.run_cycle(1e-3, 22.0, 0.1, [], "rigid_mesh", False, tmp_path)
     (segment,) = segments
     w_loss = segment.w_loss
     print(f"W_in {segment.w_in:.2f} J, W_out {segment.w_out:.2f} J, W_loss {w_loss:.3f} J, residual "
           f"{segment.residual():.3e} J = {segment.residual() / w_loss:.2e} of W_loss")
     assert w_loss > 1.0 and segment.w_out > 0.0
     assert abs(segment.residual()) < 1e-4 * w_loss
-    moving = table[:, 0] > 13.0
+    held = table[:, 0] > 17.0
     ratio = (100 / 29) * (90 / 36) * (1 + 100 / 28)
-    assert np.allclose(table[moving, 2] / table[moving, 3], ratio, rtol=5e-3)
+    assert np.sum(table[held, 2]) / np.sum(table[held, 3]) == pytest.approx(ratio, rel=1e-3)
 
 
 def test_derivative_master_hands_output_derivatives_on_as_input_derivatives():

@@ -346,7 +346,8 @@ impl CoSimulation {
 
     /// Switch the coupled modes between the mesh-resolved, the mean-mesh and the rigid-mesh dynamics at the
     /// current time (MODEL.md §14.9). The state is mapped so that the rigid rotation, the shafts and the flanges
-    /// are continuous ([`map_state`]); the integrator's step-size controller starts afresh. In `prescribed` the value is kept
+    /// are continuous ([`map_state`]); the integrator starts afresh at τ = 0 (the time origin moved to now), with
+    /// the input ramps, the oil temperature and the last step's balance kept. In `prescribed` the value is kept
     /// and has no effect. Returns whether the dynamics changed.
     pub fn set_fidelity(&mut self, fidelity: Fidelity) -> Result<bool, CoSimError> {
         if fidelity == self.ports.fidelity {
@@ -356,8 +357,7 @@ impl CoSimulation {
             self.ports.fidelity = fidelity;
             return Ok(false);
         };
-        let tau = sim.tau();
-        let y = map_state(sim.model(), tau, sim.state(), fidelity);
+        let y = map_state(sim.model(), sim.tau(), sim.state(), fidelity);
         let ports = Ports {
             fidelity,
             ..self.ports
@@ -371,12 +371,19 @@ impl CoSimulation {
             self.solver,
             self.time,
         )?;
+        // The dynamics are autonomous in τ (the ramps are anchored in seconds), so the new integrator starts at
+        // τ = 0: over a long run τ = ω_e t grows past 1e6, where a step of the mesh model onto a mesh-phase kink
+        // falls below the round-off of τ (seen as a step-size underflow at τ = 4.0e6, 1100 s into the cycle).
         next.engine
             .driver_mut()
-            .reset(tau, y.as_slice())
+            .reset(0.0, y.as_slice())
             .map_err(|e| CoSimError::Parameters(e.to_string()))?;
-        next.t_origin = self.t_origin;
-        next.tau_origin = self.tau_origin;
+        next.t_origin = self.time;
+        next.tau_origin = 0.0;
+        next.ramps = self.ramps;
+        next.apply_ramps()?;
+        next.balance = self.balance;
+        next.oil = self.oil;
         *self = next;
         Ok(true)
     }
