@@ -206,8 +206,13 @@ class CannotInterpolate(Exception):
     """An FMU of the system does not declare what first-order extrapolation needs."""
 
 
-def run_fmpy(run_up, stop, crack, step=STEP, record=True, derivatives=False, signals=SIGNALS):
+def run_fmpy(run_up, stop, crack, step=STEP, record=True, derivatives=False, signals=SIGNALS, start_values=None,
+             record_from=0.0):
     """The system from the SSD in FMPy's FMU2Slave, Jacobi exchange at a fixed step; like run_libcosim.
+
+    start_values: more start values {(instance, variable): value} set before initialisation (a str with
+    fmi2SetString, a float with fmi2SetReal), after the case's own. record_from [s]: only the communication points
+    after it are recorded.
 
     derivatives=True: first-order extrapolation. At every communication point each connected input gets the value
     and the first time derivative its source had there (fmi2GetRealOutputDerivatives, order 1), handed on with
@@ -241,8 +246,11 @@ def run_fmpy(run_up, stop, crack, step=STEP, record=True, derivatives=False, sig
             else:
                 s.setReal([refs[name][var]], [value])
         slaves[name] = s
-    for (instance, var), value in case_values(run_up, crack).items():
-        slaves[instance].setReal([refs[instance][var]], [value])
+    for (instance, var), value in {**case_values(run_up, crack), **(start_values or {})}.items():
+        if isinstance(value, str):
+            slaves[instance].setString([refs[instance][var]], [value])
+        else:
+            slaves[instance].setReal([refs[instance][var]], [value])
     for s in slaves.values():
         s.enterInitializationMode()
 
@@ -260,16 +268,17 @@ def run_fmpy(run_up, stop, crack, step=STEP, record=True, derivatives=False, sig
     for s in slaves.values():
         s.exitInitializationMode()
     n = round(stop / step)
-    rows = np.empty((n, len(signals))) if record else None
+    first = min(max(int(np.floor(record_from / step)), 0), n)  # row i holds t = (i + 1) step
+    rows = np.empty((n - first, len(signals))) if record else None
     cpu = time.process_time()
     for i in range(n):
         exchange(derivatives)
         t0 = i * step
         for s in slaves.values():
             s.doStep(currentCommunicationPoint=t0, communicationStepSize=step)
-        if record:
+        if record and i >= first:
             for k, (_, instance, var) in enumerate(signals):
-                rows[i, k] = slaves[instance].getReal([refs[instance][var]])[0]
+                rows[i - first, k] = slaves[instance].getReal([refs[instance][var]])[0]
     cpu = time.process_time() - cpu
     for s in slaves.values():
         s.terminate()
@@ -277,7 +286,7 @@ def run_fmpy(run_up, stop, crack, step=STEP, record=True, derivatives=False, sig
     if not record:
         return cpu
     out = {name: rows[:, k] for k, (name, _, _) in enumerate(signals)}
-    out["t"] = step * np.arange(1, n + 1)
+    out["t"] = step * np.arange(first + 1, n + 1)
     return out
 
 

@@ -29,15 +29,15 @@ fn diagnose_writes_indicators_detection_table_and_trends() {
             "motor_hz,load,sensor,run,sweep_point,load_factor,te_phase_offset,crack_mm,FM0,FM4,NA4,NB4,M6A,M8A,ER,SL,SLF,SER"
         )
     );
-    // 20 healthy runs and 4 sweep points (0 and three cracks), for each of the two sensors
-    assert_eq!(lines.count(), 2 * (20 + 4));
+    // 20 healthy runs and 4 sweep points (0 and three cracks), for each of the three sensors
+    assert_eq!(lines.count(), 3 * (20 + 4));
     let detection = std::fs::read_to_string(dir.join("detection.csv")).unwrap();
     let rows: Vec<Vec<String>> = detection
         .lines()
         .skip(1)
         .map(|l| l.split(',').map(String::from).collect())
         .collect();
-    assert_eq!(rows.len(), 2 * 10);
+    assert_eq!(rows.len(), 3 * 10);
     for r in &rows {
         let num = |i: usize| r[i].parse::<f64>().unwrap();
         let (mean, std, lower, upper) = (num(4), num(5), num(6), num(7));
@@ -62,6 +62,22 @@ fn diagnose_writes_indicators_detection_table_and_trends() {
         deepest > upper,
         "FM4 at q_max {deepest} inside the band (upper {upper})"
     );
+    // the encoder's speed ripple has a band of its own, finite, and the deepest crack leaves its FM4 band too
+    // (measured with these settings: FM4 5.3 at q_max against the band's upper edge 3.1)
+    let ripple = rows
+        .iter()
+        .find(|r| r[2] == "w_ripple_I1" && r[3] == "FM4")
+        .unwrap();
+    let (std, upper, deepest) = (
+        ripple[5].parse::<f64>().unwrap(),
+        ripple[7].parse::<f64>().unwrap(),
+        ripple[11].parse::<f64>().unwrap(),
+    );
+    assert!(
+        std.is_finite() && std > 0.0 && upper.is_finite(),
+        "{ripple:?}"
+    );
+    assert!(deepest > upper, "{ripple:?}");
     // the crack is detected, and the sustained length (if any) is not before the first crossing
     let first: f64 = fm4[9].parse().expect("FM4 of F_I detects a crack");
     assert!(
@@ -71,8 +87,11 @@ fn diagnose_writes_indicators_detection_table_and_trends() {
         "{fm4:?}"
     );
     let table = std::fs::read_to_string(dir.join("detection.md")).unwrap();
-    assert!(table.contains("| indicator | F_I | alpha_I1 |"), "{table}");
-    for sensor in ["F_I", "alpha_I1"] {
+    assert!(
+        table.contains("| indicator | F_I | alpha_I1 | w_ripple_I1 |"),
+        "{table}"
+    );
+    for sensor in ["F_I", "alpha_I1", "w_ripple_I1"] {
         let png = std::fs::read(dir.join(format!("trend_40Hz_load1_{sensor}.png"))).unwrap();
         assert_eq!(&png[1..4], b"PNG");
     }

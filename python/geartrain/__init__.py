@@ -30,6 +30,7 @@ __all__ = [
     "condition_indicators",
     "deepest_crack_mm",
     "default_params",
+    "detection",
     "diagnose",
     "load_params",
     "mesh_tables",
@@ -237,7 +238,8 @@ def diagnose(
     healthy standard deviation, band ± 3σ, 8 revolutions averaged).
 
     Returns ``deepest_crack_mm``, ``indicators`` (the names) and ``conditions``: per speed and load ``motor_hz``,
-    ``load`` and ``sensors`` (``"F_I"``, ``"alpha_I1"``), each with ``crack_mm`` (the sweep), ``sweep`` and
+    ``load`` and ``sensors`` (``"F_I"``, ``"alpha_I1"``, ``"w_ripple_I1"``: the mesh force, the I1 angular
+    acceleration and the I1 speed less its mean), each with ``crack_mm`` (the sweep), ``sweep`` and
     ``healthy`` (one array per indicator), ``healthy_load_factor``, ``healthy_te_phase_offset`` [rad], ``band``
     (``mean``, ``std``, ``lower``, ``upper`` per indicator), ``detection_mm`` and ``sustained_detection_mm`` (per indicator, ``None`` when not
     detected)."""
@@ -283,4 +285,20 @@ def condition_indicators(average: Any, teeth: int, *, healthy: Sequence[Any] | N
         np.ascontiguousarray(average, dtype=np.float64),
         int(teeth),
         healthy=None if healthy is None else [[float(v) for v in r] for r in healthy],
+    )
+
+
+def detection(
+    healthy: Sequence[float], crack_mm: Sequence[float], values: Sequence[float], *, band_sigmas: float = 3.0
+) -> dict[str, Any]:
+    """The healthy band of one indicator and the detection lengths of a crack sweep (MODEL.md §15.3), the rule of
+    ``diagnose``: ``mean``, ``std`` (n − 1), ``lower``, ``upper`` (mean ∓ ``band_sigmas`` σ over the ``healthy``
+    values), ``runs``; ``detection_mm``, the first of ``crack_mm`` (increasing) whose value in ``values`` leaves the
+    band, and ``sustained_detection_mm``, the first from which every later value stays outside (``None``: not
+    detected)."""
+    return _native.detection(
+        [float(v) for v in healthy],
+        [float(q) for q in crack_mm],
+        [float(v) for v in values],
+        band_sigmas=float(band_sigmas),
     )

@@ -70,3 +70,6 @@ def synchronous_average(
 def condition_indicators(
     average: npt.NDArray[np.float64], teeth: int, *, healthy: Sequence[Sequence[float]] | None = None
 ) -> dict[str, float]: ...
+def detection(
+    healthy: Sequence[float], crack_mm: Sequence[float], values: Sequence[float], *, band_sigmas: float = 3.0
+) -> dict[str, Any]: ...

@@ -1,11 +1,12 @@
 //! `diagnose`: the crack-detection study of MODEL.md §15.4 (the same computation as `gearsim diagnose`), and
-//! `condition_indicators` / `synchronous_average` of the diagnostics chain for signals from elsewhere.
+//! `condition_indicators` / `synchronous_average` / `detection` of the diagnostics chain for signals from elsewhere.
 
 use crate::convert::{params_of, value_error};
 use geartrain::analysis::crack_detection::{StudySettings, crack_study, deepest_crack_mm};
 use geartrain::analysis::diagnostics::{
-    HealthyBaseline, INDICATOR_NAMES, IndicatorSettings, condition_indicators as indicators,
-    resample_by_angle, synchronous_average as average,
+    HealthyBaseline, INDICATOR_NAMES, IndicatorSettings, ScatterBand,
+    condition_indicators as indicators, detection_length, resample_by_angle,
+    sustained_detection_length, synchronous_average as average,
 };
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
@@ -155,5 +156,28 @@ pub fn condition_indicators<'py>(
     for (name, v) in INDICATOR_NAMES.iter().zip(values) {
         out.set_item(*name, v)?;
     }
+    Ok(out)
+}
+
+#[pyfunction]
+#[pyo3(signature = (healthy, crack_mm, values, *, band_sigmas=3.0))]
+pub fn detection<'py>(
+    py: Python<'py>,
+    healthy: Vec<f64>,
+    crack_mm: Vec<f64>,
+    values: Vec<f64>,
+    band_sigmas: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let band = ScatterBand::of(&healthy, band_sigmas).map_err(value_error)?;
+    let first = detection_length(&band, &crack_mm, &values).map_err(value_error)?;
+    let sustained = sustained_detection_length(&band, &crack_mm, &values).map_err(value_error)?;
+    let out = PyDict::new(py);
+    out.set_item("mean", band.mean)?;
+    out.set_item("std", band.std_dev)?;
+    out.set_item("lower", band.lower)?;
+    out.set_item("upper", band.upper)?;
+    out.set_item("runs", band.runs)?;
+    out.set_item("detection_mm", first)?;
+    out.set_item("sustained_detection_mm", sustained)?;
     Ok(out)
 }

@@ -29,6 +29,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(diagnose::deepest_crack, m)?)?;
     m.add_function(wrap_pyfunction!(diagnose::synchronous_average, m)?)?;
     m.add_function(wrap_pyfunction!(diagnose::condition_indicators, m)?)?;
+    m.add_function(wrap_pyfunction!(diagnose::detection, m)?)?;
     m.add_function(wrap_pyfunction!(intervals::compare_with_paper, m)?)?;
     m.add_function(wrap_pyfunction!(intervals::reference_intervals, m)?)?;
     m.add_function(wrap_pyfunction!(intervals::paper_observations, m)?)?;

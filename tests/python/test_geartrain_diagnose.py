@@ -50,7 +50,7 @@ def test_diagnose_returns_bands_and_detection_lengths():
     (condition,) = study["conditions"]
     assert (condition["motor_hz"], condition["load"]) == (40.0, 1.0)
     force = condition["sensors"]["F_I"]
-    assert set(condition["sensors"]) == {"F_I", "alpha_I1"}
+    assert set(condition["sensors"]) == {"F_I", "alpha_I1", "w_ripple_I1"}
     np.testing.assert_allclose(force["crack_mm"], np.arange(4) * study["deepest_crack_mm"] / 3)
     for name in study["indicators"]:
         healthy = force["healthy"][name]

@@ -1,7 +1,8 @@
 //! The crack-detection study of MODEL.md §15.4: for every motor speed × load, healthy runs with random torque
 //! variations give each condition indicator's healthy band, and a sweep of the crack length on one I1 tooth from 0 to
-//! the deepest the stiffness model allows gives its trend and its detection length, for two sensors: the stage-I
-//! mesh force F_I (a housing accelerometer) and the I1 angular acceleration (an encoder). Each recording gets white
+//! the deepest the stiffness model allows gives its trend and its detection length, for three sensors: the stage-I
+//! mesh force F_I (a housing accelerometer), the I1 angular acceleration and the I1 speed ripple (an encoder on the
+//! input shaft, differentiated twice or once). Each recording gets white
 //! measurement noise, is resampled by the I1 angle and averaged over whole I1 revolutions (module
 //! [`super::diagnostics`]). `gearsim diagnose` and `geartrain.diagnose` run it.
 
@@ -9,11 +10,11 @@ use super::cases::CASE_C_CRACK_ANGLE_DEG;
 use super::diagnostics::{
     ConditionIndicators, DiagnosticsError, GaussianNoise, HealthyBaseline, INDICATOR_NAMES,
     IndicatorSettings, ScatterBand, condition_indicators, detection_length, moments,
-    resample_by_angle, sustained_detection_length, synchronous_average,
+    resample_by_angle, speed_ripple, sustained_detection_length, synchronous_average,
 };
 use super::gear_point::{GearPoint, GearPointError};
 use super::operating_point::LyapunovMode;
-use crate::dynamics::{FourPlanetModel, Outputs};
+use crate::dynamics::FourPlanetModel;
 use crate::math;
 use crate::params::{Crack, GearTrainParams, ParamError, TePhase};
 use crate::valid::ValidParams;
@@ -28,6 +29,8 @@ pub const MIN_HEALTHY_RUNS: usize = 20;
 pub const MAX_TE_PHASE_SCATTER: f64 = 1.0;
 /// Mixed into the seed for the stream of phase offsets.
 const TE_PHASE_STREAM: u64 = 0x7e_9a5e;
+/// Mixed into the noise seeds of the sensors after the first two, so that no two sensors and runs share a draw.
+const SENSOR_NOISE_STREAM: u64 = 0x5e_4503_d15e;
 
 /// Why a study could not be run.
 #[derive(Debug, Error)]
@@ -186,10 +189,18 @@ pub enum Sensor {
     MeshForce,
     /// The angular acceleration of I1 [rad/s²]: the input-shaft encoder's proxy.
     PinionAcceleration,
+    /// The I1 speed less its mean [rad/s], what an encoder on the input shaft reads: the ripple the angular
+    /// acceleration of eq. (24) integrates to ([`speed_ripple`]; in the paper's model the I1 speed itself is the
+    /// prescribed Ω_I, MODEL.md §15.4).
+    SpeedRipple,
 }
 
 /// Every sensor of the study.
-pub const SENSORS: [Sensor; 2] = [Sensor::MeshForce, Sensor::PinionAcceleration];
+pub const SENSORS: [Sensor; 3] = [
+    Sensor::MeshForce,
+    Sensor::PinionAcceleration,
+    Sensor::SpeedRipple,
+];
 
 impl Sensor {
     /// The column name.
@@ -197,13 +208,7 @@ impl Sensor {
         match self {
             Sensor::MeshForce => "F_I",
             Sensor::PinionAcceleration => "alpha_I1",
-        }
-    }
-
-    fn read(self, o: &Outputs) -> f64 {
-        match self {
-            Sensor::MeshForce => o.meshes[0].force,
-            Sensor::PinionAcceleration => o.angular_acceleration.i1,
+            Sensor::SpeedRipple => "w_ripple_I1",
         }
     }
 }
@@ -266,9 +271,9 @@ pub struct CrackStudy {
     pub conditions: Vec<ConditionStudy>,
 }
 
-/// The noise-free sensor signals of one run and the I1 angle at the same instants.
+/// The noise-free sensor signals of one run (in the order of [`SENSORS`]) and the I1 angle at the same instants.
 struct Recording {
-    signals: [Vec<f64>; 2],
+    signals: [Vec<f64>; 3],
     angle: Vec<f64>,
     teeth: usize,
     samples_per_revolution: usize,
@@ -357,18 +362,24 @@ fn record(
         });
     }
     let model = point.model_at(omega)?;
-    let mut signals = [Vec::new(), Vec::new()];
+    let mut force = Vec::with_capacity(run.samples.len());
+    let mut acceleration = Vec::with_capacity(run.samples.len());
+    let mut time = Vec::with_capacity(run.samples.len());
     let mut angle = Vec::with_capacity(run.samples.len());
     for (tau, y) in &run.samples {
         let o = model.outputs(*tau, y);
-        for (s, sensor) in signals.iter_mut().zip(SENSORS) {
-            s.push(sensor.read(&o));
-        }
+        force.push(o.meshes[0].force);
+        acceleration.push(o.angular_acceleration.i1);
+        time.push(o.time);
         // the I1 angle: z_I1 mesh cycles per revolution
         angle.push(2.0 * PI * y[FourPlanetModel::PHASE] / teeth as f64);
     }
+    // the samples are uniform in time
+    let span = time.last().zip(time.first()).map_or(0.0, |(b, a)| b - a);
+    let dt = span / time.len().saturating_sub(1).max(1) as f64;
+    let ripple = speed_ripple(&acceleration, dt)?;
     Ok(Recording {
-        signals,
+        signals: [force, acceleration, ripple],
         angle,
         teeth,
         samples_per_revolution: teeth * settings.samples_per_mesh,
@@ -420,7 +431,9 @@ fn study_sensor(
     let averages: Vec<(RunSpec, Vec<f64>)> = runs
         .iter()
         .map(|(s, r)| {
-            let seed = s.noise_seed.wrapping_mul(2).wrapping_add(k as u64);
+            // sensors 0 and 1 on the seeds 2n and 2n + 1 of run n; each further pair on a stream of its own
+            let stream = (k / 2) as u64 * SENSOR_NOISE_STREAM;
+            let seed = s.noise_seed.wrapping_mul(2).wrapping_add(k as u64 % 2) ^ stream;
             Ok((*s, averaged(r, k, sigma, seed, settings.revolutions)?))
         })
         .collect::<Result<_, DiagnosticsError>>()?;

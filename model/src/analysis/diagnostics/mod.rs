@@ -5,7 +5,8 @@
 //! [`tsa::synchronous_average`] (whole revolutions of the chosen shaft) → [`gear_signals::gear_signals`]
 //! (regular, residual, difference) → [`indicators::condition_indicators`] (FM0, FM4, NA4, NB4, M6A, M8A, ER, SL,
 //! SLF, SER), with NA4 and NB4 against a [`baseline::HealthyBaseline`]; [`band`] turns healthy scatter into a band
-//! and a crack sweep into a detection length; [`noise`] is the seeded measurement-noise source.
+//! and a crack sweep into a detection length; [`noise`] is the seeded measurement-noise source; [`speed_ripple`] turns an angular
+//! acceleration into the speed fluctuation an encoder reads.
 
 pub mod band;
 pub mod baseline;
@@ -16,6 +17,7 @@ pub mod moments;
 pub mod noise;
 pub mod order_spectrum;
 pub mod resample;
+pub mod speed_ripple;
 pub mod tsa;
 
 #[cfg(test)]
@@ -31,4 +33,5 @@ pub use indicators::{
 pub use noise::GaussianNoise;
 pub use order_spectrum::OrderSpectrum;
 pub use resample::{AngularSignal, resample_by_angle};
+pub use speed_ripple::speed_ripple;
 pub use tsa::{SynchronousAverage, synchronous_average};

@@ -330,3 +330,59 @@ fn the_noise_source_is_reproducible() {
         GaussianNoise::new(6).samples(10, 1.0)
     );
 }
+
+#[test]
+fn speed_ripple_integrates_the_acceleration_without_its_drift() {
+    // α(t) = c + A ω cos ωt + B (7ω) cos 7ωt at n samples per revolution of ω, over whole revolutions. The
+    // trapezoidal rule on cos(ωt) with step h gives (h/2) cot(θ/2) sin(kθ) at t_k = k h, θ = ωh (the sum of
+    // cos(iθ), i = 0 … k, is 1/2 + sin((k + 1/2)θ) / (2 sin(θ/2))), so the ripple is
+    // A g(θ₁) sin(kθ₁) + B g(θ₇) sin(kθ₇), g(θ) = (θ/2) cot(θ/2); its mean over whole revolutions is 0, and the
+    // constant c (a uniform acceleration of the train) leaves nothing.
+    let (n, revolutions, hz) = (64, 8, 40.0);
+    let omega = 2.0 * PI * hz;
+    let h = 1.0 / (hz * n as f64);
+    let (c, a, b) = (-3.0, 0.02, 0.005);
+    let samples = n * revolutions;
+    let acceleration: Vec<f64> = (0..samples)
+        .map(|k| {
+            let t = k as f64 * h;
+            c + a * omega * math::cos(omega * t) + b * 7.0 * omega * math::cos(7.0 * omega * t)
+        })
+        .collect();
+    let g = |theta: f64| 0.5 * theta / math::tan(0.5 * theta);
+    let (t1, t7) = (omega * h, 7.0 * omega * h);
+    let ripple = speed_ripple(&acceleration, h).unwrap();
+    assert_eq!(ripple.len(), samples);
+    for (k, v) in ripple.iter().enumerate() {
+        let expected = a * g(t1) * math::sin(k as f64 * t1) + b * g(t7) * math::sin(k as f64 * t7);
+        assert!(
+            (v - expected).abs() < 1e-12,
+            "sample {k}: {v} against {expected}"
+        );
+    }
+    // its synchronous average by the angle ωt (the targets 2π k / n, k = 0 … 8n − 1, fall on the samples: 8 whole
+    // revolutions from the reference at sample 0) is one revolution of the same ripple, which repeats every n
+    // samples
+    let angle: Vec<f64> = (0..samples).map(|k| omega * k as f64 * h).collect();
+    let tsa = synchronous_average(&resample_by_angle(&ripple, &angle, n).unwrap()).unwrap();
+    assert_eq!(tsa.revolutions, revolutions);
+    for (k, v) in tsa.values.iter().enumerate() {
+        let expected = a * g(t1) * math::sin(k as f64 * t1) + b * g(t7) * math::sin(k as f64 * t7);
+        assert!(
+            (v - expected).abs() < 1e-9,
+            "averaged sample {k}: {v} against {expected}"
+        );
+    }
+}
+
+#[test]
+fn speed_ripple_names_bad_input() {
+    let e = speed_ripple(&[1.0], 1e-3).unwrap_err().to_string();
+    assert!(e.contains("`acceleration` has 1 samples"), "{e}");
+    let e = speed_ripple(&[1.0, 2.0], 0.0).unwrap_err().to_string();
+    assert!(e.contains("`dt` = 0") && e.contains("> 0 s"), "{e}");
+    let e = speed_ripple(&[1.0, f64::NAN], 1e-3)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("`acceleration`[1] = NaN"), "{e}");
+}
