@@ -1,9 +1,10 @@
 //! The cost of the FMU over the plain library, measured side by side in one run:
 //!
 //! 1. the same trajectory (paper case, Ω = 1.2, 1 s simulated at a 1e-4 s communication step = 10 000 steps) once
-//!    through the exported `fmi2*` functions (set the inputs, `fmi2DoStep`, `fmi2GetReal` of every Real output per
-//!    step) and once through `dynamics::Simulator` directly (`advance_to`, `outputs()` per step);
-//!    goal: overhead ≤ 5 %;
+//!    through `dynamics::Simulator` directly (`advance_to`, `outputs()` per step) and twice through the exported
+//!    `fmi2*` functions (set the inputs, `fmi2DoStep`, `fmi2GetReal` per step): of every Real output but the six of
+//!    the energy balance (what the library's outputs hold; goal: overhead ≤ 5 %), and of every Real output (the
+//!    balance integrated at every step, MODEL.md §14.10: the cost of reading it);
 //! 2. instantiate + initialise (`fmi2Instantiate` … `fmi2ExitInitializationMode`): the first one in the process
 //!    (every table built from scratch), with a crack length not seen before (the cracked stage-I table built), and
 //!    with tables from the by-value cache; goal ≤ 50 ms including the table construction;
@@ -17,6 +18,7 @@
 //!
 //! `cargo bench --bench fmu_overhead` (harness = false: prints medians and the ratio).
 
+use geartrain::cosim::BALANCE_OUTPUTS;
 use geartrain::dynamics::{Inputs, Simulator, default_solver_params};
 use geartrain::params::GearTrainParams;
 use geartrain::valid::ValidParams;
@@ -87,11 +89,14 @@ fn initialise(crack_length: f64) -> (fmi2Component, f64) {
     (c, cpu_seconds() - start)
 }
 
-fn fmu_run() -> (f64, f64) {
+/// CPU seconds of the trajectory through the FMU and the last x_I, reading every Real output (`with_balance`) or
+/// every one but the energy balance's.
+fn fmu_run(with_balance: bool) -> (f64, f64) {
     let (c, _) = initialise(0.0);
     let outputs: Vec<u32> = VARIABLES
         .iter()
         .filter(|v| v.causality == Causality::Output && v.kind == Kind::Real)
+        .filter(|v| with_balance || !BALANCE_OUTPUTS.iter().any(|b| b.name == v.name))
         .map(|v| v.value_reference)
         .collect();
     let mut values = vec![0.0; outputs.len()];
@@ -228,29 +233,33 @@ fn main() {
     println!(
         "fmu_overhead: {STEPS} communication steps of {H} s (1 s simulated), paper case, Omega = {OMEGA}"
     );
-    let (mut fmu, mut plain) = (Vec::new(), Vec::new());
+    let (mut fmu, mut fmu_balance, mut plain) = (Vec::new(), Vec::new(), Vec::new());
     for _ in 0..repetitions {
         let (t, x_plain) = plain_run();
         plain.push(t);
-        let (t, x_fmu) = fmu_run();
-        fmu.push(t);
-        assert!(
-            (x_fmu - x_plain).abs() <= 1e-9 * x_plain.abs().max(1e-12),
-            "same trajectory: {x_fmu} vs {x_plain}"
-        );
+        for (with_balance, times) in [(false, &mut fmu), (true, &mut fmu_balance)] {
+            let (t, x_fmu) = fmu_run(with_balance);
+            times.push(t);
+            assert!(
+                (x_fmu - x_plain).abs() <= 1e-9 * x_plain.abs().max(1e-12),
+                "same trajectory: {x_fmu} vs {x_plain}"
+            );
+        }
     }
-    let (f, p) = (median(fmu), median(plain));
+    let (f, fb, p) = (median(fmu), median(fmu_balance), median(plain));
     println!(
-        "  plain Simulator: median {:.1} ms over {repetitions} runs",
+        "  plain Simulator:                         median {:.1} ms over {repetitions} runs",
         p * 1e3
     );
     println!(
-        "  through the FMU: median {:.1} ms over {repetitions} runs",
-        f * 1e3
+        "  through the FMU, balance outputs unread: median {:.1} ms, overhead {:+.2} % (goal <= 5 %)",
+        f * 1e3,
+        (f / p - 1.0) * 100.0
     );
     println!(
-        "  FMU overhead:    {:+.2} % (goal <= 5 %)",
-        (f / p - 1.0) * 100.0
+        "  through the FMU, every output read:      median {:.1} ms, overhead {:+.2} % (the balance's quadrature)",
+        fb * 1e3,
+        (fb / p - 1.0) * 100.0
     );
 
     let cracked: Vec<f64> = (0..5)

@@ -114,8 +114,8 @@ fn outputs_of_the_xml_and_of_the_facade_are_the_same() {
         .map(|v| v.name)
         .collect();
     let mut facade = BTreeSet::new();
-    for g in cosim::GLOBAL_OUTPUTS {
-        facade.insert(g.name.to_string());
+    for (name, _) in cosim::global_output_names() {
+        facade.insert(name.to_string());
     }
     for q in cosim::MESH_QUANTITIES {
         for m in cosim::MESHES {
@@ -157,8 +157,8 @@ fn output_units_of_the_xml_and_of_the_facade_are_the_same() {
             .unwrap_or_else(|| panic!("{name} is not in modelDescription.xml"))
     };
     let mut checked = 0;
-    for g in cosim::GLOBAL_OUTPUTS {
-        assert_eq!(xml_unit(g.name), g.unit, "unit of {}", g.name);
+    for (name, unit) in cosim::global_output_names() {
+        assert_eq!(xml_unit(name), unit, "unit of {name}");
         checked += 1;
     }
     for q in cosim::MESH_QUANTITIES {

@@ -3,13 +3,15 @@
 //! coupling mode.
 
 use geartrain::cosim::{
-    CoSimulation, Configuration, Excitation, GLOBAL_OUTPUTS, Inputs, Overrides, ParameterValues,
-    Snapshot, SolverSettings, real_output_slot,
+    CoSimulation, Configuration, GLOBAL_OUTPUTS, Inputs, Overrides, ParameterValues, Snapshot,
+    real_output_slot,
 };
 use geartrain::dynamics::model::dead_zone;
-use geartrain::params::{Coupling, FrictionKind, GearTrainParams, Ports};
-use geartrain::solver::Method;
+use geartrain::params::{Coupling, FrictionKind, GearTrainParams};
 use geartrain::tables::{build_tables, build_tables_uncached};
+#[path = "common/cosim_configuration.rs"]
+mod cosim_configuration;
+use cosim_configuration::coupled;
 #[path = "common/valid.rs"]
 mod valid_params;
 use valid_params::valid;
@@ -18,25 +20,6 @@ const H: f64 = 1e-4;
 
 fn configuration(overrides: Overrides) -> Configuration {
     coupled(overrides, Coupling::Prescribed)
-}
-
-fn coupled(overrides: Overrides, coupling: Coupling) -> Configuration {
-    Configuration {
-        params_file: None,
-        excitation: Excitation::Omega,
-        overrides,
-        solver: SolverSettings {
-            rtol: 1e-6,
-            atol: 1e-9,
-            max_steps: 1_000_000,
-            method: Method::DormandPrince,
-        },
-        oil: Default::default(),
-        ports: Ports {
-            coupling,
-            ..Ports::default()
-        },
-    }
 }
 
 fn paper_inputs() -> Inputs {

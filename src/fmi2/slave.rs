@@ -144,7 +144,7 @@ impl Model for GearTrainSlave {
 
     fn output(&mut self, variable: usize, _store: &VariableStore) -> Value {
         match self.slots.get(variable) {
-            Some(slot) => output_value(self.cosim.outputs(), slot),
+            Some(slot) => output_value(&mut self.cosim, slot),
             // Not reached: the layer asks only for outputs, and every output has a slot.
             None => Value::Real(f64::NAN),
         }

@@ -4,7 +4,7 @@
 
 use super::description::*;
 use geartrain::cosim::{
-    self, Configuration, InputRamp, InputRamps, Inputs, Outputs, Overrides, ParameterValues,
+    self, CoSimulation, Configuration, InputRamp, InputRamps, Inputs, Overrides, ParameterValues,
     SolverSettings,
 };
 use geartrain::params::{Coupling, Fidelity, Ports};
@@ -319,12 +319,12 @@ impl GearTrainValues for VariableStore {
     }
 }
 
-/// The value of an output variable.
-pub fn output_value(outputs: &Outputs, slot: OutputSlot) -> Value {
+/// The value of an output variable (the energy balance is integrated only when one of its outputs is read).
+pub fn output_value(cosim: &mut CoSimulation, slot: OutputSlot) -> Value {
     match slot {
-        OutputSlot::Real(k) => Value::Real(outputs.real[k]),
+        OutputSlot::Real(k) => Value::Real(cosim.real_output(k)),
         OutputSlot::Contact(m) => {
-            Value::Integer(contact_state_code(outputs.contact[m]).unwrap_or(0))
+            Value::Integer(contact_state_code(cosim.contact_output(m)).unwrap_or(0))
         }
     }
 }

@@ -2,7 +2,7 @@
 //! model in the coupled modes (MODEL.md §14). What the facade asks of either goes through [`Engine::driver`].
 
 use crate::dynamics::{
-    DynamicsError, MeteredModel, PortSimulator, PowerFlows, Simulation, Simulator, Work,
+    DynamicsError, MeteredModel, PortSimulator, PowerFlows, RecordedWork, Simulation, Simulator,
 };
 use crate::solver::Method;
 
@@ -21,9 +21,11 @@ pub(super) trait Driver {
     fn length_scale(&self) -> f64;
     fn tau(&self) -> f64;
     fn set_method(&mut self, method: Method);
-    /// Integrates to `tau_end` and returns the work of the power flows over the call (MODEL.md §14.10; `z_i1`
-    /// teeth on I1).
-    fn advance_metered(&mut self, tau_end: f64, z_i1: f64) -> Result<Work, DynamicsError>;
+    /// Integrates to `tau_end`, keeping the call's steps for [`Driver::recorded_work`].
+    fn advance_recorded(&mut self, tau_end: f64) -> Result<(), DynamicsError>;
+    /// The work of the power flows over the last successful call of [`Driver::advance_recorded`] and the stored
+    /// energy at its ends (MODEL.md §14.10; `z_i1` teeth on I1).
+    fn recorded_work(&self, z_i1: f64) -> Option<RecordedWork>;
     /// The power flows at the current state [W].
     fn power_flows(&self, z_i1: f64) -> PowerFlows;
     /// The stored energy at the current state [J].
@@ -46,8 +48,11 @@ impl<D: MeteredModel<N>, const N: usize> Driver for Simulation<D, N> {
     fn set_method(&mut self, method: Method) {
         Simulation::set_method(self, method)
     }
-    fn advance_metered(&mut self, tau_end: f64, z_i1: f64) -> Result<Work, DynamicsError> {
-        Simulation::advance_metered(self, tau_end, z_i1)
+    fn advance_recorded(&mut self, tau_end: f64) -> Result<(), DynamicsError> {
+        Simulation::advance_recorded(self, tau_end)
+    }
+    fn recorded_work(&self, z_i1: f64) -> Option<RecordedWork> {
+        Simulation::recorded_work(self, z_i1)
     }
     fn power_flows(&self, z_i1: f64) -> PowerFlows {
         self.model().power_flows(self.tau(), self.state(), z_i1)

@@ -23,8 +23,9 @@ mod values;
 pub use crate::dynamics::ports::PORT_STEP_FRACTION;
 pub use balance::StepBalance;
 pub use outputs::{
-    ContactState, GLOBAL_OUTPUTS, MESH_QUANTITIES, MESHES, N_REAL_OUTPUTS, OutputSources,
-    OutputSpec, Outputs, integer_output_slot, real_output_slot,
+    BALANCE_OUTPUTS, BALANCE_SLOTS, ContactState, GLOBAL_OUTPUTS, MESH_QUANTITIES, MESHES,
+    N_REAL_OUTPUTS, OutputSources, OutputSpec, Outputs, global_output_names, integer_output_slot,
+    real_output_slot,
 };
 pub use snapshot::{SNAPSHOT_FORMAT, Snapshot};
 pub use values::{
@@ -90,13 +91,20 @@ pub struct CoSimulation {
     /// τ = tau_origin + ω_e (t − t_origin): the origin moves when ω_e changes (a table rebuild).
     t_origin: f64,
     tau_origin: f64,
+    /// The outputs at the current time, and whether their energy-balance slots are filled.
     outputs: Option<Outputs>,
+    balance_in_outputs: bool,
     /// `speed_torque`: an input speed set after the last step, shown by the flange outputs before the next.
     staged_speed: Option<f64>,
     /// How the continuous inputs move over a step (the importer's input derivatives); held unless set.
     ramps: InputRamps,
-    /// The energy balance of the last step; `None` before the first (the outputs then show the start state's).
+    /// The energy balance of the last step once integrated; `None` before the first (the outputs then show the
+    /// start state's).
     balance: Option<StepBalance>,
+    /// The duration [s] of the last step while its work is not yet integrated from the steps the engine recorded
+    /// ([`CoSimulation::settle_balance`]): the quadrature runs when a balance output is read, or before the
+    /// dynamics is replaced.
+    unsettled_step: Option<f64>,
     /// The oil temperature in use and the law that sets the viscosity from it.
     oil: OilTemperature,
 }
@@ -198,6 +206,8 @@ impl CoSimulation {
             staged_speed: None,
             ramps: InputRamps::default(),
             balance: None,
+            unsettled_step: None,
+            balance_in_outputs: false,
             oil: OilTemperature::of(&params, Default::default()),
             params,
         })
@@ -314,6 +324,7 @@ impl CoSimulation {
     ) -> Result<(), CoSimError> {
         let params = ValidParams::new(params)?;
         let tables = build_tables(&params)?;
+        self.settle_balance();
         let (old_p, old_omega_e) = (self.engine.driver().length_scale(), self.omega_e());
         let tau = self.engine.driver().tau();
         let mut next = Self::assemble(
@@ -382,6 +393,8 @@ impl CoSimulation {
             .map_err(|e| CoSimError::Parameters(e.to_string()))?;
         next.t_origin = self.t_origin;
         next.tau_origin = self.tau_origin;
+        self.settle_balance();
+        next.balance = self.balance;
         *self = next;
         Ok(true)
     }
@@ -462,6 +475,7 @@ impl CoSimulation {
         next.tau_origin = self.tau_origin;
         next.ramps = self.ramps;
         next.apply_ramps()?;
+        self.settle_balance();
         next.balance = self.balance;
         next.oil = self.oil;
         *self = next;
@@ -562,21 +576,14 @@ impl CoSimulation {
                 ),
             });
         }
+        if t == self.time {
+            return Ok(());
+        }
         let tau_end = self.tau_origin + self.omega_e() * (t - self.t_origin);
         self.outputs = None;
-        let z_i1 = f64::from(self.params.gears.i1.teeth);
-        let energy_start = self.engine.driver().stored_energy(z_i1);
-        match self.engine.driver_mut().advance_metered(tau_end, z_i1) {
-            Ok(work) => {
-                let energy_end = self.engine.driver().stored_energy(z_i1);
-                if t > self.time {
-                    self.balance = Some(StepBalance::of_step(
-                        t - self.time,
-                        work,
-                        energy_start,
-                        energy_end,
-                    ));
-                }
+        match self.engine.driver_mut().advance_recorded(tau_end) {
+            Ok(()) => {
+                self.unsettled_step = Some(t - self.time);
                 self.time = t;
                 Ok(())
             }
@@ -599,7 +606,8 @@ impl CoSimulation {
     /// The energy balance of the last step (before the first: the start state's instantaneous flows).
     pub fn balance(&self) -> StepBalance {
         let z_i1 = f64::from(self.params.gears.i1.teeth);
-        self.balance.unwrap_or_else(|| {
+        let integrated = self.unsettled_step.and_then(|d| self.integrated_balance(d));
+        integrated.or(self.balance).unwrap_or_else(|| {
             StepBalance::at_start(
                 self.engine.driver().power_flows(z_i1),
                 self.engine.driver().stored_energy(z_i1),
@@ -607,13 +615,61 @@ impl CoSimulation {
         })
     }
 
-    /// The outputs at the current time (computed once per state).
-    pub fn outputs(&mut self) -> &Outputs {
+    /// The balance of a step of `duration` [s] from the work the engine recorded over it.
+    fn integrated_balance(&self, duration: f64) -> Option<StepBalance> {
         let z_i1 = f64::from(self.params.gears.i1.teeth);
-        let balance = self.balance();
-        let (engine, staged) = (&self.engine, self.staged_speed);
-        self.outputs
-            .get_or_insert_with(|| compute_outputs(engine, z_i1, staged, balance))
+        let r = self.engine.driver().recorded_work(z_i1)?;
+        Some(StepBalance::of_step(
+            duration,
+            r.work,
+            r.energy_start,
+            r.energy_end,
+        ))
+    }
+
+    /// Integrate the work of the last step if it is not yet: before the engine that recorded it is replaced.
+    fn settle_balance(&mut self) {
+        if let Some(duration) = self.unsettled_step.take() {
+            self.balance = self.integrated_balance(duration).or(self.balance);
+        }
+    }
+
+    /// The outputs at the current time (computed once per state), the energy balance included.
+    pub fn outputs(&mut self) -> &Outputs {
+        self.ensure_outputs();
+        if !self.balance_in_outputs {
+            let balance = self.balance();
+            if let Some(outputs) = &mut self.outputs {
+                outputs.fill_balance(&balance);
+            }
+            self.balance_in_outputs = true;
+        }
+        self.outputs.as_ref().expect("computed above")
+    }
+
+    /// One real output by its slot ([`real_output_slot`]). The energy balance is integrated only when one of its
+    /// outputs is read, so an importer that reads none does not pay for the quadrature.
+    pub fn real_output(&mut self, slot: usize) -> f64 {
+        if BALANCE_SLOTS.contains(&slot) {
+            return self.outputs().real[slot];
+        }
+        self.ensure_outputs();
+        self.outputs.as_ref().map_or(f64::NAN, |o| o.real[slot])
+    }
+
+    /// The contact state of mesh `m` ([`integer_output_slot`]).
+    pub fn contact_output(&mut self, m: usize) -> ContactState {
+        self.ensure_outputs();
+        self.outputs.as_ref().expect("computed above").contact[m]
+    }
+
+    /// Compute the outputs other than the balance if they are not yet.
+    fn ensure_outputs(&mut self) {
+        if self.outputs.is_none() {
+            let z_i1 = f64::from(self.params.gears.i1.teeth);
+            self.outputs = Some(compute_outputs(&self.engine, z_i1, self.staged_speed));
+            self.balance_in_outputs = false;
+        }
     }
 
     /// The parameter values in use (the coupling mode and the port shafts: [`CoSimulation::ports`]).
@@ -623,7 +679,9 @@ impl CoSimulation {
 
     /// Save the evolving state.
     pub fn snapshot(&self) -> Snapshot {
-        Snapshot(self.clone())
+        let mut saved = self.clone();
+        saved.settle_balance();
+        Snapshot(saved)
     }
 
     /// A co-simulation continuing from a saved state.

@@ -53,8 +53,6 @@ pub struct OutputSources {
     pub ratio: [f64; 4],
     /// The flange ports.
     pub flanges: Flanges,
-    /// The energy balance of the last step.
-    pub balance: StepBalance,
 }
 
 impl OutputSources {
@@ -70,8 +68,8 @@ impl OutputSources {
     }
 }
 
-/// The real outputs that are not per mesh, in output order.
-pub const GLOBAL_OUTPUTS: [OutputSpec<OutputSources>; 26] = [
+/// The real outputs that are neither per mesh nor of the energy balance, in output order.
+pub const GLOBAL_OUTPUTS: [OutputSpec<OutputSources>; 20] = [
     output("omega_e", "rad/s", |s| s.outputs.omega_e),
     output("Omega_I", "1", |s| s.outputs.omega),
     output("f_mesh.I", "Hz", |s| s.f_mesh_i()),
@@ -96,25 +94,42 @@ pub const GLOBAL_OUTPUTS: [OutputSpec<OutputSources>; 26] = [
     output("output_shaft.phi", "rad", |s| s.flanges.output_angle),
     output("output_shaft.w", "rad/s", |s| s.flanges.output_speed),
     output("output_shaft.tau", "N.m", |s| s.flanges.output_torque),
-    output("P_loss", "W", |s| s.balance.loss),
-    output("efficiency", "1", |s| s.balance.efficiency()),
-    output("P_in", "W", |s| s.balance.input),
-    output("P_out", "W", |s| s.balance.output),
-    output("E_stored", "J", |s| s.balance.energy),
-    output("Q_flow", "W", |s| s.balance.loss),
 ];
-/// Number of real outputs.
-pub const N_REAL_OUTPUTS: usize = GLOBAL_OUTPUTS.len() + MESHES.len() * MESH_QUANTITIES.len();
 
-/// The slot of a real output in [`Outputs::real`], from its name (`x_sp1`, `T_contact_I`, `omega_e`, `alpha.p2`).
+/// The outputs of the energy balance of the last step (MODEL.md §14.10), in output order after
+/// [`GLOBAL_OUTPUTS`]. Their values are integrated only when one of them is read.
+pub const BALANCE_OUTPUTS: [OutputSpec<StepBalance>; 6] = [
+    output("P_loss", "W", |b| b.loss),
+    output("efficiency", "1", |b| b.efficiency()),
+    output("P_in", "W", |b| b.input),
+    output("P_out", "W", |b| b.output),
+    output("E_stored", "J", |b| b.energy),
+    output("Q_flow", "W", |b| b.loss),
+];
+/// The slots of [`BALANCE_OUTPUTS`] in [`Outputs::real`].
+pub const BALANCE_SLOTS: std::ops::Range<usize> =
+    GLOBAL_OUTPUTS.len()..GLOBAL_OUTPUTS.len() + BALANCE_OUTPUTS.len();
+/// The slot of the first per-mesh quantity in [`Outputs::real`].
+const MESH_SLOTS_START: usize = BALANCE_SLOTS.end;
+/// Number of real outputs.
+pub const N_REAL_OUTPUTS: usize = MESH_SLOTS_START + MESHES.len() * MESH_QUANTITIES.len();
+
+/// The name and unit of every real output that is not per mesh, in output order.
+pub fn global_output_names() -> impl Iterator<Item = (&'static str, &'static str)> {
+    let global = GLOBAL_OUTPUTS.iter().map(|o| (o.name, o.unit));
+    global.chain(BALANCE_OUTPUTS.iter().map(|o| (o.name, o.unit)))
+}
+
+/// The slot of a real output in [`Outputs::real`], from its name (`x_sp1`, `T_contact_I`, `omega_e`, `alpha.p2`,
+/// `P_loss`).
 pub fn real_output_slot(name: &str) -> Option<usize> {
-    if let Some(i) = GLOBAL_OUTPUTS.iter().position(|g| g.name == name) {
+    if let Some(i) = global_output_names().position(|(g, _)| g == name) {
         return Some(i);
     }
     let (quantity, mesh) = name.rsplit_once('_')?;
     let q = MESH_QUANTITIES.iter().position(|x| x.name == quantity)?;
     let m = MESHES.iter().position(|x| *x == mesh)?;
-    Some(GLOBAL_OUTPUTS.len() + q * MESHES.len() + m)
+    Some(MESH_SLOTS_START + q * MESHES.len() + m)
 }
 
 /// The slot of an integer output in [`Outputs::contact`], from its name (`contact_rp3`).
@@ -137,7 +152,8 @@ pub enum ContactState {
 /// Everything the co-simulation reports at the current time, as plain values in SI units.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Outputs {
-    /// [`GLOBAL_OUTPUTS`] followed by the per-mesh quantities (quantity-major: all `x_j`, then all `xdot_j`, ...).
+    /// [`GLOBAL_OUTPUTS`], [`BALANCE_OUTPUTS`], then the per-mesh quantities (quantity-major: all `x_j`, then all
+    /// `xdot_j`, ...).
     pub real: [f64; N_REAL_OUTPUTS],
     /// Contact state per mesh in [`MESHES`] order.
     pub contact: [ContactState; 10],
@@ -146,18 +162,21 @@ pub struct Outputs {
 impl Outputs {
     /// A per-mesh quantity: `quantity` indexes [`MESH_QUANTITIES`], `mesh` indexes [`MESHES`].
     pub fn mesh(&self, quantity: usize, mesh: usize) -> f64 {
-        self.real[GLOBAL_OUTPUTS.len() + quantity * MESHES.len() + mesh]
+        self.real[MESH_SLOTS_START + quantity * MESHES.len() + mesh]
+    }
+
+    /// Write the energy balance into its slots.
+    pub(super) fn fill_balance(&mut self, balance: &StepBalance) {
+        for (slot, output) in self.real[BALANCE_SLOTS].iter_mut().zip(&BALANCE_OUTPUTS) {
+            *slot = (output.value)(balance);
+        }
     }
 }
 
-/// The facade's outputs from the engine's, in the order of [`GLOBAL_OUTPUTS`] and [`MESH_QUANTITIES`]. In
-/// `speed_torque` an input speed set since the last step (`staged_speed`) acts on the input flange at once.
-pub(super) fn compute_outputs(
-    engine: &Engine,
-    z_i1: f64,
-    staged_speed: Option<f64>,
-    balance: StepBalance,
-) -> Outputs {
+/// The facade's outputs from the engine's, in the order of [`GLOBAL_OUTPUTS`] and [`MESH_QUANTITIES`], the slots of
+/// the energy balance left NaN ([`Outputs::fill_balance`]). In `speed_torque` an input speed set since the last
+/// step (`staged_speed`) acts on the input flange at once.
+pub(super) fn compute_outputs(engine: &Engine, z_i1: f64, staged_speed: Option<f64>) -> Outputs {
     let sources = match engine {
         Engine::Prescribed(sim) => {
             let outputs = sim.outputs();
@@ -167,7 +186,6 @@ pub(super) fn compute_outputs(
                 outputs,
                 ratio,
                 flanges,
-                balance,
             }
         }
         Engine::Ports(sim) => {
@@ -180,7 +198,6 @@ pub(super) fn compute_outputs(
                 outputs,
                 ratio,
                 flanges,
-                balance,
             }
         }
     };
@@ -191,7 +208,7 @@ pub(super) fn compute_outputs(
     let mut contact = [ContactState::Separated; 10];
     for (m, mesh) in sources.outputs.meshes.iter().enumerate().take(MESHES.len()) {
         for (q, quantity) in MESH_QUANTITIES.iter().enumerate() {
-            real[GLOBAL_OUTPUTS.len() + q * MESHES.len() + m] = (quantity.value)(mesh);
+            real[MESH_SLOTS_START + q * MESHES.len() + m] = (quantity.value)(mesh);
         }
         contact[m] = match mesh.contact {
             Contact::Drive => ContactState::InContact,

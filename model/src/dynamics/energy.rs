@@ -1,8 +1,9 @@
 //! Power flows and stored energy of the train (MODEL.md §14.10): the body speeds from the relative coordinates, the
 //! kinetic and elastic energy, the dissipation of the terms the right-hand side integrates (mesh friction, mesh
-//! damping), and [`WorkMeter`], which integrates the power flows over an integration call by Gauss–Legendre
-//! quadrature on every accepted step's interpolant. The quadrature reads the dense output only: it is no part of
-//! the state or the error norm, so the steps the integrator takes do not change.
+//! damping), and [`StepRecord`], which keeps the accepted steps of an integration call and integrates the power
+//! flows over them by Gauss–Legendre quadrature on every step's interpolant when the work is asked for. The
+//! quadrature reads the dense output only: it is no part of the state or the error norm, so the steps the
+//! integrator takes do not change.
 
 use std::ops::ControlFlow;
 
@@ -173,41 +174,66 @@ const GAUSS: [(f64, f64); 3] = [
     (0.887_298_334_620_741_7, 5.0 / 18.0),
 ];
 
-/// A [`StepObserver`] that integrates `flows(τ, y)` over every accepted step (time t = τ / ω_e).
-pub struct WorkMeter<F> {
-    flows: F,
-    omega_e: f64,
-    work: Work,
+/// The accepted steps of one integration call (their interpolants), kept so that the work over the call is
+/// integrated only when it is asked for ([`StepRecord::work`]).
+#[derive(Clone, Debug, Default)]
+pub struct StepRecord<const N: usize> {
+    /// The first `used` entries are the steps; the others are kept to be handed back to the integrator.
+    steps: Vec<Box<DenseStep<N>>>,
+    used: usize,
 }
 
-impl<F> WorkMeter<F> {
-    /// A meter of `flows` [W] at time scale ω_e = `omega_e` [rad/s].
-    pub fn new(flows: F, omega_e: f64) -> Self {
-        WorkMeter {
-            flows,
-            omega_e,
-            work: Work::default(),
-        }
+impl<const N: usize> StepRecord<N> {
+    /// Forget the steps (their storage is kept).
+    pub fn clear(&mut self) {
+        self.used = 0;
     }
 
-    /// The work integrated so far [J].
-    pub fn work(&self) -> Work {
-        self.work
+    /// (τ, y) at the start of the first step; None without a step.
+    pub fn start(&self) -> Option<(f64, SVector<f64, N>)> {
+        let first = self.steps[..self.used].first()?;
+        let mut y = SVector::zeros();
+        first.eval_into(first.t0, &mut y);
+        Some((first.t0, y))
     }
-}
 
-impl<const N: usize, F: Fn(f64, &SVector<f64, N>) -> PowerFlows> StepObserver<N> for WorkMeter<F> {
-    fn on_step(&mut self, step: &DenseStep<N>, _: &SVector<f64, N>) -> ControlFlow<()> {
+    /// ∫ `flows` dt over the steps [J] (time t = τ / ω_e, ω_e = `omega_e`): three-point Gauss–Legendre on each
+    /// step's interpolant.
+    pub fn work(&self, omega_e: f64, flows: impl Fn(f64, &SVector<f64, N>) -> PowerFlows) -> Work {
+        let mut work = Work::default();
         let mut y = SVector::<f64, N>::zeros();
-        let dt = step.h / self.omega_e;
-        for (x, w) in GAUSS {
-            let tau = step.t0 + x * step.h;
-            step.eval_into(tau, &mut y);
-            let flows = (self.flows)(tau, &y);
-            self.work.input += w * dt * flows.input;
-            self.work.output += w * dt * flows.output;
-            self.work.loss += w * dt * flows.loss;
+        for step in &self.steps[..self.used] {
+            let dt = step.h / omega_e;
+            for (x, w) in GAUSS {
+                let tau = step.t0 + x * step.h;
+                step.eval_into(tau, &mut y);
+                let f = flows(tau, &y);
+                work.input += w * dt * f.input;
+                work.output += w * dt * f.output;
+                work.loss += w * dt * f.loss;
+            }
         }
+        work
+    }
+}
+
+impl<const N: usize> StepObserver<N> for StepRecord<N> {
+    fn on_step(&mut self, step: &DenseStep<N>, _: &SVector<f64, N>) -> ControlFlow<()> {
+        match self.steps.get_mut(self.used) {
+            Some(slot) => slot.copy_from(step),
+            None => self.steps.push(Box::new(step.clone())),
+        }
+        self.used += 1;
+        ControlFlow::Continue(())
+    }
+
+    /// Takes the step's box (no copy of the interpolant) and leaves a spare one.
+    fn keep_step(&mut self, step: &mut Box<DenseStep<N>>, _: &SVector<f64, N>) -> ControlFlow<()> {
+        match self.steps.get_mut(self.used) {
+            Some(slot) => std::mem::swap(slot, step),
+            None => self.steps.push(std::mem::replace(step, step.clone())),
+        }
+        self.used += 1;
         ControlFlow::Continue(())
     }
 }

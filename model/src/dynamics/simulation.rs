@@ -22,7 +22,7 @@ use nalgebra::SVector;
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
-use super::energy::{PowerFlows, Work, WorkMeter};
+use super::energy::{PowerFlows, StepRecord, Work};
 use super::error::DynamicsError;
 use super::method_choice::auto_method;
 use super::model::{DEFAULT_DIVERGENCE_BOUND, GearTrainModel, Inputs, ModelConstants};
@@ -45,7 +45,7 @@ const SAMPLE_TIME_TOLERANCE: f64 = 1e-9;
 /// automatic method choice reads, and which state entries scale with p and ω_e.
 pub trait SimulatedModel<const N: usize>: System<N> + Clone + Debug {
     /// The inputs that may change between `advance_*` calls.
-    type Inputs: Copy + Debug + Serialize + DeserializeOwned;
+    type Inputs: Copy + Debug + PartialEq + Serialize + DeserializeOwned;
     /// The mesh displacements u (the first `COORDINATES` entries, followed by their velocities u̇).
     const COORDINATES: usize;
     /// The entries that are speeds per unit τ ([`rescaled_state`]).
@@ -91,6 +91,19 @@ pub struct Simulation<D: SimulatedModel<N>, const N: usize> {
     method: Method,
     solver: AnyIntegrator<N>,
     divergence_bound: f64,
+    /// The last successful [`Simulation::advance_recorded`] call, and the buffer the next one records into.
+    recorded: Option<RecordedCall<D::Inputs, N>>,
+    recording: StepRecord<N>,
+}
+
+/// The accepted steps of one [`Simulation::advance_recorded`] call, the state it ended in (τ, y), and the inputs
+/// its steps were integrated with.
+#[derive(Clone, Debug)]
+struct RecordedCall<I, const N: usize> {
+    steps: StepRecord<N>,
+    end: (f64, SVector<f64, N>),
+    inputs: I,
+    ramps: Ramps,
 }
 
 /// The paper's train with N = (S − 5)/4 planets (default: four), Ω_I prescribed.
@@ -122,6 +135,8 @@ impl<D: SimulatedModel<N>, const N: usize> Simulation<D, N> {
             method: Method::DormandPrince,
             solver: AnyIntegrator::new(Method::DormandPrince, solver, 0.0, y0)?,
             divergence_bound: DEFAULT_DIVERGENCE_BOUND,
+            recorded: None,
+            recording: StepRecord::default(),
         })
     }
 
@@ -310,26 +325,83 @@ impl<D: SimulatedModel<N>, const N: usize> Simulation<D, N> {
     }
 }
 
+/// The work of the power flows over the steps of one integration call and the stored energy at its two ends.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RecordedWork {
+    pub work: Work,
+    /// [J] at the start of the call's first step and at the end of its last.
+    pub energy_start: f64,
+    pub energy_end: f64,
+}
+
 impl<D: MeteredModel<N>, const N: usize> Simulation<D, N> {
-    /// Integrates to exactly `tau_end` and returns the work of [`MeteredModel::power_flows`] over the call
-    /// ([`WorkMeter`]: Gauss–Legendre on every accepted step's interpolant; the steps are those of
-    /// [`Simulation::advance_to`]).
-    pub fn advance_metered(&mut self, tau_end: f64, z_i1: f64) -> Result<Work, DynamicsError> {
+    /// Integrates to exactly `tau_end` as [`Simulation::advance_to`] does and keeps the call's accepted steps, so
+    /// that [`Simulation::recorded_work`] can integrate the power flows over them later (only if asked: the
+    /// quadrature costs about as much as the steps). On an error the steps of the last successful call are kept.
+    pub fn advance_recorded(&mut self, tau_end: f64) -> Result<(), DynamicsError> {
         self.choose_method();
-        let model = &self.model;
-        let we = model.constants().omega_e;
-        let mut meter = WorkMeter::new(
-            |tau, y: &SVector<f64, N>| model.power_flows(tau, y, z_i1),
-            we,
-        );
-        advance_guarded(
+        let mut record = std::mem::take(&mut self.recording);
+        record.clear();
+        let result = advance_guarded(
             &mut self.solver,
-            model,
+            &self.model,
             tau_end,
             self.divergence_bound,
-            &mut meter,
-        )?;
-        Ok(meter.work())
+            &mut record,
+        );
+        if result.is_err() {
+            self.recording = record;
+            return result;
+        }
+        let call = RecordedCall {
+            steps: record,
+            end: (self.solver.t(), *self.solver.y()),
+            inputs: *self.model.inputs(),
+            ramps: *self.model.ramps(),
+        };
+        self.recording = self
+            .recorded
+            .replace(call)
+            .map(|c| c.steps)
+            .unwrap_or_default();
+        result
+    }
+
+    /// The work of [`MeteredModel::power_flows`] over the steps of the last successful
+    /// [`Simulation::advance_recorded`] (Gauss–Legendre on every step's interpolant, [`StepRecord::work`]) and
+    /// the stored energy at their two ends, at the inputs and ramps of that call (also after they have changed);
+    /// None if that call took no step.
+    pub fn recorded_work(&self, z_i1: f64) -> Option<RecordedWork> {
+        let call = self.recorded.as_ref()?;
+        let ((tau_0, y_0), (tau_1, y_1)) = (call.steps.start()?, call.end);
+        let then;
+        let model = if call.inputs == *self.model.inputs() && call.ramps == *self.model.ramps() {
+            &self.model
+        } else {
+            let mut m = self.model.clone();
+            // The values the model accepted for that call.
+            m.set_inputs(call.inputs).ok()?;
+            m.set_ramps(call.ramps).ok()?;
+            then = m;
+            &then
+        };
+        let work = call.steps.work(model.constants().omega_e, |tau, y| {
+            model.power_flows(tau, y, z_i1)
+        });
+        Some(RecordedWork {
+            work,
+            energy_start: model.stored_energy(tau_0, &y_0, z_i1),
+            energy_end: model.stored_energy(tau_1, &y_1, z_i1),
+        })
+    }
+
+    /// Integrates to exactly `tau_end` and returns the work of [`MeteredModel::power_flows`] over the call
+    /// ([`Simulation::advance_recorded`] then [`Simulation::recorded_work`]).
+    pub fn advance_metered(&mut self, tau_end: f64, z_i1: f64) -> Result<Work, DynamicsError> {
+        self.advance_recorded(tau_end)?;
+        Ok(self
+            .recorded_work(z_i1)
+            .map_or_else(Work::default, |r| r.work))
     }
 }
 
@@ -435,17 +507,14 @@ fn advance_guarded<D: SimulatedModel<N>, const N: usize, O: StepObserver<N> + ?S
     bound: f64,
     observer: &mut O,
 ) -> Result<(), DynamicsError> {
-    let mut diverged: Option<f64> = None;
-    let mut guard = |step: &DenseStep<N>, y: &SVector<f64, N>| {
-        let value = D::displacement_norm(y);
-        if value > bound {
-            diverged = Some(value);
-            return ControlFlow::Break(());
-        }
-        observer.on_step(step, y)
+    let mut guard = DivergenceGuard {
+        bound,
+        diverged: None,
+        observer,
+        model: std::marker::PhantomData::<D>,
     };
     let outcome = solver.advance_to(model, tau_end, &mut guard)?;
-    if let (Advance::Stopped { t }, Some(value)) = (outcome, diverged) {
+    if let (Advance::Stopped { t }, Some(value)) = (outcome, guard.diverged) {
         return Err(DynamicsError::Diverged {
             tau: t,
             value,
@@ -453,4 +522,42 @@ fn advance_guarded<D: SimulatedModel<N>, const N: usize, O: StepObserver<N> + ?S
         });
     }
     Ok(())
+}
+
+/// Stops the integration after the first accepted step whose displacement norm exceeds `bound`, and hands the
+/// other steps on to `observer`.
+struct DivergenceGuard<'a, D, O: ?Sized> {
+    bound: f64,
+    diverged: Option<f64>,
+    observer: &'a mut O,
+    model: std::marker::PhantomData<D>,
+}
+
+impl<D, O: ?Sized> DivergenceGuard<'_, D, O> {
+    /// Whether the state's displacement norm `value` is within the bound (if not, it is kept as the reason).
+    fn within_bound(&mut self, value: f64) -> bool {
+        if value > self.bound {
+            self.diverged = Some(value);
+            return false;
+        }
+        true
+    }
+}
+
+impl<D: SimulatedModel<N>, const N: usize, O: StepObserver<N> + ?Sized> StepObserver<N>
+    for DivergenceGuard<'_, D, O>
+{
+    fn on_step(&mut self, step: &DenseStep<N>, y: &SVector<f64, N>) -> ControlFlow<()> {
+        if !self.within_bound(D::displacement_norm(y)) {
+            return ControlFlow::Break(());
+        }
+        self.observer.on_step(step, y)
+    }
+
+    fn keep_step(&mut self, step: &mut Box<DenseStep<N>>, y: &SVector<f64, N>) -> ControlFlow<()> {
+        if !self.within_bound(D::displacement_norm(y)) {
+            return ControlFlow::Break(());
+        }
+        self.observer.keep_step(step, y)
+    }
 }

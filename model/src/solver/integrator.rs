@@ -20,7 +20,9 @@ use super::{
 /// Work arrays of the loop; not part of the integrator's state.
 #[derive(Clone, Debug)]
 struct Scratch<const N: usize> {
-    dense: DenseStep<N>,
+    /// Boxed, so that an observer that keeps interpolants can take it in exchange for another box
+    /// ([`StepObserver::keep_step`]).
+    dense: Box<DenseStep<N>>,
     g_end: Vec<f64>,
     g_tmp: Vec<f64>,
 }
@@ -28,7 +30,7 @@ struct Scratch<const N: usize> {
 impl<const N: usize> Default for Scratch<N> {
     fn default() -> Self {
         Self {
-            dense: DenseStep::zeros(),
+            dense: Box::new(DenseStep::zeros()),
             g_end: Vec::new(),
             g_tmp: Vec::new(),
         }
@@ -291,7 +293,7 @@ impl<const N: usize, M: Scheme<N>> Integrator<N, M> {
                 continue;
             }
             self.accept(system, &attempt, err, dense_filled, &mut lp, observer)?;
-            if let ControlFlow::Break(()) = observer.on_step(&self.scratch.dense, &self.y) {
+            if let ControlFlow::Break(()) = observer.keep_step(&mut self.scratch.dense, &self.y) {
                 return Ok(Advance::Stopped { t: self.t });
             }
         }
