@@ -166,12 +166,12 @@ impl FourPlanetModel {
     }
 }
 
-/// Three-point Gauss–Legendre nodes on [0, 1] and weights: exact for polynomials of degree 5, so its error on a
-/// step lies below that of the step's interpolant.
-const GAUSS: [(f64, f64); 3] = [
-    (0.112_701_665_379_258_31, 5.0 / 18.0),
-    (0.5, 8.0 / 18.0),
-    (0.887_298_334_620_741_7, 5.0 / 18.0),
+/// Two-point Gauss–Legendre nodes (1/2 ∓ 1/(2√3)) on [0, 1] and weights: exact for cubics. At the FMU's
+/// tolerances the works over 0.3 s at Ω_I = 1.2 differ from three-point Gauss–Legendre's by 4e-10 (coupled modes)
+/// and 3e-8 (`prescribed`) of W_loss, far below the integration tolerance (MODEL.md §14.10).
+const GAUSS: [(f64, f64); 2] = [
+    (0.211_324_865_405_187_1, 0.5),
+    (0.788_675_134_594_812_9, 0.5),
 ];
 
 /// The accepted steps of one integration call (their interpolants), kept so that the work over the call is
@@ -197,7 +197,7 @@ impl<const N: usize> StepRecord<N> {
         Some((first.t0, y))
     }
 
-    /// ∫ `flows` dt over the steps [J] (time t = τ / ω_e, ω_e = `omega_e`): three-point Gauss–Legendre on each
+    /// ∫ `flows` dt over the steps [J] (time t = τ / ω_e, ω_e = `omega_e`): Gauss–Legendre ([`GAUSS`]) on each
     /// step's interpolant.
     pub fn work(&self, omega_e: f64, flows: impl Fn(f64, &SVector<f64, N>) -> PowerFlows) -> Work {
         let mut work = Work::default();
