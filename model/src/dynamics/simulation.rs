@@ -560,4 +560,9 @@ impl<D: SimulatedModel<N>, const N: usize, O: StepObserver<N> + ?Sized> StepObse
         }
         self.observer.keep_step(step, y)
     }
+
+    /// The bound reads the end state only.
+    fn wants_dense(&self, t0: f64, t1: f64) -> bool {
+        self.observer.wants_dense(t0, t1)
+    }
 }
