@@ -37,6 +37,7 @@ import argparse
 import csv
 import math
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -258,11 +259,11 @@ def main(argv=None):
 
     client = connect(None, args.workers, 30.0)
     try:
-        start = time.perf_counter()
-        futures = [client.submit(record, s, args.settle, args.revolutions, str(out.resolve()), pure=False)
-                   for s in specs]
-        runs = client.gather(futures)
-        wall = time.perf_counter() - start
+        with tempfile.TemporaryDirectory(prefix="diagnose_current_") as scratch:  # the TE-phase parameter files
+            start = time.perf_counter()
+            futures = [client.submit(record, s, args.settle, args.revolutions, scratch, pure=False) for s in specs]
+            runs = client.gather(futures)
+            wall = time.perf_counter() - start
     finally:
         close(client)
     records = [r for r, _ in runs]

@@ -17,6 +17,7 @@ SystemStructure.ssd bound to healthy.ssv or cracked.ssv, the set and the three F
 """
 
 import argparse
+import shutil
 import subprocess
 import sys
 import time
@@ -222,7 +223,7 @@ def run_fmpy(run_up, stop, crack, step=STEP, record=True, derivatives=False, sig
     from fmpy.fmi2 import FMU2Slave
 
     components, connections = read_ssd()
-    slaves, refs = {}, {}
+    slaves, refs, unzipped = {}, {}, []
     for name, (fmu, params) in components.items():
         md = read_model_description(str(FMU_DIR / fmu))
         cs = md.coSimulation
@@ -232,9 +233,10 @@ def run_fmpy(run_up, stop, crack, step=STEP, record=True, derivatives=False, sig
                 f"{cs.maxOutputDerivativeOrder}; first-order extrapolation needs true and >= 1"
             )
         refs[name] = {v.name: v.valueReference for v in md.modelVariables}
+        unzipped.append(extract(str(FMU_DIR / fmu)))
         s = FMU2Slave(
             guid=md.guid,
-            unzipDirectory=extract(str(FMU_DIR / fmu)),
+            unzipDirectory=unzipped[-1],
             modelIdentifier=md.coSimulation.modelIdentifier,
             instanceName=name,
         )
@@ -283,6 +285,8 @@ def run_fmpy(run_up, stop, crack, step=STEP, record=True, derivatives=False, sig
     for s in slaves.values():
         s.terminate()
         s.freeInstance()
+    for directory in unzipped:  # the extracted FMUs, one set per run
+        shutil.rmtree(directory, ignore_errors=True)
     if not record:
         return cpu
     out = {name: rows[:, k] for k, (name, _, _) in enumerate(signals)}
