@@ -62,3 +62,14 @@ def test_diagnose_returns_bands_and_detection_lengths():
     # at q_max FM4 of the mesh force is outside its healthy band, and so detected
     assert force["sweep"]["FM4"][-1] > force["band"]["FM4"]["upper"]
     assert force["detection_mm"]["FM4"] is not None
+
+
+def test_detection_applies_the_band_rule():
+    # healthy 1, 2, 3: mean 2, sample σ 1, band 2 ∓ 3 = [-1, 5]; the sweep leaves it at 1 mm (6), is back at 2 mm
+    # (4, inside) and stays outside from 3 mm (7)
+    d = geartrain.detection([1.0, 2.0, 3.0], [0.0, 1.0, 2.0, 3.0], [2.0, 6.0, 4.0, 7.0])
+    assert (d["mean"], d["std"], d["lower"], d["upper"], d["runs"]) == (2.0, 1.0, -1.0, 5.0, 3)
+    assert (d["detection_mm"], d["sustained_detection_mm"]) == (1.0, 3.0)
+    assert geartrain.detection([1.0, 2.0, 3.0], [0.0, 1.0], [2.0, 3.0])["detection_mm"] is None
+    with pytest.raises(ValueError, match="healthy indicator values"):
+        geartrain.detection([1.0, 2.0], [0.0], [1.0])
