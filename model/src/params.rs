@@ -538,6 +538,19 @@ pub enum FrictionArm {
     LoadShared,
 }
 
+/// Which pair the single tracked pair of eqs (39)–(43) is at each mesh phase (MODEL.md §4.9, A19): the window of
+/// one base pitch p_b over which the friction direction λ and the arms follow one pair before the next takes over.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FrictionWindow {
+    /// The pair that entered contact last, s ∈ [s_A, s_A + p_b): eqs (40)–(43) with t from the pair's entry
+    /// (default).
+    PairEntry,
+    /// The pair nearest the pitch point, s ∈ [s_P − p_b/2, s_P + p_b/2): eqs (40)–(43) with t counted over the
+    /// mesh period around the pitch-point passage, so λ flips in the middle of every window.
+    PitchCentred,
+}
+
 /// How the lookup joins the table rows between two jumps (MODEL.md §11).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -617,6 +630,8 @@ pub struct Options {
     pub carrier_friction: CarrierFriction,
     /// Friction arms (A19).
     pub friction_arm: FrictionArm,
+    /// The window of the tracked pair of eqs (39)–(43) (§4.9, A19).
+    pub friction_window: FrictionWindow,
     /// Use T_out = T_in i_tot instead of the paper's 265 N m (A10).
     pub tout_consistent: bool,
     /// Table points per mesh period [-].
@@ -646,6 +661,7 @@ impl Default for Options {
             stiffness_amplitude: StiffnessAmplitude::FirstHarmonic,
             carrier_friction: CarrierFriction::Paper,
             friction_arm: FrictionArm::PaperSinglePair,
+            friction_window: FrictionWindow::PairEntry,
             tout_consistent: false,
             points_per_cycle: 400,
             table_interpolation: TableInterpolation::Cubic,

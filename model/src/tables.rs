@@ -108,6 +108,9 @@ pub struct MeshTable {
     pub pitch_phase: f64,
     /// Phase inside a cycle where the oldest pair leaves contact, ε − ⌊ε⌋ [cycles].
     pub exit_phase: f64,
+    /// Phase inside a cycle where the tracked pair of `options.friction_window` hands over to the next (the
+    /// friction columns jump): 0 for `pair_entry`, the pitch phase + ½ for `pitch_centred` [cycles].
+    pub window_phase: f64,
     rows: Vec<MeshSample>,
 }
 
@@ -118,8 +121,10 @@ impl MeshTable {
         cycles: usize,
         points_per_cycle: usize,
         geometry: &crate::geometry::MeshGeometry,
+        window: crate::params::FrictionWindow,
         rows: Vec<MeshSample>,
     ) -> Self {
+        let pitch_phase = (geometry.s_pitch - geometry.s_start) / geometry.base_pitch;
         let k: Vec<f64> = rows.iter().map(|r| r.k_sum).collect();
         let (k_avg, k_amp, k_phase) = harmonic::first_harmonic(&k, points_per_cycle);
         MeshTable {
@@ -130,8 +135,12 @@ impl MeshTable {
             k_amp,
             k_phase,
             contact_ratio: geometry.contact_ratio,
-            pitch_phase: (geometry.s_pitch - geometry.s_start) / geometry.base_pitch,
+            pitch_phase,
             exit_phase: geometry.contact_ratio.fract(),
+            window_phase: match window {
+                crate::params::FrictionWindow::PairEntry => 0.0,
+                crate::params::FrictionWindow::PitchCentred => (pitch_phase + 0.5).rem_euclid(1.0),
+            },
             rows,
         }
     }

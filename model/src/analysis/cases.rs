@@ -5,7 +5,7 @@ use crate::analysis::intervals::ReferenceCase;
 use crate::analysis::sweep_setting::SweepSetting;
 use crate::params::{
     CarrierFriction, Crack, DampingForm, DampingMass, FoundationConvention, FrictionModel,
-    GearTrainParams, StiffnessAmplitude, TePhase, ThermalMode,
+    FrictionWindow, GearTrainParams, StiffnessAmplitude, TePhase, ThermalMode,
 };
 
 /// Crack of case C: q = 1.0 mm at ν = 70° (MODEL.md §7, Fig. 11).
@@ -80,11 +80,13 @@ pub enum Variant {
     DampingStiffnessProportional,
     /// The stiffness harmonic of eq. (38) with half the table's peak-to-peak range as amplitude (MODEL.md §4.9).
     StiffnessHalfPeakToPeak,
+    /// The tracked friction pair of eqs (39)–(43) centred on the pitch point (MODEL.md §4.9, A19).
+    FrictionPitchCentred,
 }
 
 impl Variant {
     /// Every variant, the baseline first.
-    pub const ALL: [Variant; 12] = [
+    pub const ALL: [Variant; 13] = [
         Variant::Default,
         Variant::ThermalM2,
         Variant::DampingGear,
@@ -97,6 +99,7 @@ impl Variant {
         Variant::TePhaseLoadedSte,
         Variant::DampingStiffnessProportional,
         Variant::StiffnessHalfPeakToPeak,
+        Variant::FrictionPitchCentred,
     ];
 
     /// Short name, used as a folder name.
@@ -114,6 +117,7 @@ impl Variant {
             Variant::TePhaseLoadedSte => "te_phase_loaded_ste",
             Variant::DampingStiffnessProportional => "damping_stiffness_proportional",
             Variant::StiffnessHalfPeakToPeak => "stiffness_half_peak_to_peak",
+            Variant::FrictionPitchCentred => "friction_pitch_centred",
         }
     }
 
@@ -140,6 +144,9 @@ impl Variant {
             Variant::StiffnessHalfPeakToPeak => {
                 "stiffness amplitude `half_peak_to_peak` ((max − min) / 2)"
             }
+            Variant::FrictionPitchCentred => {
+                "friction window `pitch_centred` (tracked pair s ∈ [s_P − p_b/2, s_P + p_b/2))"
+            }
         }
     }
 
@@ -161,6 +168,7 @@ impl Variant {
             Variant::StiffnessHalfPeakToPeak => {
                 o.stiffness_amplitude = StiffnessAmplitude::HalfPeakToPeak
             }
+            Variant::FrictionPitchCentred => o.friction_window = FrictionWindow::PitchCentred,
         }
     }
 

@@ -241,12 +241,14 @@ impl<'a> ColumnScales<'a> {
     }
 }
 
-/// The jump phases of a mesh inside one cycle: φ = 0, the exit and the pitch phase.
+/// The jump phases of a mesh inside one cycle: φ = 0, the exit and the pitch phase, and the hand-over of the
+/// tracked friction pair (φ = 0 with `friction_window = pair_entry`).
 fn jump_phases(t: &MeshTable) -> Vec<f64> {
     let mut jumps = vec![
         0.0,
         t.exit_phase.rem_euclid(1.0),
         t.pitch_phase.rem_euclid(1.0),
+        t.window_phase,
     ];
     jumps.sort_by(f64::total_cmp);
     jumps.dedup_by(|a, b| (*a - *b).abs() < 1e-12);

@@ -83,6 +83,7 @@ pub fn assemble(
         model: &models[j],
         force: forces[j],
         arm: params.options.friction_arm,
+        window: params.options.friction_window,
     };
     let rows_of = |j: usize| {
         let h = &healthy[j];
@@ -93,7 +94,14 @@ pub fn assemble(
         || rayon::join(|| rows_of(2), || rows_of(3)),
     );
     let table = |j: usize, cycles: usize, rows: Vec<MeshSample>| {
-        MeshTable::from_rows(MeshId::ALL[j], cycles, n, geometry.meshes()[j], rows)
+        MeshTable::from_rows(
+            MeshId::ALL[j],
+            cycles,
+            n,
+            geometry.meshes()[j],
+            params.options.friction_window,
+            rows,
+        )
     };
     let (stage_i, stage_i_healthy) = match cracked {
         None => (table(0, 1, rows_i), None),
@@ -167,6 +175,7 @@ pub fn pair_contacts(
         model: &models[j],
         force: static_forces(params, geometry)[j],
         arm: params.options.friction_arm,
+        window: params.options.friction_window,
     };
     let mut pairs = Vec::new();
     let mut out = Vec::with_capacity(grid.points.len());

@@ -5,7 +5,8 @@
 use super::MeshSample;
 use super::contact::{ContactModel, PairContact};
 use super::grid::PhaseGrid;
-use crate::params::FrictionArm;
+use crate::geometry::MeshGeometry;
+use crate::params::{FrictionArm, FrictionWindow};
 
 /// The fixed inputs of the rows of one mesh.
 #[derive(Debug, Clone, Copy)]
@@ -18,6 +19,33 @@ pub struct RowInputs<'a> {
     pub force: f64,
     /// Tracked pair or load-shared friction arms.
     pub arm: FrictionArm,
+    /// The window of the tracked pair.
+    pub window: FrictionWindow,
+}
+
+/// Index into the in-contact positions `s` (ascending, newest pair first) of the tracked pair of eqs (39)–(43):
+/// the newest pair (`pair_entry`, s ∈ [s_A, s_A + p_b)), or the first pair at or beyond s_P − p_b/2
+/// (`pitch_centred`, s ∈ [s_P − p_b/2, s_P + p_b/2) whenever that window lies on the path of contact, as on all
+/// four meshes of the paper; otherwise the oldest pair, the one nearest the pitch point).
+pub fn tracked_pair(
+    window: FrictionWindow,
+    mesh: &MeshGeometry,
+    s: impl Iterator<Item = f64>,
+) -> usize {
+    match window {
+        FrictionWindow::PairEntry => 0,
+        FrictionWindow::PitchCentred => {
+            let start = mesh.s_pitch - 0.5 * mesh.base_pitch;
+            let mut last = 0;
+            for (i, s) in s.enumerate() {
+                if s >= start {
+                    return i;
+                }
+                last = i;
+            }
+            last
+        }
+    }
 }
 
 /// One pair in contact in a row: its state, k_t [N/m] and line-of-action position s [m].
@@ -69,8 +97,7 @@ fn row(inputs: RowInputs<'_>, pairs: &[RowPair]) -> MeshSample {
         .iter()
         .map(|p| p.0.flash_temperature)
         .fold(0.0, f64::max);
-    // The tracked pair of eqs (39)–(43) is the newest one, s ∈ [s_A, s_A + p_b).
-    let (tracked, _, s) = pairs[0];
+    let (tracked, _, s) = pairs[tracked_pair(inputs.window, mesh, pairs.iter().map(|p| p.2))];
     let (mu, lambda, arm_driver, arm_driven) = match inputs.arm {
         FrictionArm::PaperSinglePair => (tracked.mu, tracked.lambda, s, mesh.rho_driven(s)),
         FrictionArm::LoadShared => {
