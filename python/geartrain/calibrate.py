@@ -256,17 +256,18 @@ CALIBRATION_BEGIN = "<!-- calibration: begin -->"
 CALIBRATION_END = "<!-- calibration: end -->"
 
 
-def add_section(path: str, section: list[str]) -> None:
-    """Puts ``section`` between the calibration markers of ``path``, replacing an earlier calibration's."""
+def add_section(path: str, section: list[str], begin: str = CALIBRATION_BEGIN, end: str = CALIBRATION_END) -> None:
+    """Puts ``section`` between the markers ``begin`` and ``end`` of ``path`` (the calibration's unless given),
+    replacing the section an earlier run put there."""
     with open(path, encoding="utf-8") as fh:
         text = fh.read()
-    if CALIBRATION_BEGIN in text and CALIBRATION_END in text:
-        head, rest = text.split(CALIBRATION_BEGIN, 1)
-        tail = rest.split(CALIBRATION_END, 1)[1]
+    if begin in text and end in text:
+        head, rest = text.split(begin, 1)
+        tail = rest.split(end, 1)[1]
     else:
         head, tail = text.rstrip("\n") + "\n\n", "\n"
     with open(path, "w", encoding="utf-8") as fh:
-        fh.write(head + CALIBRATION_BEGIN + "\n" + "\n".join(section) + "\n" + CALIBRATION_END + tail)
+        fh.write(head + begin + "\n" + "\n".join(section) + "\n" + end + tail)
 
 
 if __name__ == "__main__":
