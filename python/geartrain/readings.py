@@ -11,7 +11,9 @@ stiffness amplitude and the friction window, searched on case A alone and judged
    over every paper boundary, 0.5 for one without counterpart) and the default run unchanged on cases B and C and
    on the single-point observations of Figs 7 and 12 (MODEL.md §7).
 3. The verdict: a reading could replace the default only if every held-out case improves too (the rule of
-   :mod:`geartrain.calibrate`); the command never changes a default. The claims of why the rest cannot be
+   :mod:`geartrain.calibrate`) and it keeps its objective at or below the default's under :data:`CHECKS` (the
+   held-out cases with the full transient, every case at the paper's ζ = 0.07); the command never changes a
+   default. The claims of why the rest cannot be
    closed are evaluated on the measured table (:func:`claims`).
 
 DIR/readings.md holds the tables, DIR/readings.json the figures; ``--comparison FILE`` puts the tables into FILE
@@ -23,6 +25,7 @@ resumes and reuses every finished sweep, also with more ``--samples`` (a prefix 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import math
 import os
@@ -116,14 +119,15 @@ def high_boundary(v: fidelity.Verdict) -> float | None:
     return v.boundaries[k]
 
 
-def judged(out: str, case: str, readings: list[dict[str, Any]], indices: Sequence[int], omegas, window, client,
-           progress) -> list[dict[str, Any]]:
-    """Runs (or resumes) the sweep of case ``case`` of every reading in ``indices``, each its own study folder
-    DIR/<stage>/NNN; returns per reading: the verdict, objective, high boundary, chaos / scattered flags, cost."""
-    stage = "case_A" if case == "A" else f"heldout_{case}"
+def judged(out: str, case: str, runs: Sequence[tuple[int, dict[str, Any]]], omegas, window, client, progress,
+           stage: str | None = None) -> list[dict[str, Any]]:
+    """Runs (or resumes) the sweep of case ``case`` of every (reading number, values) in ``runs``, each its own
+    study folder DIR/<stage>/NNN (stage: case_A or heldout_<case> unless given); returns per reading: the verdict,
+    objective, high boundary, chaos / scattered flags, cost."""
+    stage = stage or ("case_A" if case == "A" else f"heldout_{case}")
     rows = []
-    for i in indices:
-        study = make_study(f"{stage}_{i:03d}", geartrain.case_params(case), [readings[i]], omegas, window)
+    for i, values in runs:
+        study = make_study(f"{stage}_{i:03d}", geartrain.case_params(case), [values], omegas, window)
         folder = os.path.join(out, stage, f"{i:03d}")
         run_study(study, folder, client, progress=progress)
         g = pd.read_parquet(os.path.join(folder, "points.parquet")).sort_values("omega")
@@ -133,6 +137,27 @@ def judged(out: str, case: str, readings: list[dict[str, Any]], indices: Sequenc
                      "rhs_calls": int(g["rhs_calls"].sum()),
                      "cpu": float(g.drop_duplicates("task")["task_cpu_seconds"].sum())})
     return rows
+
+
+#: The checks a reading that passes the held-out rule must also pass: the held-out cases with the full transient
+#: (the check that overturned `shared`, MODEL.md §13) and every case at the paper's stated ζ = 0.07 (MODEL.md §7).
+CHECKS = (("full transient", "full", {}), ("ζ = 0.07 (the paper's)", "auto", {"operating.damping_ratio": 0.07}))
+
+
+def robustness(out: str, i: int, values: dict[str, Any], omegas, window: Window, client, progress):
+    """(check, case, row) of reading ``i`` under :data:`CHECKS` (B, C with the full transient; A, B, C at ζ = 0.07,
+    skipped when the reading already has it)."""
+    result = []
+    for name, transient, change in CHECKS:
+        changed = {**values, **change}
+        if changed == values and transient == window.transient:
+            continue
+        w = dataclasses.replace(window, transient=transient)
+        cases = ("B", "C") if not change else ("A", "B", "C")
+        for case in cases:
+            stage = f"check_{'full' if transient == 'full' else 'zeta'}_{case}"
+            result.append((name, case, judged(out, case, [(i, changed)], omegas, w, client, progress, stage)[0]))
+    return result
 
 
 def claims(case_a: Sequence[dict[str, Any]], held: dict[str, Sequence[dict[str, Any]]], reference_jump: float,
@@ -162,6 +187,19 @@ def claims(case_a: Sequence[dict[str, Any]], held: dict[str, Sequence[dict[str, 
     return out
 
 
+def main_effects(readings: Sequence[dict[str, Any]], rows: Sequence[dict[str, Any]]):
+    """(input, level, rows) for every level of every design input: the two levels of a switch, ψ below / above 0,
+    ζ below / above its default."""
+    for i in DESIGN:
+        if i.levels is None:
+            split = 0.0 if i.parameter == "te_phase" else i.default
+            tests = ((f"< {split:g}", lambda v, s=split: v < s), (f">= {split:g}", lambda v, s=split: v >= s))
+        else:
+            tests = tuple((lv, lambda v, lv=lv: v == lv) for lv in i.levels)
+        for level, test in tests:
+            yield i.name, level, [r for v, r in zip(readings, rows) if test(v[i.parameter])]
+
+
 def _mean(row: dict[str, Any]) -> float:
     m = row["verdict"].mean_abs_error
     return math.inf if m is None else m
@@ -178,7 +216,8 @@ def improves(held: dict[str, Sequence[dict[str, Any]]], obs_score: Sequence[int]
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m geartrain.readings", description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", required=True, help="output folder (a rerun resumes it)")
-    parser.add_argument("--samples", type=int, default=29, help="Halton readings after the named three")
+    parser.add_argument("--samples", type=int, default=13,
+                        help="Halton readings after the named three (16 case-A sweeps in all)")
     parser.add_argument("--seed", type=int, default=22, help="seed of the Halton sequence's shift")
     parser.add_argument("--held-out", type=int, default=3, help="best case-A readings run on B, C and the points")
     parser.add_argument("--omega-start", type=float, default=0.01)
@@ -212,18 +251,24 @@ def main(argv: list[str] | None = None) -> int:
     def body(client) -> None:
         progress = not args.no_progress
         readings = design(args.samples, args.seed)
-        case_a = judged(args.out, "A", readings, range(len(readings)), omegas, window, client, progress)
+        case_a = judged(args.out, "A", list(enumerate(readings)), omegas, window, client, progress)
         order = sorted(range(len(readings)), key=lambda i: case_a[i]["objective"])
         best = [i for i in order if i != 0][: args.held_out]
         chosen = [0, *best]
-        held = {c: judged(args.out, c, readings, chosen, omegas, window, client, progress) for c in ("B", "C")}
+        held = {c: judged(args.out, c, [(i, readings[i]) for i in chosen], omegas, window, client, progress)
+                for c in ("B", "C")}
         obs = [calibrate.observations(client, readings[i], args.transient_periods, args.periods) for i in chosen]
-        write_report(args, omegas, readings, case_a, chosen, held, obs)
+        score = [sum(r["state_ok"] + r["lines_ok"] for r in rows) for rows in obs]
+        checks = {chosen[k]: robustness(args.out, chosen[k], readings[chosen[k]], omegas, window, client, progress)
+                  for k in range(1, len(chosen)) if improves(held, score, k)}
+        if checks:  # the default under the same checks (the full transient; it has ζ = 0.07 already)
+            checks = {0: robustness(args.out, 0, readings[0], omegas, window, client, progress), **checks}
+        write_report(args, omegas, readings, case_a, chosen, held, obs, checks)
 
     return run_command(args, body)
 
 
-def write_report(args, omegas, readings, case_a, chosen, held, obs) -> None:
+def write_report(args, omegas, readings, case_a, chosen, held, obs, checks) -> None:
     f = fidelity.fmt
     refs = case_a[0]["verdict"].references
     ref_jump, ref_high = refs[0], max(refs)
@@ -271,18 +316,54 @@ def write_report(args, omegas, readings, case_a, chosen, held, obs) -> None:
     for n, row in enumerate(obs[0]):
         cells = [f"{o[n]['ours']}{'' if o[n]['lines_ok'] else ' (lines missing)'}" for o in obs]
         lines.append(f"| {row['case']} | {row['omega']} | {row['paper']} | " + " | ".join(cells) + " |")
+    lines += ["", f"Main effects over the {len(readings) - len(NAMED)} Halton readings (means of case A per level; "
+              "ψ split at 0 and ζ at 0.07):\n", "| input | level | readings | objective | jump | 2T→QP |",
+              "|---|---|---|---|---|---|"]
+    for name, level, rows in main_effects(readings[len(NAMED):], case_a[len(NAMED):]):
+        mean = lambda xs: f(float(np.mean(xs))) if xs else "n/a"  # noqa: E731
+        lines.append(f"| {name} | {level} | {len(rows)} | {mean([r['objective'] for r in rows])} | "
+                     f"{mean([r['verdict'].jump for r in rows if r['verdict'].jump is not None])} | "
+                     f"{mean([r['high'] for r in rows if r['high'] is not None])} |")
     measured = claims(case_a, {"A": [case_a[i] for i in chosen], **held}, ref_jump, ref_high)
     lines += ["", "Claims, evaluated on the tables above:\n"]
     lines += [f"* {'holds' if ok else 'does not hold'}: {text} ({evidence})." for text, ok, evidence in measured]
-    winners = [chosen[k] for k in range(1, len(chosen)) if verdicts[k]]
-    lines += ["", "**Verdict: " + (f"reading(s) {', '.join(f'#{i}' for i in winners)} improve every held-out case"
-                                   if winners else "no reading improves every held-out case; the defaults stay")
-              + "** (the command changes no default).\n"]
+    if checks:
+        lines += ["", "Checks of the readings that pass the held-out rule (mean error aligned, objective in brackets; "
+                  "as searched: the reading's own objective without the check; default: the default's under the same "
+                  "check):\n",
+                  "| # | check | case | mean error | jump | 2T→QP | chaos / scattered in 0.56–0.70 | passes |",
+                  "|---|---|---|---|---|---|---|---|"]
+    robust = {}
+    default_checked = {(name, case): r for name, case, r in checks.get(0, [])}
+    for i, rows in checks.items():
+        k = chosen.index(i)
+        ok = True
+        for name, case, r in rows:
+            before = case_a[i] if case == "A" else held[case][k]
+            reference = default_checked.get((name, case), case_a[0] if case == "A" else held[case][0])
+            passes = r["objective"] <= reference["objective"]
+            ok = ok and passes
+            lines.append(f"| {i} | {name} | {case} | {f(r['verdict'].mean_abs_error)} ({r['objective']:.3f}; "
+                         f"as searched {before['objective']:.3f}, default {reference['objective']:.3f}) | "
+                         f"{f(r['verdict'].jump)} | {f(r['high'])} | {'yes' if r['chaos'] or r['scattered'] else 'no'} | "
+                         f"{'yes' if passes else 'no'} |")
+        robust[i] = ok
+    winners = [chosen[k] for k in range(1, len(chosen)) if verdicts[k] and robust.get(chosen[k], False)]
+    robust.pop(0, None)
+    passing = [chosen[k] for k in range(1, len(chosen)) if verdicts[k]]
+    lines += ["", "**Verdict: " + (f"reading(s) {', '.join(f'#{i}' for i in winners)} improve every held-out case and "
+                                   "pass the checks" if winners else
+                                   ("no reading improves every held-out case" if not passing else
+                                    f"reading(s) {', '.join(f'#{i}' for i in passing)} improve every held-out case "
+                                    "but fail a check") + "; the defaults stay")
+              + "** (the command changes no default: a new default needs its own commit with re-recorded golden "
+              "data).\n"]
     os.makedirs(args.out, exist_ok=True)
     with open(os.path.join(args.out, "readings.md"), "w", encoding="utf-8") as fh:
         fh.write("\n".join(lines) + "\n")
     with open(os.path.join(args.out, "readings.json"), "w", encoding="utf-8") as fh:
         json.dump({"readings": readings, "case_a": [_plain(r) for r in case_a], "held_out": chosen,
+                   "checks": {i: [(n, c, _plain(r)) for n, c, r in rows] for i, rows in checks.items()},
                    "held": {c: [_plain(r) for r in rows] for c, rows in held.items()}, "matches": score,
                    "improves": verdicts, "claims": measured}, fh, indent=2, default=str)
     if args.comparison:
