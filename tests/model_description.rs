@@ -525,6 +525,9 @@ fn fidelity_range_and_description_are_the_model_enum() {
     let element = &xml[at..at + xml[at..].find("</ScalarVariable>").expect("element end")];
     for f in Fidelity::ALL {
         let item = format!("{} = {}", f.code(), f.name());
-        assert!(element.contains(&item), "the description of fidelity names {item}");
+        assert!(
+            element.contains(&item),
+            "the description of fidelity names {item}"
+        );
     }
 }

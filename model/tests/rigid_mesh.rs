@@ -278,7 +278,11 @@ fn fidelity_codes_and_names_are_one_table() {
 fn rigid_mesh_needs_far_fewer_steps_under_a_zero_order_hold() {
     let mut steps = Vec::new();
     for fidelity in [Fidelity::MeanMesh, Fidelity::RigidMesh] {
-        let mut sim = simulator(fidelity, Coupling::SpeedTorque, SolverParams::default().rtol);
+        let mut sim = simulator(
+            fidelity,
+            Coupling::SpeedTorque,
+            SolverParams::default().rtol,
+        );
         let we = sim.model().train().constants().omega_e;
         sim.advance_to(we * 0.05).expect("run-in");
         let before = sim.stats().n_accepted + sim.stats().n_rejected;
