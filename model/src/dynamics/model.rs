@@ -329,12 +329,14 @@ const KINK_TOL: f64 = 1e-9;
 pub struct GearTrainModel<const S: usize> {
     tables: Arc<TrainTables>,
     constants: ModelConstants,
-    /// Per mesh: columns [stiffness part, friction products …] with sharp jumps (see [`super::lookup`]).
-    lookup: [JumpTable; 4],
+    /// Per mesh: columns [stiffness part, friction products …] with sharp jumps (see [`super::lookup`]). The
+    /// three lookups are built once from the tables and shared by the model's clones (a clone with other inputs,
+    /// `Simulation::recorded_work`; the FMU's saved states).
+    lookup: Arc<[JumpTable; 4]>,
     /// Per mesh: the reported columns [μ, λ, T_F, T_C], with the same jumps and interpolation.
-    properties: [JumpTable; 4],
+    properties: Arc<[JumpTable; 4]>,
     /// Sorted kink phases inside one cycle of each mesh, empty if the mesh's columns are smooth.
-    kinks: [Vec<f64>; 4],
+    kinks: Arc<[Vec<f64>; 4]>,
     inputs: Inputs,
     /// How the inputs move within an integration call (`speed` ramps Ω_I); flat unless set.
     ramps: Ramps,
@@ -390,9 +392,9 @@ impl<const S: usize> GearTrainModel<S> {
         Ok(Self {
             tables,
             constants,
-            lookup,
-            properties,
-            kinks,
+            lookup: Arc::new(lookup),
+            properties: Arc::new(properties),
+            kinks: Arc::new(kinks),
             inputs,
             ramps: Ramps::default(),
         })
